@@ -1,0 +1,6 @@
+if(ROVERNAV_FLIGHT)
+  add_subdirectory(mps2-an500)
+  set(ROVERNAV_FLIGHT_ELF ${ROVERNAV_FLIGHT_ELF} PARENT_SCOPE)
+else()
+  add_subdirectory(host-sim)
+endif()

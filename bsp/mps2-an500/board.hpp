@@ -1,0 +1,23 @@
+#pragma once
+// mps2-an500 board support: registers and constants of the peripherals the image uses.
+#include <cstdint>
+
+namespace rovernav::bsp {
+
+constexpr std::uint32_t kSysClockHz = 25'000'000;  //!< SYSCLK of the AN500 FPGA image
+
+// CMSDK APB UART0.
+constexpr std::uintptr_t kUart0Base = 0x40004000;
+// Cortex-M SysTick and system control.
+constexpr std::uintptr_t kSysTickBase = 0xE000E010;
+constexpr std::uintptr_t kCpacr = 0xE000ED88;
+
+//! Brings up the console UART.
+void uart_init();
+//! Writes one byte, waiting while the transmit buffer is full.
+void uart_put(char c);
+
+//! The semihosting command line (empty when none); used to select the boot test mode.
+const char* semihosting_cmdline();
+
+}  // namespace rovernav::bsp

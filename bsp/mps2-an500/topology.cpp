@@ -1,0 +1,33 @@
+#include "topology.hpp"
+
+#include "fsw/config/config.hpp"
+#include "hal/null/null_devices.hpp"
+#include "platform/time.hpp"
+
+namespace rovernav::topology {
+
+// Devices this board does not have yet: null backends.
+hal::NullFrameGrabber frame_grabber;
+hal::NullMotorDrive motor_drive;
+hal::NullWheelEncoders wheel_encoders;
+
+sched::Scheduler scheduler;
+heartbeat::Heartbeat heartbeat;
+
+namespace {
+// Rate divisors count board ticks (config::kTickPeriodNs); budgets are in ns, which under
+// `-icount shift=0` are instructions.
+const sched::TaskEntry kSchedule[] = {
+    {"heartbeat", &heartbeat, 10, 20'000},
+};
+}  // namespace
+
+bool configure() {
+  bool ok = heartbeat.configure(heartbeat::Config{1});
+  ok = ok &&
+       scheduler.configure(sched::Config{kSchedule, sizeof(kSchedule) / sizeof(kSchedule[0]),
+                                         config::kTickPeriodNs, platform::monotonic_ns, nullptr});
+  return ok;
+}
+
+}  // namespace rovernav::topology

@@ -1,0 +1,14 @@
+#pragma once
+// The mps2-an500 topology: every component instance of the image, static, in one place.
+#include "fsw/heartbeat/heartbeat.hpp"
+#include "fsw/sched/scheduler.hpp"
+
+namespace rovernav::topology {
+
+extern sched::Scheduler scheduler;
+extern heartbeat::Heartbeat heartbeat;
+
+//! Configures every component and the schedule; false when any configuration is rejected.
+bool configure();
+
+}  // namespace rovernav::topology

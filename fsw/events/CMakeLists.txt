@@ -1,0 +1,1 @@
+rovernav_add_component(fsw_events SOURCES src/events.cpp DEPS fsw_config platform)

@@ -1,0 +1,22 @@
+# tests/: CppUTest groups mirroring the tree (host build), and the flight image's own checks
+# (flight build).
+if(ROVERNAV_FLIGHT)
+  add_subdirectory(flight)
+  return()
+endif()
+
+add_subdirectory(platform)
+add_subdirectory(hal)
+# One folder per flight component, mirrored from fsw/ (see fsw/CMakeLists.txt).
+foreach(component IN LISTS ROVERNAV_FSW_COMPONENTS)
+  if(EXISTS ${CMAKE_CURRENT_SOURCE_DIR}/fsw/${component}/CMakeLists.txt)
+    add_subdirectory(fsw/${component})
+  endif()
+endforeach()
+# Host tools and the bench, added when their folders exist.
+foreach(area IN ITEMS tools bench)
+  if(EXISTS ${CMAKE_CURRENT_SOURCE_DIR}/${area}/CMakeLists.txt)
+    add_subdirectory(${area})
+  endif()
+endforeach()
+add_subdirectory(format)

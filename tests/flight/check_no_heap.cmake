@@ -1,0 +1,25 @@
+# The flight image must neither define nor reference any allocator entry point.
+execute_process(COMMAND ${NM} ${ELF} OUTPUT_VARIABLE symbols RESULT_VARIABLE rc)
+if(NOT rc EQUAL 0 OR symbols STREQUAL "")
+  message(FATAL_ERROR "cannot read the symbols of ${ELF}")
+endif()
+set(forbidden malloc calloc realloc free _sbrk _sbrk_r _malloc_r _calloc_r _realloc_r _free_r
+    memalign _memalign_r posix_memalign aligned_alloc
+    _Znwj _Znaj _Znwm _Znam _ZdlPv _ZdaPv _ZdlPvj _ZdaPvj _ZdlPvm _ZdaPvm
+    _ZnwjRKSt9nothrow_t _ZnajRKSt9nothrow_t _ZnwjSt11align_val_t _ZdlPvSt11align_val_t)
+set(found "")
+string(REPLACE "\n" ";" lines "${symbols}")
+foreach(line IN LISTS lines)
+  if(line MATCHES "^([0-9a-fA-F]+ +)?[A-Za-z] +([^ ]+)$")
+    list(FIND forbidden "${CMAKE_MATCH_2}" index)
+    if(NOT index EQUAL -1)
+      list(APPEND found "${line}")
+    endif()
+  endif()
+endforeach()
+list(LENGTH lines count)
+if(found)
+  string(REPLACE ";" "\n  " listing "${found}")
+  message(FATAL_ERROR "${ELF} uses the heap:\n  ${listing}")
+endif()
+message(STATUS "no heap: none of ${forbidden} among the ${count} symbols of ${ELF}")

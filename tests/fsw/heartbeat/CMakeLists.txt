@@ -1,0 +1,1 @@
+rovernav_add_unit_test(fsw_heartbeat SOURCES test_heartbeat.cpp LIBS fsw_heartbeat)

@@ -1,0 +1,1 @@
+rovernav_add_unit_test(hal_null_devices SOURCES test_null_devices.cpp LIBS hal_null platform)
