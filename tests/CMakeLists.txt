@@ -14,7 +14,7 @@ foreach(component IN LISTS ROVERNAV_FSW_COMPONENTS)
   endif()
 endforeach()
 # Host tools and the bench, added when their folders exist.
-foreach(area IN ITEMS tools bench)
+foreach(area IN ITEMS tools)
   if(EXISTS ${CMAKE_CURRENT_SOURCE_DIR}/${area}/CMakeLists.txt)
     add_subdirectory(${area})
   endif()
