@@ -1,7 +1,7 @@
 # fsw/: hardware-free flight logic, one component per folder. Every component is built for the
 # host and for the board; components added by later work are picked up when their folder exists.
 set(ROVERNAV_FSW_COMPONENTS
-    config events sched heartbeat
+    config events geometry sched heartbeat
     imaging stereo camera rangemap
     registration
     estimation

@@ -1,0 +1,1 @@
+rovernav_add_component(fsw_geometry)
