@@ -7,7 +7,9 @@
 
 namespace {
 std::uint64_t g_now_ns = 0;
-std::uint64_t fake_now() { return g_now_ns; }
+std::uint64_t fake_now() {
+  return g_now_ns;
+}
 }  // namespace
 
 int main() {
