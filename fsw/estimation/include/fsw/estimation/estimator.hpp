@@ -1,0 +1,206 @@
+#pragma once
+// State estimation (paper section 3): an extended Kalman filter that integrates wheel odometry
+// (eqs. (8)-(13)) and corrects it with the rover motion measured by range-map registration
+// (eqs. (14)-(17)). Dead reckoning alone is carried beside the filter.
+//
+// State x = [X, Y, theta] in the world frame (metres, radians CCW from +X); theta is wrapped
+// into [-pi, pi) after every change.
+//
+// Noise model and the operator's gains:
+//   Q = diag(q_X, q_Y, q_theta) is the process noise (wheel slip) per unit of psi, the wheel
+//   rotation of eq. (9) or (11) in radians: X, Y in m^2/rad, theta in rad^2/rad. It accumulates
+//   with |dpsi| whichever way the wheels turn (driving backwards adds noise too).
+//   R = diag(R_X, R_Y, R_theta) is the variance of one vision motion (m^2, m^2, rad^2), in the
+//   rover frame at the vision reference (x forward, y left), where registration measures it; it
+//   is rotated into the world frame for the update (equal R_X and R_Y make that a no-op).
+//   The gains G_j = sqrt(R_jj / Q_jj) of section 3.2 are the operator's knob: the operator sets Q
+//   (how much the wheels slip on this terrain) and G, and R = G_j^2 Q_jj follows. G_j^2 is the
+//   wheel rotation psi (rad) after which dead reckoning has gathered as much variance as one
+//   vision motion carries: a larger G trusts the wheels more and vision less.
+//
+// The vision reference (the contract with the navigation executive):
+//   A vision motion is the rover's motion since the moment the reference range map was taken,
+//   expressed in the rover frame at that moment. The filter keeps the pose (and covariance) it
+//   had at that moment, the "vision reference", and forms eq. (14)'s measurement from it:
+//   z = reference moved by the motion (rotated by the reference heading into the world frame).
+//   - configure() makes the initial pose the reference (the first map is taken there).
+//   - A USED update makes the updated state the new reference: the map just registered is taken
+//     where the rover stands, so it is the next reference map.
+//   - A REJECTED (or invalid) update leaves the reference unchanged: the next motion may still be
+//     measured against the old reference map.
+//   - set_vision_reference() makes the current state the reference without an update. Call it
+//     when the executive starts a new reference map (the first map, or a new one after
+//     registration failed or was rejected), at the pose where that map was taken, i.e. before the
+//     next propagate(). After a rejection the executive normally does exactly this.
+//
+// Consistency beyond the paper: the measurement z is built from the reference estimate, whose
+// error is correlated with the current state's (the state is the reference propagated by the
+// wheels). UpdateForm::kReferenceCorrelated carries that cross-covariance (as a stochastic clone
+// of the reference), so the innovation covariance is the noise gathered since the reference plus
+// R and the covariance stays consistent over many updates. UpdateForm::kPaper uses eqs. (15)-(17)
+// literally (the reference taken as exact); it is identical to kReferenceCorrelated while the
+// reference's covariance is zero (the first update from a surveyed start) and overconfident after.
+//
+// Also beyond the paper: a Mahalanobis gate (chi-square, 3 dof) rejects a vision motion that is
+// inconsistent with the prediction; the filter then runs on dead reckoning alone until the next
+// accepted update. Rejections are counted and raised as kEventVisionRejected.
+#include <cstdint>
+
+#include <Eigen/Core>
+
+#include "fsw/events/events.hpp"
+#include "fsw/geometry/pose2.hpp"
+
+namespace rovernav::estimation {
+
+//! Column vector of the state's size.
+using Vector3 = Eigen::Matrix<double, 3, 1>;
+//! Matrix of the state's size.
+using Matrix3 = Eigen::Matrix<double, 3, 3>;
+
+//! Indices of the state vector.
+enum StateIndex : int { kX = 0, kY = 1, kTheta = 2, kStateSize = 3 };
+static_assert(static_cast<int>(kStateSize) == static_cast<int>(Vector3::RowsAtCompileTime),
+              "state is [X, Y, theta]");
+
+//! Events of this component.
+enum EventId : std::uint16_t {
+  kEventVisionRejected =
+      events::kEstimationBase + 1,                    //!< arg0 d^2 x 1000, arg1 rejections in a row
+  kEventBadWheelInput = events::kEstimationBase + 2,  //!< arg0 bad wheel inputs so far
+  kEventBadVisionInput = events::kEstimationBase + 3,  //!< arg0 bad vision inputs so far
+};
+
+//! How R is given.
+enum class MeasurementNoiseSpec : std::uint8_t {
+  kVariances,  //!< r_diag is R
+  kGains,      //!< gains are G; R_jj = G_j^2 Q_jj
+};
+
+//! Which form of the vision update (see the file comment).
+enum class UpdateForm : std::uint8_t {
+  kReferenceCorrelated,  //!< carries the reference's cross-covariance (consistent; the default)
+  kPaper,                //!< eqs. (15)-(17) with the reference taken as exact
+};
+
+//! Everything the filter needs; default_filter_config() gives the flight defaults.
+struct FilterConfig {
+  double wheel_radius_m;         //!< R of eq. (8), > 0
+  double half_base_m;            //!< B of eq. (8), half the wheel base, > 0
+  Vector3 q_per_psi;             //!< diag Q per unit psi (m^2/rad, m^2/rad, rad^2/rad), >= 0
+  MeasurementNoiseSpec r_spec;   //!< whether r_diag or gains define R
+  Vector3 r_diag;                //!< diag R (m^2, m^2, rad^2), rover frame, > 0 (kVariances)
+  Vector3 gains;                 //!< G (sqrt(rad)), > 0 with Q_jj > 0 (kGains)
+  bool gate_enabled;             //!< reject vision motions beyond gate_chi2
+  double gate_chi2;              //!< Mahalanobis distance squared threshold, > 0
+  geometry::Pose2 initial_pose;  //!< start pose, world frame
+  Vector3 p0_diag;               //!< diag of the initial covariance (m^2, m^2, rad^2), >= 0
+  double max_substep_psi_rad;    //!< longest covariance integration substep, > 0
+  UpdateForm update_form;        //!< form of the vision update
+};
+
+//! Why a configuration is refused (kOk when it is accepted).
+enum class ConfigStatus : std::uint8_t {
+  kOk,
+  kBadWheelRadius,
+  kBadHalfBase,
+  kBadProcessNoise,
+  kBadMeasurementNoise,
+  kBadGate,
+  kBadInitialPose,
+  kBadInitialCovariance,
+  kBadSubstep,
+};
+
+//! The flight defaults (fsw/config/estimation_config.hpp), starting at the origin with P0 = 0.
+FilterConfig default_filter_config();
+
+//! Checks a configuration without applying it.
+ConfigStatus check_config(const FilterConfig& config);
+
+//! Short name of a configuration status ("bad wheel radius").
+const char* config_status_name(ConfigStatus status);
+
+//! R (m^2, m^2, rad^2) that a configuration defines; meaningful when check_config() is kOk.
+Vector3 measurement_noise_of(const FilterConfig& config);
+
+//! What happened to one vision motion.
+enum class VisionStatus : std::uint8_t {
+  kUsed,          //!< fused; the updated state is the new vision reference
+  kRejected,      //!< failed the gate; state and reference unchanged
+  kInvalidInput,  //!< not finite or numerically unusable; state and reference unchanged
+};
+
+//! The outcome of update_vision().
+struct VisionOutcome {
+  VisionStatus status;
+  double mahalanobis_sq;  //!< innovation' S^-1 innovation (0 for kInvalidInput)
+};
+
+//! Counts since configure().
+struct Counters {
+  std::uint32_t propagations;         //!< propagate() calls that moved the state
+  std::uint32_t substeps;             //!< covariance substeps integrated
+  std::uint32_t bad_wheel_inputs;     //!< propagate() calls ignored (not finite or too large)
+  std::uint32_t vision_used;          //!< vision motions fused
+  std::uint32_t vision_rejected;      //!< vision motions rejected by the gate
+  std::uint32_t vision_invalid;       //!< vision motions not finite or numerically unusable
+  std::uint32_t rejections_in_a_row;  //!< rejections since the last used update
+  std::uint32_t reference_resets;     //!< set_vision_reference() calls
+};
+
+//! The extended Kalman filter of section 3 with dead reckoning beside it.
+class Estimator {
+ public:
+  Estimator() = default;
+
+  //! Validates and applies a configuration; resets state, covariance, reference and counters.
+  //! False (and nothing changed) when check_config() refuses it.
+  bool configure(const FilterConfig& config);
+
+  //! Integrates the wheel rotations since the last call (mean per side, rad, forward positive).
+  //! Not finite or larger than config::kEstimationMaxWheelRotationPerCallRad: ignored, counted,
+  //! kEventBadWheelInput raised.
+  void propagate(double dphi_left_rad, double dphi_right_rad);
+
+  //! Fuses a vision motion: the rover's motion since the vision reference, in the rover frame at
+  //! the reference (x forward, y left, theta CCW).
+  VisionOutcome update_vision(const geometry::Pose2& motion_in_reference_frame);
+
+  //! Makes the current state and covariance the vision reference without an update.
+  void set_vision_reference();
+
+  //! True once configure() succeeded.
+  bool configured() const { return configured_; }
+  //! The filtered pose.
+  geometry::Pose2 state() const { return to_pose(x_); }
+  //! The filtered state [X, Y, theta].
+  const Vector3& state_vector() const { return x_; }
+  //! The filtered state's covariance (symmetric positive semi-definite).
+  const Matrix3& covariance() const { return p_; }
+  //! The pose from dead reckoning alone (never corrected by vision).
+  geometry::Pose2 dead_reckoning() const { return to_pose(dr_); }
+  //! The vision reference pose (see the file comment).
+  geometry::Pose2 vision_reference() const { return to_pose(ref_); }
+  //! The measurement noise R in use (rover frame).
+  const Vector3& measurement_noise() const { return r_diag_; }
+  //! Counts since configure().
+  const Counters& counters() const { return counters_; }
+
+ private:
+  static geometry::Pose2 to_pose(const Vector3& v) { return {v(kX), v(kY), v(kTheta)}; }
+  void take_reference();
+
+  FilterConfig config_{};
+  bool configured_ = false;
+  Vector3 r_diag_ = Vector3::Zero();
+  Vector3 x_ = Vector3::Zero();
+  Matrix3 p_ = Matrix3::Zero();
+  Vector3 ref_ = Vector3::Zero();
+  Matrix3 p_ref_ = Matrix3::Zero();  // the reference's covariance
+  Matrix3 c_ref_ = Matrix3::Zero();  // cov(state error, reference error)
+  Vector3 dr_ = Vector3::Zero();
+  Counters counters_{};
+};
+
+}  // namespace rovernav::estimation

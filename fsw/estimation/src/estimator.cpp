@@ -1,0 +1,353 @@
+#include "fsw/estimation/estimator.hpp"
+
+#include <cmath>
+#include <cstdint>
+
+#include <Eigen/Cholesky>
+
+#include "fsw/config/config.hpp"
+#include "fsw/config/estimation_config.hpp"
+#include "platform/assert.hpp"
+
+namespace rovernav::estimation {
+
+namespace {
+
+using geometry::wrap_angle_rad;
+
+bool finite3(const Vector3& v) {
+  return std::isfinite(v(0)) && std::isfinite(v(1)) && std::isfinite(v(2));
+}
+
+bool all_at_least(const Vector3& v, double low) {
+  return v(0) >= low && v(1) >= low && v(2) >= low;
+}
+
+bool all_above(const Vector3& v, double low) {
+  return v(0) > low && v(1) > low && v(2) > low;
+}
+
+// One wheel step in the paper's variables: the independent variable's change, the travel along
+// the heading and the heading change.
+struct Increment {
+  double dpsi_rad;
+  double ds_m;
+  double dtheta_rad;
+};
+
+Increment wheel_increment(double dphi_left_rad, double dphi_right_rad, double wheel_radius_m,
+                          double half_base_m) {
+  const double r_over_b = wheel_radius_m / half_base_m;
+  const bool opposite = (dphi_left_rad < 0.0 && dphi_right_rad > 0.0) ||
+                        (dphi_left_rad > 0.0 && dphi_right_rad < 0.0);
+  if (opposite) {
+    // Turn in place, eqs. (11)-(12): psi = (phi_r - phi_l) / 2, no translation. A net rotation
+    // of the two sides (unequal magnitudes) is skid, not travel, as in the paper's model.
+    const double dpsi_rad = 0.5 * (dphi_right_rad - dphi_left_rad);
+    return {dpsi_rad, 0.0, r_over_b * dpsi_rad};
+  }
+  // eq. (9): psi = (phi_r + phi_l) / 2. eq. (10): u = (dphi_r - dphi_l) / (dphi_r + dphi_l), so
+  // dtheta = (R/B) u dpsi = (R/B) (dphi_r - dphi_l) / 2 without the division.
+  const double dpsi_rad = 0.5 * (dphi_right_rad + dphi_left_rad);
+  return {dpsi_rad, wheel_radius_m * dpsi_rad, r_over_b * 0.5 * (dphi_right_rad - dphi_left_rad)};
+}
+
+// sin(a) / a, exact to double precision near 0.
+double sinc(double a) {
+  if (std::fabs(a) < 1e-4) {
+    return 1.0 - a * a / 6.0;
+  }
+  return std::sin(a) / a;
+}
+
+// World-frame chord of an arc of length ds_m turning dtheta_rad from heading theta_rad: the exact
+// integral of eq. (8) at constant u.
+void arc_chord(double theta_rad, double ds_m, double dtheta_rad, double* dx_m, double* dy_m) {
+  const double half = 0.5 * dtheta_rad;
+  const double chord_m = ds_m * sinc(half);
+  *dx_m = chord_m * std::cos(theta_rad + half);
+  *dy_m = chord_m * std::sin(theta_rad + half);
+}
+
+// Phi Q Phi^T for the transition Phi = [1 0 -dy; 0 1 dx; 0 0 1] over a chord (dx, dy).
+Matrix3 transported_noise(const Vector3& q, double dx_m, double dy_m) {
+  const double a = -dy_m;
+  const double b = dx_m;
+  Matrix3 m;
+  m << q(0) + a * a * q(2), a * b * q(2), a * q(2),  //
+      a * b * q(2), q(1) + b * b * q(2), b * q(2),   //
+      a * q(2), b * q(2), q(2);
+  return m;
+}
+
+Matrix3 symmetric_part(const Matrix3& m) {
+  return 0.5 * (m + m.transpose());
+}
+
+}  // namespace
+
+FilterConfig default_filter_config() {
+  FilterConfig c{};
+  c.wheel_radius_m = config::kWheelRadiusM;
+  c.half_base_m = config::kHalfWheelBaseM;
+  c.q_per_psi = Vector3(config::kEstimationDefaultQxxPerPsi, config::kEstimationDefaultQyyPerPsi,
+                        config::kEstimationDefaultQttPerPsi);
+  c.r_spec = MeasurementNoiseSpec::kGains;
+  c.r_diag = Vector3::Zero();
+  c.gains = Vector3(config::kEstimationDefaultGainX, config::kEstimationDefaultGainY,
+                    config::kEstimationDefaultGainTheta);
+  c.gate_enabled = true;
+  c.gate_chi2 = config::kEstimationDefaultGateChi2;
+  c.initial_pose = geometry::Pose2{0.0, 0.0, 0.0};
+  c.p0_diag = Vector3::Zero();
+  c.max_substep_psi_rad = config::kEstimationDefaultSubstepPsiRad;
+  c.update_form = UpdateForm::kReferenceCorrelated;
+  return c;
+}
+
+Vector3 measurement_noise_of(const FilterConfig& config) {
+  if (config.r_spec == MeasurementNoiseSpec::kGains) {
+    return config.gains.cwiseProduct(config.gains).cwiseProduct(config.q_per_psi);
+  }
+  return config.r_diag;
+}
+
+ConfigStatus check_config(const FilterConfig& config) {
+  if (!std::isfinite(config.wheel_radius_m) || config.wheel_radius_m <= 0.0) {
+    return ConfigStatus::kBadWheelRadius;
+  }
+  if (!std::isfinite(config.half_base_m) || config.half_base_m <= 0.0) {
+    return ConfigStatus::kBadHalfBase;
+  }
+  if (!finite3(config.q_per_psi) || !all_at_least(config.q_per_psi, 0.0)) {
+    return ConfigStatus::kBadProcessNoise;
+  }
+  if (config.r_spec == MeasurementNoiseSpec::kGains) {
+    if (!finite3(config.gains) || !all_above(config.gains, 0.0)) {
+      return ConfigStatus::kBadMeasurementNoise;
+    }
+  } else if (config.r_spec != MeasurementNoiseSpec::kVariances) {
+    return ConfigStatus::kBadMeasurementNoise;
+  }
+  // R must be positive definite: the innovation covariance is inverted.
+  const Vector3 r = measurement_noise_of(config);
+  if (!finite3(r) || !all_above(r, 0.0)) {
+    return ConfigStatus::kBadMeasurementNoise;
+  }
+  if (!std::isfinite(config.gate_chi2) || config.gate_chi2 <= 0.0) {
+    return ConfigStatus::kBadGate;
+  }
+  const Vector3 pose(config.initial_pose.x_m, config.initial_pose.y_m,
+                     config.initial_pose.theta_rad);
+  if (!finite3(pose)) {
+    return ConfigStatus::kBadInitialPose;
+  }
+  if (!finite3(config.p0_diag) || !all_at_least(config.p0_diag, 0.0)) {
+    return ConfigStatus::kBadInitialCovariance;
+  }
+  if (!std::isfinite(config.max_substep_psi_rad) || config.max_substep_psi_rad <= 0.0) {
+    return ConfigStatus::kBadSubstep;
+  }
+  if (config.update_form != UpdateForm::kReferenceCorrelated &&
+      config.update_form != UpdateForm::kPaper) {
+    return ConfigStatus::kBadMeasurementNoise;
+  }
+  return ConfigStatus::kOk;
+}
+
+const char* config_status_name(ConfigStatus status) {
+  switch (status) {
+    case ConfigStatus::kOk:
+      return "ok";
+    case ConfigStatus::kBadWheelRadius:
+      return "bad wheel radius";
+    case ConfigStatus::kBadHalfBase:
+      return "bad half base";
+    case ConfigStatus::kBadProcessNoise:
+      return "bad process noise Q";
+    case ConfigStatus::kBadMeasurementNoise:
+      return "bad measurement noise R or gains";
+    case ConfigStatus::kBadGate:
+      return "bad gate threshold";
+    case ConfigStatus::kBadInitialPose:
+      return "bad initial pose";
+    case ConfigStatus::kBadInitialCovariance:
+      return "bad initial covariance P0";
+    case ConfigStatus::kBadSubstep:
+      return "bad substep length";
+  }
+  return "unknown";
+}
+
+bool Estimator::configure(const FilterConfig& config) {
+  if (check_config(config) != ConfigStatus::kOk) {
+    return false;
+  }
+  config_ = config;
+  r_diag_ = measurement_noise_of(config);
+  x_ = Vector3(config.initial_pose.x_m, config.initial_pose.y_m,
+               wrap_angle_rad(config.initial_pose.theta_rad));
+  p_ = config.p0_diag.asDiagonal();
+  dr_ = x_;
+  counters_ = Counters{};
+  configured_ = true;
+  take_reference();
+  return true;
+}
+
+void Estimator::take_reference() {
+  ref_ = x_;
+  if (config_.update_form == UpdateForm::kReferenceCorrelated) {
+    p_ref_ = p_;
+    c_ref_ = p_;  // the reference is the current state: their errors are the same
+  } else {
+    p_ref_.setZero();
+    c_ref_.setZero();
+  }
+}
+
+void Estimator::set_vision_reference() {
+  RN_ASSERT(configured_);
+  take_reference();
+  ++counters_.reference_resets;
+}
+
+void Estimator::propagate(double dphi_left_rad, double dphi_right_rad) {
+  RN_ASSERT(configured_);
+  const double limit_rad = config::kEstimationMaxWheelRotationPerCallRad;
+  if (!std::isfinite(dphi_left_rad) || !std::isfinite(dphi_right_rad) ||
+      std::fabs(dphi_left_rad) > limit_rad || std::fabs(dphi_right_rad) > limit_rad) {
+    ++counters_.bad_wheel_inputs;
+    events::raise(kEventBadWheelInput, platform::Severity::kWarning,
+                  static_cast<std::int32_t>(counters_.bad_wheel_inputs));
+    return;
+  }
+  const Increment inc =
+      wheel_increment(dphi_left_rad, dphi_right_rad, config_.wheel_radius_m, config_.half_base_m);
+  const double travel_psi_rad = std::fabs(inc.dpsi_rad);
+  if (travel_psi_rad == 0.0) {
+    return;
+  }
+  ++counters_.propagations;
+
+  // Dead reckoning: the exact arc in one piece.
+  double dx_m = 0.0;
+  double dy_m = 0.0;
+  arc_chord(dr_(kTheta), inc.ds_m, inc.dtheta_rad, &dx_m, &dy_m);
+  dr_(kX) += dx_m;
+  dr_(kY) += dy_m;
+  dr_(kTheta) = wrap_angle_rad(dr_(kTheta) + inc.dtheta_rad);
+
+  // The filter: exact arcs per substep, whose transition Phi is exact too; the noise integral
+  // of eq. (13), int Phi(s) Q Phi(s)^T dpsi over the substep, by Simpson's rule (exact for a
+  // straight drive and for a turn in place).
+  const double wanted = std::ceil(travel_psi_rad / config_.max_substep_psi_rad);
+  const std::uint32_t max_substeps = config::kEstimationMaxSubsteps;
+  const std::uint32_t n = wanted >= static_cast<double>(max_substeps)
+                              ? max_substeps
+                              : (wanted < 1.0 ? 1U : static_cast<std::uint32_t>(wanted));
+  const double h_psi_rad = travel_psi_rad / static_cast<double>(n);
+  const double ds_m = inc.ds_m / static_cast<double>(n);
+  const double dtheta_rad = inc.dtheta_rad / static_cast<double>(n);
+  const Vector3& q = config_.q_per_psi;
+  for (std::uint32_t k = 0; k < n; ++k) {
+    const double theta_rad = x_(kTheta);
+    arc_chord(theta_rad, ds_m, dtheta_rad, &dx_m, &dy_m);
+    double mid_dx_m = 0.0;
+    double mid_dy_m = 0.0;
+    arc_chord(theta_rad + 0.5 * dtheta_rad, 0.5 * ds_m, 0.5 * dtheta_rad, &mid_dx_m, &mid_dy_m);
+    Matrix3 phi = Matrix3::Identity();  // d x_end / d x_start of the arc
+    phi(kX, kTheta) = -dy_m;
+    phi(kY, kTheta) = dx_m;
+    // eq. (13) integrated over the substep: P <- Phi P Phi^T + int Phi Q Phi^T.
+    const Matrix3 qd = (h_psi_rad / 6.0) *
+                       (transported_noise(q, dx_m, dy_m) +
+                        4.0 * transported_noise(q, mid_dx_m, mid_dy_m) + Matrix3(q.asDiagonal()));
+    p_ = symmetric_part(phi * p_ * phi.transpose() + qd);
+    c_ref_ = phi * c_ref_;  // the reference does not move
+    // eq. (8) or (12) integrated exactly at constant u.
+    x_(kX) += dx_m;
+    x_(kY) += dy_m;
+    x_(kTheta) = wrap_angle_rad(theta_rad + dtheta_rad);
+  }
+  counters_.substeps += n;
+}
+
+VisionOutcome Estimator::update_vision(const geometry::Pose2& motion_in_reference_frame) {
+  RN_ASSERT(configured_);
+  const Vector3 m(motion_in_reference_frame.x_m, motion_in_reference_frame.y_m,
+                  motion_in_reference_frame.theta_rad);
+  if (!finite3(m)) {
+    ++counters_.vision_invalid;
+    events::raise(kEventBadVisionInput, platform::Severity::kWarning,
+                  static_cast<std::int32_t>(counters_.vision_invalid));
+    return {VisionStatus::kInvalidInput, 0.0};
+  }
+  // eq. (14): the reference moved by the vision motion, rotated into the world frame.
+  const double c = std::cos(ref_(kTheta));
+  const double s = std::sin(ref_(kTheta));
+  const double step_x_m = c * m(kX) - s * m(kY);
+  const double step_y_m = s * m(kX) + c * m(kY);
+  const Vector3 z(ref_(kX) + step_x_m, ref_(kY) + step_y_m,
+                  wrap_angle_rad(ref_(kTheta) + m(kTheta)));
+  Vector3 innovation = z - x_;  // H = I, so h(x) = x
+  innovation(kTheta) = wrap_angle_rad(innovation(kTheta));
+
+  Matrix3 rot = Matrix3::Identity();  // d z / d motion
+  rot(0, 0) = c;
+  rot(0, 1) = -s;
+  rot(1, 0) = s;
+  rot(1, 1) = c;
+  const Matrix3 r_world = rot * r_diag_.asDiagonal() * rot.transpose();
+  Matrix3 j = Matrix3::Identity();  // d z / d reference
+  j(kX, kTheta) = -step_y_m;
+  j(kY, kTheta) = step_x_m;
+
+  // Innovation covariance of z - x with H = I for the state and -J for the reference; with the
+  // reference exact (kPaper: c_ref_ = p_ref_ = 0) it is P + R of eq. (16).
+  const Matrix3 p_cross = p_ - c_ref_ * j.transpose();  // cov(state error, innovation error)
+  const Matrix3 innovation_cov =
+      symmetric_part(p_cross - j * c_ref_.transpose() + j * p_ref_ * j.transpose() + r_world);
+  const Eigen::LLT<Matrix3> llt(innovation_cov);
+  if (llt.info() != Eigen::Success) {
+    ++counters_.vision_invalid;
+    events::raise(kEventBadVisionInput, platform::Severity::kWarning,
+                  static_cast<std::int32_t>(counters_.vision_invalid));
+    return {VisionStatus::kInvalidInput, 0.0};
+  }
+  const double d2 = innovation.dot(llt.solve(innovation));
+  if (!std::isfinite(d2)) {
+    ++counters_.vision_invalid;
+    events::raise(kEventBadVisionInput, platform::Severity::kWarning,
+                  static_cast<std::int32_t>(counters_.vision_invalid));
+    return {VisionStatus::kInvalidInput, 0.0};
+  }
+  if (config_.gate_enabled && d2 > config_.gate_chi2) {
+    ++counters_.vision_rejected;
+    ++counters_.rejections_in_a_row;
+    const double milli = d2 * 1000.0;
+    const std::int32_t arg0 = milli >= 2.0e9 ? 2'000'000'000 : static_cast<std::int32_t>(milli);
+    events::raise(kEventVisionRejected, platform::Severity::kWarning, arg0,
+                  static_cast<std::int32_t>(counters_.rejections_in_a_row));
+    return {VisionStatus::kRejected, d2};
+  }
+
+  // eq. (16): K = P H^T (H P H^T + R)^-1, here with the reference's cross-covariance.
+  const Matrix3 gain = llt.solve(p_cross.transpose()).transpose();
+  // eq. (15).
+  x_ += gain * innovation;
+  x_(kTheta) = wrap_angle_rad(x_(kTheta));
+  // eq. (17) in Joseph form: the updated error is (I - K) e_x + K J e_ref + K rot v.
+  const Matrix3 keep = Matrix3::Identity() - gain;
+  const Matrix3 kj = gain * j;
+  const Matrix3 cross = keep * c_ref_ * kj.transpose();
+  p_ = symmetric_part(keep * p_ * keep.transpose() + cross + cross.transpose() +
+                      kj * p_ref_ * kj.transpose() + gain * r_world * gain.transpose());
+
+  ++counters_.vision_used;
+  counters_.rejections_in_a_row = 0;
+  take_reference();
+  return {VisionStatus::kUsed, d2};
+}
+
+}  // namespace rovernav::estimation
