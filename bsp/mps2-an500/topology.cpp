@@ -13,6 +13,7 @@ hal::NullWheelEncoders wheel_encoders;
 
 sched::Scheduler scheduler;
 heartbeat::Heartbeat heartbeat;
+estimation::Estimator estimator;
 
 namespace {
 // Rate divisors count board ticks (config::kTickPeriodNs); budgets are in ns, which under
@@ -24,6 +25,7 @@ const sched::TaskEntry kSchedule[] = {
 
 bool configure() {
   bool ok = heartbeat.configure(heartbeat::Config{1});
+  ok = ok && estimation::self_check(estimator);  // leaves it configured with the defaults
   ok = ok &&
        scheduler.configure(sched::Config{kSchedule, sizeof(kSchedule) / sizeof(kSchedule[0]),
                                          config::kTickPeriodNs, platform::monotonic_ns, nullptr});

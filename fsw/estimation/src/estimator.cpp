@@ -3,8 +3,6 @@
 #include <cmath>
 #include <cstdint>
 
-#include <Eigen/Cholesky>
-
 #include "fsw/config/config.hpp"
 #include "fsw/config/estimation_config.hpp"
 #include "platform/assert.hpp"
@@ -82,6 +80,52 @@ Matrix3 transported_noise(const Vector3& q, double dx_m, double dy_m) {
 
 Matrix3 symmetric_part(const Matrix3& m) {
   return 0.5 * (m + m.transpose());
+}
+
+// Cholesky factor L (S = L L^T) of a symmetric 3x3 matrix; false unless positive definite.
+// Written out because Eigen's LLT solve with a matrix right-hand side links its blocked kernel,
+// which references malloc.
+bool cholesky3(const Matrix3& s, Matrix3* l) {
+  l->setZero();
+  for (int j = 0; j < 3; ++j) {
+    double diag = s(j, j);
+    for (int k = 0; k < j; ++k) {
+      diag -= (*l)(j, k) * (*l)(j, k);
+    }
+    if (!(diag > 0.0)) {
+      return false;
+    }
+    (*l)(j, j) = std::sqrt(diag);
+    for (int i = j + 1; i < 3; ++i) {
+      double v = s(i, j);
+      for (int k = 0; k < j; ++k) {
+        v -= (*l)(i, k) * (*l)(j, k);
+      }
+      (*l)(i, j) = v / (*l)(j, j);
+    }
+  }
+  return true;
+}
+
+// x = S^-1 b from the Cholesky factor of S.
+Vector3 cholesky3_solve(const Matrix3& l, const Vector3& b) {
+  Vector3 y;
+  for (int i = 0; i < 3; ++i) {
+    double v = b(i);
+    for (int k = 0; k < i; ++k) {
+      v -= l(i, k) * y(k);
+    }
+    y(i) = v / l(i, i);
+  }
+  Vector3 x;
+  for (int i = 2; i >= 0; --i) {
+    double v = y(i);
+    for (int k = i + 1; k < 3; ++k) {
+      v -= l(k, i) * x(k);
+    }
+    x(i) = v / l(i, i);
+  }
+  return x;
 }
 
 }  // namespace
@@ -308,14 +352,14 @@ VisionOutcome Estimator::update_vision(const geometry::Pose2& motion_in_referenc
   const Matrix3 p_cross = p_ - c_ref_ * j.transpose();  // cov(state error, innovation error)
   const Matrix3 innovation_cov =
       symmetric_part(p_cross - j * c_ref_.transpose() + j * p_ref_ * j.transpose() + r_world);
-  const Eigen::LLT<Matrix3> llt(innovation_cov);
-  if (llt.info() != Eigen::Success) {
+  Matrix3 chol;
+  if (!cholesky3(innovation_cov, &chol)) {
     ++counters_.vision_invalid;
     events::raise(kEventBadVisionInput, platform::Severity::kWarning,
                   static_cast<std::int32_t>(counters_.vision_invalid));
     return {VisionStatus::kInvalidInput, 0.0};
   }
-  const double d2 = innovation.dot(llt.solve(innovation));
+  const double d2 = innovation.dot(cholesky3_solve(chol, innovation));
   if (!std::isfinite(d2)) {
     ++counters_.vision_invalid;
     events::raise(kEventBadVisionInput, platform::Severity::kWarning,
@@ -333,7 +377,10 @@ VisionOutcome Estimator::update_vision(const geometry::Pose2& motion_in_referenc
   }
 
   // eq. (16): K = P H^T (H P H^T + R)^-1, here with the reference's cross-covariance.
-  const Matrix3 gain = llt.solve(p_cross.transpose()).transpose();
+  Matrix3 gain;
+  for (int row = 0; row < 3; ++row) {  // row i of K solves S k_i = (row i of p_cross)^T
+    gain.row(row) = cholesky3_solve(chol, p_cross.row(row).transpose()).transpose();
+  }
   // eq. (15).
   x_ += gain * innovation;
   x_(kTheta) = wrap_angle_rad(x_(kTheta));

@@ -108,3 +108,13 @@ TEST(EstimatorConfig, ZeroProcessNoiseIsAllowedWithVariances) {
   c.r_diag = Vector3(1e-4, 1e-4, 1e-4);
   LONGS_EQUAL(static_cast<int>(ConfigStatus::kOk), static_cast<int>(check_config(c)));
 }
+
+TEST(EstimatorConfig, SelfCheckPassesAndLeavesTheFilterAtTheOrigin) {
+  // GIVEN an unconfigured filter  WHEN the built-in test runs  THEN it passes and leaves the
+  // filter configured with the defaults at the origin
+  Estimator e;
+  CHECK(self_check(e));
+  CHECK(e.configured());
+  DOUBLES_EQUAL(0.0, e.state().x_m, 0.0);
+  LONGS_EQUAL(0, e.counters().vision_used);
+}

@@ -203,4 +203,8 @@ class Estimator {
   Counters counters_{};
 };
 
+//! Built-in test: configures `scratch` with the defaults, drives a known arc, fuses an exact
+//! vision motion and checks pose and covariance; leaves `scratch` configured at the origin.
+bool self_check(Estimator& scratch);
+
 }  // namespace rovernav::estimation
