@@ -1,0 +1,27 @@
+# Runs the rovernav-replay program: -DEXE=<program> -DDATA=<tests/data/replay> -DWORK=<scratch dir>
+execute_process(COMMAND ${EXE} --help RESULT_VARIABLE rc OUTPUT_VARIABLE help)
+if(NOT rc EQUAL 0 OR NOT help MATCHES "--gains")
+  message(FATAL_ERROR "--help: exit ${rc}, output:\n${help}")
+endif()
+
+set(out ${WORK}/cli_states.csv)
+file(REMOVE ${out})
+execute_process(COMMAND ${EXE} --input ${DATA}/steps.csv --out ${out} RESULT_VARIABLE rc
+                OUTPUT_VARIABLE summary ERROR_VARIABLE err)
+if(NOT rc EQUAL 0 OR NOT EXISTS ${out})
+  message(FATAL_ERROR "good run: exit ${rc}: ${err}")
+endif()
+file(STRINGS ${out} lines)
+list(LENGTH lines n)
+if(NOT n EQUAL 13)
+  message(FATAL_ERROR "good run: ${n} lines, expected 13")
+endif()
+
+set(bad ${WORK}/cli_bad_steps.csv)
+file(WRITE ${bad} "step,dphi_left_rad,dphi_right_rad,vision_dx_m,vision_dy_m,vision_dtheta_rad\n1,1,1,,,\n2,1,one,,,\n")
+file(REMOVE ${out})
+execute_process(COMMAND ${EXE} --input ${bad} --out ${out} RESULT_VARIABLE rc ERROR_VARIABLE err)
+if(rc EQUAL 0 OR NOT err MATCHES "cli_bad_steps.csv:3:" OR EXISTS ${out})
+  message(FATAL_ERROR "bad input: exit ${rc}, message: ${err}")
+endif()
+message(STATUS "rovernav-replay: help, good run and bad input behave")
