@@ -16,7 +16,8 @@
 //   The gains G_j = sqrt(R_jj / Q_jj) of section 3.2 are the operator's knob: the operator sets Q
 //   (how much the wheels slip on this terrain) and G, and R = G_j^2 Q_jj follows. G_j^2 is the
 //   wheel rotation psi (rad) after which dead reckoning has gathered as much variance as one
-//   vision motion carries: a larger G trusts the wheels more and vision less.
+//   vision motion carries (the heading's coupling into position aside): a larger G trusts the
+//   wheels more and vision less.
 //
 // The vision reference (the contract with the navigation executive):
 //   A vision motion is the rover's motion since the moment the reference range map was taken,
@@ -32,6 +33,8 @@
 //     when the executive starts a new reference map (the first map, or a new one after
 //     registration failed or was rejected), at the pose where that map was taken, i.e. before the
 //     next propagate(). After a rejection the executive normally does exactly this.
+//   - Both rely on the rover standing still from taking a map to fusing its motion (stop, look,
+//     think, move): wheel rotations in between would be attributed to the wrong reference.
 //
 // Consistency beyond the paper: the measurement z is built from the reference estimate, whose
 // error is correlated with the current state's (the state is the reference propagated by the
@@ -133,7 +136,7 @@ enum class VisionStatus : std::uint8_t {
 
 //! The outcome of update_vision().
 struct VisionOutcome {
-  VisionStatus status;
+  VisionStatus status;    //!< used, rejected or invalid
   double mahalanobis_sq;  //!< innovation' S^-1 innovation (0 for kInvalidInput)
 };
 
@@ -150,21 +153,22 @@ struct Counters {
 };
 
 //! The extended Kalman filter of section 3 with dead reckoning beside it.
+//! Wheel rotations that are not finite or exceed config::kEstimationMaxWheelRotationPerCallRad
+//! are ignored, counted and raised (kEventBadWheelInput); so are non-finite vision motions
+//! (kEventBadVisionInput). Not reentrant: propagate() and update_vision() must not preempt each
+//! other (call them from one context, or under a platform::CriticalSection).
 class Estimator {
  public:
   Estimator() = default;
 
-  //! Validates and applies a configuration; resets state, covariance, reference and counters.
-  //! False (and nothing changed) when check_config() refuses it.
+  //! Applies a configuration and resets everything; false (nothing changed) if check_config()
+  //! refuses.
   bool configure(const FilterConfig& config);
 
   //! Integrates the wheel rotations since the last call (mean per side, rad, forward positive).
-  //! Not finite or larger than config::kEstimationMaxWheelRotationPerCallRad: ignored, counted,
-  //! kEventBadWheelInput raised.
   void propagate(double dphi_left_rad, double dphi_right_rad);
 
-  //! Fuses a vision motion: the rover's motion since the vision reference, in the rover frame at
-  //! the reference (x forward, y left, theta CCW).
+  //! Fuses the rover's motion since the vision reference, in the rover frame at the reference.
   VisionOutcome update_vision(const geometry::Pose2& motion_in_reference_frame);
 
   //! Makes the current state and covariance the vision reference without an update.
@@ -203,8 +207,7 @@ class Estimator {
   Counters counters_{};
 };
 
-//! Built-in test: configures `scratch` with the defaults, drives a known arc, fuses an exact
-//! vision motion and checks pose and covariance; leaves `scratch` configured at the origin.
+//! Built-in test on `scratch` (a known arc and update); leaves it configured with the defaults.
 bool self_check(Estimator& scratch);
 
 }  // namespace rovernav::estimation
