@@ -25,23 +25,27 @@ double distort_tan_slope(const Eigen::Vector3d& r, double s) {
   return 1.0 + r(0) + 3.0 * r(1) * s2 + 5.0 * r(2) * s2 * s2;
 }
 
-// Solves g(s) = s_observed for s in [0, s_fold): Newton steps, falling back to bisection when a
-// step leaves the bracket, so every iteration keeps a root bracketed.
+// Solves g(s) = s_observed for s in [0, s_fold): Newton steps safeguarded by bisection (a step
+// leaving the bracket or shrinking it too slowly bisects instead), so a root stays bracketed.
 bool undistort_tan(const Eigen::Vector3d& r, double s_observed, double* s_out) {
   const double s_fold = std::sqrt(internal::fold_tau(r));
   double lo = 0.0;
   double hi = s_fold;
   if (std::isinf(s_fold)) {
-    hi = (s_observed > 1.0) ? s_observed : 1.0;
+    // No fold: bracket the root within a factor of two by doubling from 1.
+    hi = 1.0;
     constexpr std::uint32_t kMaxDoublings = 64;
     for (std::uint32_t i = 0; i < kMaxDoublings && distort_tan(r, hi) < s_observed; ++i) {
+      lo = hi;
       hi *= 2.0;
     }
   }
   if (!(distort_tan(r, hi) >= s_observed)) {
     return false;  // the pixel lies beyond the field the distortion maps monotonically
   }
-  double s = (s_observed < hi) ? s_observed : 0.5 * (lo + hi);
+  double s = (s_observed > lo && s_observed < hi) ? s_observed : 0.5 * (lo + hi);
+  double step = hi - lo;
+  double previous_step = step;
   for (std::uint32_t i = 0; i < config::kUnprojectMaxIterations; ++i) {
     const double residual = distort_tan(r, s) - s_observed;
     if (residual == 0.0) {
@@ -54,22 +58,21 @@ bool undistort_tan(const Eigen::Vector3d& r, double s_observed, double* s_out) {
       hi = s;
     }
     const double slope = distort_tan_slope(r, s);
-    double next = 0.5 * (lo + hi);
-    if (slope > 0.0) {
-      const double newton_step = -residual / slope;
-      if (std::fabs(newton_step) <= config::kUnprojectTolerance * (1.0 + s)) {
-        *s_out = s + newton_step;
-        return true;
-      }
-      if (s + newton_step > lo && s + newton_step < hi) {
-        next = s + newton_step;
-      }
+    const double newton = s - residual / slope;
+    const bool newton_ok = slope > 0.0 && newton > lo && newton < hi &&
+                           std::fabs(2.0 * residual) <= std::fabs(previous_step * slope);
+    previous_step = step;
+    if (newton_ok) {
+      step = newton - s;
+      s = newton;
+    } else {
+      step = 0.5 * (hi - lo);
+      s = lo + step;
     }
-    if (hi - lo <= config::kUnprojectTolerance * (1.0 + s)) {
-      *s_out = 0.5 * (lo + hi);
+    if (std::fabs(step) <= config::kUnprojectTolerance * (1.0 + s)) {
+      *s_out = s;
       return true;
     }
-    s = next;
   }
   return false;
 }
@@ -130,6 +133,11 @@ bool project(const Cahvor& m, const Eigen::Vector3d& point, Eigen::Vector2d* pix
   // CAHV: x = (P' - C) . H / (P' - C) . A, y likewise with V.
   *pixel = Eigen::Vector2d(distorted.dot(m.h) / alpha, distorted.dot(m.v) / alpha);
   return true;
+}
+
+bool in_image(const Cahvor& m, const Eigen::Vector2d& pixel) {
+  return pixel.x() >= -0.5 && pixel.x() < m.width_px - 0.5 && pixel.y() >= -0.5 &&
+         pixel.y() < m.height_px - 0.5;
 }
 
 bool unproject(const Cahvor& m, const Eigen::Vector2d& pixel, Eigen::Vector3d* origin,

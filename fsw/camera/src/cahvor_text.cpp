@@ -27,20 +27,63 @@ bool is_space(char c) {
   return c == ' ' || c == '\t' || c == '\r' || c == '\f' || c == '\v';
 }
 
-// value * 10^exp10 with exact powers, in chunks of 10^22 (a bounded loop: |exp10| <= 9999 + 19).
-double scale_pow10(double value, int exp10) {
-  while (exp10 > kExactPow10Max && value != 0.0 && !std::isinf(value)) {
-    value *= kExactPow10[kExactPow10Max];
-    exp10 -= kExactPow10Max;
+// Double-double arithmetic (Dekker): a value hi + lo with |lo| <= ulp(hi) / 2, so that scaling
+// by powers of ten loses nothing before the final rounding. The file is built with
+// -ffp-contract=off: fused multiply-adds would break the error-free transformations.
+struct DoubleDouble {
+  double hi;
+  double lo;
+};
+
+DoubleDouble quick_two_sum(double a, double b) {
+  const double s = a + b;
+  return DoubleDouble{s, b - (s - a)};
+}
+
+DoubleDouble two_product(double a, double b) {
+  constexpr double kSplitter = 134217729.0;  // 2^27 + 1
+  const double p = a * b;
+  const double ta = kSplitter * a;
+  const double a_hi = ta - (ta - a);
+  const double a_lo = a - a_hi;
+  const double tb = kSplitter * b;
+  const double b_hi = tb - (tb - b);
+  const double b_lo = b - b_hi;
+  return DoubleDouble{p, ((a_hi * b_hi - p) + a_hi * b_lo + a_lo * b_hi) + a_lo * b_lo};
+}
+
+DoubleDouble dd_mul(DoubleDouble x, double y) {
+  DoubleDouble p = two_product(x.hi, y);
+  p.lo += x.lo * y;
+  return quick_two_sum(p.hi, p.lo);
+}
+
+DoubleDouble dd_div(DoubleDouble x, double y) {
+  const double q1 = x.hi / y;
+  const DoubleDouble p = two_product(q1, y);
+  const double remainder = ((x.hi - p.hi) - p.lo) + x.lo;
+  return quick_two_sum(q1, remainder / y);
+}
+
+// Below this magnitude the splitter cannot overflow.
+constexpr double kDoubleDoubleLimit = 1e290;
+
+// x * 10^exp10 in chunks of exact powers (a bounded loop: |exp10| <= 9999 + 19, and the loop
+// stops once the value is zero or infinite).
+DoubleDouble scale_pow10(DoubleDouble x, int exp10) {
+  for (int i = 0; i < 500 && exp10 != 0 && x.hi != 0.0 && !std::isinf(x.hi); ++i) {
+    const int chunk = exp10 > kExactPow10Max    ? kExactPow10Max
+                      : exp10 < -kExactPow10Max ? -kExactPow10Max
+                                                : exp10;
+    const double power = kExactPow10[chunk < 0 ? -chunk : chunk];
+    if (std::fabs(x.hi) >= kDoubleDoubleLimit) {
+      x = DoubleDouble{chunk < 0 ? x.hi / power : x.hi * power, 0.0};  // near overflow: plain
+    } else {
+      x = chunk < 0 ? dd_div(x, power) : dd_mul(x, power);
+    }
+    exp10 -= chunk;
   }
-  while (exp10 < -kExactPow10Max && value != 0.0) {
-    value /= kExactPow10[kExactPow10Max];
-    exp10 += kExactPow10Max;
-  }
-  if (exp10 >= 0) {
-    return value * kExactPow10[exp10 > kExactPow10Max ? kExactPow10Max : exp10];
-  }
-  return value / kExactPow10[-exp10 > kExactPow10Max ? kExactPow10Max : -exp10];
+  return x;
 }
 
 // Parses exactly `count` whitespace-separated numbers from [begin, end), allowing a trailing
@@ -121,8 +164,12 @@ bool decimal_digits(double v, int precision, std::uint64_t* digits, int* exp10) 
   const std::uint64_t high = static_cast<std::uint64_t>(kExactPow10[precision]);
   // log10 may be off by one near powers of ten: two corrections at most.
   for (int attempt = 0; attempt < 3; ++attempt) {
-    const double scaled = std::round(scale_pow10(v, precision - 1 - e));
-    const std::uint64_t n = static_cast<std::uint64_t>(scaled);
+    // The nearest integer to the exact-ish hi + lo (hi is integral once above 2^53).
+    const DoubleDouble scaled = scale_pow10(DoubleDouble{v, 0.0}, precision - 1 - e);
+    const double whole = std::round(scaled.hi);
+    const double fraction = (scaled.hi - whole) + scaled.lo;
+    const std::uint64_t n = static_cast<std::uint64_t>(
+        static_cast<std::int64_t>(whole) + static_cast<std::int64_t>(std::round(fraction)));
     if (n >= high) {
       ++e;
     } else if (n < low) {
@@ -370,7 +417,13 @@ bool parse_decimal(const char* text, std::size_t length, double* value, std::siz
   }
   double result = 0.0;
   if (mantissa != 0) {
-    result = scale_pow10(static_cast<double>(mantissa), exp10);
+    // The 64-bit mantissa as an exact double-double.
+    const double hi = static_cast<double>(mantissa);
+    const std::uint64_t hi_int = static_cast<std::uint64_t>(hi);
+    const double lo = (mantissa >= hi_int) ? static_cast<double>(mantissa - hi_int)
+                                           : -static_cast<double>(hi_int - mantissa);
+    const DoubleDouble scaled = scale_pow10(DoubleDouble{hi, lo}, exp10);
+    result = scaled.hi + scaled.lo;
     if (!std::isfinite(result)) {
       return false;
     }

@@ -50,8 +50,12 @@ ParseStatus validate_cahvor(const Cahvor& m);
 bool parse_decimal(const char* text, std::size_t length, double* value, std::size_t* consumed);
 
 //! Projects a point to a pixel (pixel x = column (right), y = row (down)); false when the point is
-//! behind the camera or beyond the field where the radial distortion is monotonic.
+//! behind the camera or beyond the field where the radial distortion is monotonic. The pixel may
+//! lie outside the image: see in_image.
 bool project(const Cahvor& m, const Eigen::Vector3d& point, Eigen::Vector2d* pixel);
+
+//! True when the pixel lies on the image: -0.5 <= x < width - 0.5 and likewise for y.
+bool in_image(const Cahvor& m, const Eigen::Vector2d& pixel);
 
 //! Ray through a pixel with radial distortion removed iteratively (bounded Newton steps with a
 //! convergence test); false if it fails to converge or the pixel lies outside the model's field.

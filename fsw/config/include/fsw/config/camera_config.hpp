@@ -9,7 +9,7 @@
 namespace rovernav::config {
 
 // --- Solvers and tolerances ------------------------------------------------------------------
-constexpr std::uint32_t kUnprojectMaxIterations = 32;  //!< Newton steps to remove distortion
+constexpr std::uint32_t kUnprojectMaxIterations = 64;  //!< safeguarded Newton steps (undistortion)
 constexpr double kUnprojectTolerance = 1e-14;          //!< converged when |step| <= tol * (1 + tan)
 //! Rays whose angle has a sine below this are parallel for triangulation (1 urad).
 constexpr double kTriangulateMinSinAngle = 1e-6;
