@@ -14,6 +14,8 @@ hal::NullWheelEncoders wheel_encoders;
 sched::Scheduler scheduler;
 heartbeat::Heartbeat heartbeat;
 estimation::Estimator estimator;
+camera::Cahvor left_camera;
+camera::Cahvor right_camera;
 
 namespace {
 // Rate divisors count board ticks (config::kTickPeriodNs); budgets are in ns, which under
@@ -26,6 +28,8 @@ const sched::TaskEntry kSchedule[] = {
 bool configure() {
   bool ok = heartbeat.configure(heartbeat::Config{1});
   ok = ok && estimation::self_check(estimator);  // leaves it configured with the defaults
+  camera::nominal_stereo_pair(&left_camera, &right_camera);
+  ok = ok && camera::self_check(left_camera, right_camera);
   ok = ok &&
        scheduler.configure(sched::Config{kSchedule, sizeof(kSchedule) / sizeof(kSchedule[0]),
                                          config::kTickPeriodNs, platform::monotonic_ns, nullptr});

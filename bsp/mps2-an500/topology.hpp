@@ -1,5 +1,6 @@
 #pragma once
 // The mps2-an500 topology: every component instance of the image, static, in one place.
+#include "fsw/camera/cahvor.hpp"
 #include "fsw/estimation/estimator.hpp"
 #include "fsw/heartbeat/heartbeat.hpp"
 #include "fsw/sched/scheduler.hpp"
@@ -9,6 +10,8 @@ namespace rovernav::topology {
 extern sched::Scheduler scheduler;
 extern heartbeat::Heartbeat heartbeat;
 extern estimation::Estimator estimator;
+extern camera::Cahvor left_camera;  //!< the stereo pair's models (nominal until calibrated)
+extern camera::Cahvor right_camera;
 
 //! Configures every component and the schedule; false when any configuration is rejected.
 bool configure();

@@ -1,5 +1,6 @@
 // The JPL text format of CAHVOR models, read and written without strtod or printf (newlib's
 // versions of both reach the allocator through their big-number helpers).
+#include <Eigen/Geometry>
 #include <cmath>
 #include <cstdint>
 
