@@ -1,0 +1,2 @@
+rovernav_add_unit_test(tools_common_image_io SOURCES test_image_io.cpp test_cahvor_file.cpp
+                       LIBS tools_common fsw_camera)
