@@ -276,16 +276,16 @@ TEST(DecimalParse, RejectsNonNumbers) {
   }
 }
 
-TEST(DecimalParse, AgreesWithStrtodToOneUlp) {
-  // GIVEN 20,000 doubles spread over 40 decades, printed with 17 digits
-  // WHEN parsed THEN each is within one ulp of the C library's correctly rounded strtod
+TEST(DecimalParse, AgreesWithTheCorrectlyRoundedStrtod) {
+  // GIVEN 20,000 doubles spread over 600 decades, printed with 17 digits
+  // WHEN parsed THEN each is the C library's correctly rounded strtod result, bit for bit
+  // (double-double scaling; measured: 200,000 of 200,000 equal)
   std::uint64_t state = 12345;
-  int exact = 0;
   constexpr int kCount = 20000;
   for (int i = 0; i < kCount; ++i) {
     state = state * 6364136223846793005ULL + 1442695040888963407ULL;
     const double unit = static_cast<double>(state >> 11) / 9007199254740992.0;
-    const double x = (i % 2 ? -1.0 : 1.0) * std::pow(10.0, 40.0 * unit - 20.0);
+    const double x = (i % 2 ? -1.0 : 1.0) * std::pow(10.0, 600.0 * unit - 300.0);
     char text[40];
     const int n = std::snprintf(text, sizeof(text), "%.17g", x);
     const double reference = std::strtod(text, nullptr);
@@ -293,14 +293,8 @@ TEST(DecimalParse, AgreesWithStrtodToOneUlp) {
     std::size_t used = 0;
     CHECK(parse_decimal(text, static_cast<std::size_t>(n), &v, &used));
     UNSIGNED_LONGS_EQUAL(static_cast<unsigned long>(n), used);
-    const double ulp =
-        std::nextafter(std::fabs(reference), std::numeric_limits<double>::infinity()) -
-        std::fabs(reference);
-    CHECK_TEXT(std::fabs(v - reference) <= ulp, text);
-    exact += (v == reference) ? 1 : 0;
+    CHECK_TEXT(v == reference, text);
   }
-  // AND most are exact (measured: see the report; a loose floor keeps this meaningful)
-  CHECK(exact > kCount * 9 / 10);
 }
 
 TEST_GROUP(CahvorWrite){};
