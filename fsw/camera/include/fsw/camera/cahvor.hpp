@@ -78,15 +78,15 @@ struct PinholeSpec {
   Eigen::Vector3d axis;      //!< optical axis (forward)
   Eigen::Vector3d right;     //!< image-right (+x) axis
   Eigen::Vector3d down;      //!< image-down (+y) axis
-  double fx_px;
-  double fy_px;
-  double cx_px;
-  double cy_px;
-  double r0;
-  double r1;
-  double r2;
-  std::uint16_t width_px;
-  std::uint16_t height_px;
+  double fx_px;              //!< horizontal focal length
+  double fy_px;              //!< vertical focal length
+  double cx_px;              //!< column of the optical axis
+  double cy_px;              //!< row of the optical axis
+  double r0;                 //!< radial terms: mu = r0 + r1 tau + r2 tau^2, tau = tan^2 off axis
+  double r1;                 //!< (negative: barrel distortion)
+  double r2;                 //!< see r0
+  std::uint16_t width_px;    //!< image width
+  std::uint16_t height_px;   //!< image height
 };
 
 //! A model from pinhole intrinsics and a pose (O = A; R = r0, r1, r2); asserts unit axes.
