@@ -32,11 +32,26 @@ SysTick& systick() {
   return *reinterpret_cast<SysTick*>(kSysTickBase);
 }
 
-// Time is (completed SysTick periods) * period + the counted-down part of the current one. The
-// SysTick interrupt is the only writer of g_periods.
-volatile std::uint64_t g_periods = 0;
-std::uint32_t g_reload = 0;  // counts per period minus one; 0 while stopped
-std::uint32_t g_period_ns = 0;
+struct CmsdkTimer {
+  volatile std::uint32_t ctrl;   // bit 0 enable
+  volatile std::uint32_t value;  // counts down at SYSCLK
+  volatile std::uint32_t reload;
+  volatile std::uint32_t intstatus;
+};
+CmsdkTimer& timer0() {
+  return *reinterpret_cast<CmsdkTimer*>(kTimer0Base);
+}
+
+// Time comes from TIMER0 running free (a 32-bit down-counter at SYSCLK, wrapping every 171 s),
+// extended to 64 bits on every read; the tick reads it every period, far more often than it wraps.
+// It is kept apart from SysTick so that reading time never depends on the tick's reload moment.
+std::uint64_t g_time_counts = 0;
+std::uint32_t g_last_raw = 0xFFFFFFFFU;
+constexpr std::uint32_t kNsPerCount = 1'000'000'000U / kSysClockHz;
+static_assert(1'000'000'000U % kSysClockHz == 0U, "SYSCLK must divide a second in whole ns");
+
+std::uint32_t g_reload = 0;                // SysTick counts per period minus one
+volatile std::uint32_t g_ticks_taken = 0;  // SysTick interrupts since boot
 void (*g_tick_handler)(void*) = nullptr;
 void* g_tick_context = nullptr;
 
@@ -54,6 +69,39 @@ constexpr std::uint32_t kAdpStoppedApplicationExit = 0x20026;
 char g_cmdline[128] = {};
 
 }  // namespace
+
+std::uint32_t systick_clock_hz() {
+  // SysTick's processor clock is not SYSCLK on every model of this board (QEMU 7.2's mps2-an500
+  // counts it at half), so measure it once against TIMER0 over 1 ms of SYSCLK.
+  static std::uint32_t measured_hz = 0;
+  if (measured_hz != 0U) {
+    return measured_hz;
+  }
+  constexpr std::uint32_t kWindowCounts = kSysClockHz / 1000U;
+  systick().ctrl = 0;
+  systick().load = 0x00FFFFFFU;
+  systick().val = 0;
+  systick().ctrl = 0x5;  // processor clock, enabled, no interrupt
+  const std::uint32_t systick_start = systick().val;
+  const std::uint32_t timer_start = timer0().value;
+  for (std::uint32_t spin = 0; spin < 10'000'000U && timer_start - timer0().value < kWindowCounts;
+       ++spin) {
+  }
+  const std::uint32_t systick_counts = (systick_start - systick().val) & 0x00FFFFFFU;
+  systick().ctrl = 0;
+  // Round to 100 kHz: the window's edges are only known to a few counts.
+  measured_hz = (systick_counts * 1000U + 50'000U) / 100'000U * 100'000U;
+  return measured_hz;
+}
+
+void timer_init() {
+  timer0().ctrl = 0;
+  timer0().reload = 0xFFFFFFFFU;
+  timer0().value = 0xFFFFFFFFU;
+  g_last_raw = 0xFFFFFFFFU;
+  g_time_counts = 0;
+  timer0().ctrl = 0x1;  // enable, no interrupt
+}
 
 void uart_init() {
   uart0().bauddiv = 16;  // smallest legal divisor; QEMU ignores the rate
@@ -101,40 +149,40 @@ void board_console_write(const char* text, std::size_t length) {
 
 std::uint64_t board_monotonic_ns() {
   using namespace rovernav::bsp;
-  if (g_reload == 0U) {
-    return 0;
-  }
-  std::uint64_t periods = 0;
-  std::uint32_t val = 0;
   std::uint32_t primask = 0;
   __asm volatile("mrs %0, primask\n cpsid i" : "=r"(primask)::"memory");
-  periods = g_periods;
-  val = systick().val;
-  // A wrap that the interrupt has not yet counted shows as COUNTFLAG; reading CTRL clears it, so
-  // the interrupt handler counts by its own entry instead and we re-read VAL after the check.
-  if ((*reinterpret_cast<volatile std::uint32_t*>(0xE000ED04) & (1U << 26)) != 0U) {
-    periods += 1U;  // SysTick pending: a period ended but the handler has not run yet
-    val = systick().val;
-  }
+  const std::uint32_t raw = timer0().value;
+  g_time_counts += g_last_raw - raw;  // a down-counter: elapsed counts, modulo 2^32
+  g_last_raw = raw;
+  const std::uint64_t counts = g_time_counts;
   __asm volatile("msr primask, %0" ::"r"(primask) : "memory");
-  const std::uint64_t counted = std::uint64_t{g_reload} - val;
-  return periods * g_period_ns + counted * 1'000'000'000ULL / kSysClockHz;
+  return counts * kNsPerCount;
 }
 
 bool board_tick_start(std::uint32_t period_ns, void (*handler)(void*), void* context) {
   using namespace rovernav::bsp;
-  const std::uint64_t counts = std::uint64_t{period_ns} * kSysClockHz / 1'000'000'000ULL;
+  const std::uint64_t counts = std::uint64_t{period_ns} * systick_clock_hz() / 1'000'000'000ULL;
   if (handler == nullptr || counts < 2U || counts > 0x01000000U) {
     return false;
   }
   g_tick_handler = handler;
   g_tick_context = context;
-  g_period_ns = period_ns;
   g_reload = static_cast<std::uint32_t>(counts - 1U);
   systick().load = g_reload;
   systick().val = 0;
   systick().ctrl = 0x7;  // processor clock, interrupt, enable
   return true;
+}
+
+void board_idle() {
+  // Under QEMU's -icount a WFI idles in host time (so a loaded host makes the board miss ticks),
+  // and with sleep=off its idle warp sleeps through every other SysTick deadline. Polling for the
+  // interrupt keeps virtual time equal to instruction time and the ticks exact. The poll is bounded
+  // by a few tick periods.
+  using namespace rovernav::bsp;
+  const std::uint32_t before = g_ticks_taken;
+  for (std::uint32_t spin = 0; spin < 50'000'000U && g_ticks_taken == before; ++spin) {
+  }
 }
 
 void board_tick_stop() {
@@ -144,7 +192,7 @@ void board_tick_stop() {
 
 void SysTick_Handler() {
   using namespace rovernav::bsp;
-  g_periods = g_periods + 1U;
+  g_ticks_taken = g_ticks_taken + 1U;
   if (g_tick_handler != nullptr) {
     g_tick_handler(g_tick_context);
   }

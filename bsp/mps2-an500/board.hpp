@@ -8,10 +8,16 @@ constexpr std::uint32_t kSysClockHz = 25'000'000;  //!< SYSCLK of the AN500 FPGA
 
 // CMSDK APB UART0.
 constexpr std::uintptr_t kUart0Base = 0x40004000;
+// CMSDK APB TIMER0, the free-running time base.
+constexpr std::uintptr_t kTimer0Base = 0x40000000;
 // Cortex-M SysTick and system control.
 constexpr std::uintptr_t kSysTickBase = 0xE000E010;
 constexpr std::uintptr_t kCpacr = 0xE000ED88;
 
+//! Starts the free-running time base (monotonic time from 0).
+void timer_init();
+//! The SysTick processor clock in Hz, measured against TIMER0 on first use.
+std::uint32_t systick_clock_hz();
 //! Brings up the console UART.
 void uart_init();
 //! Writes one byte, waiting while the transmit buffer is full.

@@ -41,6 +41,7 @@ void on_tick(void* context) {
 
 int main() {
   using namespace rovernav;
+  bsp::timer_init();
   bsp::uart_init();
   platform::console_print("rovernav flight image, board mps2-an500\n");
   const bool fail_assert = contains(bsp::semihosting_cmdline(), "fail-assert");

@@ -15,4 +15,6 @@ std::uint64_t board_monotonic_ns();
 bool board_tick_start(std::uint32_t period_ns, void (*handler)(void*), void* context);
 //! Stops the tick interrupt.
 void board_tick_stop();
+//! Waits until the next interrupt (WFI, or a poll where the board's model needs one).
+void board_idle();
 }
