@@ -1,0 +1,3 @@
+# Tests of the bench simulator (tools/bench).
+rovernav_add_unit_test(bench_world SOURCES test_world.cpp LIBS bench_sim)
+rovernav_add_unit_test(bench_rover SOURCES test_rover.cpp LIBS bench_sim)

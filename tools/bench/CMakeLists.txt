@@ -1,0 +1,20 @@
+# tools/bench: the bench simulator (host only). bench_sim is the simulated pit, rover, stereo rig
+# and renderer, plus the trial output helpers; bsp/host-sim wraps it in HAL backends
+# (host_sim_devices). The simulator is compiled with -O2 even in Debug trees because CTest runs a
+# closed-loop regression there.
+add_library(bench_sim STATIC
+  src/world.cpp
+  src/rover.cpp
+  src/dead_reckoning.cpp
+  src/scripted_roam.cpp)
+target_include_directories(bench_sim PUBLIC ${CMAKE_CURRENT_SOURCE_DIR}/include)
+target_link_libraries(bench_sim PUBLIC fsw_config fsw_geometry hal Eigen3::Eigen)
+target_compile_options(bench_sim PRIVATE -O2)
+
+# Simulator checks: slip calibration (dead reckoning vs truth on a scripted roam), render timing,
+# camera model files.
+add_executable(bench-sim-check src/sim_check_main.cpp)
+target_link_libraries(bench-sim-check PRIVATE bench_sim)
+target_compile_options(bench-sim-check PRIVATE -O2)
+
+# --- rovernav-bench (the trial runner) goes here -------------------------------------------

@@ -1,0 +1,157 @@
+// bench-sim-check: the simulator's own measurements. `--slip` drives scripted reactive roams and
+// reports dead-reckoning error against the truth with the default slip model.
+#include <cstdio>
+#include <cstdlib>
+#include <cstring>
+#include <string>
+#include <vector>
+
+#include "tools/bench/rover.hpp"
+#include "tools/bench/scripted_roam.hpp"
+#include "tools/bench/world.hpp"
+
+namespace {
+
+using namespace rovernav;
+
+void usage(FILE* out) {
+  std::fprintf(out,
+               "usage: bench-sim-check --slip [--seeds N] [--iterations N]\n"
+               "  --slip          scripted reactive roams (10-degree turns, 20 cm drives) on the\n"
+               "                  default pit with the default slip; prints dead-reckoning error\n"
+               "                  (eqs. 8-12 from encoder counts) against the truth per seed\n"
+               "  --seeds N       number of seeds (default 10)\n"
+               "  --iterations N  steps per roam (default 80)\n"
+               "  --forward P     probability of a forward step when the way is clear (0.7)\n"
+               "  --set NAME=V    override a slip parameter (SlipConfig field name), repeatable\n");
+}
+
+bool parse_int(const char* text, int lo, int hi, int* out) {
+  char* end = nullptr;
+  const long v = std::strtol(text, &end, 10);
+  if (end == text || *end != '\0' || v < lo || v > hi) {
+    return false;
+  }
+  *out = static_cast<int>(v);
+  return true;
+}
+
+struct SlipParam {
+  const char* name;
+  double bench::SlipConfig::*field;
+};
+const SlipParam kSlipParams[] = {
+    {"forward_slip_mean", &bench::SlipConfig::forward_slip_mean},
+    {"forward_slip_sd", &bench::SlipConfig::forward_slip_sd},
+    {"turn_slip_mean", &bench::SlipConfig::turn_slip_mean},
+    {"turn_slip_sd", &bench::SlipConfig::turn_slip_sd},
+    {"heading_drift_sd_rad_per_m", &bench::SlipConfig::heading_drift_sd_rad_per_m},
+    {"heading_drift_bias_rad_per_m", &bench::SlipConfig::heading_drift_bias_rad_per_m},
+    {"lateral_drift_sd", &bench::SlipConfig::lateral_drift_sd},
+    {"turn_drift_sd_m_per_rad", &bench::SlipConfig::turn_drift_sd_m_per_rad},
+    {"uphill_slip_per_grade", &bench::SlipConfig::uphill_slip_per_grade},
+    {"side_slope_drift_per_grade", &bench::SlipConfig::side_slope_drift_per_grade},
+    {"rock_slip", &bench::SlipConfig::rock_slip},
+    {"rock_heading_drift_sd_rad_per_m", &bench::SlipConfig::rock_heading_drift_sd_rad_per_m},
+    {"wheel_speed_sd", &bench::SlipConfig::wheel_speed_sd},
+};
+
+// Applies "name=value" to the slip model; false when the name or value is bad.
+bool set_slip_param(const std::string& assignment, bench::SlipConfig* slip) {
+  const std::size_t eq = assignment.find('=');
+  if (eq == std::string::npos) {
+    return false;
+  }
+  const std::string name = assignment.substr(0, eq);
+  const std::string value = assignment.substr(eq + 1);
+  char* end = nullptr;
+  const double v = std::strtod(value.c_str(), &end);
+  if (value.empty() || *end != '\0') {
+    return false;
+  }
+  for (const SlipParam& p : kSlipParams) {
+    if (name == p.name) {
+      slip->*(p.field) = v;
+      return true;
+    }
+  }
+  return false;
+}
+
+int run_slip(int seeds, int iterations, double forward_probability, const bench::SlipConfig& slip) {
+  std::printf(
+      "seed,iterations,forward,turns,distance_m,dr_mean_m,dr_max_m,dr_final_m,collisions\n");
+  double sum_mean = 0.0;
+  double sum_max = 0.0;
+  for (int seed = 1; seed <= seeds; ++seed) {
+    bench::WorldConfig wc;
+    wc.seed = static_cast<std::uint64_t>(seed);
+    wc.keep_clear.push_back(bench::KeepClear{1.0, 2.25, 0.6});
+    const bench::World world(wc);
+    bench::RoverConfig rc;
+    rc.start = geometry::Pose2{1.0, 2.25, 0.0};
+    bench::SlipConfig sc = slip;
+    sc.seed = 1000 + static_cast<std::uint64_t>(seed);
+    bench::Rover rover(world, rc, sc);
+    const bench::RoamResult r = bench::scripted_roam(rover, iterations, forward_probability,
+                                                     2000 + static_cast<std::uint64_t>(seed));
+    std::printf("%d,%d,%d,%d,%.3f,%.3f,%.3f,%.3f,%u\n", seed, iterations, r.forward_steps,
+                r.turn_steps, r.distance_m, r.dr_mean_error_m, r.dr_max_error_m, r.dr_final_error_m,
+                r.rock_collisions);
+    sum_mean += r.dr_mean_error_m;
+    sum_max += r.dr_max_error_m;
+  }
+  std::printf("# over %d seeds: DR mean error %.3f m, DR max error %.3f m (averages)\n", seeds,
+              sum_mean / seeds, sum_max / seeds);
+  return 0;
+}
+
+}  // namespace
+
+int main(int argc, char** argv) {
+  bool slip = false;
+  int seeds = 10;
+  int iterations = 80;
+  double forward_probability = 0.7;
+  bench::SlipConfig slip_config;
+  for (int i = 1; i < argc; ++i) {
+    const std::string a = argv[i];
+    if (a == "--help" || a == "-h") {
+      usage(stdout);
+      return 0;
+    } else if (a == "--slip") {
+      slip = true;
+    } else if (a == "--seeds" && i + 1 < argc) {
+      if (!parse_int(argv[++i], 1, 1000, &seeds)) {
+        std::fprintf(stderr, "bench-sim-check: --seeds wants a whole number 1..1000\n");
+        return 2;
+      }
+    } else if (a == "--iterations" && i + 1 < argc) {
+      if (!parse_int(argv[++i], 1, 100000, &iterations)) {
+        std::fprintf(stderr, "bench-sim-check: --iterations wants a whole number 1..100000\n");
+        return 2;
+      }
+    } else if (a == "--forward" && i + 1 < argc) {
+      char* end = nullptr;
+      forward_probability = std::strtod(argv[++i], &end);
+      if (*end != '\0' || forward_probability < 0.0 || forward_probability > 1.0) {
+        std::fprintf(stderr, "bench-sim-check: --forward wants a probability 0..1\n");
+        return 2;
+      }
+    } else if (a == "--set" && i + 1 < argc) {
+      if (!set_slip_param(argv[++i], &slip_config)) {
+        std::fprintf(stderr, "bench-sim-check: --set wants NAME=VALUE with a slip parameter\n");
+        return 2;
+      }
+    } else {
+      std::fprintf(stderr, "bench-sim-check: unknown argument '%s'\n", argv[i]);
+      usage(stderr);
+      return 2;
+    }
+  }
+  if (!slip) {
+    usage(stderr);
+    return 2;
+  }
+  return run_slip(seeds, iterations, forward_probability, slip_config);
+}
