@@ -6,7 +6,8 @@ add_library(bench_sim STATIC
   src/world.cpp
   src/rover.cpp
   src/dead_reckoning.cpp
-  src/scripted_roam.cpp)
+  src/scripted_roam.cpp
+  src/trial_output.cpp)
 target_include_directories(bench_sim PUBLIC ${CMAKE_CURRENT_SOURCE_DIR}/include)
 target_link_libraries(bench_sim PUBLIC fsw_config fsw_geometry hal Eigen3::Eigen)
 target_compile_options(bench_sim PRIVATE -O2)

@@ -1,3 +1,4 @@
 # Tests of the bench simulator (tools/bench).
 rovernav_add_unit_test(bench_world SOURCES test_world.cpp LIBS bench_sim)
 rovernav_add_unit_test(bench_rover SOURCES test_rover.cpp LIBS bench_sim)
+rovernav_add_unit_test(bench_trial_output SOURCES test_trial_output.cpp LIBS bench_sim)

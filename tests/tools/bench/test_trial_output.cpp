@@ -1,0 +1,179 @@
+#include <cmath>
+#include <cstdio>
+#include <cstdlib>
+#include <filesystem>
+#include <fstream>
+#include <sstream>
+#include <string>
+#include <vector>
+
+#include "tools/bench/trial_output.hpp"
+
+// CppUTest last: its leak detector redefines operator new for what follows.
+#include <CppUTest/TestHarness.h>
+
+using namespace rovernav;
+using namespace rovernav::bench;
+namespace fs = std::filesystem;
+
+namespace {
+
+std::string read_text(const std::string& path) {
+  std::ifstream in(path, std::ios::binary);
+  std::stringstream s;
+  s << in.rdbuf();
+  return s.str();
+}
+
+// A made-up trial: truth along a curve, the filter 5 cm off, dead reckoning drifting away.
+std::vector<TrialRecord> sample_records(int n) {
+  std::vector<TrialRecord> records;
+  for (int i = 0; i <= n; ++i) {
+    const double s = 0.2 * i;
+    const geometry::Pose2 truth{1.0 + s, 1.0 + 0.5 * std::sin(s), 0.1 * i};
+    const geometry::Pose2 filter{truth.x_m + 0.03, truth.y_m - 0.04, truth.theta_rad};
+    const geometry::Pose2 dr{truth.x_m + 0.02 * i, truth.y_m + 0.01 * i, truth.theta_rad};
+    records.push_back(TrialRecord{i, truth, filter, dr, 1e-3, 2e-3, 1e-4,
+                                  i % 3 == 0 ? "forward" : "turn_left", i == 4 ? "failed" : "ok"});
+  }
+  return records;
+}
+
+class Scratch {
+ public:
+  Scratch() {
+    std::string pattern = (fs::temp_directory_path() / "bench-out-XXXXXX").string();
+    std::vector<char> buf(pattern.begin(), pattern.end());
+    buf.push_back('\0');
+    path_ = mkdtemp(buf.data());
+  }
+  ~Scratch() { fs::remove_all(path_); }
+  std::string file(const char* name) const { return (fs::path(path_) / name).string(); }
+  std::size_t entries() const {
+    return static_cast<std::size_t>(std::distance(fs::directory_iterator(path_), {}));
+  }
+
+ private:
+  std::string path_;
+};
+
+bool is_png(const std::string& path, std::size_t min_bytes) {
+  const std::string data = read_text(path);
+  return data.size() >= min_bytes && data.compare(0, 8, "\x89PNG\r\n\x1a\n") == 0;
+}
+
+}  // namespace
+
+TEST_GROUP(BenchTrialOutput){};
+
+TEST(BenchTrialOutput, TrialCsvHasTheHeaderAndOneLinePerIteration) {
+  Scratch dir;
+  std::string error;
+  const auto records = sample_records(5);
+  CHECK_TRUE(write_trial_csv(dir.file("trial.csv"), records, &error));
+  std::istringstream lines(read_text(dir.file("trial.csv")));
+  std::string line;
+  std::getline(lines, line);
+  STRCMP_EQUAL(
+      "iteration,true_x_m,true_y_m,true_theta_rad,filter_x_m,filter_y_m,filter_theta_rad,dr_x_m,"
+      "dr_y_m,dr_theta_rad,p_xx_m2,p_yy_m2,p_tt_rad2,step,vision",
+      line.c_str());
+  int count = 0;
+  while (std::getline(lines, line)) {
+    ++count;
+    if (count == 5) {
+      // iteration 4: truth x = 1.8, filter x = 1.83, dr x = 1.88, vision failed
+      STRCMP_CONTAINS("4,1.800000,", line.c_str());
+      STRCMP_CONTAINS(",1.830000,", line.c_str());
+      STRCMP_CONTAINS(",0.001,0.002,0.0001,turn_left,failed", line.c_str());
+    }
+  }
+  LONGS_EQUAL(6, count);
+  LONGS_EQUAL(1, dir.entries());  // no temp file left behind
+}
+
+TEST(BenchTrialOutput, BadFieldsAndBadPathsFailClearlyWithoutPartialFiles) {
+  Scratch dir;
+  std::string error;
+  auto records = sample_records(2);
+  records[1].step = "turn,left";
+  CHECK_FALSE(write_trial_csv(dir.file("trial.csv"), records, &error));
+  STRCMP_CONTAINS("iteration 1", error.c_str());
+  LONGS_EQUAL(0, dir.entries());
+  CHECK_FALSE(write_trial_csv("/nonexistent-dir/trial.csv", sample_records(1), &error));
+  STRCMP_CONTAINS("/nonexistent-dir/trial.csv", error.c_str());
+}
+
+TEST(BenchTrialOutput, SummaryComputesErrorsAndDistance) {
+  // GIVEN three iterations with known errors: filter 5 cm each time, DR 0, 0.5, 1.0 m
+  std::vector<TrialRecord> r(3);
+  for (int i = 0; i < 3; ++i) {
+    r[i].iteration = i;
+    r[i].truth = geometry::Pose2{1.0 + 0.2 * i, 2.0, 0.0};
+    r[i].filter = geometry::Pose2{r[i].truth.x_m + 0.03, 2.04, 0.0};
+    r[i].dead_reckoned = geometry::Pose2{r[i].truth.x_m, 2.0 + 0.5 * i, 0.0};
+  }
+  const TableRow row = summarize_trial("reactive", r, "n/a", 0);
+  LONGS_EQUAL(2, row.iterations);
+  DOUBLES_EQUAL(0.4, row.distance_m, 1e-12);
+  DOUBLES_EQUAL(0.05, row.filter_max_m, 1e-12);
+  DOUBLES_EQUAL(0.05, row.filter_mean_m, 1e-12);
+  DOUBLES_EQUAL(1.0, row.dr_max_m, 1e-12);
+  DOUBLES_EQUAL(0.5, row.dr_mean_m, 1e-12);
+  DOUBLES_EQUAL(1.0, row.final_dr_m, 1e-12);
+  DOUBLES_EQUAL(0.05, row.final_filter_m, 1e-12);
+}
+
+TEST(BenchTrialOutput, TableCsvAndTerminalTableShowThePaperBeside) {
+  Scratch dir;
+  std::string error;
+  std::vector<TableRow> rows = {
+      summarize_trial("reactive", sample_records(80), "n/a", 0),
+      summarize_trial("obstructed", sample_records(69), "yes", 1),
+  };
+  CHECK_TRUE(write_table_csv(dir.file("table.csv"), rows, &error));
+  const std::string text = read_text(dir.file("table.csv"));
+  STRCMP_CONTAINS(
+      "trial,iterations,distance_m,filter_max_m,filter_mean_m,dr_max_m,dr_mean_m,final_filter_m,"
+      "final_dr_m,goal_reached,collisions\nreactive,80,",
+      text.c_str());
+  STRCMP_CONTAINS(",yes,1\n", text.c_str());
+  // The terminal table carries the paper's figures for the same trials.
+  std::FILE* f = std::tmpfile();
+  print_table(f, rows);
+  std::rewind(f);
+  char buf[4096] = {};
+  const std::size_t n = std::fread(buf, 1, sizeof(buf) - 1, f);
+  std::fclose(f);
+  const std::string printed(buf, n);
+  STRCMP_CONTAINS("0.68/0.38", printed.c_str());
+  STRCMP_CONTAINS("2.83/1.34", printed.c_str());
+  STRCMP_CONTAINS("1.09/0.59", printed.c_str());
+  STRCMP_CONTAINS("0.05/0.05", printed.c_str());
+}
+
+TEST(BenchTrialOutput, PlotsArePngFilesMadeByGnuplot) {
+  Scratch dir;
+  std::string error;
+  TrajectoryPlot plot;
+  plot.title = "test trajectory (it's to scale)";
+  plot.rocks = {Rock{3.0, 2.0, 0.3, 0.2}, Rock{5.0, 1.0, 0.1, 0.03}};
+  plot.obstacles = {ObstacleEllipse{3.0, 2.0, 0.5, 0.35, 0.4}};
+  plot.has_goal = true;
+  plot.goal_x_m = 8.0;
+  plot.goal_y_m = 3.0;
+  const auto records = sample_records(30);
+  const bool made = plot_trajectories(dir.file("trajectory.png"), records, plot, &error);
+  if (!made) {
+    FAIL(error.c_str());
+  }
+  CHECK_TRUE(is_png(dir.file("trajectory.png"), 10000));
+  CHECK_TRUE(plot_errors(dir.file("error.png"), records, "position error", &error));
+  CHECK_TRUE(is_png(dir.file("error.png"), 5000));
+  LONGS_EQUAL(2, dir.entries());
+  // An unwritable destination fails with its name and leaves nothing.
+  CHECK_FALSE(plot_errors("/nonexistent-dir/e.png", records, "x", &error));
+  STRCMP_CONTAINS("/nonexistent-dir/e.png", error.c_str());
+  CHECK_FALSE(plot_errors(dir.file("empty.png"), {}, "x", &error));
+  STRCMP_CONTAINS("no records", error.c_str());
+}

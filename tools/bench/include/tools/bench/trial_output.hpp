@@ -1,0 +1,94 @@
+#pragma once
+// Output of the bench trials (host only): the per-trial CSV, the plots (gnuplot, pngcairo) like
+// the paper's Figs. 16-19, and table.csv plus a terminal table beside the paper's Table 1.
+// Every writer reports a clear error and leaves no partial file behind (temp file + rename).
+#include <cstdio>
+#include <string>
+#include <vector>
+
+#include "fsw/geometry/pose2.hpp"
+#include "tools/bench/world.hpp"
+
+namespace rovernav::bench {
+
+//! Header line of the per-trial CSV.
+extern const char* const kTrialCsvHeader;
+//! Header line of table.csv.
+extern const char* const kTableCsvHeader;
+
+//! One navigation iteration of a trial.
+struct TrialRecord {
+  int iteration;                  //!< 0 = the start, then 1, 2, ...
+  geometry::Pose2 truth;          //!< ground truth (the paper's sky camera)
+  geometry::Pose2 filter;         //!< Kalman-filtered estimate
+  geometry::Pose2 dead_reckoned;  //!< dead reckoning alone
+  double p_xx_m2;                 //!< filter covariance diagonal
+  double p_yy_m2;
+  double p_tt_rad2;
+  std::string step;    //!< motion made this iteration, e.g. forward, turn_left, turn_right, none
+  std::string vision;  //!< vision status this iteration, e.g. ok, failed
+};
+
+//! Writes `records` as CSV (kTrialCsvHeader, one line per record) to `path`.
+bool write_trial_csv(const std::string& path, const std::vector<TrialRecord>& records,
+                     std::string* error);
+
+//! An obstacle ellipse as the planner sees it (semi-axes a >= b, tilt CCW from +X).
+struct ObstacleEllipse {
+  double x_m;
+  double y_m;
+  double a_m;
+  double b_m;
+  double tilt_rad;
+};
+
+//! What the trajectory plot shows besides the three trajectories.
+struct TrajectoryPlot {
+  std::string title;
+  double pit_x_m = 9.1;
+  double pit_y_m = 4.5;
+  std::vector<Rock> rocks;                 //!< drawn to scale
+  double rock_clearance_m = 0.08;          //!< taller rocks are drawn dark (obstacles)
+  std::vector<ObstacleEllipse> obstacles;  //!< drawn as outlines
+  bool has_goal = false;
+  double goal_x_m = 0.0;
+  double goal_y_m = 0.0;
+};
+
+//! Trajectories (truth, filter, dead reckoning) over the pit with rocks, obstacles, start and
+//! goal, to scale (like the paper's Figs. 16, 18, 19), as PNG. Needs gnuplot (gnuplot-nox).
+bool plot_trajectories(const std::string& png_path, const std::vector<TrialRecord>& records,
+                       const TrajectoryPlot& plot, std::string* error);
+
+//! Position error of filter and dead reckoning against iteration (like Fig. 17), as PNG.
+bool plot_errors(const std::string& png_path, const std::vector<TrialRecord>& records,
+                 const std::string& title, std::string* error);
+
+//! One row of table.csv.
+struct TableRow {
+  std::string trial;  //!< reactive, unobstructed, obstructed (or any name)
+  int iterations;
+  double distance_m;  //!< true path length through the recorded iterations
+  double filter_max_m;
+  double filter_mean_m;
+  double dr_max_m;
+  double dr_mean_m;
+  double final_filter_m;
+  double final_dr_m;
+  std::string goal_reached;  //!< yes, no or n/a
+  int collisions;
+};
+
+//! The row for a trial: position errors |estimate - truth| over all records (max, mean, last),
+//! iterations = the largest iteration number, distance = summed truth steps between records.
+TableRow summarize_trial(const std::string& trial, const std::vector<TrialRecord>& records,
+                         const std::string& goal_reached, int collisions);
+
+//! Writes table.csv (kTableCsvHeader, one line per row).
+bool write_table_csv(const std::string& path, const std::vector<TableRow>& rows,
+                     std::string* error);
+
+//! Prints the rows as a table beside the paper's Table 1 figures for the same trial names.
+void print_table(std::FILE* out, const std::vector<TableRow>& rows);
+
+}  // namespace rovernav::bench

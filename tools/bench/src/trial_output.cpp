@@ -1,0 +1,388 @@
+#include "tools/bench/trial_output.hpp"
+
+#include <sys/wait.h>
+
+#include <algorithm>
+#include <cerrno>
+#include <cmath>
+#include <cstdlib>
+#include <cstring>
+#include <filesystem>
+#include <fstream>
+#include <sstream>
+#include <vector>
+
+namespace rovernav::bench {
+
+const char* const kTrialCsvHeader =
+    "iteration,true_x_m,true_y_m,true_theta_rad,filter_x_m,filter_y_m,filter_theta_rad,dr_x_m,"
+    "dr_y_m,dr_theta_rad,p_xx_m2,p_yy_m2,p_tt_rad2,step,vision";
+const char* const kTableCsvHeader =
+    "trial,iterations,distance_m,filter_max_m,filter_mean_m,dr_max_m,dr_mean_m,final_filter_m,"
+    "final_dr_m,goal_reached,collisions";
+
+namespace {
+
+namespace fs = std::filesystem;
+
+// Writes `text` to `path` through `path`.tmp and a rename, so that no partial file is left.
+bool write_atomically(const std::string& path, const std::string& text, std::string* error) {
+  const std::string tmp = path + ".tmp";
+  {
+    std::ofstream out(tmp, std::ios::binary | std::ios::trunc);
+    if (!out) {
+      *error = "cannot write '" + tmp + "': " + std::strerror(errno);
+      return false;
+    }
+    out << text;
+    out.flush();
+    if (!out) {
+      *error = "write to '" + tmp + "' failed";
+      out.close();
+      std::remove(tmp.c_str());
+      return false;
+    }
+  }
+  if (std::rename(tmp.c_str(), path.c_str()) != 0) {
+    *error = "cannot rename '" + tmp + "' to '" + path + "': " + std::strerror(errno);
+    std::remove(tmp.c_str());
+    return false;
+  }
+  return true;
+}
+
+// A CSV field: no commas, quotes or line breaks allowed in step/vision/trial names.
+bool plain_field(const std::string& s) {
+  return s.find_first_of(",\"\n\r") == std::string::npos;
+}
+
+std::string shell_quote(const std::string& s) {
+  std::string q = "'";
+  for (char c : s) {
+    if (c == '\'') {
+      q += "'\\''";
+    } else {
+      q += c;
+    }
+  }
+  return q + "'";
+}
+
+// A gnuplot single-quoted string ('' stands for one quote).
+std::string gp_string(const std::string& s) {
+  std::string q = "'";
+  for (char c : s) {
+    q += c;
+    if (c == '\'') {
+      q += '\'';
+    }
+  }
+  return q + "'";
+}
+
+double position_error_m(const geometry::Pose2& estimate, const geometry::Pose2& truth) {
+  return std::hypot(estimate.x_m - truth.x_m, estimate.y_m - truth.y_m);
+}
+
+// A scratch folder that removes itself.
+class ScratchDir {
+ public:
+  ScratchDir() {
+    std::string pattern = (fs::temp_directory_path() / "rovernav-plot-XXXXXX").string();
+    std::vector<char> buf(pattern.begin(), pattern.end());
+    buf.push_back('\0');
+    if (mkdtemp(buf.data()) != nullptr) {
+      path_ = buf.data();
+    }
+  }
+  ~ScratchDir() {
+    if (!path_.empty()) {
+      std::error_code ec;
+      fs::remove_all(path_, ec);
+    }
+  }
+  bool ok() const { return !path_.empty(); }
+  std::string file(const std::string& name) const { return (fs::path(path_) / name).string(); }
+
+ private:
+  std::string path_;
+};
+
+bool gnuplot_available() {
+  return std::system("command -v gnuplot >/dev/null 2>&1") == 0;
+}
+
+// Runs gnuplot on `script` (which writes `png_path`.tmp.png), then renames the PNG into place.
+bool run_gnuplot(const ScratchDir& dir, const std::string& script, const std::string& png_tmp,
+                 const std::string& png_path, std::string* error) {
+  if (!gnuplot_available()) {
+    *error = "gnuplot not found on PATH: install the Debian package gnuplot-nox to get plots";
+    return false;
+  }
+  const std::string script_path = dir.file("plot.gp");
+  const std::string log_path = dir.file("gnuplot.log");
+  if (!write_atomically(script_path, script, error)) {
+    return false;
+  }
+  const std::string command =
+      "gnuplot " + shell_quote(script_path) + " >" + shell_quote(log_path) + " 2>&1";
+  const int status = std::system(command.c_str());
+  std::error_code ec;
+  const bool made = fs::exists(png_tmp, ec) && fs::file_size(png_tmp, ec) > 0;
+  if (status != 0 || !WIFEXITED(status) || WEXITSTATUS(status) != 0 || !made) {
+    std::ifstream log(log_path);
+    std::stringstream text;
+    text << log.rdbuf();
+    *error = "gnuplot failed to make '" + png_path + "': " + text.str();
+    fs::remove(png_tmp, ec);
+    return false;
+  }
+  if (std::rename(png_tmp.c_str(), png_path.c_str()) != 0) {
+    *error = "cannot rename '" + png_tmp + "' to '" + png_path + "': " + std::strerror(errno);
+    fs::remove(png_tmp, ec);
+    return false;
+  }
+  return true;
+}
+
+}  // namespace
+
+bool write_trial_csv(const std::string& path, const std::vector<TrialRecord>& records,
+                     std::string* error) {
+  std::string text = std::string(kTrialCsvHeader) + "\n";
+  char buffer_line[512];
+  for (const TrialRecord& r : records) {
+    if (!plain_field(r.step) || !plain_field(r.vision)) {
+      *error = "trial CSV '" + path + "': step/vision of iteration " + std::to_string(r.iteration) +
+               " contains a comma, quote or line break";
+      return false;
+    }
+    std::snprintf(buffer_line, sizeof(buffer_line),
+                  "%d,%.6f,%.6f,%.6f,%.6f,%.6f,%.6f,%.6f,%.6f,%.6f,%.6g,%.6g,%.6g,", r.iteration,
+                  r.truth.x_m, r.truth.y_m, r.truth.theta_rad, r.filter.x_m, r.filter.y_m,
+                  r.filter.theta_rad, r.dead_reckoned.x_m, r.dead_reckoned.y_m,
+                  r.dead_reckoned.theta_rad, r.p_xx_m2, r.p_yy_m2, r.p_tt_rad2);
+    text += buffer_line + r.step + "," + r.vision + "\n";
+  }
+  return write_atomically(path, text, error);
+}
+
+bool plot_trajectories(const std::string& png_path, const std::vector<TrialRecord>& records,
+                       const TrajectoryPlot& plot, std::string* error) {
+  if (records.empty()) {
+    *error = "trajectory plot '" + png_path + "': no records to plot";
+    return false;
+  }
+  ScratchDir dir;
+  if (!dir.ok()) {
+    *error = "trajectory plot '" + png_path + "': cannot create a scratch folder";
+    return false;
+  }
+  std::ostringstream traj;
+  traj.precision(6);
+  // The view holds the pit and every estimate (dead reckoning may leave the pit).
+  double lo_x = -0.15;
+  double lo_y = -0.15;
+  double hi_x = plot.pit_x_m + 0.15;
+  double hi_y = plot.pit_y_m + 0.15;
+  for (const TrialRecord& r : records) {
+    for (const geometry::Pose2* p : {&r.truth, &r.filter, &r.dead_reckoned}) {
+      lo_x = std::min(lo_x, p->x_m - 0.15);
+      lo_y = std::min(lo_y, p->y_m - 0.15);
+      hi_x = std::max(hi_x, p->x_m + 0.15);
+      hi_y = std::max(hi_y, p->y_m + 0.15);
+    }
+    traj << r.truth.x_m << ' ' << r.truth.y_m << ' ' << r.filter.x_m << ' ' << r.filter.y_m << ' '
+         << r.dead_reckoned.x_m << ' ' << r.dead_reckoned.y_m << '\n';
+  }
+  std::ostringstream tall;
+  std::ostringstream low;
+  for (const Rock& k : plot.rocks) {
+    (k.height_m > plot.rock_clearance_m ? tall : low)
+        << k.x_m << ' ' << k.y_m << ' ' << k.radius_m << '\n';
+  }
+  std::ostringstream ellipses;
+  for (const ObstacleEllipse& e : plot.obstacles) {
+    ellipses << e.x_m << ' ' << e.y_m << ' ' << 2.0 * e.a_m << ' ' << 2.0 * e.b_m << ' '
+             << e.tilt_rad * 180.0 / 3.141592653589793 << '\n';
+  }
+  const TrialRecord& first = records.front();
+  std::ostringstream marks;
+  marks << first.truth.x_m << ' ' << first.truth.y_m << '\n';
+  std::ostringstream goal;
+  goal << plot.goal_x_m << ' ' << plot.goal_y_m << '\n';
+  const bool ok = write_atomically(dir.file("traj.dat"), traj.str(), error) &&
+                  write_atomically(dir.file("tall.dat"), tall.str(), error) &&
+                  write_atomically(dir.file("low.dat"), low.str(), error) &&
+                  write_atomically(dir.file("ellipses.dat"), ellipses.str(), error) &&
+                  write_atomically(dir.file("start.dat"), marks.str(), error) &&
+                  write_atomically(dir.file("goal.dat"), goal.str(), error);
+  if (!ok) {
+    return false;
+  }
+  const std::string png_tmp = png_path + ".tmp.png";
+  std::ostringstream gp;
+  gp << "set terminal pngcairo size 1400,760 enhanced font 'DejaVu Sans,12'\n"
+     << "set output " << gp_string(png_tmp) << "\n"
+     << "set title " << gp_string(plot.title) << " noenhanced\n"
+     << "set size ratio -1\n"
+     << "set xrange [" << lo_x << ":" << hi_x << "]\n"
+     << "set yrange [" << lo_y << ":" << hi_y << "]\n"
+     << "set xlabel 'X (m)'\nset ylabel 'Y (m)'\nset grid lc rgb '#dddddd'\n"
+     << "set key outside right top box opaque\n"
+     << "set object 1 rect from 0,0 to " << plot.pit_x_m << ',' << plot.pit_y_m
+     << " fs empty border lc rgb '#000000' lw 2 back\n"
+     << "plot ";
+  std::vector<std::string> clauses;
+  if (!tall.str().empty()) {
+    clauses.push_back(gp_string(dir.file("tall.dat")) +
+                      " using 1:2:3 with circles lc rgb '#505050' fs solid 0.8 noborder"
+                      " title 'rock (obstacle)'");
+  }
+  if (!low.str().empty()) {
+    clauses.push_back(gp_string(dir.file("low.dat")) +
+                      " using 1:2:3 with circles lc rgb '#b8b8b8' fs solid 0.7 noborder"
+                      " title 'rock (low)'");
+  }
+  if (!ellipses.str().empty()) {
+    clauses.push_back(gp_string(dir.file("ellipses.dat")) +
+                      " using 1:2:3:4:5 with ellipses lc rgb '#d08000' lw 2 fs empty"
+                      " title 'obstacle ellipse'");
+  }
+  const std::string t = gp_string(dir.file("traj.dat"));
+  clauses.push_back(t + " using 1:2 with lines lw 3 lc rgb '#000000' title 'ground truth'");
+  clauses.push_back(t + " using 3:4 with lines lw 2 lc rgb '#1f5fd0' title 'Kalman filtered'");
+  clauses.push_back(t + " using 5:6 with lines lw 2 dt 2 lc rgb '#d02020' title 'dead reckoned'");
+  clauses.push_back(gp_string(dir.file("start.dat")) +
+                    " using 1:2 with points pt 7 ps 2.2 lc rgb '#00a000' title 'start'");
+  if (plot.has_goal) {
+    clauses.push_back(gp_string(dir.file("goal.dat")) +
+                      " using 1:2 with points pt 3 ps 3.5 lw 3 lc rgb '#a000a0' title 'goal'");
+  }
+  for (std::size_t i = 0; i < clauses.size(); ++i) {
+    gp << (i > 0 ? ", \\\n     " : "") << clauses[i];
+  }
+  gp << "\n";
+  return run_gnuplot(dir, gp.str(), png_tmp, png_path, error);
+}
+
+bool plot_errors(const std::string& png_path, const std::vector<TrialRecord>& records,
+                 const std::string& title, std::string* error) {
+  if (records.empty()) {
+    *error = "error plot '" + png_path + "': no records to plot";
+    return false;
+  }
+  ScratchDir dir;
+  if (!dir.ok()) {
+    *error = "error plot '" + png_path + "': cannot create a scratch folder";
+    return false;
+  }
+  std::ostringstream data;
+  data.precision(6);
+  for (const TrialRecord& r : records) {
+    data << r.iteration << ' ' << position_error_m(r.filter, r.truth) << ' '
+         << position_error_m(r.dead_reckoned, r.truth) << '\n';
+  }
+  if (!write_atomically(dir.file("err.dat"), data.str(), error)) {
+    return false;
+  }
+  const std::string png_tmp = png_path + ".tmp.png";
+  const std::string d = gp_string(dir.file("err.dat"));
+  std::ostringstream gp;
+  gp << "set terminal pngcairo size 1000,600 enhanced font 'DejaVu Sans,12'\n"
+     << "set output " << gp_string(png_tmp) << "\n"
+     << "set title " << gp_string(title) << " noenhanced\n"
+     << "set xlabel 'navigation iteration'\nset ylabel 'position error wrt ground truth (m)'\n"
+     << "set grid lc rgb '#dddddd'\nset yrange [0:*]\nset key left top box opaque\n"
+     << "plot " << d << " using 1:2 with lines lw 2 lc rgb '#1f5fd0' title 'Kalman filtered', \\\n"
+     << "     " << d << " using 1:3 with lines lw 2 dt 2 lc rgb '#d02020' title 'dead reckoned'\n";
+  return run_gnuplot(dir, gp.str(), png_tmp, png_path, error);
+}
+
+TableRow summarize_trial(const std::string& trial, const std::vector<TrialRecord>& records,
+                         const std::string& goal_reached, int collisions) {
+  TableRow row{trial, 0, 0.0, 0.0, 0.0, 0.0, 0.0, 0.0, 0.0, goal_reached, collisions};
+  double filter_sum = 0.0;
+  double dr_sum = 0.0;
+  for (std::size_t i = 0; i < records.size(); ++i) {
+    const TrialRecord& r = records[i];
+    const double ef = position_error_m(r.filter, r.truth);
+    const double ed = position_error_m(r.dead_reckoned, r.truth);
+    row.iterations = std::max(row.iterations, r.iteration);
+    row.filter_max_m = std::max(row.filter_max_m, ef);
+    row.dr_max_m = std::max(row.dr_max_m, ed);
+    filter_sum += ef;
+    dr_sum += ed;
+    row.final_filter_m = ef;
+    row.final_dr_m = ed;
+    if (i > 0) {
+      row.distance_m += std::hypot(r.truth.x_m - records[i - 1].truth.x_m,
+                                   r.truth.y_m - records[i - 1].truth.y_m);
+    }
+  }
+  if (!records.empty()) {
+    row.filter_mean_m = filter_sum / static_cast<double>(records.size());
+    row.dr_mean_m = dr_sum / static_cast<double>(records.size());
+  }
+  return row;
+}
+
+bool write_table_csv(const std::string& path, const std::vector<TableRow>& rows,
+                     std::string* error) {
+  std::string text = std::string(kTableCsvHeader) + "\n";
+  char buffer_line[512];
+  for (const TableRow& r : rows) {
+    if (!plain_field(r.trial) || !plain_field(r.goal_reached)) {
+      *error = "table '" + path + "': trial name or goal_reached contains a comma or quote";
+      return false;
+    }
+    std::snprintf(buffer_line, sizeof(buffer_line), ",%d,%.3f,%.3f,%.3f,%.3f,%.3f,%.3f,%.3f,",
+                  r.iterations, r.distance_m, r.filter_max_m, r.filter_mean_m, r.dr_max_m,
+                  r.dr_mean_m, r.final_filter_m, r.final_dr_m);
+    text += r.trial + buffer_line + r.goal_reached + "," + std::to_string(r.collisions) + "\n";
+  }
+  return write_atomically(path, text, error);
+}
+
+void print_table(std::FILE* out, const std::vector<TableRow>& rows) {
+  struct Paper {
+    const char* trial;
+    double filter_max_m, filter_mean_m, dr_max_m, dr_mean_m;
+  };
+  // Hoffman et al. 1999, Table 1.
+  static const Paper kPaper[] = {{"reactive", 0.68, 0.38, 2.83, 1.34},
+                                 {"unobstructed", 0.76, 0.40, 2.99, 1.38},
+                                 {"obstructed", 1.09, 0.59, 1.34, 0.70}};
+  std::fprintf(out,
+               "%-13s %5s %7s | %-13s %-13s %-13s %-5s %4s || %-13s %-13s\n"
+               "%-13s %5s %7s | %-13s %-13s %-13s %-5s %4s || %-13s %-13s\n",
+               "trial", "iter", "dist", "filter", "dead reck.", "final", "goal", "coll",
+               "paper filter", "paper DR", "", "", "m", "max/mean m", "max/mean m", "filter/DR m",
+               "", "", "max/mean m", "max/mean m");
+  for (const TableRow& r : rows) {
+    const Paper* p = nullptr;
+    for (const Paper& candidate : kPaper) {
+      if (r.trial == candidate.trial) {
+        p = &candidate;
+      }
+    }
+    char paper_filter[32] = "-";
+    char paper_dr[32] = "-";
+    if (p != nullptr) {
+      std::snprintf(paper_filter, sizeof(paper_filter), "%.2f/%.2f", p->filter_max_m,
+                    p->filter_mean_m);
+      std::snprintf(paper_dr, sizeof(paper_dr), "%.2f/%.2f", p->dr_max_m, p->dr_mean_m);
+    }
+    char filter[32];
+    char dr[32];
+    char final_pair[32];
+    std::snprintf(filter, sizeof(filter), "%.2f/%.2f", r.filter_max_m, r.filter_mean_m);
+    std::snprintf(dr, sizeof(dr), "%.2f/%.2f", r.dr_max_m, r.dr_mean_m);
+    std::snprintf(final_pair, sizeof(final_pair), "%.2f/%.2f", r.final_filter_m, r.final_dr_m);
+    std::fprintf(out, "%-13s %5d %7.2f | %-13s %-13s %-13s %-5s %4d || %-13s %-13s\n",
+                 r.trial.c_str(), r.iterations, r.distance_m, filter, dr, final_pair,
+                 r.goal_reached.c_str(), r.collisions, paper_filter, paper_dr);
+  }
+}
+
+}  // namespace rovernav::bench
