@@ -2,3 +2,10 @@
 add_executable(rovernav-host-sim topology.cpp main.cpp)
 target_include_directories(rovernav-host-sim PRIVATE ${CMAKE_CURRENT_SOURCE_DIR})
 target_link_libraries(rovernav-host-sim PRIVATE fsw_heartbeat fsw_sched fsw_events hal_null platform)
+
+# HAL backends on the bench simulator. bench_sim is defined later (tools/bench, added after bsp/);
+# CMake resolves target names when it generates, so linking it here works.
+add_library(host_sim_devices STATIC sim_devices.cpp)
+target_include_directories(host_sim_devices PUBLIC ${CMAKE_CURRENT_SOURCE_DIR}/include)
+target_link_libraries(host_sim_devices PUBLIC hal bench_sim)
+target_compile_options(host_sim_devices PRIVATE -O2)

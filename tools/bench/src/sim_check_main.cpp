@@ -1,13 +1,17 @@
 // bench-sim-check: the simulator's own measurements. `--slip` drives scripted reactive roams and
-// reports dead-reckoning error against the truth with the default slip model.
+// reports dead-reckoning error against the truth with the default slip model; `--render DIR`
+// renders a stereo pair, writes it with the camera models, and times the renderer.
 #include <cstdio>
 #include <cstdlib>
 #include <cstring>
 #include <string>
 #include <vector>
 
+#include <chrono>
+
 #include "tools/bench/rover.hpp"
 #include "tools/bench/scripted_roam.hpp"
+#include "tools/bench/simulator.hpp"
 #include "tools/bench/world.hpp"
 
 namespace {
@@ -16,14 +20,20 @@ using namespace rovernav;
 
 void usage(FILE* out) {
   std::fprintf(out,
-               "usage: bench-sim-check --slip [--seeds N] [--iterations N]\n"
+               "usage: bench-sim-check --slip [--seeds N] [--iterations N] [--forward P]\n"
+               "                       [--set NAME=V]...\n"
+               "       bench-sim-check --render DIR [--seed N] [--pose X,Y,THETA]\n"
                "  --slip          scripted reactive roams (10-degree turns, 20 cm drives) on the\n"
                "                  default pit with the default slip; prints dead-reckoning error\n"
                "                  (eqs. 8-12 from encoder counts) against the truth per seed\n"
                "  --seeds N       number of seeds (default 10)\n"
                "  --iterations N  steps per roam (default 80)\n"
                "  --forward P     probability of a forward step when the way is clear (0.7)\n"
-               "  --set NAME=V    override a slip parameter (SlipConfig field name), repeatable\n");
+               "  --set NAME=V    override a slip parameter (SlipConfig field name), repeatable\n"
+               "  --render DIR    render the pair in the default pit (world seed N, default 1)\n"
+               "                  with the rover at X,Y,THETA (m, m, rad; default 1,2.25,0);\n"
+               "                  write DIR/left.pgm, right.pgm, left.cahvor, right.cahvor and\n"
+               "                  print the mean render time per image over 10 pairs\n");
 }
 
 bool parse_int(const char* text, int lo, int hi, int* out) {
@@ -106,10 +116,64 @@ int run_slip(int seeds, int iterations, double forward_probability, const bench:
   return 0;
 }
 
+// Writes an 8-bit PGM through a temp file and a rename.
+bool write_pgm(const std::string& path, const std::uint8_t* pixels, int width, int height) {
+  const std::string tmp = path + ".tmp";
+  std::FILE* f = std::fopen(tmp.c_str(), "wb");
+  if (f == nullptr) {
+    std::fprintf(stderr, "bench-sim-check: cannot write '%s'\n", tmp.c_str());
+    return false;
+  }
+  std::fprintf(f, "P5\n%d %d\n255\n", width, height);
+  const std::size_t n = static_cast<std::size_t>(width) * static_cast<std::size_t>(height);
+  const bool ok = std::fwrite(pixels, 1, n, f) == n;
+  if (std::fclose(f) != 0 || !ok || std::rename(tmp.c_str(), path.c_str()) != 0) {
+    std::fprintf(stderr, "bench-sim-check: cannot write '%s'\n", path.c_str());
+    std::remove(tmp.c_str());
+    return false;
+  }
+  return true;
+}
+
+int run_render(const std::string& dir, std::uint64_t seed, const geometry::Pose2& pose) {
+  bench::SimConfig config;
+  config.world.seed = seed;
+  config.rover.start = pose;
+  const auto t0 = std::chrono::steady_clock::now();
+  bench::Simulator sim(config);
+  const auto t1 = std::chrono::steady_clock::now();
+  std::vector<std::uint8_t> left(hal::kFrameBytes);
+  std::vector<std::uint8_t> right(hal::kFrameBytes);
+  constexpr int kPairs = 10;
+  for (int i = 0; i < kPairs; ++i) {
+    sim.render_pair(left.data(), right.data());
+  }
+  const auto t2 = std::chrono::steady_clock::now();
+  std::string error;
+  if (!write_pgm(dir + "/left.pgm", left.data(), hal::kFrameWidthPx, hal::kFrameHeightPx) ||
+      !write_pgm(dir + "/right.pgm", right.data(), hal::kFrameWidthPx, hal::kFrameHeightPx)) {
+    return 1;
+  }
+  if (!sim.rig().write_cahvor_files(dir + "/left.cahvor", dir + "/right.cahvor", &error)) {
+    std::fprintf(stderr, "bench-sim-check: %s\n", error.c_str());
+    return 1;
+  }
+  const double setup_ms = std::chrono::duration<double, std::milli>(t1 - t0).count();
+  const double image_ms =
+      std::chrono::duration<double, std::milli>(t2 - t1).count() / (2.0 * kPairs);
+  std::printf("world + rig setup %.1f ms; render %.1f ms per 256x243 image (mean of %d)\n",
+              setup_ms, image_ms, 2 * kPairs);
+  std::printf("wrote %s/left.pgm right.pgm left.cahvor right.cahvor\n", dir.c_str());
+  return 0;
+}
+
 }  // namespace
 
 int main(int argc, char** argv) {
   bool slip = false;
+  std::string render_dir;
+  int world_seed = 1;
+  geometry::Pose2 pose{1.0, 2.25, 0.0};
   int seeds = 10;
   int iterations = 80;
   double forward_probability = 0.7;
@@ -121,6 +185,18 @@ int main(int argc, char** argv) {
       return 0;
     } else if (a == "--slip") {
       slip = true;
+    } else if (a == "--render" && i + 1 < argc) {
+      render_dir = argv[++i];
+    } else if (a == "--seed" && i + 1 < argc) {
+      if (!parse_int(argv[++i], 0, 1000000, &world_seed)) {
+        std::fprintf(stderr, "bench-sim-check: --seed wants a whole number 0..1000000\n");
+        return 2;
+      }
+    } else if (a == "--pose" && i + 1 < argc) {
+      if (std::sscanf(argv[++i], "%lf,%lf,%lf", &pose.x_m, &pose.y_m, &pose.theta_rad) != 3) {
+        std::fprintf(stderr, "bench-sim-check: --pose wants X,Y,THETA (m, m, rad)\n");
+        return 2;
+      }
     } else if (a == "--seeds" && i + 1 < argc) {
       if (!parse_int(argv[++i], 1, 1000, &seeds)) {
         std::fprintf(stderr, "bench-sim-check: --seeds wants a whole number 1..1000\n");
@@ -148,6 +224,9 @@ int main(int argc, char** argv) {
       usage(stderr);
       return 2;
     }
+  }
+  if (!render_dir.empty()) {
+    return run_render(render_dir, static_cast<std::uint64_t>(world_seed), pose);
   }
   if (!slip) {
     usage(stderr);

@@ -78,7 +78,7 @@ World::World(const WorldConfig& config) : config_(config) {
     s.base_z_m = sand_height_m(rock.x_m, rock.y_m);
     s.phase1_rad = rng.uniform(0.0, kTwoPi);
     s.phase2_rad = rng.uniform(0.0, kTwoPi);
-    s.albedo = rng.uniform(0.3, 0.85);
+    s.albedo = rng.uniform(0.25, 0.7);
     s.texture_seed = rng.next();
     return s;
   };

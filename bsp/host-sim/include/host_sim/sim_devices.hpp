@@ -1,0 +1,80 @@
+#pragma once
+// HAL backends of the host-sim board that talk to the bench simulator (tools/bench). The flight
+// software sees the simulated rover only through these: frames rendered from the true pose, the
+// motor commands, the encoder counts. Faults can be injected for tests.
+#include <cstdint>
+
+#include "hal/frame_grabber.hpp"
+#include "hal/motor_drive.hpp"
+#include "hal/wheel_encoders.hpp"
+#include "tools/bench/random.hpp"
+#include "tools/bench/simulator.hpp"
+
+namespace rovernav::hostsim {
+
+//! The stereo cameras: renders the pair from the simulator's current true pose.
+class SimFrameGrabber final : public hal::FrameGrabber {
+ public:
+  //! A grabber on `sim` (which must outlive it).
+  explicit SimFrameGrabber(bench::Simulator& sim) : sim_(sim), faults_(0) {}
+
+  //! Renders into the caller's buffers; kOk (info: frame id, 256 x 243), kInvalidArgument (null
+  //! or small buffers), or an injected kTimeout (buffers untouched) / kBadFrame (buffers zeroed).
+  //! Frame ids increment with every exposure, bad frames included; timeouts expose nothing.
+  hal::Status acquire(std::uint8_t* left, std::uint8_t* right, std::size_t capacity_bytes,
+                      hal::FrameInfo* info) override;
+
+  //! The next `n` acquisitions time out.
+  void inject_timeouts(std::uint32_t n) { timeouts_pending_ = n; }
+  //! The next `n` acquisitions deliver bad frames.
+  void inject_bad_frames(std::uint32_t n) { bad_pending_ = n; }
+  //! From now on each acquisition independently times out with p_timeout or is bad with p_bad
+  //! (seeded; 0, 0 turns it off).
+  void set_fault_rates(double p_timeout, double p_bad, std::uint64_t seed);
+  //! Calls to acquire().
+  std::uint32_t attempts() const { return attempts_; }
+  //! Exposures delivered (good or bad); the next frame id.
+  std::uint32_t frames() const { return next_frame_id_; }
+
+ private:
+  bench::Simulator& sim_;
+  bench::Rng faults_;
+  double p_timeout_ = 0.0;
+  double p_bad_ = 0.0;
+  std::uint32_t timeouts_pending_ = 0;
+  std::uint32_t bad_pending_ = 0;
+  std::uint32_t attempts_ = 0;
+  std::uint32_t next_frame_id_ = 0;
+};
+
+//! The motor drives: bang-bang commands go to the simulated rover's sides.
+class SimMotorDrive final : public hal::MotorDrive {
+ public:
+  //! A drive of `sim` (which must outlive it).
+  explicit SimMotorDrive(bench::Simulator& sim) : sim_(sim) {}
+  //! kOk, or kInvalidArgument for a value outside the enums (nothing changes then).
+  hal::Status set(hal::Side side, hal::Drive drive) override;
+  //! Commands accepted.
+  std::uint32_t commands() const { return commands_; }
+
+ private:
+  bench::Simulator& sim_;
+  std::uint32_t commands_ = 0;
+};
+
+//! The wheel encoders: the simulated wheels' own rotation (they cannot see slip).
+class SimWheelEncoders final : public hal::WheelEncoders {
+ public:
+  //! Encoders of `sim` (which must outlive it).
+  explicit SimWheelEncoders(bench::Simulator& sim) : sim_(sim) {}
+  //! kOk with the cumulative counts, kInvalidArgument for a null sample, or an injected kTimeout.
+  hal::Status read(hal::EncoderSample* sample) override;
+  //! The next `n` reads time out.
+  void inject_timeouts(std::uint32_t n) { timeouts_pending_ = n; }
+
+ private:
+  bench::Simulator& sim_;
+  std::uint32_t timeouts_pending_ = 0;
+};
+
+}  // namespace rovernav::hostsim

@@ -1,0 +1,73 @@
+#include "host_sim/sim_devices.hpp"
+
+#include <cstring>
+
+namespace rovernav::hostsim {
+
+void SimFrameGrabber::set_fault_rates(double p_timeout, double p_bad, std::uint64_t seed) {
+  p_timeout_ = p_timeout;
+  p_bad_ = p_bad;
+  faults_ = bench::Rng(seed);
+}
+
+hal::Status SimFrameGrabber::acquire(std::uint8_t* left, std::uint8_t* right,
+                                     std::size_t capacity_bytes, hal::FrameInfo* info) {
+  ++attempts_;
+  const std::size_t w = sim_.rig().config().width_px;
+  const std::size_t h = sim_.rig().config().height_px;
+  if (left == nullptr || right == nullptr || info == nullptr || capacity_bytes < w * h) {
+    return hal::Status::kInvalidArgument;
+  }
+  bool timeout = false;
+  bool bad = false;
+  if (timeouts_pending_ > 0) {
+    --timeouts_pending_;
+    timeout = true;
+  } else if (bad_pending_ > 0) {
+    --bad_pending_;
+    bad = true;
+  } else if (p_timeout_ > 0.0 || p_bad_ > 0.0) {
+    const double u = faults_.uniform01();
+    timeout = u < p_timeout_;
+    bad = !timeout && u < p_timeout_ + p_bad_;
+  }
+  if (timeout) {
+    return hal::Status::kTimeout;
+  }
+  info->frame_id = next_frame_id_++;
+  info->width_px = static_cast<std::uint16_t>(w);
+  info->height_px = static_cast<std::uint16_t>(h);
+  if (bad) {
+    std::memset(left, 0, w * h);
+    std::memset(right, 0, w * h);
+    return hal::Status::kBadFrame;
+  }
+  sim_.render_pair(left, right);
+  return hal::Status::kOk;
+}
+
+hal::Status SimMotorDrive::set(hal::Side side, hal::Drive drive) {
+  const bool side_ok = side == hal::Side::kLeft || side == hal::Side::kRight;
+  const bool drive_ok =
+      drive == hal::Drive::kOff || drive == hal::Drive::kForward || drive == hal::Drive::kReverse;
+  if (!side_ok || !drive_ok) {
+    return hal::Status::kInvalidArgument;
+  }
+  sim_.rover().set_drive(side, drive);
+  ++commands_;
+  return hal::Status::kOk;
+}
+
+hal::Status SimWheelEncoders::read(hal::EncoderSample* sample) {
+  if (sample == nullptr) {
+    return hal::Status::kInvalidArgument;
+  }
+  if (timeouts_pending_ > 0) {
+    --timeouts_pending_;
+    return hal::Status::kTimeout;
+  }
+  *sample = sim_.rover().encoders();
+  return hal::Status::kOk;
+}
+
+}  // namespace rovernav::hostsim
