@@ -2,3 +2,5 @@
 rovernav_add_unit_test(bench_world SOURCES test_world.cpp LIBS bench_sim)
 rovernav_add_unit_test(bench_rover SOURCES test_rover.cpp LIBS bench_sim)
 rovernav_add_unit_test(bench_trial_output SOURCES test_trial_output.cpp LIBS bench_sim)
+rovernav_add_unit_test(bench_render SOURCES test_render.cpp LIBS bench_sim)
+rovernav_add_unit_test(bench_sim_devices SOURCES test_sim_devices.cpp LIBS host_sim_devices)

@@ -31,6 +31,12 @@ CameraRays::CameraRays(std::uint16_t width_px, std::uint16_t height_px, int samp
       const std::size_t p = row * width_px_ + col;
       const Eigen::Vector2d centre(static_cast<double>(col), static_cast<double>(row));
       bool ok = unproject(centre, &centre_origin_[p], &centre_direction_[p]);
+      if (samples_ == 1) {
+        origin_[p] = centre_origin_[p];
+        direction_[p] = centre_direction_[p];
+        valid_[p] = ok ? 1 : 0;
+        continue;
+      }
       for (int sy = 0; sy < samples_ && ok; ++sy) {
         for (int sx = 0; sx < samples_ && ok; ++sx) {
           const Eigen::Vector2d sub =
@@ -39,13 +45,18 @@ CameraRays::CameraRays(std::uint16_t width_px, std::uint16_t height_px, int samp
           ok = unproject(sub, &origin_[k], &direction_[k]);
         }
       }
-      Eigen::Vector3d o_next;
-      Eigen::Vector3d d_next;
-      if (ok && unproject(centre + Eigen::Vector2d(1.0, 0.0), &o_next, &d_next)) {
-        pixel_angle_[p] =
-            std::acos(std::min(1.0, std::max(-1.0, d_next.dot(centre_direction_[p]))));
-      }
       valid_[p] = ok ? 1 : 0;
+    }
+  }
+  // Pixel angle: to the horizontal neighbour (the left one on the last column).
+  for (std::size_t row = 0; row < height_px_; ++row) {
+    for (std::size_t col = 0; col < width_px_; ++col) {
+      const std::size_t p = row * width_px_ + col;
+      const std::size_t q = col + 1 < width_px_ ? p + 1 : p - 1;
+      if (valid_[p] != 0 && valid_[q] != 0) {
+        const double c = centre_direction_[p].dot(centre_direction_[q]);
+        pixel_angle_[p] = std::acos(std::min(1.0, std::max(-1.0, c)));
+      }
     }
   }
 }

@@ -13,6 +13,7 @@
 #include "tools/bench/scripted_roam.hpp"
 #include "tools/bench/simulator.hpp"
 #include "tools/bench/world.hpp"
+#include "tools/common/image_io.hpp"
 
 namespace {
 
@@ -116,25 +117,6 @@ int run_slip(int seeds, int iterations, double forward_probability, const bench:
   return 0;
 }
 
-// Writes an 8-bit PGM through a temp file and a rename.
-bool write_pgm(const std::string& path, const std::uint8_t* pixels, int width, int height) {
-  const std::string tmp = path + ".tmp";
-  std::FILE* f = std::fopen(tmp.c_str(), "wb");
-  if (f == nullptr) {
-    std::fprintf(stderr, "bench-sim-check: cannot write '%s'\n", tmp.c_str());
-    return false;
-  }
-  std::fprintf(f, "P5\n%d %d\n255\n", width, height);
-  const std::size_t n = static_cast<std::size_t>(width) * static_cast<std::size_t>(height);
-  const bool ok = std::fwrite(pixels, 1, n, f) == n;
-  if (std::fclose(f) != 0 || !ok || std::rename(tmp.c_str(), path.c_str()) != 0) {
-    std::fprintf(stderr, "bench-sim-check: cannot write '%s'\n", path.c_str());
-    std::remove(tmp.c_str());
-    return false;
-  }
-  return true;
-}
-
 int run_render(const std::string& dir, std::uint64_t seed, const geometry::Pose2& pose) {
   bench::SimConfig config;
   config.world.seed = seed;
@@ -150,8 +132,12 @@ int run_render(const std::string& dir, std::uint64_t seed, const geometry::Pose2
   }
   const auto t2 = std::chrono::steady_clock::now();
   std::string error;
-  if (!write_pgm(dir + "/left.pgm", left.data(), hal::kFrameWidthPx, hal::kFrameHeightPx) ||
-      !write_pgm(dir + "/right.pgm", right.data(), hal::kFrameWidthPx, hal::kFrameHeightPx)) {
+  tools::GreyImage image{hal::kFrameWidthPx, hal::kFrameHeightPx, left};
+  bool ok = tools::write_pgm(dir + "/left.pgm", image, &error);
+  image.pixels = right;
+  ok = ok && tools::write_pgm(dir + "/right.pgm", image, &error);
+  if (!ok) {
+    std::fprintf(stderr, "bench-sim-check: %s\n", error.c_str());
     return 1;
   }
   if (!sim.rig().write_cahvor_files(dir + "/left.cahvor", dir + "/right.cahvor", &error)) {

@@ -1,11 +1,9 @@
 #include "tools/bench/stereo_rig.hpp"
 
-#include <cerrno>
 #include <cmath>
-#include <cstdio>
-#include <cstring>
 
 #include "fsw/config/camera_config.hpp"
+#include "tools/common/cahvor_file.hpp"
 
 namespace rovernav::bench {
 
@@ -37,29 +35,6 @@ UnprojectFn unprojector(const camera::Cahvor& model) {
   };
 }
 
-bool write_one(const camera::Cahvor& m, const std::string& path, std::string* error) {
-  char text[config::kCahvorTextCapacity];
-  const std::size_t n = camera::write_cahvor(m, text, sizeof(text));
-  if (n == 0) {
-    *error = "cannot format the camera model for '" + path + "'";
-    return false;
-  }
-  const std::string tmp = path + ".tmp";
-  std::FILE* f = std::fopen(tmp.c_str(), "wb");
-  if (f == nullptr) {
-    *error = "cannot write '" + tmp + "': " + std::strerror(errno);
-    return false;
-  }
-  const bool written = std::fwrite(text, 1, n, f) == n;
-  const bool closed = std::fclose(f) == 0;
-  if (!written || !closed || std::rename(tmp.c_str(), path.c_str()) != 0) {
-    *error = "cannot write '" + path + "': " + std::strerror(errno);
-    std::remove(tmp.c_str());
-    return false;
-  }
-  return true;
-}
-
 }  // namespace
 
 StereoRigConfig StereoRigConfig::nominal() {
@@ -87,7 +62,8 @@ StereoRig::StereoRig(const StereoRigConfig& config)
 
 bool StereoRig::write_cahvor_files(const std::string& left_path, const std::string& right_path,
                                    std::string* error) const {
-  return write_one(left_, left_path, error) && write_one(right_, right_path, error);
+  return tools::write_cahvor_file(left_path, left_, error) &&
+         tools::write_cahvor_file(right_path, right_, error);
 }
 
 }  // namespace rovernav::bench

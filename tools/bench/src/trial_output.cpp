@@ -12,6 +12,8 @@
 #include <sstream>
 #include <vector>
 
+#include "tools/common/file_io.hpp"
+
 namespace rovernav::bench {
 
 const char* const kTrialCsvHeader =
@@ -25,30 +27,8 @@ namespace {
 
 namespace fs = std::filesystem;
 
-// Writes `text` to `path` through `path`.tmp and a rename, so that no partial file is left.
 bool write_atomically(const std::string& path, const std::string& text, std::string* error) {
-  const std::string tmp = path + ".tmp";
-  {
-    std::ofstream out(tmp, std::ios::binary | std::ios::trunc);
-    if (!out) {
-      *error = "cannot write '" + tmp + "': " + std::strerror(errno);
-      return false;
-    }
-    out << text;
-    out.flush();
-    if (!out) {
-      *error = "write to '" + tmp + "' failed";
-      out.close();
-      std::remove(tmp.c_str());
-      return false;
-    }
-  }
-  if (std::rename(tmp.c_str(), path.c_str()) != 0) {
-    *error = "cannot rename '" + tmp + "' to '" + path + "': " + std::strerror(errno);
-    std::remove(tmp.c_str());
-    return false;
-  }
-  return true;
+  return tools::write_file_atomically(path, text, error);
 }
 
 // A CSV field: no commas, quotes or line breaks allowed in step/vision/trial names.

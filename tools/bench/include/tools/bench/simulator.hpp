@@ -2,6 +2,7 @@
 // The whole simulator in one object: the pit, the rover on it, the stereo rig on the rover and
 // the renderer. bsp/host-sim's HAL backends drive it; trials read the ground truth from it.
 #include <cstdint>
+#include <memory>
 
 #include "tools/bench/renderer.hpp"
 #include "tools/bench/rover.hpp"
@@ -22,8 +23,10 @@ struct SimConfig {
 //! World + rover + cameras.
 class Simulator {
  public:
-  //! Builds the world, places the rover at config.rover.start and prepares the cameras' rays.
-  explicit Simulator(const SimConfig& config);
+  //! Builds the world, places the rover at config.rover.start and prepares the cameras' rays;
+  //! `rig` (optional) is a rig built from the same config.rig to share, which saves unprojecting
+  //! every pixel again (about 1 s in a debug build).
+  explicit Simulator(const SimConfig& config, std::shared_ptr<const StereoRig> rig = nullptr);
 
   //! The configuration.
   const SimConfig& config() const { return config_; }
@@ -33,7 +36,9 @@ class Simulator {
   Rover& rover() { return rover_; }
   const Rover& rover() const { return rover_; }
   //! The stereo pair's models and rays.
-  const StereoRig& rig() const { return rig_; }
+  const StereoRig& rig() const { return *rig_; }
+  //! The rig, to share with another simulator.
+  std::shared_ptr<const StereoRig> shared_rig() const { return rig_; }
   //! The renderer.
   const Renderer& renderer() const { return renderer_; }
 
@@ -51,7 +56,7 @@ class Simulator {
   SimConfig config_;
   World world_;
   Rover rover_;
-  StereoRig rig_;
+  std::shared_ptr<const StereoRig> rig_;
   Renderer renderer_;
   std::uint32_t frames_ = 0;
 };

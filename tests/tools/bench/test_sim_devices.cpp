@@ -1,0 +1,144 @@
+#include <array>
+#include <memory>
+#include <vector>
+
+#include "host_sim/sim_devices.hpp"
+
+// CppUTest last: its leak detector redefines operator new for what follows.
+#include <CppUTest/TestHarness.h>
+
+using namespace rovernav;
+using namespace rovernav::hostsim;
+
+namespace {
+
+// Built before the tests run (the leak detector would count it otherwise).
+const std::shared_ptr<const bench::StereoRig> kRig =
+    std::make_shared<const bench::StereoRig>(bench::StereoRigConfig::nominal());
+
+bench::SimConfig sim_config() {
+  bench::SimConfig c;
+  c.world.keep_clear.push_back(bench::KeepClear{2.0, 2.25, 0.8});
+  c.rover.start = geometry::Pose2{2.0, 2.25, 0.0};
+  return c;
+}
+
+std::array<std::uint8_t, hal::kFrameBytes> left_buffer;
+std::array<std::uint8_t, hal::kFrameBytes> right_buffer;
+
+}  // namespace
+
+TEST_GROUP(BenchSimDevices) {
+  std::unique_ptr<bench::Simulator> sim;
+  void setup() override {
+    sim = std::make_unique<bench::Simulator>(sim_config(), kRig);
+  }
+  void teardown() override {
+    sim.reset();
+  }
+};
+
+TEST(BenchSimDevices, GrabberDeliversTheSimulatorsRenderingWithIncrementingIds) {
+  // GIVEN a grabber on a simulator and a second, identical simulator as reference
+  SimFrameGrabber grabber(*sim);
+  bench::Simulator reference(sim_config(), kRig);
+  std::vector<std::uint8_t> ref_left(hal::kFrameBytes), ref_right(hal::kFrameBytes);
+  hal::FrameInfo info{};
+  for (std::uint32_t k = 0; k < 2; ++k) {
+    // WHEN a pair is acquired
+    CHECK(grabber.acquire(left_buffer.data(), right_buffer.data(), hal::kFrameBytes, &info) ==
+          hal::Status::kOk);
+    reference.render_pair(ref_left.data(), ref_right.data());
+    // THEN it is the rendering from the true pose, with the flight format and the next id
+    LONGS_EQUAL(k, info.frame_id);
+    LONGS_EQUAL(hal::kFrameWidthPx, info.width_px);
+    LONGS_EQUAL(hal::kFrameHeightPx, info.height_px);
+    CHECK(std::equal(ref_left.begin(), ref_left.end(), left_buffer.begin()));
+    CHECK(std::equal(ref_right.begin(), ref_right.end(), right_buffer.begin()));
+  }
+  CHECK(left_buffer != right_buffer);
+}
+
+TEST(BenchSimDevices, GrabberInjectsTimeoutsAndBadFrames) {
+  SimFrameGrabber grabber(*sim);
+  hal::FrameInfo info{};
+  left_buffer.fill(0x5A);
+  // GIVEN one injected timeout and one bad frame
+  grabber.inject_timeouts(1);
+  grabber.inject_bad_frames(1);
+  // THEN the first acquisition times out and leaves the buffers alone (no exposure)
+  CHECK(grabber.acquire(left_buffer.data(), right_buffer.data(), hal::kFrameBytes, &info) ==
+        hal::Status::kTimeout);
+  LONGS_EQUAL(0x5A, left_buffer[1000]);
+  LONGS_EQUAL(0, grabber.frames());
+  // AND the second is a bad frame that still used up an id
+  CHECK(grabber.acquire(left_buffer.data(), right_buffer.data(), hal::kFrameBytes, &info) ==
+        hal::Status::kBadFrame);
+  LONGS_EQUAL(0, info.frame_id);
+  // AND then frames are good again
+  CHECK(grabber.acquire(left_buffer.data(), right_buffer.data(), hal::kFrameBytes, &info) ==
+        hal::Status::kOk);
+  LONGS_EQUAL(1, info.frame_id);
+  LONGS_EQUAL(3, grabber.attempts());
+}
+
+TEST(BenchSimDevices, GrabberFaultRatesAreSeededAndRoughlyAsAsked) {
+  SimFrameGrabber grabber(*sim);
+  grabber.set_fault_rates(0.5, 0.5, 11);  // every acquisition fails: half timeouts, half bad
+  hal::FrameInfo info{};
+  int timeouts = 0;
+  for (int k = 0; k < 40; ++k) {
+    const hal::Status s =
+        grabber.acquire(left_buffer.data(), right_buffer.data(), hal::kFrameBytes, &info);
+    CHECK(s == hal::Status::kTimeout || s == hal::Status::kBadFrame);
+    timeouts += s == hal::Status::kTimeout;
+  }
+  CHECK(timeouts > 10 && timeouts < 30);
+  LONGS_EQUAL(0, sim->frames_rendered());  // nothing was rendered for failed acquisitions
+}
+
+TEST(BenchSimDevices, GrabberRejectsBadBuffers) {
+  SimFrameGrabber grabber(*sim);
+  hal::FrameInfo info{};
+  CHECK(grabber.acquire(left_buffer.data(), right_buffer.data(), hal::kFrameBytes - 1, &info) ==
+        hal::Status::kInvalidArgument);
+  CHECK(grabber.acquire(nullptr, right_buffer.data(), hal::kFrameBytes, &info) ==
+        hal::Status::kInvalidArgument);
+  CHECK(grabber.acquire(left_buffer.data(), right_buffer.data(), hal::kFrameBytes, nullptr) ==
+        hal::Status::kInvalidArgument);
+}
+
+TEST(BenchSimDevices, MotorCommandsMoveTheRoverAndTheEncodersCountIt) {
+  SimMotorDrive drive(*sim);
+  SimWheelEncoders encoders(*sim);
+  hal::EncoderSample before{};
+  CHECK(encoders.read(&before) == hal::Status::kOk);
+  // WHEN both sides are driven forward for one second of simulated time
+  CHECK(drive.set(hal::Side::kLeft, hal::Drive::kForward) == hal::Status::kOk);
+  CHECK(drive.set(hal::Side::kRight, hal::Drive::kForward) == hal::Status::kOk);
+  CHECK(sim->rover().drive(hal::Side::kLeft) == hal::Drive::kForward);
+  sim->advance(1.0);
+  hal::EncoderSample after{};
+  CHECK(encoders.read(&after) == hal::Status::kOk);
+  // THEN every wheel turned forward by about 0.1 m / R (within the 1 % wheel speed spread x 4)
+  const double expected = 0.1 / config::kWheelRadiusM * config::kEncoderCountsPerRev / 6.283185307;
+  for (std::size_t i = 0; i < hal::kWheelCount; ++i) {
+    DOUBLES_EQUAL(expected, after.counts[i] - before.counts[i], 0.04 * expected + 1.0);
+  }
+  CHECK(sim->rover().true_pose().x_m > 2.03);
+  LONGS_EQUAL(2, drive.commands());
+  // AND a value outside the enums is refused and changes nothing
+  CHECK(drive.set(hal::Side::kLeft, static_cast<hal::Drive>(7)) == hal::Status::kInvalidArgument);
+  CHECK(drive.set(static_cast<hal::Side>(3), hal::Drive::kOff) == hal::Status::kInvalidArgument);
+  CHECK(sim->rover().drive(hal::Side::kLeft) == hal::Drive::kForward);
+}
+
+TEST(BenchSimDevices, EncodersInjectTimeoutsAndRejectNull) {
+  SimWheelEncoders encoders(*sim);
+  hal::EncoderSample sample{};
+  encoders.inject_timeouts(2);
+  CHECK(encoders.read(&sample) == hal::Status::kTimeout);
+  CHECK(encoders.read(&sample) == hal::Status::kTimeout);
+  CHECK(encoders.read(&sample) == hal::Status::kOk);
+  CHECK(encoders.read(nullptr) == hal::Status::kInvalidArgument);
+}
