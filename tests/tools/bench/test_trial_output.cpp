@@ -177,3 +177,15 @@ TEST(BenchTrialOutput, PlotsArePngFilesMadeByGnuplot) {
   CHECK_FALSE(plot_errors(dir.file("empty.png"), {}, "x", &error));
   STRCMP_CONTAINS("no records", error.c_str());
 }
+
+TEST(BenchTrialOutput, RockObstaclesAreTheTallRocksInflated) {
+  WorldConfig c;
+  c.random_rock_count = 0;
+  c.placed_rocks = {Rock{2.0, 2.0, 0.2, 0.15}, Rock{4.0, 2.0, 0.1, 0.05}};
+  const World w(c);
+  const std::vector<ObstacleEllipse> o = rock_obstacles(w, 0.3);
+  LONGS_EQUAL(1, o.size());
+  DOUBLES_EQUAL(2.0, o[0].x_m, 0.0);
+  DOUBLES_EQUAL(0.5, o[0].a_m, 1e-12);
+  DOUBLES_EQUAL(0.5, o[0].b_m, 1e-12);
+}

@@ -147,6 +147,17 @@ bool write_trial_csv(const std::string& path, const std::vector<TrialRecord>& re
   return write_atomically(path, text, error);
 }
 
+std::vector<ObstacleEllipse> rock_obstacles(const World& world, double inflate_m) {
+  std::vector<ObstacleEllipse> out;
+  for (const Rock& r : world.rocks()) {
+    if (r.height_m > world.config().rock_clearance_m) {
+      out.push_back(
+          ObstacleEllipse{r.x_m, r.y_m, r.radius_m + inflate_m, r.radius_m + inflate_m, 0.0});
+    }
+  }
+  return out;
+}
+
 bool plot_trajectories(const std::string& png_path, const std::vector<TrialRecord>& records,
                        const TrajectoryPlot& plot, std::string* error) {
   if (records.empty()) {

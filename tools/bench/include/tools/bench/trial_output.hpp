@@ -42,6 +42,10 @@ struct ObstacleEllipse {
   double tilt_rad;
 };
 
+//! The rocks taller than the world's clearance as circular obstacles (a = b = radius +
+//! inflate_m), e.g. for the planner's user-designated obstacles or the plot.
+std::vector<ObstacleEllipse> rock_obstacles(const World& world, double inflate_m);
+
 //! What the trajectory plot shows besides the three trajectories.
 struct TrajectoryPlot {
   std::string title;
