@@ -4,3 +4,8 @@ rovernav_add_unit_test(bench_rover SOURCES test_rover.cpp LIBS bench_sim)
 rovernav_add_unit_test(bench_trial_output SOURCES test_trial_output.cpp LIBS bench_sim)
 rovernav_add_unit_test(bench_render SOURCES test_render.cpp LIBS bench_sim)
 rovernav_add_unit_test(bench_sim_devices SOURCES test_sim_devices.cpp LIBS host_sim_devices)
+# The flight range-map code on a rendered flat plane (when fsw/rangemap is part of the tree).
+if(TARGET fsw_rangemap)
+  rovernav_add_unit_test(bench_rangemap_flat SOURCES test_rangemap_flat.cpp
+                         LIBS bench_sim fsw_rangemap)
+endif()
