@@ -1,0 +1,54 @@
+#pragma once
+// Capacities and defaults of the range-map pipeline (paper section 2.1): wavelet texture interest
+// points (fsw/imaging), epipolar correlation (fsw/stereo) and adaptive refinement (fsw/rangemap).
+#include <cstddef>
+#include <cstdint>
+
+#include "fsw/config/config.hpp"
+
+namespace rovernav::config {
+
+// --- Wavelet and texture (section 2.1.1) ----------------------------------------------------
+constexpr std::uint8_t kWaveletDefaultLevels = 3;   //!< levels of the Haar decomposition
+constexpr std::uint8_t kWaveletMaxLevels = 6;       //!< largest accepted level count
+constexpr std::size_t kMaxGroundWindows = 64;       //!< ground windows averaged into the signature
+constexpr std::uint16_t kGroundWindowPx = 16;       //!< side of one ground window (level-0 8x8)
+constexpr std::int16_t kWaveletNoiseThreshold = 3;  //!< |W| below this counts as zero in eq. (1)
+constexpr float kGroundBandK = 3.0F;  //!< interesting outside mean +- k * spread, per channel
+
+// --- Correlation (section 2.1.2) ------------------------------------------------------------
+constexpr double kCorrelationThreshold = 0.8;     //!< accept a match when S exceeds this
+constexpr std::uint16_t kEpipolarRowBandPx = 10;  //!< rows searched either side of the line
+constexpr std::uint16_t kEpipolarColBandPx = 8;   //!< columns searched either side of the line
+constexpr double kUniquenessRatio = 0.95;  //!< reject when the second peak reaches this * best
+constexpr std::uint16_t kUniquenessRadiusPx = 2;    //!< peaks nearer than this are the same peak
+constexpr std::uint16_t kLeftRightTolerancePx = 1;  //!< back-match must land this near the start
+
+// --- Adaptive refinement (section 2.1.4) ----------------------------------------------------
+constexpr std::uint8_t kInitialStepPx = 16;  //!< Level 16: the first interest-point grid
+constexpr std::uint8_t kFinalStepPx = 4;     //!< the flight default: a Level-4 range map
+
+// --- Build-time sizes of the range-map buffers ----------------------------------------------
+//! Host tools: recorded images up to kToolImageMax*, same code, bigger static buffers.
+constexpr std::size_t kToolRangeMapCapacityPoints = std::size_t{1} << 20;
+
+//! Sizes of one range-map pipeline instance: the flight build (256 x 243, 16,384 points).
+struct FlightRangeMapTraits {
+  static constexpr std::uint16_t kMaxWidthPx = kFlightImageWidthPx;
+  static constexpr std::uint16_t kMaxHeightPx = kFlightImageHeightPx;
+  static constexpr std::size_t kCapacityPoints = kRangeMapCapacityPoints;
+};
+
+//! Sizes for the host tools (images up to 1024 x 1024, a Level-1 map of the whole image).
+struct ToolRangeMapTraits {
+  static constexpr std::uint16_t kMaxWidthPx = kToolImageMaxWidthPx;
+  static constexpr std::uint16_t kMaxHeightPx = kToolImageMaxHeightPx;
+  static constexpr std::size_t kCapacityPoints = kToolRangeMapCapacityPoints;
+};
+
+static_assert(kToolRangeMapCapacityPoints >=
+                  std::size_t{kToolImageMaxWidthPx} * kToolImageMaxHeightPx,
+              "a tool range map holds a Level-1 map of the largest image");
+static_assert(kInitialStepPx == 16 && kFinalStepPx >= 1, "levels are 16, 8, 4, 2, 1");
+
+}  // namespace rovernav::config

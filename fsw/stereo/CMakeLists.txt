@@ -1,0 +1,3 @@
+# Epipolar correlation with subpixel refinement (paper sections 2.1.2 and 2.1.3).
+rovernav_add_component(fsw_stereo SOURCES src/ncc.cpp src/epipolar.cpp src/matcher.cpp
+                       DEPS fsw_imaging fsw_config platform Eigen3::Eigen)

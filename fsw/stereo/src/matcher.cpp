@@ -1,0 +1,275 @@
+#include "fsw/stereo/matcher.hpp"
+
+#include <cmath>
+
+#include "fsw/config/rangemap_config.hpp"
+#include "platform/assert.hpp"
+
+namespace rovernav::stereo {
+
+namespace {
+
+constexpr int kSide = 2 * kWindowRadiusPx + 1;
+
+int chebyshev(int ax, int ay, int bx, int by) {
+  const int dx = ax > bx ? ax - bx : bx - ax;
+  const int dy = ay > by ? ay - by : by - ay;
+  return dx > dy ? dx : dy;
+}
+
+int clamp_int(int v, int lo, int hi) {
+  return v < lo ? lo : (v > hi ? hi : v);
+}
+
+// Keeps the peaks best first (insertion sort of at most kMaxPeaks entries).
+void sort_peaks(Matcher::SearchResult* r) {
+  for (std::size_t i = 1; i < r->count; ++i) {
+    for (std::size_t j = i; j > 0 && scores_higher(r->peaks[j].terms, r->peaks[j - 1].terms); --j) {
+      const Matcher::Peak t = r->peaks[j];
+      r->peaks[j] = r->peaks[j - 1];
+      r->peaks[j - 1] = t;
+    }
+  }
+}
+
+void remove_peak(Matcher::SearchResult* r, std::size_t k) {
+  for (std::size_t i = k + 1; i < r->count; ++i) {
+    r->peaks[i - 1] = r->peaks[i];
+  }
+  --r->count;
+}
+
+// Adds a candidate to the distinct peaks: a candidate near a kept peak replaces it when better
+// (and absorbs any other peak that is now near), otherwise it takes a free or the worst slot.
+void add_candidate(Matcher::SearchResult* r, const Matcher::Peak& cand, int radius) {
+  for (std::size_t k = 0; k < r->count; ++k) {
+    Matcher::Peak& p = r->peaks[k];
+    if (chebyshev(p.x, p.y, cand.x, cand.y) <= radius) {
+      if (scores_higher(cand.terms, p.terms)) {
+        p = cand;
+        for (std::size_t m = r->count; m-- > 0;) {
+          if (m != k && chebyshev(r->peaks[m].x, r->peaks[m].y, cand.x, cand.y) <= radius) {
+            remove_peak(r, m);
+            if (m < k) {
+              --k;
+            }
+          }
+        }
+        sort_peaks(r);
+      }
+      return;
+    }
+  }
+  if (r->count < Matcher::kMaxPeaks) {
+    r->peaks[r->count++] = cand;
+  } else if (scores_higher(cand.terms, r->peaks[Matcher::kMaxPeaks - 1].terms)) {
+    r->peaks[Matcher::kMaxPeaks - 1] = cand;
+  } else {
+    return;
+  }
+  sort_peaks(r);
+}
+
+// S at (x, y) of `image` against the reference window, or -2 when the window does not fit.
+double score_at(const imaging::GreyView& ref, int xr, int yr, const WindowSums& ref_sums,
+                const imaging::GreyView& image, int x, int y) {
+  if (!window_fits(image, x, y)) {
+    return -2.0;
+  }
+  return score(ncc_terms(ref_sums, window_sums(image, x, y), cross_sum(ref, xr, yr, image, x, y)));
+}
+
+bool in_region(const SearchRegion& region, int x, int y) {
+  int y_first = 0;
+  int y_last = 0;
+  region_rows(region, &y_first, &y_last);
+  if (y < y_first || y > y_last) {
+    return false;
+  }
+  const RowSpan span = region_span(region, y);
+  return x >= span.x_first && x <= span.x_last;
+}
+
+}  // namespace
+
+MatchConfig default_match_config() {
+  return MatchConfig{config::kCorrelationThreshold,
+                     true,
+                     config::kUniquenessRatio,
+                     config::kUniquenessRadiusPx,
+                     true,
+                     config::kLeftRightTolerancePx,
+                     2.0};
+}
+
+const char* outcome_name(MatchOutcome outcome) {
+  switch (outcome) {
+    case MatchOutcome::kAccepted:
+      return "accepted";
+    case MatchOutcome::kWindowOutside:
+      return "window-outside";
+    case MatchOutcome::kFlatWindow:
+      return "flat-window";
+    case MatchOutcome::kNoCandidates:
+      return "no-candidates";
+    case MatchOutcome::kBelowThreshold:
+      return "below-threshold";
+    case MatchOutcome::kNotUnique:
+      return "not-unique";
+    case MatchOutcome::kLeftRightMismatch:
+      return "left-right-mismatch";
+    case MatchOutcome::kPeakOnBorder:
+      return "peak-on-border";
+    case MatchOutcome::kCount:
+    default:
+      return "unknown";
+  }
+}
+
+bool Matcher::configure(const MatchConfig& config) {
+  configured_ = config.threshold > 0.0 && config.threshold < 1.0 && config.uniqueness_ratio > 0.0 &&
+                config.uniqueness_ratio <= 1.0 && config.min_stddev_grey >= 0.0 &&
+                config.min_stddev_grey < 128.0;
+  if (configured_) {
+    config_ = config;
+    threshold_q13_ = threshold_sq_q13(config.threshold);
+    // With the uniqueness test, peaks down to ratio * threshold must be seen to be compared.
+    track_q13_ = config.uniqueness_test
+                     ? threshold_sq_q13(config.threshold * config.uniqueness_ratio)
+                     : threshold_q13_;
+    const double n = static_cast<double>(kWindowPixels);
+    min_variance_ =
+        static_cast<std::uint32_t>(n * n * config.min_stddev_grey * config.min_stddev_grey);
+  }
+  return configured_;
+}
+
+void Matcher::search(const imaging::GreyView& ref, int x, int y, const imaging::GreyView& image,
+                     const SearchRegion& region, SearchResult* result) const {
+  RN_ASSERT(configured_);
+  RN_ASSERT(window_fits(ref, x, y));
+  result->count = 0;
+  result->candidates = 0;
+  const WindowSums ref_sums = window_sums(ref, x, y);
+  std::uint8_t rw[kWindowPixels];  // the reference window, contiguous
+  for (int j = 0; j < kSide; ++j) {
+    for (int i = 0; i < kSide; ++i) {
+      rw[j * kSide + i] = ref.at(x - kWindowRadiusPx + i, y - kWindowRadiusPx + j);
+    }
+  }
+  const int x_min = kWindowRadiusPx;
+  const int x_max = image.width_px - 1 - kWindowRadiusPx;
+  int y_first = 0;
+  int y_last = 0;
+  region_rows(region, &y_first, &y_last);
+  y_first = clamp_int(y_first, kWindowRadiusPx, image.height_px - kWindowRadiusPx);
+  y_last = clamp_int(y_last, kWindowRadiusPx - 1, image.height_px - 1 - kWindowRadiusPx);
+  const int radius = config_.peak_radius_px;
+  for (int yy = y_first; yy <= y_last; ++yy) {
+    const RowSpan span = region_span(region, yy);
+    const int x_first = span.x_first < x_min ? x_min : span.x_first;
+    const int x_last = span.x_last > x_max ? x_max : span.x_last;
+    if (x_first > x_last) {
+      continue;
+    }
+    const std::uint8_t* top =
+        image.pixels + static_cast<std::size_t>(yy - kWindowRadiusPx) * image.width_px;
+    // Window sums slide along the row: add the entering column, drop the leaving one.
+    WindowSums sums = window_sums(image, x_first, yy);
+    for (int xx = x_first; xx <= x_last; ++xx) {
+      if (xx > x_first) {
+        const int in = xx + kWindowRadiusPx;
+        const int out = xx - kWindowRadiusPx - 1;
+        for (int j = 0; j < kSide; ++j) {
+          const std::uint32_t a = top[static_cast<std::size_t>(j) * image.width_px + in];
+          const std::uint32_t b = top[static_cast<std::size_t>(j) * image.width_px + out];
+          sums.sum = sums.sum + a - b;
+          sums.sum_sq = sums.sum_sq + a * a - b * b;
+        }
+      }
+      std::uint32_t cross = 0;
+      const std::uint8_t* win = top + (xx - kWindowRadiusPx);
+      for (int j = 0; j < kSide; ++j) {
+        const std::uint8_t* row = win + static_cast<std::size_t>(j) * image.width_px;
+        const std::uint8_t* rr = rw + j * kSide;
+        for (int i = 0; i < kSide; ++i) {
+          cross += static_cast<std::uint32_t>(rr[i]) * row[i];
+        }
+      }
+      ++result->candidates;
+      if (scaled_variance(sums) <= min_variance_) {
+        continue;
+      }
+      const NccTerms terms = ncc_terms(ref_sums, sums, cross);
+      if (exceeds(terms, track_q13_)) {
+        add_candidate(result, Peak{xx, yy, terms}, radius);
+      }
+    }
+  }
+}
+
+MatchOutcome Matcher::match(const imaging::GreyView& left, const imaging::GreyView& right,
+                            const EpipolarGeometry& geometry, int xl, int yl, Match* match) const {
+  RN_ASSERT(configured_);
+  RN_ASSERT(left.width_px == right.width_px && left.height_px == right.height_px);
+  if (!window_fits(left, xl, yl)) {
+    return MatchOutcome::kWindowOutside;
+  }
+  const WindowSums left_sums = window_sums(left, xl, yl);
+  if (scaled_variance(left_sums) <= min_variance_) {
+    return MatchOutcome::kFlatWindow;
+  }
+  SearchRegion region{};
+  if (!geometry.right_region(Eigen::Vector2d(xl, yl), &region)) {
+    return MatchOutcome::kNoCandidates;
+  }
+  SearchResult forward{};
+  search(left, xl, yl, right, region, &forward);
+  if (forward.candidates == 0U) {
+    return MatchOutcome::kNoCandidates;
+  }
+  if (forward.count == 0U || !exceeds(forward.peaks[0].terms, threshold_q13_)) {
+    return MatchOutcome::kBelowThreshold;
+  }
+  const Peak best = forward.peaks[0];
+  const double s0 = score(best.terms);
+  if (config_.uniqueness_test) {
+    for (std::size_t k = 1; k < forward.count; ++k) {
+      const Peak& p = forward.peaks[k];
+      if (chebyshev(p.x, p.y, best.x, best.y) > config_.peak_radius_px &&
+          score(p.terms) >= config_.uniqueness_ratio * s0) {
+        return MatchOutcome::kNotUnique;
+      }
+    }
+  }
+  const double s_left = score_at(left, xl, yl, left_sums, right, best.x - 1, best.y);
+  const double s_right = score_at(left, xl, yl, left_sums, right, best.x + 1, best.y);
+  if ((s_left > s0 && !in_region(region, best.x - 1, best.y)) ||
+      (s_right > s0 && !in_region(region, best.x + 1, best.y))) {
+    return MatchOutcome::kPeakOnBorder;
+  }
+  if (config_.left_right_check) {
+    SearchRegion back_region{};
+    if (!geometry.left_region(Eigen::Vector2d(best.x, best.y), &back_region)) {
+      return MatchOutcome::kLeftRightMismatch;
+    }
+    SearchResult back{};
+    search(right, best.x, best.y, left, back_region, &back);
+    if (back.count == 0U || !exceeds(back.peaks[0].terms, threshold_q13_) ||
+        chebyshev(back.peaks[0].x, back.peaks[0].y, xl, yl) > config_.left_right_tolerance_px) {
+      return MatchOutcome::kLeftRightMismatch;
+    }
+  }
+  const double s_up = score_at(left, xl, yl, left_sums, right, best.x, best.y - 1);
+  const double s_down = score_at(left, xl, yl, left_sums, right, best.x, best.y + 1);
+  const double dx = (s_left < -1.5 || s_right < -1.5) ? 0.0 : subpixel_offset(s_left, s0, s_right);
+  const double dy = (s_up < -1.5 || s_down < -1.5) ? 0.0 : subpixel_offset(s_up, s0, s_down);
+  match->right_px = Eigen::Vector2d(best.x + dx, best.y + dy);
+  match->right_x_px = best.x;
+  match->right_y_px = best.y;
+  match->score = s0;
+  match->candidates = forward.candidates;
+  return MatchOutcome::kAccepted;
+}
+
+}  // namespace rovernav::stereo

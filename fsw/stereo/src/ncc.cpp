@@ -1,0 +1,114 @@
+#include "fsw/stereo/ncc.hpp"
+
+#include <cmath>
+
+#include "platform/assert.hpp"
+
+namespace rovernav::stereo {
+
+namespace {
+constexpr int kSide = 2 * kWindowRadiusPx + 1;
+static_assert(kSide * kSide == static_cast<int>(kWindowPixels), "7x7 window");
+// 49 * 255^2 * 49 < 2^31: the scaled terms fit 32 bits; their squares times 2^13 fit 64 bits.
+static_assert(std::uint64_t{kWindowPixels} * kWindowPixels * 255U * 255U < (std::uint64_t{1} << 31),
+              "scaled NCC terms must fit 32 bits");
+
+// 64 x 32 -> 96-bit product as (high 64, low 32).
+struct Wide {
+  std::uint64_t high;
+  std::uint32_t low;
+};
+
+Wide multiply(std::uint64_t a, std::uint32_t b) {
+  const std::uint64_t lo = (a & 0xFFFFFFFFULL) * b;
+  const std::uint64_t hi = (a >> 32U) * b;
+  return Wide{hi + (lo >> 32U), static_cast<std::uint32_t>(lo & 0xFFFFFFFFULL)};
+}
+}  // namespace
+
+WindowSums window_sums(const imaging::GreyView& image, int x, int y) {
+  std::uint32_t sum = 0;
+  std::uint32_t sum_sq = 0;
+  for (int j = -kWindowRadiusPx; j <= kWindowRadiusPx; ++j) {
+    const std::uint8_t* row = &image.pixels[static_cast<std::size_t>(y + j) * image.width_px +
+                                            static_cast<std::size_t>(x - kWindowRadiusPx)];
+    for (int i = 0; i < kSide; ++i) {
+      const std::uint32_t v = row[i];
+      sum += v;
+      sum_sq += v * v;
+    }
+  }
+  return WindowSums{sum, sum_sq};
+}
+
+std::uint32_t cross_sum(const imaging::GreyView& a, int xa, int ya, const imaging::GreyView& b,
+                        int xb, int yb) {
+  std::uint32_t sum = 0;
+  for (int j = -kWindowRadiusPx; j <= kWindowRadiusPx; ++j) {
+    const std::uint8_t* ra = &a.pixels[static_cast<std::size_t>(ya + j) * a.width_px +
+                                       static_cast<std::size_t>(xa - kWindowRadiusPx)];
+    const std::uint8_t* rb = &b.pixels[static_cast<std::size_t>(yb + j) * b.width_px +
+                                       static_cast<std::size_t>(xb - kWindowRadiusPx)];
+    for (int i = 0; i < kSide; ++i) {
+      sum += static_cast<std::uint32_t>(ra[i]) * rb[i];
+    }
+  }
+  return sum;
+}
+
+std::uint32_t scaled_variance(const WindowSums& sums) {
+  return kWindowPixels * sums.sum_sq - sums.sum * sums.sum;
+}
+
+NccTerms ncc_terms(const WindowSums& ref, const WindowSums& cand, std::uint32_t cross) {
+  const std::int64_t cov = static_cast<std::int64_t>(kWindowPixels) * cross -
+                           static_cast<std::int64_t>(ref.sum) * cand.sum;
+  return NccTerms{static_cast<std::int32_t>(cov), scaled_variance(ref), scaled_variance(cand)};
+}
+
+std::uint32_t threshold_sq_q13(double threshold) {
+  RN_ASSERT(threshold >= 0.0 && threshold <= 1.0);
+  return static_cast<std::uint32_t>(threshold * threshold * (1U << kThresholdFractionBits) + 0.5);
+}
+
+bool exceeds(const NccTerms& terms, std::uint32_t threshold_sq_q13) {
+  if (terms.covariance <= 0) {
+    return false;
+  }
+  const std::uint64_t cov = static_cast<std::uint64_t>(terms.covariance);
+  const std::uint64_t lhs = (cov * cov) << kThresholdFractionBits;
+  const std::uint64_t vv = std::uint64_t{terms.variance_ref} * terms.variance_cand;
+  // vv < 2^52 and t^2_q13 <= 2^13: compare in 96 bits to be exact for any threshold.
+  const Wide rhs = multiply(vv, threshold_sq_q13);
+  return rhs.high < (lhs >> 32U) ||
+         (rhs.high == (lhs >> 32U) && rhs.low < static_cast<std::uint32_t>(lhs & 0xFFFFFFFFULL));
+}
+
+bool scores_higher(const NccTerms& a, const NccTerms& b) {
+  RN_ASSERT(a.covariance > 0 && b.covariance > 0);
+  const std::uint64_t ca = static_cast<std::uint64_t>(a.covariance);
+  const std::uint64_t cb = static_cast<std::uint64_t>(b.covariance);
+  const Wide lhs = multiply(ca * ca, b.variance_cand);
+  const Wide rhs = multiply(cb * cb, a.variance_cand);
+  return lhs.high > rhs.high || (lhs.high == rhs.high && lhs.low > rhs.low);
+}
+
+double score(const NccTerms& terms) {
+  if (terms.variance_ref == 0U || terms.variance_cand == 0U) {
+    return 0.0;
+  }
+  return static_cast<double>(terms.covariance) /
+         std::sqrt(static_cast<double>(terms.variance_ref) *
+                   static_cast<double>(terms.variance_cand));
+}
+
+double subpixel_offset(double s_minus, double s_centre, double s_plus) {
+  const double curvature = s_minus + s_plus - 2.0 * s_centre;
+  if (!(curvature < 0.0)) {
+    return 0.0;
+  }
+  const double delta = (s_minus - s_plus) / (2.0 * curvature);  // eq. (5)
+  return delta > 0.5 ? 0.5 : (delta < -0.5 ? -0.5 : delta);
+}
+
+}  // namespace rovernav::stereo

@@ -1,0 +1,1 @@
+rovernav_add_unit_test(fsw_imaging SOURCES test_haar.cpp test_texture.cpp LIBS fsw_imaging)
