@@ -260,10 +260,13 @@ MatchOutcome Matcher::match(const imaging::GreyView& left, const imaging::GreyVi
       return MatchOutcome::kLeftRightMismatch;
     }
   }
-  const double s_up = score_at(left, xl, yl, left_sums, right, best.x, best.y - 1);
-  const double s_down = score_at(left, xl, yl, left_sums, right, best.x, best.y + 1);
   const double dx = (s_left < -1.5 || s_right < -1.5) ? 0.0 : subpixel_offset(s_left, s0, s_right);
-  const double dy = (s_up < -1.5 || s_down < -1.5) ? 0.0 : subpixel_offset(s_up, s0, s_down);
+  double dy = 0.0;
+  if (region.row_band_px > 0U) {  // rows not searched (a rectified pair) are exact: no offset
+    const double s_up = score_at(left, xl, yl, left_sums, right, best.x, best.y - 1);
+    const double s_down = score_at(left, xl, yl, left_sums, right, best.x, best.y + 1);
+    dy = (s_up < -1.5 || s_down < -1.5) ? 0.0 : subpixel_offset(s_up, s0, s_down);
+  }
   match->right_px = Eigen::Vector2d(best.x + dx, best.y + dy);
   match->right_x_px = best.x;
   match->right_y_px = best.y;

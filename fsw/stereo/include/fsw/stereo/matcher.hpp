@@ -1,7 +1,8 @@
 #pragma once
 // Correlation of one left pixel along its epipolar region in the right image (section 2.1.2):
 // best 7x7 NCC above the threshold, optional uniqueness test and left-right consistency check,
-// then subpixel refinement in columns and rows (section 2.1.3, eq. (5)).
+// then subpixel refinement (section 2.1.3, eq. (5)) in columns, and in rows when the region
+// spans rows (a rectified pair searched on its row alone keeps that exact row).
 #include <cstddef>
 #include <cstdint>
 
