@@ -10,6 +10,9 @@ namespace rovernav::rangemap {
 
 namespace {
 
+constexpr int kInterestMarginPx = 8;
+static_assert(kInterestMarginPx >= stereo::kWindowRadiusPx, "the correlation window fits");
+
 bool valid_step(std::uint8_t step) {
   return step == 16U || step == 8U || step == 4U || step == 2U || step == 1U;
 }
@@ -191,8 +194,8 @@ GenerateStatus RangeMapGenerator::begin(const imaging::GreyView& left,
   right_ = right;
   geometry_ = &geometry;
   triangulator_ = triangulator;
-  // Interest points keep the correlation window inside the image.
-  const int margin = stereo::kWindowRadiusPx;
+  // Interest points keep eq. (1)'s level-0 window (16 px) and the correlation window inside.
+  const int margin = kInterestMarginPx;
   const auto clip = [](int v, int lo, int hi) { return v < lo ? lo : (v > hi ? hi : v); };
   roi_ = imaging::PixelRect{
       static_cast<std::uint16_t>(clip(config_.roi.x0_px, margin, left.width_px - margin)),
