@@ -1,6 +1,7 @@
 #include "topology.hpp"
 
 #include "fsw/config/config.hpp"
+#include "fsw/rangemap/self_check.hpp"
 #include "hal/null/null_devices.hpp"
 #include "platform/time.hpp"
 
@@ -16,6 +17,10 @@ heartbeat::Heartbeat heartbeat;
 estimation::Estimator estimator;
 camera::Cahvor left_camera;
 camera::Cahvor right_camera;
+rangemap::FlightRangeMapGenerator range_map_generator;
+rangemap::FlightRangeMap range_map;
+std::uint8_t left_frame[hal::kFrameBytes];
+std::uint8_t right_frame[hal::kFrameBytes];
 
 namespace {
 // Rate divisors count board ticks (config::kTickPeriodNs); budgets are in ns, which under
@@ -33,6 +38,12 @@ bool configure() {
   ok = ok &&
        scheduler.configure(sched::Config{kSchedule, sizeof(kSchedule) / sizeof(kSchedule[0]),
                                          config::kTickPeriodNs, platform::monotonic_ns, nullptr});
+  // Range-map built-in test on a synthetic pair, then the flight configuration.
+  ok = ok &&
+       rangemap::self_check(&range_map_generator, &range_map, left_frame, right_frame,
+                            hal::kFrameWidthPx, hal::kFrameHeightPx) &&
+       range_map_generator.configure(
+           rangemap::default_generator_config(hal::kFrameWidthPx, hal::kFrameHeightPx));
   return ok;
 }
 

@@ -3,6 +3,7 @@
 #include "fsw/camera/cahvor.hpp"
 #include "fsw/estimation/estimator.hpp"
 #include "fsw/heartbeat/heartbeat.hpp"
+#include "fsw/rangemap/generator.hpp"
 #include "fsw/sched/scheduler.hpp"
 
 namespace rovernav::topology {
@@ -12,6 +13,10 @@ extern heartbeat::Heartbeat heartbeat;
 extern estimation::Estimator estimator;
 extern camera::Cahvor left_camera;  //!< the stereo pair's models (nominal until calibrated)
 extern camera::Cahvor right_camera;
+extern rangemap::FlightRangeMapGenerator range_map_generator;
+extern rangemap::FlightRangeMap range_map;
+extern std::uint8_t left_frame[hal::kFrameBytes];  //!< the stereo pair the range map reads
+extern std::uint8_t right_frame[hal::kFrameBytes];
 
 //! Configures every component and the schedule; false when any configuration is rejected.
 bool configure();

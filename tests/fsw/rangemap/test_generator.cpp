@@ -3,6 +3,7 @@
 #include <vector>
 
 #include "fsw/rangemap/generator.hpp"
+#include "fsw/rangemap/self_check.hpp"
 #include "fsw/stereo/epipolar.hpp"
 #include "synthetic_scene.hpp"
 
@@ -221,4 +222,24 @@ TEST(Generator, RejectsBadConfigurations) {
   CHECK_FALSE(generator.configure(c));
   c = config_for(4, true, -1.0);
   CHECK_FALSE(generator.configure(c));
+}
+
+TEST(Generator, SelfCheckPassesAndNoticesABrokenPair) {
+  // GIVEN flight-size buffers  WHEN the boot self-check runs  THEN it passes
+  static std::uint8_t left[kW * kH];
+  static std::uint8_t right[kW * kH];
+  CHECK(self_check(&generator, &map, left, right, kW, kH));
+  CHECK(map.size() > 20);
+  // AND the check fails when the pair is broken (the right image loses its texture)
+  render_self_check_pair(left, right, kW, kH);
+  for (auto& p : right) {
+    p = 100;
+  }
+  CHECK(generator.configure(self_check_config(kW, kH)));
+  stereo::RectifiedGeometry g;
+  CHECK(g.configure(self_check_geometry()));
+  CHECK(GenerateStatus::kOk == generator.generate(imaging::GreyView{left, kW, kH},
+                                                  imaging::GreyView{right, kW, kH}, g, nullptr,
+                                                  &map));
+  CHECK_FALSE(verify_self_check(map, kW, kH));
 }
