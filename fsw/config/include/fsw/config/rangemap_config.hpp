@@ -23,6 +23,7 @@ constexpr std::uint16_t kEpipolarColBandPx = 8;   //!< columns searched either s
 constexpr double kUniquenessRatio = 0.95;  //!< reject when the second peak reaches this * best
 constexpr std::uint16_t kUniquenessRadiusPx = 2;    //!< peaks nearer than this are the same peak
 constexpr std::uint16_t kLeftRightTolerancePx = 1;  //!< back-match must land this near the start
+constexpr double kMaxRayGapM = 0.05;  //!< rays of a match passing farther apart: no point
 
 // --- Adaptive refinement (section 2.1.4) ----------------------------------------------------
 constexpr std::uint8_t kInitialStepPx = 16;  //!< Level 16: the first interest-point grid

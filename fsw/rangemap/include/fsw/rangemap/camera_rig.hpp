@@ -1,0 +1,58 @@
+#pragma once
+// The calibrated stereo pair as the range map sees it: the search regions along the epipolar
+// line of F (from the two CAHVOR models) between the ranges of interest, and the triangulation
+// of a match (section 2.1.3).
+#include <cstdint>
+
+#include <Eigen/Core>
+
+#include "fsw/camera/cahvor.hpp"
+#include "fsw/rangemap/triangulator.hpp"
+#include "fsw/stereo/epipolar.hpp"
+
+namespace rovernav::rangemap {
+
+//! A calibrated pair and its search bounds.
+struct CameraRigConfig {
+  camera::Cahvor left;
+  camera::Cahvor right;
+  double min_range_m;          //!< nearest distance from the left camera searched, > 0
+  double max_range_m;          //!< farthest, > min_range_m
+  std::uint16_t row_band_px;   //!< rows searched either side of the epipolar line (10)
+  std::uint16_t col_band_px;   //!< columns searched beyond each end (8)
+  double max_ray_gap_m;        //!< matches whose rays pass farther apart are not triangulated
+};
+
+//! The config for a pair with the flight defaults (ranges, bands, ray gap).
+CameraRigConfig default_camera_rig_config(const camera::Cahvor& left, const camera::Cahvor& right);
+
+//! Search geometry and triangulation of a calibrated pair.
+class CameraRig final : public stereo::EpipolarGeometry, public Triangulator {
+ public:
+  CameraRig() = default;
+  //! False (and unconfigured) unless the models form a valid pair and the bounds make sense.
+  bool configure(const CameraRigConfig& config);
+  //! The segment of l = F m1 between the projections of the left ray's points at the range
+  //! bounds, widened by the bands; false when they do not project into the right camera.
+  bool right_region(const Eigen::Vector2d& left_px, stereo::SearchRegion* region) const override;
+  //! The same from the right camera into the left one (l = F^T m2).
+  bool left_region(const Eigen::Vector2d& right_px, stereo::SearchRegion* region) const override;
+  //! Midpoint of the rays' closest approach; false when the rays miss by more than
+  //! max_ray_gap_m or meet behind a camera. range_m is the distance from the left camera.
+  bool triangulate(const Eigen::Vector2d& left_px, const Eigen::Vector2d& right_px,
+                   Eigen::Vector3d* point_m, double* range_m) const override;
+  //! The pair's fundamental matrix (right^T F left = 0).
+  const Eigen::Matrix3d& fundamental() const { return fundamental_; }
+  //! The configuration in use.
+  const CameraRigConfig& config() const { return config_; }
+
+ private:
+  bool region(const camera::Cahvor& from, const camera::Cahvor& to, const Eigen::Vector3d& line,
+              const Eigen::Vector2d& px, stereo::SearchRegion* region) const;
+
+  CameraRigConfig config_{};
+  Eigen::Matrix3d fundamental_ = Eigen::Matrix3d::Zero();
+  bool configured_ = false;
+};
+
+}  // namespace rovernav::rangemap
