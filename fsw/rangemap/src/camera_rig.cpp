@@ -9,8 +9,7 @@
 
 namespace rovernav::rangemap {
 
-CameraRigConfig default_camera_rig_config(const camera::Cahvor& left,
-                                          const camera::Cahvor& right) {
+CameraRigConfig default_camera_rig_config(const camera::Cahvor& left, const camera::Cahvor& right) {
   return CameraRigConfig{left,
                          right,
                          config::kMinRangeM,
@@ -22,10 +21,9 @@ CameraRigConfig default_camera_rig_config(const camera::Cahvor& left,
 
 bool CameraRig::configure(const CameraRigConfig& config) {
   configured_ = false;
-  if (!camera::stereo_pair_valid(config.left, config.right) ||
-      !std::isfinite(config.min_range_m) || !std::isfinite(config.max_range_m) ||
-      !(config.min_range_m > 0.0) || !(config.max_range_m > config.min_range_m) ||
-      !(config.max_ray_gap_m > 0.0)) {
+  if (!camera::stereo_pair_valid(config.left, config.right) || !std::isfinite(config.min_range_m) ||
+      !std::isfinite(config.max_range_m) || !(config.min_range_m > 0.0) ||
+      !(config.max_range_m > config.min_range_m) || !(config.max_ray_gap_m > 0.0)) {
     return false;
   }
   const Eigen::Matrix3d f = camera::fundamental_matrix(config.left, config.right);

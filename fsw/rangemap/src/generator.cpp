@@ -33,6 +33,8 @@ RejectReason reason_of(stereo::MatchOutcome outcome) {
       return RejectReason::kLeftRightMismatch;
     case stereo::MatchOutcome::kPeakOnBorder:
       return RejectReason::kPeakOnBorder;
+    case stereo::MatchOutcome::kHalfWindowMismatch:
+      return RejectReason::kHalfWindowMismatch;
     case stereo::MatchOutcome::kAccepted:
     case stereo::MatchOutcome::kCount:
     default:

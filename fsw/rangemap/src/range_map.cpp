@@ -20,6 +20,8 @@ const char* reject_reason_name(RejectReason reason) {
       return "left-right-mismatch";
     case RejectReason::kPeakOnBorder:
       return "peak-on-border";
+    case RejectReason::kHalfWindowMismatch:
+      return "half-window-mismatch";
     case RejectReason::kTriangulationFailed:
       return "triangulation-failed";
     case RejectReason::kOutOfRange:

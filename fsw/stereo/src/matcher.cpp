@@ -99,7 +99,9 @@ MatchConfig default_match_config() {
                      config::kUniquenessRadiusPx,
                      true,
                      config::kLeftRightTolerancePx,
-                     2.0};
+                     2.0,
+                     true,
+                     config::kHalfWindowThreshold};
 }
 
 const char* outcome_name(MatchOutcome outcome) {
@@ -120,6 +122,8 @@ const char* outcome_name(MatchOutcome outcome) {
       return "left-right-mismatch";
     case MatchOutcome::kPeakOnBorder:
       return "peak-on-border";
+    case MatchOutcome::kHalfWindowMismatch:
+      return "half-window-mismatch";
     case MatchOutcome::kCount:
     default:
       return "unknown";
@@ -247,6 +251,20 @@ MatchOutcome Matcher::match(const imaging::GreyView& left, const imaging::GreyVi
   if ((s_left > s0 && !in_region(region, best.x - 1, best.y)) ||
       (s_right > s0 && !in_region(region, best.x + 1, best.y))) {
     return MatchOutcome::kPeakOnBorder;
+  }
+  if (config_.half_window_test) {
+    // A depth edge inside the window lets one side's texture carry the match at its own
+    // disparity (foreground fattening); the other side's half then fails to correlate.
+    constexpr SubWindow kHalves[4] = {{-kWindowRadiusPx, 0, -kWindowRadiusPx, kWindowRadiusPx},
+                                      {0, kWindowRadiusPx, -kWindowRadiusPx, kWindowRadiusPx},
+                                      {-kWindowRadiusPx, kWindowRadiusPx, -kWindowRadiusPx, 0},
+                                      {-kWindowRadiusPx, kWindowRadiusPx, 0, kWindowRadiusPx}};
+    for (const SubWindow& half : kHalves) {
+      if (sub_window_score(left, xl, yl, right, best.x, best.y, half, config_.min_stddev_grey) <
+          config_.half_window_threshold) {
+        return MatchOutcome::kHalfWindowMismatch;
+      }
+    }
   }
   if (config_.left_right_check) {
     SearchRegion back_region{};

@@ -102,6 +102,36 @@ double score(const NccTerms& terms) {
                    static_cast<double>(terms.variance_cand));
 }
 
+double sub_window_score(const imaging::GreyView& a, int xa, int ya, const imaging::GreyView& b,
+                        int xb, int yb, const SubWindow& part, double min_stddev_grey) {
+  RN_ASSERT(part.dx0 >= -kWindowRadiusPx && part.dx1 <= kWindowRadiusPx && part.dx0 <= part.dx1);
+  RN_ASSERT(part.dy0 >= -kWindowRadiusPx && part.dy1 <= kWindowRadiusPx && part.dy0 <= part.dy1);
+  std::int64_t sa = 0;
+  std::int64_t sb = 0;
+  std::int64_t saa = 0;
+  std::int64_t sbb = 0;
+  std::int64_t sab = 0;
+  for (int j = part.dy0; j <= part.dy1; ++j) {
+    for (int i = part.dx0; i <= part.dx1; ++i) {
+      const std::int64_t va = a.at(xa + i, ya + j);
+      const std::int64_t vb = b.at(xb + i, yb + j);
+      sa += va;
+      sb += vb;
+      saa += va * va;
+      sbb += vb * vb;
+      sab += va * vb;
+    }
+  }
+  const std::int64_t n = (part.dx1 - part.dx0 + 1) * (part.dy1 - part.dy0 + 1);
+  const double var_a = static_cast<double>(n * saa - sa * sa);
+  const double var_b = static_cast<double>(n * sbb - sb * sb);
+  const double floor = static_cast<double>(n * n) * min_stddev_grey * min_stddev_grey;
+  if (var_a <= floor || var_b <= floor || var_a <= 0.0 || var_b <= 0.0) {
+    return 1.0;
+  }
+  return static_cast<double>(n * sab - sa * sb) / std::sqrt(var_a * var_b);
+}
+
 double subpixel_offset(double s_minus, double s_centre, double s_plus) {
   const double curvature = s_minus + s_plus - 2.0 * s_centre;
   if (!(curvature < 0.0)) {

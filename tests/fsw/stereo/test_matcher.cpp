@@ -240,6 +240,58 @@ TEST(Matcher, PeakJustOutsideTheRangeIsOnTheBorder) {
   LONGS_EQUAL(0, accepted);
 }
 
+TEST(Matcher, HalfWindowTestRejectsWindowsAcrossADepthEdge) {
+  // GIVEN a strongly textured foreground (x < 80, disparity 12) beside a weaker background
+  // (disparity 4): windows of background pixels just right of the edge carry the foreground's
+  // texture (foreground fattening)
+  const test::SyntheticTexture fg(18);
+  const test::SyntheticTexture bg(19);
+  std::vector<std::uint8_t> left(kW * kH);
+  std::vector<std::uint8_t> right(kW * kH);
+  const auto bg_at = [&](double u, double y) { return 128.0 + 0.3 * (bg.at(u, y) - 128.0); };
+  for (int y = 0; y < kH; ++y) {
+    for (int x = 0; x < kW; ++x) {
+      left[y * kW + x] = test::SyntheticTexture::to_grey(x < 80 ? fg.at(x, y) : bg_at(x, y));
+      right[y * kW + x] =
+          test::SyntheticTexture::to_grey(x + 12 < 80 ? fg.at(x + 12, y) : bg_at(x + 4, y));
+    }
+  }
+  const imaging::GreyView l{left.data(), kW, kH};
+  const imaging::GreyView r{right.data(), kW, kH};
+  CHECK(geometry.configure(RectifiedConfig{0.0, 20.0, 0, 0}));
+  int fattened[2] = {0, 0};
+  int half_rejected = 0;
+  int far_right[2] = {0, 0};
+  // WHEN the pixels 1-2 px right of the edge, and pixels far from it, are matched without and
+  // with the half-window test
+  for (int pass = 0; pass < 2; ++pass) {
+    MatchConfig c = default_match_config();
+    c.half_window_test = pass == 1;
+    CHECK(matcher.configure(c));
+    for (int y = 8; y < kH - 8; ++y) {
+      for (int x : {81, 82}) {
+        Match m{};
+        const MatchOutcome o = matcher.match(l, r, geometry, x, y, &m);
+        fattened[pass] +=
+            o == MatchOutcome::kAccepted && std::fabs(x - m.right_px.x() - 12.0) < 1.0;
+        half_rejected += o == MatchOutcome::kHalfWindowMismatch ? 1 : 0;
+      }
+      Match m{};
+      if (matcher.match(l, r, geometry, 110, y, &m) == MatchOutcome::kAccepted &&
+          std::fabs(110 - m.right_px.x() - 4.0) < 0.5) {
+        ++far_right[pass];
+      }
+    }
+  }
+  // THEN without the test some take the foreground's disparity; with it none do, and pixels
+  // away from the edge keep their matches
+  CHECK(fattened[0] >= 10);
+  LONGS_EQUAL(0, fattened[1]);
+  CHECK(half_rejected >= fattened[0]);
+  CHECK(far_right[0] >= 60);
+  LONGS_EQUAL(far_right[0], far_right[1]);
+}
+
 TEST(Matcher, FlatWindowsAndBordersAreRejectedBeforeSearching) {
   std::vector<std::uint8_t> flat(kW * kH, 77);
   const imaging::GreyView v{flat.data(), kW, kH};

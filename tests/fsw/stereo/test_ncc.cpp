@@ -185,3 +185,24 @@ TEST(Ncc, SubpixelParabolaIsExactOnAParabola) {
   DOUBLES_EQUAL(0.0, subpixel_offset(0.9, 0.5, 0.9), 0.0);
   DOUBLES_EQUAL(0.5, subpixel_offset(0.1, 0.5, 0.8), 0.0);
 }
+
+TEST(Ncc, SubWindowScores) {
+  // GIVEN a window identical to itself on the left half and unrelated on the right half
+  auto a = noise_image(7);
+  auto b = a;
+  const auto other = noise_image(8);
+  for (int y = 17; y <= 23; ++y) {
+    for (int x = 31; x <= 33; ++x) {
+      b[y * kW + x] = other[y * kW + x];
+    }
+  }
+  const imaging::GreyView va{a.data(), kW, kH};
+  const imaging::GreyView vb{b.data(), kW, kH};
+  // THEN the left half (dx -3..0) scores 1 and the right half (dx 1..3) does not
+  DOUBLES_EQUAL(1.0, sub_window_score(va, 30, 20, vb, 30, 20, SubWindow{-3, 0, -3, 3}, 2.0), 1e-12);
+  CHECK(sub_window_score(va, 30, 20, vb, 30, 20, SubWindow{1, 3, -3, 3}, 2.0) < 0.6);
+  // AND a flat part gives no evidence: it scores 1
+  std::vector<std::uint8_t> flat(kW * kH, 50);
+  const imaging::GreyView vf{flat.data(), kW, kH};
+  DOUBLES_EQUAL(1.0, sub_window_score(va, 30, 20, vf, 30, 20, SubWindow{-3, 3, -3, 0}, 2.0), 0.0);
+}

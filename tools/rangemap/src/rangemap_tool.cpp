@@ -37,6 +37,8 @@ void print_help(std::ostream& out) {
          "        | --rectified --disparity MIN,MAX)\n"
          "       [--level 16|8|4|2|1] [--threshold 0.8] [--danger M] [--ground X0,Y0,X1,Y1]\n"
          "       [--roi X0,Y0,X1,Y1] [--band ROWS,COLS] [--no-lr-check] [--no-uniqueness]\n"
+         "       [--uniqueness R] [--lr-tolerance PX] [--min-stddev G] [--no-half-window]\n"
+         "       [--half-window S]\n"
          "       [--out-ply map.ply] [--out-matches matches.csv] [--out-overlay overlay.pgm]\n"
          "\n"
          "Makes a range map of a stereo pair with the flight pipeline (fsw/rangemap, paper\n"
@@ -63,7 +65,8 @@ void print_help(std::ostream& out) {
          "  --rectified         the pair is rectified, epipolar lines are rows; no calibration:\n"
          "                      nothing is triangulated (no --out-ply), every interesting point\n"
          "                      is refined\n"
-         "  --disparity MIN,MAX with --rectified: xl - xr searched, MIN <= MAX, |MIN|, |MAX| below\n"
+         "  --disparity MIN,MAX with --rectified: xl - xr searched, MIN <= MAX, |MIN|, |MAX| "
+         "below\n"
          "                      the image width (pixels)\n"
          "\n"
          "Options\n"
@@ -88,9 +91,24 @@ void print_help(std::ostream& out) {
       << config::kEpipolarRowBandPx << "," << config::kEpipolarColBandPx
       << " with camera models, 0,0 with --rectified)\n"
          "  --no-lr-check       skip the left-right consistency check\n"
-         "  --no-uniqueness     skip the uniqueness test (second peak at "
+         "  --no-uniqueness     skip the uniqueness test\n"
+         "  --uniqueness R      reject when a distinct second peak scores R times the best or\n"
+         "                      more, 0 < R <= 1 (default "
       << d.match.uniqueness_ratio
-      << " of the best)\n"
+      << ")\n"
+         "  --lr-tolerance PX   the back match must land within PX pixels of the start (default "
+      << d.match.left_right_tolerance_px
+      << ")\n"
+         "  --min-stddev G      windows whose intensity spread is below G grey levels are not\n"
+         "                      correlated (default "
+      << d.match.min_stddev_grey
+      << ")\n"
+         "  --no-half-window    skip the half-window test: each textured half (left, right, top,\n"
+         "                      bottom 7x4) of the matched window must correlate too, which\n"
+         "                      rejects windows that straddle a depth edge\n"
+         "  --half-window S     the score each half must reach (default "
+      << d.match.half_window_threshold
+      << ")\n"
          "  -h, --help          this text\n"
          "\n"
          "Outputs (each written whole through a temporary file, or not at all)\n"
@@ -160,6 +178,11 @@ struct Options {
   std::optional<std::vector<double>> roi;
   std::optional<std::vector<double>> band;
   std::optional<double> danger;
+  std::optional<double> uniqueness_ratio;
+  std::optional<double> lr_tolerance;
+  std::optional<double> min_stddev;
+  std::optional<double> half_window;
+  bool half_window_test = true;
   double threshold = config::kCorrelationThreshold;
   int level = config::kFinalStepPx;
   bool left_right_check = true;
@@ -196,37 +219,54 @@ bool parse_options(int argc, const char* const* argv, Options* o, std::string* m
     if (arg == "-h" || arg == "--help") {
       o->help = true;
     } else if (arg == "--left") {
-      if (!value(&o->left)) return false;
+      if (!value(&o->left))
+        return false;
     } else if (arg == "--right") {
-      if (!value(&o->right)) return false;
+      if (!value(&o->right))
+        return false;
     } else if (arg == "--cam-left") {
-      if (!value(&o->cam_left)) return false;
+      if (!value(&o->cam_left))
+        return false;
     } else if (arg == "--cam-right") {
-      if (!value(&o->cam_right)) return false;
+      if (!value(&o->cam_right))
+        return false;
     } else if (arg == "--out-ply") {
-      if (!value(&o->out_ply)) return false;
+      if (!value(&o->out_ply))
+        return false;
     } else if (arg == "--out-matches") {
-      if (!value(&o->out_matches)) return false;
+      if (!value(&o->out_matches))
+        return false;
     } else if (arg == "--out-overlay") {
-      if (!value(&o->out_overlay)) return false;
+      if (!value(&o->out_overlay))
+        return false;
     } else if (arg == "--rectified") {
       o->rectified = true;
     } else if (arg == "--no-lr-check") {
       o->left_right_check = false;
     } else if (arg == "--no-uniqueness") {
       o->uniqueness = false;
+    } else if (arg == "--no-half-window") {
+      o->half_window_test = false;
     } else if (arg == "--range") {
-      if (!list(2, "MIN_M,MAX_M", &o->range)) return false;
+      if (!list(2, "MIN_M,MAX_M", &o->range))
+        return false;
     } else if (arg == "--disparity") {
-      if (!list(2, "MIN,MAX", &o->disparity)) return false;
+      if (!list(2, "MIN,MAX", &o->disparity))
+        return false;
     } else if (arg == "--ground") {
-      if (!list(4, "X0,Y0,X1,Y1 (pixels)", &o->ground)) return false;
+      if (!list(4, "X0,Y0,X1,Y1 (pixels)", &o->ground))
+        return false;
     } else if (arg == "--roi") {
-      if (!list(4, "X0,Y0,X1,Y1 (pixels)", &o->roi)) return false;
+      if (!list(4, "X0,Y0,X1,Y1 (pixels)", &o->roi))
+        return false;
     } else if (arg == "--band") {
-      if (!list(2, "ROWS,COLS", &o->band)) return false;
-    } else if (arg == "--danger" || arg == "--threshold" || arg == "--level") {
-      if (!value(&v)) return false;
+      if (!list(2, "ROWS,COLS", &o->band))
+        return false;
+    } else if (arg == "--danger" || arg == "--threshold" || arg == "--level" ||
+               arg == "--uniqueness" || arg == "--lr-tolerance" || arg == "--min-stddev" ||
+               arg == "--half-window") {
+      if (!value(&v))
+        return false;
       const std::optional<double> x = parse_number(v);
       if (!x) {
         *message = arg + ": expected a number, got '" + v + "'";
@@ -234,6 +274,14 @@ bool parse_options(int argc, const char* const* argv, Options* o, std::string* m
       }
       if (arg == "--danger") {
         o->danger = *x;
+      } else if (arg == "--uniqueness") {
+        o->uniqueness_ratio = *x;
+      } else if (arg == "--lr-tolerance") {
+        o->lr_tolerance = *x;
+      } else if (arg == "--min-stddev") {
+        o->min_stddev = *x;
+      } else if (arg == "--half-window") {
+        o->half_window = *x;
       } else if (arg == "--threshold") {
         o->threshold = *x;
       } else {
@@ -287,6 +335,23 @@ bool parse_options(int argc, const char* const* argv, Options* o, std::string* m
     *message = "--threshold: expected a correlation score between 0 and 1 (exclusive)";
     return false;
   }
+  if (o->uniqueness_ratio && !(*o->uniqueness_ratio > 0.0 && *o->uniqueness_ratio <= 1.0)) {
+    *message = "--uniqueness: expected a ratio in (0, 1]";
+    return false;
+  }
+  if (o->lr_tolerance && !(*o->lr_tolerance >= 0.0 && *o->lr_tolerance <= 16.0 &&
+                           *o->lr_tolerance == std::floor(*o->lr_tolerance))) {
+    *message = "--lr-tolerance: expected a whole number of pixels, 0..16";
+    return false;
+  }
+  if (o->min_stddev && !(*o->min_stddev >= 0.0 && *o->min_stddev < 128.0)) {
+    *message = "--min-stddev: expected grey levels in [0, 128)";
+    return false;
+  }
+  if (o->half_window && !(*o->half_window >= -1.0 && *o->half_window < 1.0)) {
+    *message = "--half-window: expected a correlation score in [-1, 1)";
+    return false;
+  }
   if (o->danger && !(*o->danger >= 0.0)) {
     *message = "--danger: expected a distance >= 0 m";
     return false;
@@ -304,8 +369,8 @@ bool parse_options(int argc, const char* const* argv, Options* o, std::string* m
     return false;
   }
   for (const auto* rect : {&o->ground, &o->roi}) {
-    if (*rect && (!all_integers(**rect) || (**rect)[2] <= (**rect)[0] ||
-                  (**rect)[3] <= (**rect)[1])) {
+    if (*rect &&
+        (!all_integers(**rect) || (**rect)[2] <= (**rect)[0] || (**rect)[3] <= (**rect)[1])) {
       *message = std::string(rect == &o->ground ? "--ground" : "--roi") +
                  ": expected whole pixels with X0 < X1 and Y0 < Y1";
       return false;
@@ -332,7 +397,8 @@ void print_summary(std::ostream& out, const Options& o, const tools::GreyImage& 
                    double total_ms) {
   const rangemap::RangeMapStats& s = map.stats();
   char line[256];
-  out << kProgram << ": " << o.left << " + " << o.right << ", " << size_text(img.width_px, img.height_px)
+  out << kProgram << ": " << o.left << " + " << o.right << ", "
+      << size_text(img.width_px, img.height_px)
       << (o.rectified ? ", rectified" : ", calibrated (CAHVOR)") << ", Level " << o.level
       << ", threshold " << o.threshold << "\n";
   const imaging::GroundBand& g = gen.texture().ground();
@@ -411,6 +477,19 @@ int run(int argc, const char* const* argv, std::ostream& out, std::ostream& err)
   cfg.match.threshold = o.threshold;
   cfg.match.left_right_check = o.left_right_check;
   cfg.match.uniqueness_test = o.uniqueness;
+  if (o.uniqueness_ratio) {
+    cfg.match.uniqueness_ratio = *o.uniqueness_ratio;
+  }
+  if (o.lr_tolerance) {
+    cfg.match.left_right_tolerance_px = static_cast<std::uint16_t>(*o.lr_tolerance);
+  }
+  if (o.min_stddev) {
+    cfg.match.min_stddev_grey = *o.min_stddev;
+  }
+  cfg.match.half_window_test = o.half_window_test;
+  if (o.half_window) {
+    cfg.match.half_window_threshold = *o.half_window;
+  }
   cfg.refine_all = o.rectified;
   if (o.danger) {
     cfg.danger_distance_m = *o.danger;
@@ -488,10 +567,9 @@ int run(int argc, const char* const* argv, std::ostream& out, std::ostream& err)
   }
 
   const auto start = std::chrono::steady_clock::now();
-  const rangemap::GenerateStatus status =
-      g_generator.generate(imaging::GreyView{left.pixels.data(), w, h},
-                           imaging::GreyView{right.pixels.data(), w, h}, *geometry, triangulator,
-                           &g_map);
+  const rangemap::GenerateStatus status = g_generator.generate(
+      imaging::GreyView{left.pixels.data(), w, h}, imaging::GreyView{right.pixels.data(), w, h},
+      *geometry, triangulator, &g_map);
   const double total_ms =
       std::chrono::duration<double, std::milli>(std::chrono::steady_clock::now() - start).count();
   if (status != rangemap::GenerateStatus::kOk) {

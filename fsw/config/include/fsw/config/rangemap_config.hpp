@@ -20,9 +20,10 @@ constexpr float kGroundBandK = 3.0F;  //!< interesting outside mean +- k * sprea
 constexpr double kCorrelationThreshold = 0.8;     //!< accept a match when S exceeds this
 constexpr std::uint16_t kEpipolarRowBandPx = 10;  //!< rows searched either side of the line
 constexpr std::uint16_t kEpipolarColBandPx = 8;   //!< columns searched either side of the line
-constexpr double kUniquenessRatio = 0.95;  //!< reject when the second peak reaches this * best
+constexpr double kUniquenessRatio = 0.9;  //!< reject when the second peak reaches this * best
 constexpr std::uint16_t kUniquenessRadiusPx = 2;    //!< peaks nearer than this are the same peak
 constexpr std::uint16_t kLeftRightTolerancePx = 1;  //!< back-match must land this near the start
+constexpr double kHalfWindowThreshold = 0.7;        //!< each textured half window must score this
 constexpr double kMaxRayGapM = 0.05;  //!< rays of a match passing farther apart: no point
 
 // --- Adaptive refinement (section 2.1.4) ----------------------------------------------------

@@ -34,10 +34,11 @@ enum class RejectReason : std::uint8_t {
   kNotUnique = 4,            //!< a second distinct peak nearly as good (uniqueness test)
   kLeftRightMismatch = 5,    //!< the back match lands elsewhere (left-right check)
   kPeakOnBorder = 6,         //!< the best score is on the search border and rises outside it
-  kTriangulationFailed = 7,  //!< the rays do not meet in front of the cameras
-  kOutOfRange = 8,           //!< the triangulated point lies outside the range bounds
-  kCapacityFull = 9,         //!< the range map was full
-  kCount = 10,
+  kHalfWindowMismatch = 7,   //!< a textured half of the window does not match (depth edge)
+  kTriangulationFailed = 8,  //!< the rays do not meet in front of the cameras
+  kOutOfRange = 9,           //!< the triangulated point lies outside the range bounds
+  kCapacityFull = 10,        //!< the range map was full
+  kCount = 11,
 };
 constexpr std::size_t kRejectReasonCount = static_cast<std::size_t>(RejectReason::kCount);
 

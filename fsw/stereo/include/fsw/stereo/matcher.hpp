@@ -23,6 +23,8 @@ struct MatchConfig {
   bool left_right_check;         //!< match back from the right pixel into the left image
   std::uint16_t left_right_tolerance_px;  //!< the back match must land this near the start
   double min_stddev_grey;                 //!< windows flatter than this are not correlated, >= 0
+  bool half_window_test;  //!< reject when a half of the window disagrees (a depth edge inside)
+  double half_window_threshold;  //!< each textured half must score at least this, in [-1, 1)
 };
 
 //! The flight defaults: threshold 0.8, both checks on.
@@ -31,14 +33,15 @@ MatchConfig default_match_config();
 //! What became of one left pixel.
 enum class MatchOutcome : std::uint8_t {
   kAccepted = 0,
-  kWindowOutside = 1,      //!< the left window does not fit in the image
-  kFlatWindow = 2,         //!< the left window has too little contrast to correlate
-  kNoCandidates = 3,       //!< the search region misses the right image
-  kBelowThreshold = 4,     //!< no candidate scored above the threshold
-  kNotUnique = 5,          //!< a second, distinct peak scored nearly as well
-  kLeftRightMismatch = 6,  //!< the match back from the right image lands elsewhere
-  kPeakOnBorder = 7,       //!< the best score lies on the column border and rises outside it
-  kCount = 8,
+  kWindowOutside = 1,       //!< the left window does not fit in the image
+  kFlatWindow = 2,          //!< the left window has too little contrast to correlate
+  kNoCandidates = 3,        //!< the search region misses the right image
+  kBelowThreshold = 4,      //!< no candidate scored above the threshold
+  kNotUnique = 5,           //!< a second, distinct peak scored nearly as well
+  kLeftRightMismatch = 6,   //!< the match back from the right image lands elsewhere
+  kPeakOnBorder = 7,        //!< the best score lies on the column border and rises outside it
+  kHalfWindowMismatch = 8,  //!< a textured half of the window does not match (a depth edge)
+  kCount = 9,
 };
 
 //! Short lower-case name of an outcome ("below-threshold").

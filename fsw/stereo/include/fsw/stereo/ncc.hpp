@@ -58,6 +58,19 @@ bool scores_higher(const NccTerms& a, const NccTerms& b);
 //! S itself in [-1, 1] (0 when a variance is 0); for reporting and subpixel, once per match.
 double score(const NccTerms& terms);
 
+//! A sub-window of the 7x7 window: offsets [dx0, dx1] x [dy0, dy1] from the centre, inclusive.
+struct SubWindow {
+  int dx0;
+  int dx1;
+  int dy0;
+  int dy1;
+};
+
+//! S over a sub-window of the windows centred on (xa, ya) in a and (xb, yb) in b (both fit),
+//! or 1 when either part has a spread below min_stddev_grey (no evidence either way).
+double sub_window_score(const imaging::GreyView& a, int xa, int ya, const imaging::GreyView& b,
+                        int xb, int yb, const SubWindow& part, double min_stddev_grey);
+
 //! Eq. (5): the parabola vertex offset from the centre sample, in [-0.5, 0.5] (clamped); 0 when
 //! the three samples are not concave.
 double subpixel_offset(double s_minus, double s_centre, double s_plus);
