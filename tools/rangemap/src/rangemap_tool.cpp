@@ -521,8 +521,10 @@ int run(int argc, const char* const* argv, std::ostream& out, std::ostream& err)
     const double dmin = (*o.disparity)[0];
     const double dmax = (*o.disparity)[1];
     if (std::fabs(dmin) >= w || std::fabs(dmax) >= w) {
-      return fail("--disparity " + std::to_string(dmin) + "," + std::to_string(dmax) +
-                  " does not fit the " + std::to_string(w) + " px wide images");
+      std::ostringstream range;
+      range << dmin << "," << dmax;
+      return fail("--disparity " + range.str() + " does not fit the " + std::to_string(w) +
+                  " px wide images of " + o.left);
     }
     const std::uint16_t rows = o.band ? static_cast<std::uint16_t>((*o.band)[0]) : 0;
     const std::uint16_t cols = o.band ? static_cast<std::uint16_t>((*o.band)[1]) : 0;
