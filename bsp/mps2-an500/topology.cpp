@@ -1,6 +1,7 @@
 #include "topology.hpp"
 
 #include "fsw/config/config.hpp"
+#include "fsw/rangemap/camera_rig.hpp"
 #include "fsw/rangemap/self_check.hpp"
 #include "hal/null/null_devices.hpp"
 #include "platform/time.hpp"
@@ -19,6 +20,7 @@ camera::Cahvor left_camera;
 camera::Cahvor right_camera;
 rangemap::FlightRangeMapGenerator range_map_generator;
 rangemap::FlightRangeMap range_map;
+rangemap::CameraRig camera_rig;
 std::uint8_t left_frame[hal::kFrameBytes];
 std::uint8_t right_frame[hal::kFrameBytes];
 
@@ -43,7 +45,8 @@ bool configure() {
        rangemap::self_check(&range_map_generator, &range_map, left_frame, right_frame,
                             hal::kFrameWidthPx, hal::kFrameHeightPx) &&
        range_map_generator.configure(
-           rangemap::default_generator_config(hal::kFrameWidthPx, hal::kFrameHeightPx));
+           rangemap::default_generator_config(hal::kFrameWidthPx, hal::kFrameHeightPx)) &&
+       camera_rig.configure(rangemap::default_camera_rig_config(left_camera, right_camera));
   return ok;
 }
 

@@ -3,6 +3,7 @@
 #include "fsw/camera/cahvor.hpp"
 #include "fsw/estimation/estimator.hpp"
 #include "fsw/heartbeat/heartbeat.hpp"
+#include "fsw/rangemap/camera_rig.hpp"
 #include "fsw/rangemap/generator.hpp"
 #include "fsw/sched/scheduler.hpp"
 
@@ -15,6 +16,7 @@ extern camera::Cahvor left_camera;  //!< the stereo pair's models (nominal until
 extern camera::Cahvor right_camera;
 extern rangemap::FlightRangeMapGenerator range_map_generator;
 extern rangemap::FlightRangeMap range_map;
+extern rangemap::CameraRig camera_rig;             //!< the pair's search geometry and triangulation
 extern std::uint8_t left_frame[hal::kFrameBytes];  //!< the stereo pair the range map reads
 extern std::uint8_t right_frame[hal::kFrameBytes];
 
