@@ -17,10 +17,10 @@ valgrind --tool=callgrind --collect-atstart=yes --dump-instr=no \
 }
 echo "== $name (host x86-64 instructions, callgrind)"
 printf '%-44s %16s %12s\n' "section" "instructions" "ms@100MIPS"
-for dump in $(ls "$out_dir/$name".callgrind.* | sort -t. -k3 -n); do
+for dump in $(ls "$out_dir/$name".callgrind.* | sort -t. -k4,4n); do
   section=$(sed -n 's/^desc: Trigger: Client Request: //p' "$dump")
   [[ -n "$section" ]] || continue
   ir=$(sed -n 's/^summary: //p; s/^totals: //p' "$dump" | head -1 | awk '{print $1}')
-  awk -v s="$section" -v ir="$ir" 'BEGIN { printf "%-44s %16d %12.3f\n", s, ir, ir / 1e5 }'
+  awk -v s="$section" -v ir="$ir" 'BEGIN { printf "%-44s %16.0f %12.3f\n", s, ir, ir / 1e5 }'
 done
 cat "$out_dir/$name.stdout"
