@@ -1,0 +1,49 @@
+#pragma once
+// Capacities and defaults of the potential-flow planner and of the obstacles it gets from range
+// maps (paper section 5.2). Rover constants stay in config.hpp.
+#include <cstddef>
+#include <cstdint>
+
+#include "fsw/config/config.hpp"
+
+namespace rovernav::config {
+
+// --- Obstacle list ---------------------------------------------------------------------------
+constexpr std::size_t kMaxPlanningObstacles = 32;  //!< commanded + mapped obstacles in the flow
+static_assert(kMaxPlanningObstacles >= 32, "the planner must hold at least 32 obstacles");
+
+// --- Planner defaults ------------------------------------------------------------------------
+constexpr double kGoalRadiusM = 0.20;  //!< the goal counts as reached this close (one step)
+//! The flow sees every obstacle grown by this much, so streamlines pass just outside the guard.
+constexpr double kFlowMarginM = 0.05;
+//! A forward step must keep the rover centre this far outside every obstacle (the guard).
+constexpr double kStepClearanceM = 0.02;
+//! |velocity| / U below this is a stagnation point: the planner nudges to the left of the goal.
+constexpr double kStagnationRatio = 1e-3;
+constexpr double kStagnationNudgeM = 0.05;  //!< sideways offset of the nudged flow evaluation
+//! The guard searches headings away from a blocked streamline in steps of this (5 degrees).
+constexpr double kGuardSearchStepRad = 0.08726646259971647;
+constexpr std::size_t kGuardSearchSteps = 36;  //!< up to 180 degrees each way
+//! A guard side is kept until the goal is this much nearer than where the guard engaged.
+constexpr double kGuardReleaseM = 0.30;
+
+// --- Obstacles from the range map ------------------------------------------------------------
+constexpr double kObstacleHeightM = 0.08;    //!< points higher above the ground fit are obstacles
+constexpr double kGroundFitRangeM = 3.0;     //!< ground fit uses points nearer than this
+constexpr double kGroundInlierBandM = 0.05;  //!< refits keep points this close to the plane
+constexpr std::size_t kGroundFitIterations = 3;  //!< least-squares refits (first uses all points)
+// The clustering grid, in the rover frame: x forward from kObstacleGridMinXM, y centred.
+constexpr double kObstacleGridCellM = 0.10;
+constexpr double kObstacleGridMinXM = -1.0;
+constexpr std::size_t kObstacleGridCellsX = 64;   //!< -1.0 .. 5.4 m forward
+constexpr std::size_t kObstacleGridCellsY = 100;  //!< -5.0 .. 5.0 m lateral
+constexpr std::size_t kObstacleGridCells = kObstacleGridCellsX * kObstacleGridCellsY;
+static_assert(kObstacleGridMinXM + kObstacleGridCellsX * kObstacleGridCellM >= kMaxRangeM,
+              "the clustering grid must reach the stereo search's farthest range");
+static_assert(kObstacleGridCells < 32'768, "grid labels are int16");
+constexpr std::size_t kMaxClustersPerMap = 32;    //!< clusters kept from one range map
+constexpr std::uint32_t kMinClusterPoints = 4;    //!< smaller clusters are noise
+constexpr double kMinObstacleSemiAxisM = 0.05;    //!< before inflation by the rover half width
+constexpr std::size_t kEllipseMergeSamples = 32;  //!< boundary samples per ellipse when merging
+
+}  // namespace rovernav::config

@@ -1,0 +1,11 @@
+#pragma once
+// Defaults of reactive avoidance (the paper's lost section 5.1, designed in DESIGN.md).
+#include "fsw/config/config.hpp"
+
+namespace rovernav::config {
+
+constexpr double kReactiveObstacleHeightM = 0.08;  //!< higher above the ground fit: obstacle
+constexpr double kReactiveSideWidthM = 0.50;  //!< width of each side window beside the corridor
+constexpr double kReactiveTieM = 0.05;        //!< side clearances closer than this count as equal
+
+}  // namespace rovernav::config

@@ -1,0 +1,121 @@
+#pragma once
+// The potential-flow planner of paper section 5.2: at every navigation iteration it rebuilds the
+// flow from the rover's current estimated pose (uniform flow toward the goal, eq. (23), plus every
+// obstacle's disturbance, eqs. (19)-(22)) and returns the streamline direction (u, v) at the rover
+// (eq. (24)) as the heading to steer to.
+//
+// Superposing single-obstacle solutions is exact only for one obstacle; near a neighbour an
+// obstacle's boundary is no longer a streamline and the flow can point into it. The planner keeps
+// the method and adds a guard: the heading it returns is the streamline itself whenever a forward
+// step along it (and along every heading within the step choice's tolerance of it) keeps the
+// rover centre outside every obstacle; otherwise it turns the heading away from the streamline in
+// small steps to the nearest safe one, to one side, and keeps that side while it slides along the
+// obstacle until the goal is clearly nearer than where the guard engaged (as a Bug algorithm
+// leaves a boundary), so that a spot where the approximate flow points straight into an obstacle
+// cannot trap it. Stagnation points (|velocity| ~ 0) are resolved by evaluating the flow a little
+// to the left of the goal direction.
+#include <array>
+#include <cstddef>
+#include <cstdint>
+
+#include "fsw/config/config.hpp"
+#include "fsw/config/planning_config.hpp"
+#include "fsw/geometry/pose2.hpp"
+#include "fsw/planning/obstacle_map.hpp"
+#include "fsw/planning/potential_flow.hpp"
+
+namespace rovernav::planning {
+
+struct PlannerConfig {
+  double goal_radius_m;          //!< goal reached within this distance
+  double flow_margin_m;          //!< the flow sees obstacles grown by this
+  double clearance_m;            //!< forward steps keep the centre this far outside obstacles
+  double step_m;                 //!< length of the forward step the guard checks
+  double heading_tolerance_rad;  //!< the step choice drives when the error is within this
+  double stagnation_ratio;       //!< |V| / U below this is a stagnation point
+  double nudge_m;                //!< stagnation: evaluate the flow this far left of the rover
+  double guard_step_rad;         //!< guard search increment
+  std::size_t guard_steps;       //!< guard search steps each way (<= config::kGuardSearchSteps)
+  double release_m;              //!< guard side kept until the goal is this much nearer
+};
+
+//! The defaults from fsw/config.
+PlannerConfig default_planner_config();
+
+//! What plan() found.
+enum class PlanStatus : std::uint8_t {
+  kNoGoal = 0,         //!< no goal set: nothing to plan (reactive mode's turn)
+  kGoalReached = 1,    //!< within goal_radius_m of the goal
+  kSteer = 2,          //!< steer to heading_rad
+  kNoSafeHeading = 3,  //!< every heading's forward step enters an obstacle: turn in place
+};
+
+//! One planning iteration's result.
+struct PlanResult {
+  PlanStatus status;
+  double streamline_rad;   //!< direction of (u, v) at the rover (after a stagnation nudge)
+  double heading_rad;      //!< heading to steer to: the streamline unless the guard turned it
+  double goal_distance_m;  //!< from the rover to the goal
+  double speed_ratio;      //!< |V| / U at the rover, before any nudge
+  bool forward_clear;      //!< a forward step from the current pose is safe
+  bool nudged;             //!< the rover was at a stagnation point
+  bool guarded;            //!< the guard turned the heading away from the streamline
+  bool goal_in_obstacle;   //!< the goal lies inside an obstacle grown by the clearance
+};
+
+//! Counters for telemetry.
+struct PlannerStats {
+  std::uint32_t plans;
+  std::uint32_t nudges;
+  std::uint32_t guarded;
+  std::uint32_t guard_engagements;  //!< times the guard chose a new side
+  std::uint32_t no_safe_heading;
+};
+
+class Planner {
+ public:
+  Planner() = default;
+
+  //! Validates and stores; false (and unconfigured) on a bad value.
+  bool configure(const PlannerConfig& config);
+  //! Sets the goal (world frame); false (event) when not finite.
+  bool set_goal(double x_m, double y_m);
+  //! Forgets the goal.
+  void clear_goal();
+  bool has_goal() const { return has_goal_; }
+  double goal_x_m() const { return goal_x_m_; }
+  double goal_y_m() const { return goal_y_m_; }
+
+  //! The obstacle list the flow is built from.
+  ObstacleMap& obstacles() { return obstacles_; }
+  const ObstacleMap& obstacles() const { return obstacles_; }
+
+  //! One planning iteration from the rover's current estimated pose.
+  PlanResult plan(const geometry::Pose2& pose);
+  //! Flow velocity at (x, y) for a free stream of unit speed toward alpha (plots, tests).
+  Velocity velocity_at(double x_m, double y_m, double alpha_rad) const;
+  //! True when a forward step of step_m from (x, y) along heading_rad is safe.
+  bool step_clear(double x_m, double y_m, double heading_rad) const;
+
+  const PlannerStats& stats() const { return stats_; }
+  const PlannerConfig& config() const { return config_; }
+
+ private:
+  void build_terms(double alpha_rad) const;
+  bool cone_clear(double x_m, double y_m, double heading_rad) const;
+  void reset_guard();
+
+  PlannerConfig config_{};
+  bool configured_ = false;
+  bool has_goal_ = false;
+  double goal_x_m_ = 0.0;
+  double goal_y_m_ = 0.0;
+  ObstacleMap obstacles_;
+  mutable std::array<ObstacleTerm, config::kMaxPlanningObstacles> terms_{};
+  bool guard_engaged_ = false;
+  int guard_side_ = 0;  // +1 left (counter-clockwise), -1 right
+  double guard_hit_distance_m_ = 0.0;
+  PlannerStats stats_{0, 0, 0, 0, 0};
+};
+
+}  // namespace rovernav::planning

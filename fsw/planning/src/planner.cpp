@@ -1,0 +1,201 @@
+#include "fsw/planning/planner.hpp"
+
+#include <cmath>
+
+#include "fsw/planning/obstacle_geometry.hpp"
+#include "platform/assert.hpp"
+
+namespace rovernav::planning {
+
+namespace {
+
+bool positive(double value) {
+  return std::isfinite(value) && value > 0.0;
+}
+
+bool non_negative(double value) {
+  return std::isfinite(value) && value >= 0.0;
+}
+
+}  // namespace
+
+PlannerConfig default_planner_config() {
+  return PlannerConfig{config::kGoalRadiusM,         config::kFlowMarginM,
+                       config::kStepClearanceM,      config::kForwardStepM,
+                       config::kHeadingToleranceRad, config::kStagnationRatio,
+                       config::kStagnationNudgeM,    config::kGuardSearchStepRad,
+                       config::kGuardSearchSteps,    config::kGuardReleaseM};
+}
+
+bool Planner::configure(const PlannerConfig& config) {
+  configured_ =
+      positive(config.goal_radius_m) && non_negative(config.flow_margin_m) &&
+      non_negative(config.clearance_m) && positive(config.step_m) &&
+      positive(config.heading_tolerance_rad) &&
+      config.heading_tolerance_rad <= geometry::kPi / 4.0 && positive(config.stagnation_ratio) &&
+      config.stagnation_ratio < 1.0 && positive(config.nudge_m) &&
+      positive(config.guard_step_rad) && config.guard_steps >= 1U &&
+      config.guard_steps <= config::kGuardSearchSteps &&
+      config.guard_step_rad * static_cast<double>(config.guard_steps) <= geometry::kPi + 1e-9 &&
+      non_negative(config.release_m);
+  if (configured_) {
+    config_ = config;
+  }
+  reset_guard();
+  return configured_;
+}
+
+bool Planner::set_goal(double x_m, double y_m) {
+  if (!std::isfinite(x_m) || !std::isfinite(y_m)) {
+    events::raise(kEventGoalRejected, platform::Severity::kWarning);
+    return false;
+  }
+  goal_x_m_ = x_m;
+  goal_y_m_ = y_m;
+  has_goal_ = true;
+  reset_guard();
+  return true;
+}
+
+void Planner::clear_goal() {
+  has_goal_ = false;
+  reset_guard();
+}
+
+void Planner::reset_guard() {
+  guard_engaged_ = false;
+  guard_side_ = 0;
+  guard_hit_distance_m_ = 0.0;
+}
+
+void Planner::build_terms(double alpha_rad) const {
+  for (std::size_t i = 0; i < obstacles_.size(); ++i) {
+    terms_[i] = make_term(inflated(obstacles_.at(i), config_.flow_margin_m), 1.0, alpha_rad);
+  }
+}
+
+Velocity Planner::velocity_at(double x_m, double y_m, double alpha_rad) const {
+  RN_ASSERT(configured_);
+  build_terms(alpha_rad);
+  return velocity_of(
+      flow_dwdz(terms_.data(), obstacles_.size(), Complex(x_m, y_m), 1.0, alpha_rad));
+}
+
+bool Planner::step_clear(double x_m, double y_m, double heading_rad) const {
+  RN_ASSERT(configured_);
+  const double x1_m = x_m + config_.step_m * std::cos(heading_rad);
+  const double y1_m = y_m + config_.step_m * std::sin(heading_rad);
+  for (std::size_t i = 0; i < obstacles_.size(); ++i) {
+    if (step_blocked(obstacles_.at(i), config_.clearance_m, x_m, y_m, x1_m, y1_m)) {
+      return false;
+    }
+  }
+  return true;
+}
+
+bool Planner::cone_clear(double x_m, double y_m, double heading_rad) const {
+  // The step choice drives whenever the heading is within the tolerance, so every heading of
+  // that cone must be safe (its edges and centre; the clearance covers the chords between).
+  return step_clear(x_m, y_m, heading_rad) &&
+         step_clear(x_m, y_m, heading_rad - config_.heading_tolerance_rad) &&
+         step_clear(x_m, y_m, heading_rad + config_.heading_tolerance_rad);
+}
+
+PlanResult Planner::plan(const geometry::Pose2& pose) {
+  RN_ASSERT(configured_);
+  ++stats_.plans;
+  PlanResult r{
+      PlanStatus::kNoGoal, pose.theta_rad, pose.theta_rad, 0.0, 0.0, false, false, false, false};
+  r.forward_clear = step_clear(pose.x_m, pose.y_m, pose.theta_rad);
+  if (!has_goal_) {
+    return r;
+  }
+  const double dx_m = goal_x_m_ - pose.x_m;
+  const double dy_m = goal_y_m_ - pose.y_m;
+  r.goal_distance_m = std::hypot(dx_m, dy_m);
+  for (std::size_t i = 0; i < obstacles_.size(); ++i) {
+    r.goal_in_obstacle =
+        r.goal_in_obstacle ||
+        contains(inflated(obstacles_.at(i), config_.clearance_m), goal_x_m_, goal_y_m_);
+  }
+  if (r.goal_distance_m <= config_.goal_radius_m) {
+    r.status = PlanStatus::kGoalReached;
+    reset_guard();
+    return r;
+  }
+
+  // eq. (23): the free stream points from the rover's current estimated position to the goal.
+  const double alpha_rad = std::atan2(dy_m, dx_m);
+  build_terms(alpha_rad);
+  const Complex z(pose.x_m, pose.y_m);
+  Complex dwdz = flow_dwdz(terms_.data(), obstacles_.size(), z, 1.0, alpha_rad);
+  r.speed_ratio = std::abs(dwdz);
+  if (r.speed_ratio < config_.stagnation_ratio) {
+    // A stagnation point has no direction: take the flow just left of the goal direction.
+    r.nudged = true;
+    ++stats_.nudges;
+    const Complex left = std::polar(config_.nudge_m, alpha_rad + 0.5 * geometry::kPi);
+    dwdz = flow_dwdz(terms_.data(), obstacles_.size(), z + left, 1.0, alpha_rad);
+    if (std::abs(dwdz) < config_.stagnation_ratio) {
+      dwdz = std::conj(std::polar(1.0, alpha_rad + 0.5 * geometry::kPi));
+    }
+  }
+  const Velocity v = velocity_of(dwdz);  // eq. (24)
+  r.streamline_rad = std::atan2(v.v, v.u);
+  r.heading_rad = r.streamline_rad;
+  r.status = PlanStatus::kSteer;
+
+  if (guard_engaged_ && r.goal_distance_m < guard_hit_distance_m_ - config_.release_m) {
+    reset_guard();
+  }
+  if (cone_clear(pose.x_m, pose.y_m, r.streamline_rad)) {
+    return r;
+  }
+
+  // The guard: the nearest safe heading to each side of the streamline.
+  std::size_t left_k = 0;
+  std::size_t right_k = 0;
+  for (std::size_t k = 1; k <= config_.guard_steps && (left_k == 0 || right_k == 0); ++k) {
+    const double turn_rad = static_cast<double>(k) * config_.guard_step_rad;
+    if (left_k == 0 && cone_clear(pose.x_m, pose.y_m, r.streamline_rad + turn_rad)) {
+      left_k = k;
+    }
+    if (right_k == 0 && cone_clear(pose.x_m, pose.y_m, r.streamline_rad - turn_rad)) {
+      right_k = k;
+    }
+  }
+  if (left_k == 0 && right_k == 0) {
+    // Boxed in (only when the map changed under the rover): turn in place and look again.
+    ++stats_.no_safe_heading;
+    events::raise(kEventNoSafeHeading, platform::Severity::kWarning,
+                  static_cast<std::int32_t>(std::lround(pose.x_m * 1000.0)),
+                  static_cast<std::int32_t>(std::lround(pose.y_m * 1000.0)));
+    const int side = (guard_side_ != 0) ? guard_side_ : 1;
+    r.status = PlanStatus::kNoSafeHeading;
+    r.heading_rad = geometry::wrap_angle_rad(pose.theta_rad + side * 0.5 * geometry::kPi);
+    r.guarded = true;
+    ++stats_.guarded;
+    return r;
+  }
+  if (!guard_engaged_) {
+    // The nearer safe side is the side the flow's tangential part already points to; a tie
+    // (head-on, the front stagnation streamline) goes left, deterministically.
+    guard_side_ = (left_k != 0 && (right_k == 0 || left_k <= right_k)) ? 1 : -1;
+    guard_engaged_ = true;
+    guard_hit_distance_m_ = r.goal_distance_m;
+    ++stats_.guard_engagements;
+  }
+  std::size_t k = (guard_side_ > 0) ? left_k : right_k;
+  int side = guard_side_;
+  if (k == 0) {
+    side = -side;
+    k = (side > 0) ? left_k : right_k;
+  }
+  r.heading_rad = geometry::wrap_angle_rad(r.streamline_rad +
+                                           side * static_cast<double>(k) * config_.guard_step_rad);
+  r.guarded = true;
+  ++stats_.guarded;
+  return r;
+}
+
+}  // namespace rovernav::planning

@@ -1,0 +1,1 @@
+rovernav_add_unit_test(fsw_planning_flow SOURCES test_potential_flow.cpp LIBS fsw_planning)
