@@ -41,6 +41,7 @@ bool Planner::configure(const PlannerConfig& config) {
   if (configured_) {
     config_ = config;
   }
+  stats_ = PlannerStats{0, 0, 0, 0, 0};
   reset_guard();
   return configured_;
 }
@@ -65,7 +66,8 @@ void Planner::clear_goal() {
 void Planner::reset_guard() {
   guard_engaged_ = false;
   guard_side_ = 0;
-  guard_hit_distance_m_ = 0.0;
+  guard_best_hit_m_ = INFINITY;
+  guard_release_distance_m_ = 0.0;
 }
 
 void Planner::build_terms(double alpha_rad) const {
@@ -85,8 +87,11 @@ bool Planner::step_clear(double x_m, double y_m, double heading_rad) const {
   RN_ASSERT(configured_);
   const double x1_m = x_m + config_.step_m * std::cos(heading_rad);
   const double y1_m = y_m + config_.step_m * std::sin(heading_rad);
+  // The guard works on the obstacles as the flow sees them (grown by the flow margin): inside
+  // that margin the flow of a grown obstacle means nothing, so the rover must never get there.
   for (std::size_t i = 0; i < obstacles_.size(); ++i) {
-    if (step_blocked(obstacles_.at(i), config_.clearance_m, x_m, y_m, x1_m, y1_m)) {
+    if (step_blocked(inflated(obstacles_.at(i), config_.flow_margin_m), config_.clearance_m, x_m,
+                     y_m, x1_m, y1_m)) {
       return false;
     }
   }
@@ -116,7 +121,8 @@ PlanResult Planner::plan(const geometry::Pose2& pose) {
   for (std::size_t i = 0; i < obstacles_.size(); ++i) {
     r.goal_in_obstacle =
         r.goal_in_obstacle ||
-        contains(inflated(obstacles_.at(i), config_.clearance_m), goal_x_m_, goal_y_m_);
+        contains(inflated(obstacles_.at(i), config_.flow_margin_m + config_.clearance_m), goal_x_m_,
+                 goal_y_m_);
   }
   if (r.goal_distance_m <= config_.goal_radius_m) {
     r.status = PlanStatus::kGoalReached;
@@ -130,8 +136,17 @@ PlanResult Planner::plan(const geometry::Pose2& pose) {
   const Complex z(pose.x_m, pose.y_m);
   Complex dwdz = flow_dwdz(terms_.data(), obstacles_.size(), z, 1.0, alpha_rad);
   r.speed_ratio = std::abs(dwdz);
-  if (r.speed_ratio < config_.stagnation_ratio) {
-    // A stagnation point has no direction: take the flow just left of the goal direction.
+  // A stagnation point is where the flow has no direction (|V| ~ 0); for a rover that moves in
+  // steps it is also any point whose streamline reverses within one step (the step would jump
+  // over the stagnation point and the next one come back). Either way, take the flow a little to
+  // the left of the goal direction, which leads off the dividing streamline.
+  bool stagnant = r.speed_ratio < config_.stagnation_ratio;
+  if (!stagnant) {
+    const Complex ahead = z + config_.step_m * std::conj(dwdz) / r.speed_ratio;
+    const Complex dwdz_ahead = flow_dwdz(terms_.data(), obstacles_.size(), ahead, 1.0, alpha_rad);
+    stagnant = (std::conj(dwdz) * dwdz_ahead).real() < 0.0;
+  }
+  if (stagnant) {
     r.nudged = true;
     ++stats_.nudges;
     const Complex left = std::polar(config_.nudge_m, alpha_rad + 0.5 * geometry::kPi);
@@ -145,57 +160,88 @@ PlanResult Planner::plan(const geometry::Pose2& pose) {
   r.heading_rad = r.streamline_rad;
   r.status = PlanStatus::kSteer;
 
-  if (guard_engaged_ && r.goal_distance_m < guard_hit_distance_m_ - config_.release_m) {
-    reset_guard();
-  }
-  if (cone_clear(pose.x_m, pose.y_m, r.streamline_rad)) {
-    return r;
-  }
-
-  // The guard: the nearest safe heading to each side of the streamline.
-  std::size_t left_k = 0;
-  std::size_t right_k = 0;
-  for (std::size_t k = 1; k <= config_.guard_steps && (left_k == 0 || right_k == 0); ++k) {
-    const double turn_rad = static_cast<double>(k) * config_.guard_step_rad;
-    if (left_k == 0 && cone_clear(pose.x_m, pose.y_m, r.streamline_rad + turn_rad)) {
-      left_k = k;
-    }
-    if (right_k == 0 && cone_clear(pose.x_m, pose.y_m, r.streamline_rad - turn_rad)) {
-      right_k = k;
-    }
-  }
-  if (left_k == 0 && right_k == 0) {
-    // Boxed in (only when the map changed under the rover): turn in place and look again.
-    ++stats_.no_safe_heading;
-    events::raise(kEventNoSafeHeading, platform::Severity::kWarning,
-                  static_cast<std::int32_t>(std::lround(pose.x_m * 1000.0)),
-                  static_cast<std::int32_t>(std::lround(pose.y_m * 1000.0)));
-    const int side = (guard_side_ != 0) ? guard_side_ : 1;
-    r.status = PlanStatus::kNoSafeHeading;
-    r.heading_rad = geometry::wrap_angle_rad(pose.theta_rad + side * 0.5 * geometry::kPi);
-    r.guarded = true;
-    ++stats_.guarded;
-    return r;
+  if (guard_engaged_ && r.goal_distance_m < guard_release_distance_m_) {
+    guard_engaged_ = false;
   }
   if (!guard_engaged_) {
-    // The nearer safe side is the side the flow's tangential part already points to; a tie
-    // (head-on, the front stagnation streamline) goes left, deterministically.
-    guard_side_ = (left_k != 0 && (right_k == 0 || left_k <= right_k)) ? 1 : -1;
+    // Two signs that the superposition has failed here: the streamline's step enters an
+    // obstacle, or the streamline leads away from the goal (for a lone cylinder the flow's
+    // component along the free stream is U (1 - r^2 cos 2theta / d^2) >= 0 everywhere outside
+    // it; superposed neighbours in tandem double-count their blockage and reverse it between).
+    const bool blocked = !cone_clear(pose.x_m, pose.y_m, r.streamline_rad);
+    const bool backward = std::cos(r.streamline_rad - alpha_rad) < 0.0;
+    if (!blocked && !backward) {
+      return r;  // the paper's planner: steer along the streamline
+    }
+    if (blocked) {
+      // The side nearer to the streamline, the side its tangential part points to; a tie (the
+      // head-on approach to a front stagnation point) goes left, deterministically.
+      std::size_t left_k = 0;
+      std::size_t right_k = 0;
+      search_sides(pose, r.streamline_rad, &left_k, &right_k);
+      guard_side_ = (left_k != 0 && (right_k == 0 || left_k <= right_k)) ? 1 : -1;
+    } else {
+      // The side the streamline turns to from the goal direction.
+      guard_side_ = (std::sin(r.streamline_rad - alpha_rad) >= 0.0) ? 1 : -1;
+    }
     guard_engaged_ = true;
-    guard_hit_distance_m_ = r.goal_distance_m;
+    guard_best_hit_m_ =
+        (r.goal_distance_m < guard_best_hit_m_) ? r.goal_distance_m : guard_best_hit_m_;
+    guard_release_distance_m_ = guard_best_hit_m_ - config_.release_m;
     ++stats_.guard_engagements;
   }
-  std::size_t k = (guard_side_ > 0) ? left_k : right_k;
-  int side = guard_side_;
-  if (k == 0) {
-    side = -side;
-    k = (side > 0) ? left_k : right_k;
-  }
-  r.heading_rad = geometry::wrap_angle_rad(r.streamline_rad +
-                                           side * static_cast<double>(k) * config_.guard_step_rad);
+
+  // Guarded: head for the goal if that is safe, else turn from the goal direction toward the
+  // guard side to the first safe heading (sliding along the obstacle, as a Bug algorithm does),
+  // until the goal is release_m nearer than at the best hit point so far. The flow near such a
+  // spot can lead straight back into it; the goal distance cannot.
   r.guarded = true;
   ++stats_.guarded;
+  std::size_t k = 0;
+  int side = guard_side_;
+  if (!first_clear(pose, alpha_rad, side, &k)) {
+    side = -side;
+    if (!first_clear(pose, alpha_rad, side, &k)) {
+      // Boxed in (only when the map changed under the rover): turn in place and look again.
+      ++stats_.no_safe_heading;
+      events::raise(kEventNoSafeHeading, platform::Severity::kWarning,
+                    static_cast<std::int32_t>(std::lround(pose.x_m * 1000.0)),
+                    static_cast<std::int32_t>(std::lround(pose.y_m * 1000.0)));
+      r.status = PlanStatus::kNoSafeHeading;
+      r.heading_rad = geometry::wrap_angle_rad(pose.theta_rad + guard_side_ * 0.5 * geometry::kPi);
+      return r;
+    }
+  }
+  r.heading_rad =
+      geometry::wrap_angle_rad(alpha_rad + side * static_cast<double>(k) * config_.guard_step_rad);
   return r;
+}
+
+void Planner::search_sides(const geometry::Pose2& pose, double heading_rad, std::size_t* left_k,
+                           std::size_t* right_k) const {
+  *left_k = 0;
+  *right_k = 0;
+  for (std::size_t k = 1; k <= config_.guard_steps && (*left_k == 0 || *right_k == 0); ++k) {
+    const double turn_rad = static_cast<double>(k) * config_.guard_step_rad;
+    if (*left_k == 0 && cone_clear(pose.x_m, pose.y_m, heading_rad + turn_rad)) {
+      *left_k = k;
+    }
+    if (*right_k == 0 && cone_clear(pose.x_m, pose.y_m, heading_rad - turn_rad)) {
+      *right_k = k;
+    }
+  }
+}
+
+bool Planner::first_clear(const geometry::Pose2& pose, double from_rad, int side,
+                          std::size_t* k) const {
+  for (std::size_t i = 0; i <= config_.guard_steps; ++i) {
+    const double heading_rad = from_rad + side * static_cast<double>(i) * config_.guard_step_rad;
+    if (cone_clear(pose.x_m, pose.y_m, heading_rad)) {
+      *k = i;
+      return true;
+    }
+  }
+  return false;
 }
 
 }  // namespace rovernav::planning

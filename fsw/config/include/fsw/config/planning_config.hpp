@@ -16,11 +16,13 @@ static_assert(kMaxPlanningObstacles >= 32, "the planner must hold at least 32 ob
 constexpr double kGoalRadiusM = 0.20;  //!< the goal counts as reached this close (one step)
 //! The flow sees every obstacle grown by this much, so streamlines pass just outside the guard.
 constexpr double kFlowMarginM = 0.05;
-//! A forward step must keep the rover centre this far outside every obstacle (the guard).
+//! A forward step must keep the rover centre this far outside every obstacle as the flow sees it
+//! (grown by kFlowMarginM): the guard's distance from a true obstacle is the sum.
 constexpr double kStepClearanceM = 0.02;
-//! |velocity| / U below this is a stagnation point: the planner nudges to the left of the goal.
+//! |velocity| / U below this is a stagnation point (so is a streamline that reverses within one
+//! step): the planner nudges to the left of the goal direction.
 constexpr double kStagnationRatio = 1e-3;
-constexpr double kStagnationNudgeM = 0.05;  //!< sideways offset of the nudged flow evaluation
+constexpr double kStagnationNudgeM = 0.20;  //!< sideways offset of the nudged flow evaluation
 //! The guard searches headings away from a blocked streamline in steps of this (5 degrees).
 constexpr double kGuardSearchStepRad = 0.08726646259971647;
 constexpr std::size_t kGuardSearchSteps = 36;  //!< up to 180 degrees each way

@@ -29,7 +29,7 @@ namespace rovernav::planning {
 struct PlannerConfig {
   double goal_radius_m;          //!< goal reached within this distance
   double flow_margin_m;          //!< the flow sees obstacles grown by this
-  double clearance_m;            //!< forward steps keep the centre this far outside obstacles
+  double clearance_m;            //!< forward steps keep the centre this far outside them too
   double step_m;                 //!< length of the forward step the guard checks
   double heading_tolerance_rad;  //!< the step choice drives when the error is within this
   double stagnation_ratio;       //!< |V| / U below this is a stagnation point
@@ -60,7 +60,7 @@ struct PlanResult {
   bool forward_clear;      //!< a forward step from the current pose is safe
   bool nudged;             //!< the rover was at a stagnation point
   bool guarded;            //!< the guard turned the heading away from the streamline
-  bool goal_in_obstacle;   //!< the goal lies inside an obstacle grown by the clearance
+  bool goal_in_obstacle;   //!< the goal lies inside an obstacle grown by margin + clearance
 };
 
 //! Counters for telemetry.
@@ -76,7 +76,7 @@ class Planner {
  public:
   Planner() = default;
 
-  //! Validates and stores; false (and unconfigured) on a bad value.
+  //! Validates and stores, zeroes the counters; false (and unconfigured) on a bad value.
   bool configure(const PlannerConfig& config);
   //! Sets the goal (world frame); false (event) when not finite.
   bool set_goal(double x_m, double y_m);
@@ -103,6 +103,9 @@ class Planner {
  private:
   void build_terms(double alpha_rad) const;
   bool cone_clear(double x_m, double y_m, double heading_rad) const;
+  void search_sides(const geometry::Pose2& pose, double heading_rad, std::size_t* left_k,
+                    std::size_t* right_k) const;
+  bool first_clear(const geometry::Pose2& pose, double from_rad, int side, std::size_t* k) const;
   void reset_guard();
 
   PlannerConfig config_{};
@@ -113,8 +116,9 @@ class Planner {
   ObstacleMap obstacles_;
   mutable std::array<ObstacleTerm, config::kMaxPlanningObstacles> terms_{};
   bool guard_engaged_ = false;
-  int guard_side_ = 0;  // +1 left (counter-clockwise), -1 right
-  double guard_hit_distance_m_ = 0.0;
+  int guard_side_ = 0;                     // +1 left (counter-clockwise), -1 right
+  double guard_best_hit_m_ = 0.0;          // nearest goal distance at which the guard engaged
+  double guard_release_distance_m_ = 0.0;  // the flow takes over again nearer than this
   PlannerStats stats_{0, 0, 0, 0, 0};
 };
 
