@@ -1,5 +1,7 @@
 #pragma once
 // Defaults of reactive avoidance (the paper's lost section 5.1, designed in DESIGN.md).
+#include <cstdint>
+
 #include "fsw/config/config.hpp"
 
 namespace rovernav::config {
@@ -7,5 +9,7 @@ namespace rovernav::config {
 constexpr double kReactiveObstacleHeightM = 0.08;  //!< higher above the ground fit: obstacle
 constexpr double kReactiveSideWidthM = 0.50;  //!< width of each side window beside the corridor
 constexpr double kReactiveTieM = 0.05;        //!< side clearances closer than this count as equal
+//! Fewer obstacle points than this in the corridor are noise: the corridor counts as free.
+constexpr std::uint32_t kReactiveMinBlockingPoints = 2;
 
 }  // namespace rovernav::config

@@ -1,0 +1,1 @@
+rovernav_add_unit_test(fsw_reactive SOURCES test_reactive.cpp LIBS fsw_reactive)

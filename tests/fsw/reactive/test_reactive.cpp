@@ -1,0 +1,128 @@
+// Reactive avoidance: a corridor one rover width wide up to the danger distance.
+#include "../support/synthetic_range_map.hpp"
+#include "fsw/reactive/reactive.hpp"
+
+// CppUTest last: its leak detector redefines new, which the standard headers must not see.
+#include <CppUTest/TestHarness.h>
+
+using namespace rovernav;
+using rovernav::test::add_ground;
+using rovernav::test::add_rock;
+using rovernav::test::Plane;
+using rovernav::test::SyntheticRangeMap;
+
+namespace {
+
+// Tilted ground: 3 cm per metre uphill ahead, so that 3 m out the ground is 9 cm above the
+// rover's own ground plane z = 0 (above the 8 cm threshold: only a ground fit keeps it ground).
+const Plane kGround{0.01, 0.03, -0.01};
+
+SyntheticRangeMap ground_only() {
+  SyntheticRangeMap map;
+  add_ground(&map, kGround, 0.4, 3.0, -1.5, 1.5, 0.05);
+  return map;
+}
+
+}  // namespace
+
+TEST_GROUP(Reactive) {
+  reactive::ReactiveAvoider avoider;
+  void setup() override {
+    CHECK(avoider.configure(reactive::default_reactive_config()));
+  }
+};
+
+TEST(Reactive, FreeCorridorDrivesForward) {
+  // GIVEN tilted ground, a rock beside the corridor and one beyond the danger distance
+  SyntheticRangeMap map = ground_only();
+  add_rock(&map, kGround, 0.6, 0.8, 0.40, 0.60, 0.15);   // left of the 0.25 m half width
+  add_rock(&map, kGround, 1.3, 1.5, -0.10, 0.10, 0.15);  // straight ahead, but past 1.0 m
+  // WHEN it decides  THEN it drives forward; the tilted ground made no obstacle points
+  const reactive::ReactiveDecision d = avoider.decide(map);
+  CHECK(d.step == motion::StepKind::kForward);
+  LONGS_EQUAL(0, d.corridor_points);
+  CHECK(d.left_points > 0U);  // the side rock was seen
+  CHECK(d.ground.fitted);
+  DOUBLES_EQUAL(kGround.sx, d.ground.dzdx, 1e-3);
+  DOUBLES_EQUAL(kGround.sy, d.ground.dzdy, 1e-3);
+}
+
+TEST(Reactive, BlockedOnTheLeftTurnsRight) {
+  SyntheticRangeMap map = ground_only();
+  add_rock(&map, kGround, 0.6, 0.8, 0.05, 0.25, 0.15);
+  const reactive::ReactiveDecision d = avoider.decide(map);
+  CHECK(d.step == motion::StepKind::kTurnRight);
+  CHECK(d.corridor_points > 0U);
+  DOUBLES_EQUAL(0.6, d.nearest_m, 1e-6);
+}
+
+TEST(Reactive, BlockedOnTheRightTurnsLeft) {
+  SyntheticRangeMap map = ground_only();
+  add_rock(&map, kGround, 0.6, 0.8, -0.25, -0.05, 0.15);
+  CHECK(avoider.decide(map).step == motion::StepKind::kTurnLeft);
+}
+
+TEST(Reactive, BlockedInTheCentreTurnsTowardTheFreerSide) {
+  // GIVEN a rock dead ahead, symmetric  THEN the full tie turns left (deterministic)
+  SyntheticRangeMap centre = ground_only();
+  add_rock(&centre, kGround, 0.6, 0.8, -0.14, 0.14, 0.15);  // columns at +-0.02 .. +-0.14
+  const reactive::ReactiveDecision tie = avoider.decide(centre);
+  CHECK(tie.step == motion::StepKind::kTurnLeft);
+  LONGS_EQUAL(tie.left_points, tie.right_points);
+  // GIVEN the same rock and more rocks in the right window  THEN it turns left
+  SyntheticRangeMap right = centre;
+  add_rock(&right, kGround, 0.7, 0.9, -0.60, -0.40, 0.15);
+  CHECK(avoider.decide(right).step == motion::StepKind::kTurnLeft);
+  // GIVEN the same rock and a nearer rock in the left window  THEN it turns right
+  SyntheticRangeMap left = centre;
+  add_rock(&left, kGround, 0.45, 0.55, 0.40, 0.60, 0.15);
+  const reactive::ReactiveDecision d = avoider.decide(left);
+  CHECK(d.step == motion::StepKind::kTurnRight);
+  DOUBLES_EQUAL(0.45, d.left_clear_m, 1e-6);
+}
+
+TEST(Reactive, LowBumpsAndNoiseDoNotBlock) {
+  // GIVEN a 5 cm bump in the corridor (under the 8 cm threshold) and one stray high point
+  SyntheticRangeMap map = ground_only();
+  add_rock(&map, kGround, 0.6, 0.8, -0.1, 0.1, 0.05);
+  map.points.emplace_back(0.7f, 0.0f, static_cast<float>(kGround.at(0.7, 0.0) + 0.3));
+  // THEN the corridor counts as free
+  const reactive::ReactiveDecision d = avoider.decide(map);
+  CHECK(d.step == motion::StepKind::kForward);
+  LONGS_EQUAL(1, d.corridor_points);
+}
+
+TEST(Reactive, TheGroundFitKeepsASlopeFromBlocking) {
+  // GIVEN a 10 cm per metre uphill slope and no rocks: at 0.85..1.0 m the ground is 8.5..10 cm
+  // above the rover's own ground plane z = 0
+  const Plane steep{0.0, 0.10, 0.0};
+  SyntheticRangeMap map;
+  add_ground(&map, steep, 0.4, 3.0, -1.5, 1.5, 0.05);
+  // WHEN the ground is fitted  THEN the corridor is free
+  CHECK(avoider.decide(map).step == motion::StepKind::kForward);
+  // WHEN no fit is possible (no points in the fit range: the plane stays z = 0)  THEN the same
+  // slope blocks the corridor, which is what the fit prevents
+  reactive::ReactiveConfig no_fit = reactive::default_reactive_config();
+  no_fit.ground.max_range_m = 0.1;
+  reactive::ReactiveAvoider unfitted;
+  CHECK(unfitted.configure(no_fit));
+  const reactive::ReactiveDecision d = unfitted.decide(map);
+  CHECK_FALSE(d.ground.fitted);
+  CHECK(d.step != motion::StepKind::kForward);
+  // AND a 9 cm rock on the slope is found by its height above the slope
+  add_rock(&map, steep, 0.9, 0.95, -0.05, 0.05, 0.09);
+  CHECK(avoider.decide(map).step != motion::StepKind::kForward);
+}
+
+TEST(Reactive, RejectsBadConfigurations) {
+  reactive::ReactiveAvoider other;
+  reactive::ReactiveConfig c = reactive::default_reactive_config();
+  c.danger_distance_m = 0.0;
+  CHECK_FALSE(other.configure(c));
+  c = reactive::default_reactive_config();
+  c.ground.iterations = 0;
+  CHECK_FALSE(other.configure(c));
+  c = reactive::default_reactive_config();
+  c.min_blocking_points = 0;
+  CHECK_FALSE(other.configure(c));
+}
