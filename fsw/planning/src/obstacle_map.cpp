@@ -102,7 +102,7 @@ MapStatus ObstacleMap::add_commanded(const Obstacle& obstacle, const geometry::P
                   static_cast<std::int32_t>(ObstacleSource::kCommanded));
     return MapStatus::kInvalid;
   }
-  if (size_ == capacity() && !evict_farthest_mapped(rover, INFINITY)) {
+  if (size_ == capacity() && !evict_farthest_mapped(rover, -1.0)) {
     events::raise(kEventObstacleListFull, platform::Severity::kWarning,
                   static_cast<std::int32_t>(ObstacleSource::kCommanded),
                   static_cast<std::int32_t>(size_));

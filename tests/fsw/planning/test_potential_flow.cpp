@@ -1,11 +1,12 @@
 // The closed-form flow of eqs. (18)-(24): a lone obstacle's boundary is a streamline, and far from
 // it the flow is the free stream.
-#include <CppUTest/TestHarness.h>
-
 #include <cmath>
 
 #include "fsw/geometry/pose2.hpp"
 #include "fsw/planning/potential_flow.hpp"
+
+// CppUTest last: its leak detector redefines new, which the standard headers must not see.
+#include <CppUTest/TestHarness.h>
 
 using namespace rovernav;
 using namespace rovernav::planning;

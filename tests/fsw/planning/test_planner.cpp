@@ -1,0 +1,221 @@
+// The planner: streamline steering, goal radius, stagnation nudge, and the guard.
+#include <cmath>
+#include <random>
+
+#include "fsw/events/events.hpp"
+#include "fsw/geometry/pose2.hpp"
+#include "fsw/motion/step.hpp"
+#include "fsw/planning/obstacle_geometry.hpp"
+#include "fsw/planning/planner.hpp"
+
+// CppUTest last: its leak detector redefines new, which the standard headers must not see.
+#include <CppUTest/TestHarness.h>
+
+using namespace rovernav;
+using namespace rovernav::planning;
+
+namespace {
+
+constexpr double kDeg = geometry::kPi / 180.0;
+
+geometry::Pose2 ideal_step(const geometry::Pose2& p, motion::StepKind k) {
+  geometry::Pose2 n = p;
+  if (k == motion::StepKind::kTurnLeft) {
+    n.theta_rad = geometry::wrap_angle_rad(p.theta_rad + config::kTurnStepRad);
+  } else if (k == motion::StepKind::kTurnRight) {
+    n.theta_rad = geometry::wrap_angle_rad(p.theta_rad - config::kTurnStepRad);
+  } else if (k == motion::StepKind::kForward) {
+    n.x_m += config::kForwardStepM * std::cos(p.theta_rad);
+    n.y_m += config::kForwardStepM * std::sin(p.theta_rad);
+  }
+  return n;
+}
+
+}  // namespace
+
+TEST_GROUP(Planner) {
+  Planner planner;
+  void setup() override {
+    events::log().clear();
+    CHECK(planner.configure(default_planner_config()));
+  }
+};
+
+TEST(Planner, WithoutAGoalThereIsNothingToPlan) {
+  CHECK(planner.plan({0.0, 0.0, 0.0}).status == PlanStatus::kNoGoal);
+}
+
+TEST(Planner, FreeFieldSteersStraightAtTheGoal) {
+  // GIVEN no obstacles and a goal up and to the right
+  CHECK(planner.set_goal(3.0, 4.0));
+  // WHEN it plans from the origin  THEN the streamline is the goal direction (eq. 23)
+  const PlanResult r = planner.plan({0.0, 0.0, 1.0});
+  CHECK(r.status == PlanStatus::kSteer);
+  DOUBLES_EQUAL(std::atan2(4.0, 3.0), r.streamline_rad, 1e-12);
+  DOUBLES_EQUAL(r.streamline_rad, r.heading_rad, 1e-12);
+  DOUBLES_EQUAL(5.0, r.goal_distance_m, 1e-12);
+  DOUBLES_EQUAL(1.0, r.speed_ratio, 1e-12);
+  CHECK_FALSE(r.guarded);
+  CHECK_FALSE(r.nudged);
+}
+
+TEST(Planner, TheGoalIsReachedWithinItsRadius) {
+  CHECK(planner.set_goal(1.0, 1.0));
+  CHECK(planner.plan({1.0 + 0.19, 1.0, 0.0}).status == PlanStatus::kGoalReached);
+  CHECK(planner.plan({1.0 + 0.21, 1.0, 0.0}).status == PlanStatus::kSteer);
+}
+
+TEST(Planner, TheStreamlineBendsAroundAnObstacle) {
+  // GIVEN a cylinder between the rover and the goal, the rover a little above the axis
+  CHECK(planner.set_goal(6.0, 0.0));
+  CHECK(planner.obstacles().add_commanded(make_cylinder(3.0, 0.0, 0.5), {0, 0, 0}) ==
+        MapStatus::kAdded);
+  const PlanResult r = planner.plan({2.2, 0.3, 0.0});
+  // THEN the flow turns up and around it (v > 0), unguarded: the paper's planner
+  CHECK(r.streamline_rad > 10.0 * kDeg);
+  CHECK_FALSE(r.guarded);
+  // AND it is the direction of the flow with the free stream toward the goal (eq. 23-24)
+  const Velocity v = planner.velocity_at(2.2, 0.3, std::atan2(-0.3, 6.0 - 2.2));
+  DOUBLES_EQUAL(std::atan2(v.v, v.u), r.streamline_rad, 1e-12);
+}
+
+TEST(Planner, AStagnationPointIsNudgedToTheLeft) {
+  // GIVEN no margins, a cylinder and the rover exactly at its front stagnation point
+  PlannerConfig c = default_planner_config();
+  c.flow_margin_m = 0.0;
+  c.clearance_m = 0.0;
+  CHECK(planner.configure(c));
+  CHECK(planner.set_goal(5.0, 0.0));
+  CHECK(planner.obstacles().add_commanded(make_cylinder(0.0, 0.0, 0.5), {-2, 0, 0}) ==
+        MapStatus::kAdded);
+  const PlanResult r = planner.plan({-0.5 - 1e-6, 0.0, 0.0});
+  // THEN the flow there has (almost) no speed, and the nudged streamline leads left (+y)
+  CHECK(r.speed_ratio < 1e-3);
+  CHECK(r.nudged);
+  CHECK(r.streamline_rad > 0.0 && r.streamline_rad < geometry::kPi);
+  // AND the same input gives the same answer (deterministic)
+  const PlanResult again = planner.plan({-0.5 - 1e-6, 0.0, 0.0});
+  DOUBLES_EQUAL(r.heading_rad, again.heading_rad, 0.0);
+}
+
+TEST(Planner, HeadOnTheGuardSlidesLeftAndTheStepIsSafe) {
+  // GIVEN the rover on the axis just in front of a cylinder, facing it
+  CHECK(planner.set_goal(5.0, 0.0));
+  const Obstacle c = make_cylinder(0.0, 0.0, 0.5);
+  CHECK(planner.obstacles().add_commanded(c, {-2, 0, 0}) == MapStatus::kAdded);
+  const geometry::Pose2 pose{-0.62, 0.0, 0.0};
+  const PlanResult r = planner.plan(pose);
+  // THEN a step along the streamline would enter the grown obstacle: the guard takes over, to
+  // the left on a tie, and a forward step along its heading is safe
+  CHECK(r.guarded);
+  CHECK(r.heading_rad > 30.0 * kDeg);
+  CHECK(planner.step_clear(pose.x_m, pose.y_m, r.heading_rad));
+  CHECK_FALSE(r.forward_clear);  // facing the cylinder, a forward step is refused
+  CHECK(motion::choose_step(pose.theta_rad, r.heading_rad, r.forward_clear) ==
+        motion::StepKind::kTurnLeft);
+  LONGS_EQUAL(1, planner.stats().guard_engagements);
+}
+
+TEST(Planner, FlowLeadingAwayFromTheGoalEngagesTheGuard) {
+  // GIVEN two cylinders in tandem 0.5 m apart, the rover in the gap between them: superposition
+  // double-counts their blockage there and the flow points back, away from the goal
+  CHECK(planner.set_goal(6.0, 0.0));
+  CHECK(planner.obstacles().add_commanded(make_cylinder(0.0, 0.0, 0.8), {-2, 0, 0}) ==
+        MapStatus::kAdded);
+  CHECK(planner.obstacles().add_commanded(make_cylinder(2.1, 0.0, 0.8), {-2, 0, 0}) ==
+        MapStatus::kAdded);
+  const Velocity raw = planner.velocity_at(1.05, 0.05, 0.0);
+  CHECK(raw.u < 0.0);  // the approximation's failure the guard looks for
+  const PlanResult r = planner.plan({1.05, 0.05, 0.0});
+  // THEN the planner does not follow it
+  CHECK(r.guarded);
+  CHECK(std::cos(r.heading_rad) > std::cos(r.streamline_rad));
+}
+
+TEST(Planner, TheGuardHoldsItsSideUntilTheGoalIsClearlyNearer) {
+  // GIVEN the head-on case: the guard engages on the left at 5.62 m from the goal
+  CHECK(planner.set_goal(5.0, 0.0));
+  CHECK(planner.obstacles().add_commanded(make_cylinder(0.0, 0.0, 0.5), {-2, 0, 0}) ==
+        MapStatus::kAdded);
+  CHECK(planner.plan({-0.62, 0.0, 0.0}).guarded);
+  // WHEN the rover is beside the cylinder, not yet nearer to the goal than 5.62 - 0.30 m
+  const PlanResult beside = planner.plan({-0.45, 0.7, 0.0});
+  // THEN it is still guarded; once 0.3 m nearer it follows the flow again
+  CHECK(beside.guarded);
+  const PlanResult past = planner.plan({0.6, 0.7, 0.0});
+  CHECK_FALSE(past.guarded);
+  LONGS_EQUAL(1, planner.stats().guard_engagements);
+}
+
+TEST(Planner, NoForwardStepEverEntersAnObstacle) {
+  // GIVEN a crowded field and 2000 random poses around it (seeded)
+  CHECK(planner.set_goal(4.0, 0.0));
+  const Obstacle obstacles[] = {
+      make_cylinder(1.0, 0.3, 0.4), make_ellipse(2.2, -0.4, 0.7, 0.3, 0.5),
+      make_ellipse(2.6, 1.1, 0.5, 0.2, -1.0), make_cylinder(0.2, -1.0, 0.3)};
+  for (const Obstacle& o : obstacles) {
+    CHECK(planner.obstacles().add_commanded(o, {-1, 0, 0}) == MapStatus::kAdded);
+  }
+  std::mt19937 rng(7);
+  std::uniform_real_distribution<double> x(-1.0, 4.0), y(-2.0, 2.0),
+      th(-geometry::kPi, geometry::kPi), off(-4.9 * kDeg, 4.9 * kDeg);
+  int forwards = 0;
+  for (int i = 0; i < 2000; ++i) {
+    const geometry::Pose2 pose{x(rng), y(rng), th(rng)};
+    bool outside = true;
+    for (const Obstacle& o : obstacles) {
+      outside = outside && !contains(inflated(o, config::kFlowMarginM + config::kStepClearanceM),
+                                     pose.x_m, pose.y_m);
+    }
+    if (!outside) {
+      continue;
+    }
+    // The rover turned until it faced the planner's heading to within the tolerance
+    const PlanResult first = planner.plan(pose);
+    const geometry::Pose2 aligned{pose.x_m, pose.y_m, first.heading_rad + off(rng)};
+    const PlanResult r = planner.plan(aligned);
+    const motion::StepKind k =
+        motion::choose_step(aligned.theta_rad, r.heading_rad, r.forward_clear);
+    if (k != motion::StepKind::kForward) {
+      continue;
+    }
+    ++forwards;
+    // WHEN the step choice drives forward  THEN the step stays out of every true obstacle
+    const geometry::Pose2 next = ideal_step(aligned, k);
+    for (const Obstacle& o : obstacles) {
+      CHECK(segment_min_radius_sq(o, aligned.x_m, aligned.y_m, next.x_m, next.y_m) >= 1.0);
+    }
+  }
+  CHECK(forwards > 1000);  // the property was exercised
+}
+
+TEST(Planner, RejectsBadConfigurationsAndGoals) {
+  Planner other;
+  PlannerConfig c = default_planner_config();
+  c.goal_radius_m = 0.0;
+  CHECK_FALSE(other.configure(c));
+  c = default_planner_config();
+  c.guard_steps = config::kGuardSearchSteps + 1;
+  CHECK_FALSE(other.configure(c));
+  c = default_planner_config();
+  c.clearance_m = -0.1;
+  CHECK_FALSE(other.configure(c));
+  CHECK_FALSE(planner.set_goal(NAN, 0.0));
+  LONGS_EQUAL(1, static_cast<long>(events::log().count_of(kEventGoalRejected)));
+  CHECK_FALSE(planner.has_goal());
+}
+
+TEST_GROUP(StepGeometry){};
+
+TEST(StepGeometry, SegmentsThatCrossGrazeOrMissAnEllipse) {
+  const Obstacle e = make_ellipse(0.0, 0.0, 1.0, 0.5, 0.0);
+  CHECK(segment_min_radius_sq(e, -2.0, 0.0, 2.0, 0.0) < 1.0);                // straight through
+  CHECK(segment_min_radius_sq(e, -2.0, 0.6, 2.0, 0.6) > 1.0);                // passes above
+  CHECK(segment_min_radius_sq(e, -2.0, 0.0, -1.1, 0.0) > 1.0);               // stops short
+  DOUBLES_EQUAL(1.0, segment_min_radius_sq(e, -2.0, 0.5, 2.0, 0.5), 1e-12);  // tangent
+  // GIVEN a start inside the clearance band  THEN only moves outward are allowed
+  const Obstacle c = make_cylinder(0.0, 0.0, 1.0);
+  CHECK(step_blocked(c, 0.1, 1.05, 0.0, 1.0, 0.1));        // deeper into the band
+  CHECK_FALSE(step_blocked(c, 0.1, 1.05, 0.0, 1.2, 0.0));  // out of it
+  CHECK(step_blocked(c, 0.1, 1.5, 0.0, 1.08, 0.0));        // from outside into the band
+}
