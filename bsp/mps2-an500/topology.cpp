@@ -1,6 +1,9 @@
 #include "topology.hpp"
 
 #include "fsw/config/config.hpp"
+#include "fsw/planning/obstacle_extractor.hpp"
+#include "fsw/planning/range_map_adaptor.hpp"
+#include "fsw/reactive/reactive.hpp"
 #include "hal/null/null_devices.hpp"
 #include "platform/time.hpp"
 
@@ -16,13 +19,31 @@ heartbeat::Heartbeat heartbeat;
 estimation::Estimator estimator;
 camera::Cahvor left_camera;
 camera::Cahvor right_camera;
+planning::Planner planner;
+planning::ObstacleExtractor obstacle_extractor;
+reactive::ReactiveAvoider reactive_avoider;
+motion::StepExecutor step_executor;
 
 namespace {
 // Rate divisors count board ticks (config::kTickPeriodNs); budgets are in ns, which under
 // `-icount shift=0` are instructions.
 const sched::TaskEntry kSchedule[] = {
     {"heartbeat", &heartbeat, 10, 20'000},
+    {"motion", &step_executor, 1, 20'000},
 };
+
+// Until the navigation component wires the range map, the boot self-check runs planning,
+// range-map obstacles and reactive avoidance once on an empty map.
+bool planning_self_check() {
+  const geometry::Pose2 origin{0.0, 0.0, 0.0};
+  const planning::EmptyRangeMap none;
+  obstacle_extractor.extract(none, origin, &planner.obstacles());
+  const bool ok = planner.set_goal(1.0, 0.0) &&
+                  planner.plan(origin).status == planning::PlanStatus::kSteer &&
+                  reactive_avoider.decide(none).step == motion::StepKind::kForward;
+  planner.clear_goal();
+  return ok;
+}
 }  // namespace
 
 bool configure() {
@@ -30,6 +51,11 @@ bool configure() {
   ok = ok && estimation::self_check(estimator);  // leaves it configured with the defaults
   camera::nominal_stereo_pair(&left_camera, &right_camera);
   ok = ok && camera::self_check(left_camera, right_camera);
+  ok = ok && planner.configure(planning::default_planner_config()) &&
+       obstacle_extractor.configure(planning::default_extractor_config()) &&
+       reactive_avoider.configure(reactive::default_reactive_config()) &&
+       step_executor.configure(motion::default_motion_config(&motor_drive, &wheel_encoders)) &&
+       planning_self_check();
   ok = ok &&
        scheduler.configure(sched::Config{kSchedule, sizeof(kSchedule) / sizeof(kSchedule[0]),
                                          config::kTickPeriodNs, platform::monotonic_ns, nullptr});

@@ -3,6 +3,8 @@
 #include "fsw/camera/cahvor.hpp"
 #include "fsw/estimation/estimator.hpp"
 #include "fsw/heartbeat/heartbeat.hpp"
+#include "fsw/motion/step.hpp"
+#include "fsw/planning/planner.hpp"
 #include "fsw/sched/scheduler.hpp"
 
 namespace rovernav::topology {
@@ -12,6 +14,8 @@ extern heartbeat::Heartbeat heartbeat;
 extern estimation::Estimator estimator;
 extern camera::Cahvor left_camera;  //!< the stereo pair's models (nominal until calibrated)
 extern camera::Cahvor right_camera;
+extern planning::Planner planner;
+extern motion::StepExecutor step_executor;
 
 //! Configures every component and the schedule; false when any configuration is rejected.
 bool configure();
