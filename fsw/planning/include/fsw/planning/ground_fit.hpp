@@ -47,6 +47,7 @@ template <class RangeMap>
 GroundPlane fit_ground_plane(const RangeMap& map, const GroundFitConfig& config) {
   GroundPlane plane{0.0, 0.0, 0.0, 0U, false};  // the rover-frame ground until a fit succeeds
   const std::size_t n = (map.size() < config.max_points) ? map.size() : config.max_points;
+  const double range_sq = config.max_range_m * config.max_range_m;
   for (std::size_t iteration = 0; iteration < config.iterations; ++iteration) {
     // Sums about the first point keep the normal equations well conditioned.
     double sx = 0.0, sy = 0.0, sz = 0.0, sxx = 0.0, sxy = 0.0, syy = 0.0, sxz = 0.0, syz = 0.0;
@@ -57,7 +58,7 @@ GroundPlane fit_ground_plane(const RangeMap& map, const GroundFitConfig& config)
       const double y = static_cast<double>(p.y());
       const double z = static_cast<double>(p.z());
       if (!std::isfinite(x) || !std::isfinite(y) || !std::isfinite(z) ||
-          std::hypot(x, y) > config.max_range_m) {
+          !(x * x + y * y <= range_sq)) {
         continue;
       }
       if (iteration > 0U && height_above_m(plane, p) > config.inlier_band_m) {
