@@ -1,7 +1,10 @@
 // The closed-loop campaign of issue 6: 1,000 seeded random fields in the 9.1 x 4.5 m pit (3 to 12
 // obstacles, every gap >= 0.5 m, goals reachable), the planner and step choice with an ideal
 // motion model. Requirement: >= 99 % reach the goal, none ever enters an obstacle.
+// ROVERNAV_CAMPAIGN_FIRST_SEED and ROVERNAV_CAMPAIGN_FIELDS run another seed range (default 0 and
+// 1000), e.g. from build/host-release for a larger campaign.
 #include <cstdio>
+#include <cstdlib>
 
 #include "tools/plan/closed_loop.hpp"
 #include "tools/plan/random_field.hpp"
@@ -14,8 +17,16 @@ using namespace rovernav::tools::plan;
 
 TEST_GROUP(ClosedLoopCampaign){};
 
+namespace {
+int env_int(const char* name, int fallback) {
+  const char* text = std::getenv(name);
+  return (text != nullptr && std::atoi(text) > 0) ? std::atoi(text) : fallback;
+}
+}  // namespace
+
 TEST(ClosedLoopCampaign, ThousandSeededPitFields) {
-  constexpr int kFields = 1000;
+  const int first_seed = env_int("ROVERNAV_CAMPAIGN_FIRST_SEED", 0);
+  const int kFields = env_int("ROVERNAV_CAMPAIGN_FIELDS", 1000);
   int reached = 0;
   int entered = 0;
   int left_pit = 0;
@@ -24,7 +35,7 @@ TEST(ClosedLoopCampaign, ThousandSeededPitFields) {
   unsigned long plans = 0;
   unsigned long guarded = 0;
   unsigned long nudged = 0;
-  for (int seed = 0; seed < kFields; ++seed) {
+  for (int seed = first_seed; seed < first_seed + kFields; ++seed) {
     // GIVEN the field of this seed
     const Field f = generate_field(static_cast<std::uint64_t>(seed));
     // WHEN the rover plans and steps until the goal or 1,500 steps
@@ -50,10 +61,11 @@ TEST(ClosedLoopCampaign, ThousandSeededPitFields) {
     }
   }
   std::printf(
-      "\nclosed loop, %d fields: reached %d (%.1f %%), entered an obstacle %d, mean path / "
+      "\nclosed loop, %d fields from seed %d: reached %d (%.1f %%), entered an obstacle %d, mean "
+      "path / "
       "straight line %.4f, mean steps %.1f, crossed the pit wall line %d; guarded plans %.2f %%, "
       "nudged %.2f %%\n",
-      kFields, reached, 100.0 * reached / kFields, entered, ratio_sum / reached,
+      kFields, first_seed, reached, 100.0 * reached / kFields, entered, ratio_sum / reached,
       static_cast<double>(steps) / reached, left_pit, 100.0 * guarded / plans,
       100.0 * nudged / plans);
   // THEN at least 99 % reach the goal and no step ever enters an obstacle
