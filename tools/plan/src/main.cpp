@@ -1,18 +1,16 @@
 // rovernav-plan: the potential-flow planner (paper section 5.2) and the step choice (5.2.3) in
 // closed loop with an ideal motion model, on an obstacle field from a CSV file.
-#include <unistd.h>
-
 #include <cerrno>
 #include <cmath>
 #include <cstdio>
 #include <cstdlib>
 #include <cstring>
-#include <fstream>
 #include <sstream>
 #include <string>
 #include <vector>
 
 #include "fsw/config/planning_config.hpp"
+#include "tools/common/file_io.hpp"
 #include "tools/plan/closed_loop.hpp"
 #include "tools/plan/obstacle_csv.hpp"
 #include "tools/plan/plot.hpp"
@@ -108,27 +106,6 @@ std::string path_csv(const LoopResult& result) {
   return out.str();
 }
 
-// Writes next to the target and renames, so that the target is whole or absent.
-bool write_atomically(const std::string& path, const std::string& text, std::string* error) {
-  const std::string partial = path + ".partial." + std::to_string(getpid());
-  {
-    std::ofstream out(partial);
-    out << text;
-    out.close();
-    if (!out) {
-      *error = "cannot write " + partial + ": " + std::strerror(errno);
-      std::remove(partial.c_str());
-      return false;
-    }
-  }
-  if (std::rename(partial.c_str(), path.c_str()) != 0) {
-    *error = "cannot rename " + partial + " to " + path + ": " + std::strerror(errno);
-    std::remove(partial.c_str());
-    return false;
-  }
-  return true;
-}
-
 }  // namespace
 
 int main(int argc, char** argv) {
@@ -214,7 +191,7 @@ int main(int argc, char** argv) {
   const std::string csv = path_csv(result);
   if (out_path.empty()) {
     std::fputs(csv.c_str(), stdout);
-  } else if (!write_atomically(out_path, csv, &error)) {
+  } else if (!tools::write_file_atomically(out_path, csv, &error)) {
     std::fprintf(stderr, "rovernav-plan: %s\n", error.c_str());
     return kExitFailure;
   }

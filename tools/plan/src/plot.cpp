@@ -14,6 +14,7 @@
 #include <sstream>
 
 #include "fsw/planning/planner.hpp"
+#include "tools/common/file_io.hpp"
 
 namespace rovernav::tools::plan {
 
@@ -247,27 +248,11 @@ bool write_plot(const PlotInput& input, const std::string& png_path, std::string
     remove_dir(dir, files);
     return false;
   }
-  // Copy next to the target, then rename: the target appears whole or not at all.
-  const std::string partial = png_path + ".partial";
-  {
-    std::ifstream in(dir + "/plot.png", std::ios::binary);
-    std::ofstream out(partial, std::ios::binary);
-    out << in.rdbuf();
-    out.close();
-    if (!out) {
-      *error = "cannot write " + partial + ": " + std::strerror(errno);
-      std::remove(partial.c_str());
-      remove_dir(dir, files);
-      return false;
-    }
-  }
+  // The target appears whole or not at all.
+  std::string png;
+  const bool read = tools::read_file(dir + "/plot.png", &png, error);
   remove_dir(dir, files);
-  if (std::rename(partial.c_str(), png_path.c_str()) != 0) {
-    *error = "cannot rename " + partial + " to " + png_path + ": " + std::strerror(errno);
-    std::remove(partial.c_str());
-    return false;
-  }
-  return true;
+  return read && tools::write_file_atomically(png_path, png, error);
 }
 
 }  // namespace rovernav::tools::plan
