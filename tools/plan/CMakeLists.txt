@@ -7,7 +7,3 @@ target_link_libraries(plan_sim PUBLIC fsw_planning fsw_motion hal tools_common)
 
 add_executable(rovernav-plan src/main.cpp)
 target_link_libraries(rovernav-plan PRIVATE plan_sim)
-# Local experiments (never committed).
-if(EXISTS ${CMAKE_CURRENT_SOURCE_DIR}/scratch.cmake)
-  include(${CMAKE_CURRENT_SOURCE_DIR}/scratch.cmake)
-endif()
