@@ -114,6 +114,7 @@ class StepExecutor final : public sched::Task {
   WheelTargets targets(StepKind kind) const;
   //! The last step that ended.
   StepRecord last_step() const;
+  //! Counters since construction.
   MotionStats stats() const;
 
  private:

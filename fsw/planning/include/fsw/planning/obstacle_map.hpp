@@ -69,6 +69,7 @@ class ObstacleMap {
   std::size_t count(ObstacleSource source) const;
   //! Mapped obstacles merged into others since construction.
   std::uint32_t merges() const { return merges_; }
+  //! Obstacles the list can hold.
   static constexpr std::size_t capacity() { return config::kMaxPlanningObstacles; }
 
  private:

@@ -82,12 +82,16 @@ class Planner {
   bool set_goal(double x_m, double y_m);
   //! Forgets the goal.
   void clear_goal();
+  //! True while a goal is set.
   bool has_goal() const { return has_goal_; }
+  //! The goal, world frame.
   double goal_x_m() const { return goal_x_m_; }
+  //! The goal, world frame.
   double goal_y_m() const { return goal_y_m_; }
 
-  //! The obstacle list the flow is built from.
+  //! The obstacle list the flow is built from (commands and range maps add to it).
   ObstacleMap& obstacles() { return obstacles_; }
+  //! The obstacle list the flow is built from.
   const ObstacleMap& obstacles() const { return obstacles_; }
 
   //! One planning iteration from the rover's current estimated pose.
@@ -97,7 +101,9 @@ class Planner {
   //! True when a forward step of step_m from (x, y) along heading_rad is safe.
   bool step_clear(double x_m, double y_m, double heading_rad) const;
 
+  //! Counters since configure().
   const PlannerStats& stats() const { return stats_; }
+  //! The configuration in use.
   const PlannerConfig& config() const { return config_; }
 
  private:
