@@ -3,6 +3,8 @@
 #include "fsw/camera/cahvor.hpp"
 #include "fsw/estimation/estimator.hpp"
 #include "fsw/heartbeat/heartbeat.hpp"
+#include "fsw/motion/step.hpp"
+#include "fsw/planning/planner.hpp"
 #include "fsw/rangemap/camera_rig.hpp"
 #include "fsw/rangemap/generator.hpp"
 #include "fsw/sched/scheduler.hpp"
@@ -19,6 +21,8 @@ extern rangemap::FlightRangeMap range_map;
 extern rangemap::CameraRig camera_rig;             //!< the pair's search geometry and triangulation
 extern std::uint8_t left_frame[hal::kFrameBytes];  //!< the stereo pair the range map reads
 extern std::uint8_t right_frame[hal::kFrameBytes];
+extern planning::Planner planner;
+extern motion::StepExecutor step_executor;
 
 //! Configures every component and the schedule; false when any configuration is rejected.
 bool configure();
