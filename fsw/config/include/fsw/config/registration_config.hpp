@@ -1,0 +1,38 @@
+#pragma once
+// Capacities, bounds and defaults of range-map registration (paper section 2.2). Components take
+// their sizes from here; nothing is sized anywhere else.
+#include <cstddef>
+#include <cstdint>
+
+#include "fsw/config/config.hpp"
+
+namespace rovernav::config {
+
+// --- Capacities and hard bounds --------------------------------------------------------------
+//! Points per cloud the registration holds (source and target): one range map.
+constexpr std::size_t kRegistrationCapacityPoints = kRangeMapCapacityPoints;
+static_assert(kRegistrationCapacityPoints >= kRangeMapCapacityPoints,
+              "registration must hold a full range map");
+//! Points per k-d tree leaf, scanned linearly.
+constexpr std::size_t kKdTreeLeafPoints = 8;
+//! The hard bound on ICP iterations; a configuration may ask for fewer.
+constexpr std::uint32_t kIcpIterationLimit = 200;
+//! Bins of the matched-distance histogram whose valley gives Zhang's xi.
+constexpr std::size_t kIcpHistogramBins = 64;
+//! Target points sampled to estimate the data resolution D (median nearest-neighbour spacing).
+constexpr std::size_t kIcpResolutionSamples = 255;
+
+// --- Defaults of the navigation executive -----------------------------------------------------
+constexpr std::uint32_t kIcpDefaultMaxIterations = 60;  //!< iterations per registration
+//! Zhang (1994): the first distance threshold D_max^0 is 20 data resolutions.
+constexpr double kIcpInitialMaxDistanceResolutions = 20.0;
+//! D_max never falls below this many data resolutions (noise-free data would drive it to 0).
+constexpr double kIcpMinMaxDistanceResolutions = 1.0;
+constexpr double kIcpConvergenceTranslationM = 1.0e-4;   //!< converged: |change of T| below
+constexpr double kIcpConvergenceRotationRad = 1.0e-4;    //!< converged: change of R below
+constexpr double kIcpMaxCorrectionTranslationM = 0.5;    //!< diverged: |T - T_initial| above
+constexpr double kIcpMaxCorrectionRotationRad = 0.5236;  //!< diverged: angle(R R_init^T) > 30 deg
+constexpr std::uint32_t kIcpMinMatches = 30;             //!< too few matches below this count
+constexpr double kIcpMinMatchedFraction = 0.10;          //!< too few: matched / source below
+
+}  // namespace rovernav::config

@@ -1,0 +1,173 @@
+// The k-d tree against brute force: random, duplicated, planar and collinear clouds.
+#include <cmath>
+#include <limits>
+#include <random>
+#include <vector>
+
+#include "fsw/registration/kd_tree.hpp"
+#include "fsw/registration/point_cloud.hpp"
+
+// CppUTest last: its leak-detector macros must not meet the standard headers.
+#include <CppUTest/TestHarness.h>
+
+using rovernav::registration::KdTree;
+using rovernav::registration::Neighbour;
+using rovernav::registration::PointArrayView;
+
+namespace {
+
+constexpr std::size_t kCapacity = 4096;
+KdTree<kCapacity> tree;  // static: the tree's arrays do not belong on a test's stack
+
+// The squared distance computed as the tree does (same float operations, same rounding).
+float squared_distance(const Eigen::Vector3f& p, const Eigen::Vector3f& q) {
+  const float dx = p.x() - q.x();
+  const float dy = p.y() - q.y();
+  const float dz = p.z() - q.z();
+  return dx * dx + dy * dy + dz * dz;
+}
+
+// Brute force: the nearest point strictly closer than max_m (skipping distance 0 if asked).
+bool brute_nearest(const std::vector<Eigen::Vector3f>& cloud, const Eigen::Vector3f& q, float max_m,
+                   bool skip_zero, float* best_m2) {
+  float best = max_m * max_m;
+  bool found = false;
+  for (const Eigen::Vector3f& p : cloud) {
+    const float d2 = squared_distance(p, q);
+    if (d2 < best && !(skip_zero && d2 == 0.0F)) {
+      best = d2;
+      found = true;
+    }
+  }
+  *best_m2 = best;
+  return found;
+}
+
+// Every query answered as brute force does: same found flag, same distance, and the returned
+// index really is at that distance (ties between duplicates may pick either copy).
+void check_against_brute_force(const std::vector<Eigen::Vector3f>& points,
+                               const std::vector<Eigen::Vector3f>& queries, float max_m) {
+  const PointArrayView cloud(points.data(), points.size());
+  CHECK_TRUE(tree.build(cloud));
+  LONGS_EQUAL(points.size(), tree.size());
+  for (const Eigen::Vector3f& q : queries) {
+    for (int skip = 0; skip < 2; ++skip) {
+      float expected_m2 = 0.0F;
+      const bool expected = brute_nearest(points, q, max_m, skip == 1, &expected_m2);
+      Neighbour got{};
+      const bool found = skip == 1 ? tree.nearest_other(cloud, q, max_m, &got)
+                                   : tree.nearest(cloud, q, max_m, &got);
+      CHECK_EQUAL(expected, found);
+      if (found) {
+        CHECK_TRUE(got.index < points.size());
+        CHECK_EQUAL(expected_m2, got.squared_distance_m2);
+        CHECK_EQUAL(expected_m2, squared_distance(points[got.index], q));
+      }
+    }
+  }
+}
+
+std::vector<Eigen::Vector3f> random_points(std::mt19937& rng, std::size_t n, float scale_z) {
+  std::uniform_real_distribution<float> u(-1.0F, 1.0F);
+  std::vector<Eigen::Vector3f> points;
+  for (std::size_t i = 0; i < n; ++i) {
+    points.emplace_back(u(rng), u(rng), scale_z * u(rng));
+  }
+  return points;
+}
+
+}  // namespace
+
+TEST_GROUP(KdTree){};
+
+TEST(KdTree, NearestEqualsBruteForceOnRandomClouds) {
+  // GIVEN random clouds of several sizes (below, at and above a leaf, up to the capacity)
+  std::mt19937 rng(1234);
+  for (const std::size_t n : {std::size_t{1}, std::size_t{7}, std::size_t{9}, std::size_t{100},
+                              std::size_t{1000}, kCapacity}) {
+    const std::vector<Eigen::Vector3f> points = random_points(rng, n, 1.0F);
+    // WHEN queried inside and outside the cloud, with no bound and with a tight bound
+    const std::vector<Eigen::Vector3f> queries = random_points(rng, 60, 1.5F);
+    // THEN the tree answers exactly as brute force
+    check_against_brute_force(points, queries, std::numeric_limits<float>::infinity());
+    check_against_brute_force(points, queries, 0.05F);
+  }
+}
+
+TEST(KdTree, HandlesDuplicatePoints) {
+  // GIVEN a cloud where every point appears three times, and one of all-equal points
+  std::mt19937 rng(99);
+  std::vector<Eigen::Vector3f> points = random_points(rng, 500, 1.0F);
+  const std::vector<Eigen::Vector3f> copy = points;
+  points.insert(points.end(), copy.begin(), copy.end());
+  points.insert(points.end(), copy.begin(), copy.end());
+  std::vector<Eigen::Vector3f> queries = random_points(rng, 100, 1.0F);
+  queries.insert(queries.end(), copy.begin(), copy.begin() + 50);  // queries on the points
+  // THEN nearest and nearest_other agree with brute force
+  check_against_brute_force(points, queries, std::numeric_limits<float>::infinity());
+  const std::vector<Eigen::Vector3f> same(300, Eigen::Vector3f(0.5F, -0.25F, 2.0F));
+  check_against_brute_force(same, queries, std::numeric_limits<float>::infinity());
+  // AND a cloud of one repeated point has no "other" point
+  const PointArrayView cloud(same.data(), same.size());
+  CHECK_TRUE(tree.build(cloud));
+  Neighbour n{};
+  CHECK_FALSE(tree.nearest_other(cloud, same[0], std::numeric_limits<float>::infinity(), &n));
+}
+
+TEST(KdTree, HandlesPlanarAndCollinearClouds) {
+  // GIVEN a flat ground patch (z = 0 exactly) on a regular grid, with ties everywhere
+  std::vector<Eigen::Vector3f> grid;
+  for (int i = 0; i < 60; ++i) {
+    for (int j = 0; j < 60; ++j) {
+      grid.emplace_back(0.05F * static_cast<float>(i), 0.05F * static_cast<float>(j), 0.0F);
+    }
+  }
+  std::mt19937 rng(7);
+  std::vector<Eigen::Vector3f> queries = random_points(rng, 60, 0.2F);
+  for (Eigen::Vector3f& q : queries) {
+    q = q * 1.6F + Eigen::Vector3f(1.5F, 1.5F, 0.0F);
+  }
+  // THEN the tree answers as brute force, bounded or not
+  check_against_brute_force(grid, queries, std::numeric_limits<float>::infinity());
+  check_against_brute_force(grid, queries, 0.03F);
+  // GIVEN points on a line, and random points on a tilted plane
+  std::vector<Eigen::Vector3f> line;
+  for (int i = 0; i < 700; ++i) {
+    line.emplace_back(0.01F * static_cast<float>(i % 350), 0.0F, 0.0F);
+  }
+  check_against_brute_force(line, queries, std::numeric_limits<float>::infinity());
+  std::vector<Eigen::Vector3f> plane = random_points(rng, 2000, 0.0F);
+  for (Eigen::Vector3f& p : plane) {
+    p.z() = 0.3F * p.x() - 0.2F * p.y();
+  }
+  check_against_brute_force(plane, queries, std::numeric_limits<float>::infinity());
+}
+
+TEST(KdTree, RejectsEmptyOversizedAndNonFiniteClouds) {
+  std::vector<Eigen::Vector3f> points(kCapacity + 1U, Eigen::Vector3f::Zero());
+  // GIVEN no points  THEN build fails and queries find nothing
+  CHECK_FALSE(tree.build(PointArrayView(points.data(), 0)));
+  LONGS_EQUAL(0, tree.size());
+  Neighbour n{};
+  CHECK_FALSE(tree.nearest(PointArrayView(points.data(), 0), Eigen::Vector3f::Zero(), 1.0F, &n));
+  // GIVEN more points than the capacity  THEN build fails
+  CHECK_FALSE(tree.build(PointArrayView(points.data(), points.size())));
+  // GIVEN a NaN coordinate  THEN build fails
+  points.resize(10);
+  points[3].y() = std::numeric_limits<float>::quiet_NaN();
+  CHECK_FALSE(tree.build(PointArrayView(points.data(), points.size())));
+  points[3].y() = std::numeric_limits<float>::infinity();
+  CHECK_FALSE(tree.build(PointArrayView(points.data(), points.size())));
+  // AND a non-positive bound finds nothing even on a good cloud
+  points[3].y() = 0.0F;
+  const PointArrayView cloud(points.data(), points.size());
+  CHECK_TRUE(tree.build(cloud));
+  CHECK_FALSE(tree.nearest(cloud, Eigen::Vector3f::Zero(), 0.0F, &n));
+}
+
+TEST(KdTree, DepthBoundCoversTheRangeMapCapacity) {
+  // The explicit stacks are sized from this bound; a median split halves every node.
+  using FlightTree = KdTree<rovernav::config::kRangeMapCapacityPoints>;
+  LONGS_EQUAL(11, FlightTree::kMaxDepth);  // 16384 / 2^11 = 8 points per leaf
+  CHECK_TRUE(sizeof(FlightTree::Index) == 2U);
+}
