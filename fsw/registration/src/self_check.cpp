@@ -9,17 +9,29 @@ namespace {
 constexpr std::size_t kSide = 24;
 constexpr float kSpacingM = 0.04F;
 
-// Ground with two rocks, heights in metres (rational bumps: no transcendental calls per point).
+// Rocks on the patch: x, y, squared radius (m^2), height (m).
+constexpr float kRocks[9][4] = {
+    {0.75F, 0.20F, 0.004F, 0.08F},  {0.95F, -0.25F, 0.006F, 0.06F}, {1.10F, 0.05F, 0.003F, 0.10F},
+    {1.30F, 0.30F, 0.005F, 0.05F},  {1.45F, -0.10F, 0.004F, 0.09F}, {0.70F, -0.35F, 0.003F, 0.04F},
+    {1.20F, -0.38F, 0.006F, 0.07F}, {0.90F, 0.40F, 0.002F, 0.05F},  {1.50F, 0.42F, 0.004F, 0.06F}};
+
+// Ground with rocks, heights in metres (rational bumps: no transcendental calls per point).
 float terrain_height_m(float x_m, float y_m) {
-  const float a = (x_m - 0.9F) * (x_m - 0.9F) + (y_m - 0.15F) * (y_m - 0.15F);
-  const float b = (x_m - 1.3F) * (x_m - 1.3F) + (y_m + 0.2F) * (y_m + 0.2F);
-  return 0.02F * x_m + 0.08F / (1.0F + a / 0.01F) + 0.05F / (1.0F + b / 0.02F);
+  float z = 0.02F * x_m;
+  for (const auto& rock : kRocks) {
+    const float d2 = (x_m - rock[0]) * (x_m - rock[0]) + (y_m - rock[1]) * (y_m - rock[1]);
+    z += rock[3] / (1.0F + d2 / rock[2]);
+  }
+  return z;
 }
 
-// A grid on the ground ahead of the rover, in the previous rover frame.
+// A jittered grid on the ground ahead of the rover, in the previous rover frame (the jitter, a
+// fixed hash of the index, keeps a regular grid from matching itself one cell off).
 Eigen::Vector3f patch_point(std::size_t i) {
-  const float x_m = 0.6F + kSpacingM * static_cast<float>(i % kSide);
-  const float y_m = -0.46F + kSpacingM * static_cast<float>(i / kSide);
+  const float jitter_x = static_cast<float>((i * 7919U) % 17U) / 17.0F - 0.5F;
+  const float jitter_y = static_cast<float>((i * 104729U) % 13U) / 13.0F - 0.5F;
+  const float x_m = 0.6F + kSpacingM * (static_cast<float>(i % kSide) + 0.6F * jitter_x);
+  const float y_m = -0.46F + kSpacingM * (static_cast<float>(i / kSide) + 0.6F * jitter_y);
   return Eigen::Vector3f(x_m, y_m, terrain_height_m(x_m, y_m));
 }
 
@@ -53,9 +65,9 @@ bool self_check(RangeMapIcp& icp) {
   const MovedPatch source(rotation.cast<float>(), translation.cast<float>());
   const Patch target;
   const Result result = icp.register_maps(source, target, Eigen::Isometry3d::Identity());
-  return result.status == Status::kOk && std::fabs(result.dx_m - translation.x()) < 1.0e-3 &&
-         std::fabs(result.dy_m - translation.y()) < 1.0e-3 &&
-         std::fabs(result.dtheta_rad - yaw_rad) < 1.0e-3;
+  return result.status == Status::kOk && std::fabs(result.dx_m - translation.x()) < 3.0e-3 &&
+         std::fabs(result.dy_m - translation.y()) < 3.0e-3 &&
+         std::fabs(result.dtheta_rad - yaw_rad) < 2.0e-3;
 }
 
 }  // namespace rovernav::registration

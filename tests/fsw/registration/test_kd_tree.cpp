@@ -1,4 +1,5 @@
 // The k-d tree against brute force: random, duplicated, planar and collinear clouds.
+#include <algorithm>
 #include <cmath>
 #include <limits>
 #include <random>
@@ -141,6 +142,44 @@ TEST(KdTree, HandlesPlanarAndCollinearClouds) {
     p.z() = 0.3F * p.x() - 0.2F * p.y();
   }
   check_against_brute_force(plane, queries, std::numeric_limits<float>::infinity());
+}
+
+TEST(KdTree, KNearestEqualsBruteForce) {
+  // GIVEN a random cloud with duplicates and a flat grid
+  std::mt19937 rng(5);
+  std::vector<Eigen::Vector3f> points = random_points(rng, 1500, 1.0F);
+  points.insert(points.end(), points.begin(), points.begin() + 300);
+  for (int i = 0; i < 900; ++i) {
+    points.emplace_back(0.04F * static_cast<float>(i % 30), 0.04F * static_cast<float>(i / 30),
+                        0.0F);
+  }
+  const PointArrayView cloud(points.data(), points.size());
+  CHECK_TRUE(tree.build(cloud));
+  const std::vector<Eigen::Vector3f> queries = random_points(rng, 40, 1.2F);
+  for (const Eigen::Vector3f& q : queries) {
+    for (const std::size_t k :
+         {std::size_t{1}, std::size_t{8}, KdTree<kCapacity>::kMaxNeighbours}) {
+      for (const float max_m : {std::numeric_limits<float>::infinity(), 0.15F}) {
+        // WHEN the k nearest are asked for
+        Neighbour got[KdTree<kCapacity>::kMaxNeighbours];
+        const std::size_t found = tree.nearest_k(cloud, q, k, max_m, got);
+        // THEN they are brute force's k smallest distances below the bound, in order
+        std::vector<float> all;
+        for (const Eigen::Vector3f& p : points) {
+          const float d2 = squared_distance(p, q);
+          if (d2 < max_m * max_m) {
+            all.push_back(d2);
+          }
+        }
+        std::sort(all.begin(), all.end());
+        LONGS_EQUAL(std::min(k, all.size()), found);
+        for (std::size_t i = 0; i < found; ++i) {
+          CHECK_EQUAL(all[i], got[i].squared_distance_m2);
+          CHECK_EQUAL(all[i], squared_distance(points[got[i].index], q));
+        }
+      }
+    }
+  }
 }
 
 TEST(KdTree, RejectsEmptyOversizedAndNonFiniteClouds) {

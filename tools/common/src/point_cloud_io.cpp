@@ -516,8 +516,12 @@ bool read_pcd_text(const std::string& path, const std::string& bytes, PointCloud
     const std::string& key = words[0];
     const std::vector<std::string> rest(words.begin() + 1, words.end());
     if (key == "VERSION") {
-      if (rest.size() != 1U || (rest[0] != "0.7" && rest[0] != ".7")) {
-        return fail(path, where + "unsupported PCD version (only 0.7)", error);
+      // 0.5 and 0.6 headers read like 0.7 ones (VIEWPOINT and COUNT are optional there).
+      const bool known =
+          rest.size() == 1U && (rest[0] == "0.7" || rest[0] == ".7" || rest[0] == "0.6" ||
+                                rest[0] == ".6" || rest[0] == "0.5" || rest[0] == ".5");
+      if (!known) {
+        return fail(path, where + "unsupported PCD version (0.5 to 0.7 are read)", error);
       }
       have_version = true;
     } else if (key == "FIELDS") {

@@ -19,6 +19,15 @@ constexpr std::size_t kKdTreeLeafPoints = 8;
 constexpr std::uint32_t kIcpIterationLimit = 200;
 //! Bins of the matched-distance histogram whose valley gives Zhang's xi.
 constexpr std::size_t kIcpHistogramBins = 64;
+//! Neighbours (the point included) whose spread gives a target point's tangent plane.
+constexpr std::size_t kIcpNormalNeighbours = 12;
+//! A neighbourhood is planar enough for a tangent plane when its middle spread (eigenvalue) is at
+//! least this fraction of its largest; points along a single scan row are not.
+constexpr float kIcpMinPlanarity = 0.01F;
+//! Accelerated ICP: the most steps one extrapolation adds (Besl and McKay capped theirs at 25).
+constexpr double kIcpMaxExtrapolationSteps = 10.0;
+//! Accelerated ICP: successive steps count as aligned within this angle (cosine of 10 degrees).
+constexpr double kIcpAlignedStepsCosine = 0.98480775301220802;
 //! Target points sampled to estimate the data resolution D (median nearest-neighbour spacing).
 constexpr std::size_t kIcpResolutionSamples = 255;
 

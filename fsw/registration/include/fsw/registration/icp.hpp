@@ -12,9 +12,16 @@
 // dtheta_rad = the rotation about z nearest to R (CCW positive), which stays right when small
 // roll and pitch remain. The initial guess (dead reckoning in flight) uses the same convention.
 //
+// PAIRING. Matches and Zhang's statistics use the closest target point of eq. (7). With
+// Surface::kTangentPlanes the closed-form step pairs each source point with the foot of its
+// perpendicular on the tangent plane of that closest point, a closer approximation of d(x, S) in
+// eq. (6): on ground-dominated range maps, pairs with the sample points themselves hold the
+// in-plane motion to the other map's sampling grid (measured: 8 deg off on a 15-degree turn from
+// a 50 % wrong initial guess, against 0.05 deg with tangent planes).
+//
 // Clouds are read through adaptors (point_cloud.hpp) and never copied. Memory per instance:
-// Capacity * (2 index + 1 axis) bytes for the tree plus Capacity * 1 index for the matches (an
-// index is 2 bytes up to 65,534 points).
+// Capacity * (2 index + 1 axis) bytes for the tree, Capacity * 1 index for the matches (an index
+// is 2 bytes up to 65,534 points) and Capacity * 3 bytes of quantised target normals.
 #include <cmath>
 #include <cstddef>
 #include <cstdint>
@@ -49,18 +56,26 @@ enum class Status : std::uint8_t {
   kDegenerate,     //!< matched pairs (nearly) collinear: the rotation is not determined
 };
 
+//! What a source point is paired with on the target surface S of eq. (6).
+enum class Surface : std::uint8_t {
+  kPoints,         //!< the closest target point itself: eq. (7) as written
+  kTangentPlanes,  //!< its foot on the closest point's tangent plane (fitted to neighbours)
+};
+
 //! Registration parameters; configure() validates them.
 struct Config {
+  Surface surface;                      //!< pairing; kTangentPlanes for range maps (see below)
   std::uint32_t max_iterations;         //!< 1 .. config::kIcpIterationLimit
   double data_resolution_m;             //!< D; 0 = estimate from the target (median NN spacing)
   double initial_max_distance_m;        //!< D_max^0; 0 = 20 D (Zhang)
   double min_max_distance_m;            //!< floor of D_max; 0 = 1 D
-  double convergence_translation_m;     //!< converged when |change of T| is below this ...
-  double convergence_rotation_rad;      //!< ... and the change of R is below this
+  double convergence_translation_m;     //!< converged when the change of T still to come ...
+  double convergence_rotation_rad;      //!< ... and of R are below these (see StepExtrapolator)
   double max_correction_translation_m;  //!< diverged when |T - T_initial| exceeds this
   double max_correction_rotation_rad;   //!< diverged when angle(R R_initial^T) exceeds this
-  std::uint32_t min_matches;            //!< too few matches below this (>= 3)
-  double min_matched_fraction;          //!< too few matches below this fraction of the source
+  std::uint32_t min_matches;            //!< too few: pairs in any iteration below this (>= 3)
+  double min_matched_fraction;          //!< too few: final pairs below this fraction of the source
+  bool accelerate;                      //!< extrapolate runs of aligned, shrinking steps
 };
 
 //! The navigation executive's defaults (fsw/config/registration_config.hpp).
@@ -86,13 +101,62 @@ struct Result {
   double resolution_m;          //!< the data resolution D used
   double max_distance_m;        //!< the last D_max
   std::uint16_t case_iterations[kThresholdCases];  //!< iterations per ThresholdCase
+  std::uint32_t extrapolations;                    //!< accelerated steps taken
 };
 
 namespace detail {
+//! Step analysis and acceleration after Besl and McKay (1992, accelerated ICP). ICP converges
+//! linearly: its steps shrink by a near-constant ratio rho along a near-constant direction. Two
+//! successive steps count as aligned when they agree within 10 degrees (rotation scaled by the
+//! source's RMS radius to compare with translation). Then the motion still to come is about
+//! 1 / (1 - rho) steps, which the convergence test uses (a small step of a slow series is not
+//! convergence), and acceleration takes rho / (1 - rho) of them at once (at most
+//! config::kIcpMaxExtrapolationSteps); the next matching corrects any overshoot.
+class StepExtrapolator {
+ public:
+  //! Forgets the previous step; `length_m` scales rotation against translation (> 0).
+  void reset(double length_m);
+  //! Records the ICP step from (r0, t0) to (r1, t1); returns the factor (>= 1) by which the
+  //! motion still to come is estimated to exceed this step.
+  double observe(const Eigen::Matrix3d& r0, const Eigen::Vector3d& t0, const Eigen::Matrix3d& r1,
+                 const Eigen::Vector3d& t1);
+  //! After observe(): extends (*r1, *t1) along the step when the series allows; true if so.
+  bool extend(Eigen::Matrix3d* r1, Eigen::Vector3d* t1);
+
+ private:
+  double length_m_ = 1.0;
+  bool have_last_ = false;
+  bool extendable_ = false;
+  double steps_ = 0.0;
+  double to_come_ = 1.0;
+  double last_[6] = {0.0, 0.0, 0.0, 0.0, 0.0, 0.0};
+  double turn_angle_rad_ = 0.0;
+  Eigen::Vector3d turn_axis_ = Eigen::Vector3d::UnitZ();
+  Eigen::Vector3d shift_m_ = Eigen::Vector3d::Zero();
+};
+
 //! Fills dx, dy, dtheta from R, T, sets the status and raises its event.
 void finish(Status status, std::size_t source_points, std::size_t target_points, Result* result);
 //! The median of values[0..count) (reorders them); count >= 1.
 float median(float* values, std::size_t count);
+//! The unit normal (times 127) of the plane through `count` points, or zeros when they are not
+//! planar enough (config::kIcpMinPlanarity).
+void plane_normal(const Eigen::Vector3f* points, std::size_t count, std::int8_t normal[3]);
+
+//! The tangent-plane normal of target point j from its nearest neighbours in `tree`.
+template <class Tree, class Cloud>
+void tangent_plane_normal(const Tree& tree, const Cloud& cloud, std::size_t j,
+                          std::int8_t normal[3]) {
+  static_assert(config::kIcpNormalNeighbours <= Tree::kMaxNeighbours, "too many neighbours");
+  Neighbour neighbours[config::kIcpNormalNeighbours];
+  const std::size_t found = tree.nearest_k(cloud, cloud.point(j), config::kIcpNormalNeighbours,
+                                           std::numeric_limits<float>::infinity(), neighbours);
+  Eigen::Vector3f points[config::kIcpNormalNeighbours];
+  for (std::size_t k = 0; k < found; ++k) {
+    points[k] = cloud.point(neighbours[k].index);
+  }
+  plane_normal(points, found, normal);
+}
 }  // namespace detail
 
 //! Zhang's adaptive ICP over clouds of up to Capacity points each (source and target).
@@ -149,6 +213,8 @@ class Icp {
   Eigen::Vector3d target_centroid_ = Eigen::Vector3d::Zero();
   Tree tree_;
   Index match_[Capacity];  // closest target point per source point, or kNoMatch
+  // Unit normal of each target point's tangent plane times 127; all zero when it has none.
+  std::int8_t normal_[Capacity][3];
 };
 
 template <std::size_t Capacity>
@@ -197,6 +263,11 @@ Status Icp<Capacity>::set_target(const Target& target) {
     return Status::kBadInput;
   }
   resolution_m_ = resolution_m;
+  if (config_.surface == Surface::kTangentPlanes) {
+    for (std::size_t j = 0; j < n; ++j) {
+      detail::tangent_plane_normal(tree_, target, j, normal_[j]);
+    }
+  }
   target_points_ = n;
   return Status::kOk;
 }
@@ -233,6 +304,7 @@ Result Icp<Capacity>::register_source(const Source& source, const Target& target
     return result;
   }
   Eigen::Vector3d source_sum = Eigen::Vector3d::Zero();
+  double source_sum_m2 = 0.0;
   for (std::size_t i = 0; i < m; ++i) {
     const Eigen::Vector3f x = source.point(i);
     if (!x.allFinite()) {
@@ -240,8 +312,12 @@ Result Icp<Capacity>::register_source(const Source& source, const Target& target
       return result;
     }
     source_sum += x.cast<double>();
+    source_sum_m2 += static_cast<double>(x.squaredNorm());
   }
   const Eigen::Vector3d source_centroid = source_sum / static_cast<double>(m);
+  const double radius_m2 = source_sum_m2 / static_cast<double>(m) - source_centroid.squaredNorm();
+  detail::StepExtrapolator extrapolator;
+  extrapolator.reset(radius_m2 > 0.0 ? std::sqrt(radius_m2) : 1.0);
 
   const double d_m = resolution_m_;
   const double floor_m = config_.min_max_distance_m > 0.0
@@ -253,10 +329,9 @@ Result Icp<Capacity>::register_source(const Source& source, const Target& target
   if (max_distance_m < floor_m) {
     max_distance_m = floor_m;
   }
-  const double fraction_needed = config_.min_matched_fraction * static_cast<double>(m);
-  const std::uint32_t needed = config_.min_matches > fraction_needed
-                                   ? config_.min_matches
-                                   : static_cast<std::uint32_t>(std::ceil(fraction_needed));
+  // Every iteration needs min_matches pairs; the matched fraction is judged at the end only,
+  // since Zhang's xi may cut deep into a bad first registration on purpose.
+  const std::uint32_t needed = config_.min_matches;
   Eigen::Matrix3d rotation = initial_rotation;
   Eigen::Vector3d translation = initial_translation;
   RigidMotionAccumulator pairs;
@@ -322,10 +397,18 @@ Result Icp<Capacity>::register_source(const Source& source, const Target& target
     for (std::size_t i = 0; i < m; ++i) {
       if (match_[i] != kNoMatch) {
         const Eigen::Vector3f x = source.point(i);
+        const Eigen::Vector3f moved = r_f * x + t_f;
         const Eigen::Vector3f y = target.point(match_[i]);
-        const double d2 = static_cast<double>((r_f * x + t_f - y).squaredNorm());
+        const double d2 = static_cast<double>((moved - y).squaredNorm());
         if (d2 < next_m2) {
-          pairs.add(x.cast<double>(), y.cast<double>());
+          const std::int8_t* q = normal_[match_[i]];
+          if (config_.surface == Surface::kTangentPlanes && (q[0] != 0 || q[1] != 0 || q[2] != 0)) {
+            // The foot of the perpendicular from the moved point on y's tangent plane.
+            const Eigen::Vector3f normal = Eigen::Vector3f(q[0], q[1], q[2]).normalized();
+            pairs.add(x.cast<double>(), (moved - normal * normal.dot(moved - y)).cast<double>());
+          } else {
+            pairs.add(x.cast<double>(), y.cast<double>());
+          }
           kept_sum_m += std::sqrt(d2);
           kept_sum_m2 += d2;
         }
@@ -351,6 +434,14 @@ Result Icp<Capacity>::register_source(const Source& source, const Target& target
     }
     const double step_rad = rotation_angle_rad(next_rotation * rotation.transpose());
     const double step_m = (next_translation - translation).norm();
+    const double to_come =
+        extrapolator.observe(rotation, translation, next_rotation, next_translation);
+    const bool converged = to_come * step_m < config_.convergence_translation_m &&
+                           to_come * step_rad < config_.convergence_rotation_rad;
+    if (config_.accelerate && !converged &&
+        extrapolator.extend(&next_rotation, &next_translation)) {
+      ++result.extrapolations;
+    }
     rotation = next_rotation;
     translation = next_translation;
     max_distance_m = next_m;
@@ -364,12 +455,14 @@ Result Icp<Capacity>::register_source(const Source& source, const Target& target
       detail::finish(Status::kDiverged, m, target.size(), &result);
       return result;
     }
-    if (step_m < config_.convergence_translation_m && step_rad < config_.convergence_rotation_rad) {
+    if (converged) {
       result.converged = true;
       break;
     }
   }
-  detail::finish(Status::kOk, m, target.size(), &result);
+  detail::finish(
+      result.matched_fraction < config_.min_matched_fraction ? Status::kTooFewMatches : Status::kOk,
+      m, target.size(), &result);
   return result;
 }
 

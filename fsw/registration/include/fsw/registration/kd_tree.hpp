@@ -64,6 +64,8 @@ class KdTree {
   static constexpr std::size_t kMaxDepth = detail::kd_depth_bound(Capacity, kLeafPoints);
   //! Entries of the explicit stacks: one pending sibling per level plus the two children.
   static constexpr std::size_t kStackEntries = kMaxDepth + 2U;
+  //! Most neighbours one nearest_k query returns.
+  static constexpr std::size_t kMaxNeighbours = 32;
 
   KdTree() = default;
 
@@ -77,14 +79,28 @@ class KdTree {
   template <class Cloud>
   bool nearest(const Cloud& cloud, const Eigen::Vector3f& query, float max_distance_m,
                Neighbour* result) const {
-    return search(cloud, query, max_distance_m, false, result);
+    return nearest_impl(cloud, query, max_distance_m, false, result);
   }
 
   //! As nearest(), but ignoring points at distance zero (the query itself and its duplicates).
   template <class Cloud>
   bool nearest_other(const Cloud& cloud, const Eigen::Vector3f& query, float max_distance_m,
                      Neighbour* result) const {
-    return search(cloud, query, max_distance_m, true, result);
+    return nearest_impl(cloud, query, max_distance_m, true, result);
+  }
+
+  //! The (at most) k nearest points strictly closer than `max_distance_m`, nearest first, in
+  //! out[0 .. returned count); 1 <= k <= kMaxNeighbours.
+  template <class Cloud>
+  std::size_t nearest_k(const Cloud& cloud, const Eigen::Vector3f& query, std::size_t k,
+                        float max_distance_m, Neighbour* out) const {
+    RN_ASSERT(out != nullptr && k >= 1U && k <= kMaxNeighbours);
+    if (!(max_distance_m > 0.0F)) {
+      return 0U;
+    }
+    KNearestResult results{out, k, 0U, bound_from(max_distance_m)};
+    search(cloud, query, &results);
+    return results.count;
   }
 
   //! Number of points indexed (0 before a successful build).
@@ -102,31 +118,80 @@ class KdTree {
   };
 
   template <class Cloud>
+  bool nearest_impl(const Cloud& cloud, const Eigen::Vector3f& query, float max_distance_m,
+                    bool skip_zero, Neighbour* result) const {
+    RN_ASSERT(result != nullptr);
+    if (!(max_distance_m > 0.0F)) {
+      return false;
+    }
+    NearestResult best{bound_from(max_distance_m), 0xFFFFFFFFU, skip_zero};
+    search(cloud, query, &best);
+    if (best.best == 0xFFFFFFFFU) {
+      return false;
+    }
+    *result = Neighbour{best.best, best.best_m2};
+    return true;
+  }
+
+  template <class Cloud>
   static float coordinate(const Cloud& cloud, Index index, std::uint8_t axis) {
     return cloud.point(index)[axis];
   }
 
-  // Keeps point `index` at `p` when it is closer to q than the best so far.
-  static void consider(const Eigen::Vector3f& p, const float* q, bool skip_zero, Index index,
-                       float* best_m2, std::uint32_t* best) {
+  static float squared_distance(const Eigen::Vector3f& p, const float* q) {
     const float dx = p.x() - q[0];
     const float dy = p.y() - q[1];
     const float dz = p.z() - q[2];
-    const float d2 = dx * dx + dy * dy + dz * dz;
-    if (d2 < *best_m2 && !(skip_zero && d2 == 0.0F)) {
-      *best_m2 = d2;
-      *best = index;
-    }
+    return dx * dx + dy * dy + dz * dz;
   }
+  static float bound_from(float max_distance_m) {
+    return max_distance_m == std::numeric_limits<float>::infinity()
+               ? std::numeric_limits<float>::infinity()
+               : max_distance_m * max_distance_m;
+  }
+
+  // The single nearest point (optionally not at distance zero) below a bound.
+  struct NearestResult {
+    float best_m2;
+    std::uint32_t best;
+    bool skip_zero;
+    float bound_m2() const { return best_m2; }
+    void offer(std::uint32_t index, float d2) {
+      if (d2 < best_m2 && !(skip_zero && d2 == 0.0F)) {
+        best_m2 = d2;
+        best = index;
+      }
+    }
+  };
+
+  // The k nearest points below a bound, kept sorted by distance in the caller's array.
+  struct KNearestResult {
+    Neighbour* out;
+    std::size_t k;
+    std::size_t count;
+    float max_m2;
+    float bound_m2() const { return count == k ? out[k - 1U].squared_distance_m2 : max_m2; }
+    void offer(std::uint32_t index, float d2) {
+      if (!(d2 < bound_m2())) {
+        return;
+      }
+      std::size_t i = count < k ? count : k - 1U;  // the slot to fill, then bubble down
+      while (i > 0U && out[i - 1U].squared_distance_m2 > d2) {
+        out[i] = out[i - 1U];
+        --i;
+      }
+      out[i] = Neighbour{index, d2};
+      count = count < k ? count + 1U : k;
+    }
+  };
 
   template <class Cloud>
   void select(const Cloud& cloud, std::uint32_t lo, std::uint32_t hi, std::uint32_t k,
               std::uint8_t axis);
   template <class Cloud>
   void heap_sort(const Cloud& cloud, std::uint32_t lo, std::uint32_t hi, std::uint8_t axis);
-  template <class Cloud>
-  bool search(const Cloud& cloud, const Eigen::Vector3f& query, float max_distance_m,
-              bool skip_zero, Neighbour* result) const;
+  template <class Cloud, class Results>
+  void search(const Cloud& cloud, const Eigen::Vector3f& query, Results* results) const;
 
   // Left uninitialised on purpose: a static instance is zeroed at load, and the constructor does
   // no work (build fills what it uses).
@@ -279,18 +344,13 @@ void KdTree<Capacity>::heap_sort(const Cloud& cloud, std::uint32_t lo, std::uint
 }
 
 template <std::size_t Capacity>
-template <class Cloud>
-bool KdTree<Capacity>::search(const Cloud& cloud, const Eigen::Vector3f& query,
-                              float max_distance_m, bool skip_zero, Neighbour* result) const {
-  RN_ASSERT(result != nullptr);
+template <class Cloud, class Results>
+void KdTree<Capacity>::search(const Cloud& cloud, const Eigen::Vector3f& query,
+                              Results* results) const {
   RN_ASSERT(count_ == 0U || cloud.size() == count_);  // the cloud given to build
-  if (count_ == 0U || !(max_distance_m > 0.0F)) {
-    return false;
+  if (count_ == 0U) {
+    return;
   }
-  float best_m2 = (max_distance_m == std::numeric_limits<float>::infinity())
-                      ? std::numeric_limits<float>::infinity()
-                      : max_distance_m * max_distance_m;
-  std::uint32_t best = 0xFFFFFFFFU;
   const float q[3] = {query.x(), query.y(), query.z()};
   Pending stack[kStackEntries];
   std::size_t top = 0;
@@ -299,7 +359,7 @@ bool KdTree<Capacity>::search(const Cloud& cloud, const Eigen::Vector3f& query,
   std::uint32_t visits = 0;
   while (top > 0U) {
     Pending node = stack[--top];
-    if (!(node.bound_m2 < best_m2)) {
+    if (!(node.bound_m2 < results->bound_m2())) {
       continue;
     }
     // Descend to the leaf on the query's side, leaving the far sides on the stack.
@@ -308,7 +368,7 @@ bool KdTree<Capacity>::search(const Cloud& cloud, const Eigen::Vector3f& query,
       const std::uint32_t mid = node.lo + (node.hi - node.lo) / 2U;
       const std::uint8_t axis = split_axis_[mid];
       const Eigen::Vector3f p = cloud.point(index_[mid]);
-      consider(p, q, skip_zero, index_[mid], &best_m2, &best);
+      results->offer(index_[mid], squared_distance(p, q));
       const float diff = q[axis] - p[axis];
       const float far_m2 = diff * diff;
       Pending far{};
@@ -319,21 +379,15 @@ bool KdTree<Capacity>::search(const Cloud& cloud, const Eigen::Vector3f& query,
         far = Pending{node.lo, mid, far_m2};
         node.lo = mid + 1U;
       }
-      if (far_m2 < best_m2) {
+      if (far_m2 < results->bound_m2()) {
         RN_ASSERT(top < kStackEntries);  // one pending far side per level
         stack[top++] = far;
       }
     }
     for (std::uint32_t i = node.lo; i < node.hi; ++i) {
-      consider(cloud.point(index_[i]), q, skip_zero, index_[i], &best_m2, &best);
+      results->offer(index_[i], squared_distance(cloud.point(index_[i]), q));
     }
   }
-  if (best == 0xFFFFFFFFU) {
-    return false;
-  }
-  result->index = best;
-  result->squared_distance_m2 = best_m2;
-  return true;
 }
 
 }  // namespace rovernav::registration

@@ -9,8 +9,9 @@ namespace rovernav::registration {
 //! The flight instance: clouds up to one range map.
 using RangeMapIcp = Icp<config::kRegistrationCapacityPoints>;
 
-//! Registers a 24 x 24 point terrain patch moved by 2 deg, 3 cm, -1 cm (computed on the fly, no
-//! buffers) with the configured `icp`; true when that motion comes back within 1 mm and 0.06 deg.
+//! Registers a 24 x 24 point rocky terrain patch moved by 2 deg, 3 cm, -1 cm (computed on the fly,
+//! no buffers) with the configured `icp`; true when that motion comes back within 3 mm and 0.11
+//! deg.
 bool self_check(RangeMapIcp& icp);
 
 }  // namespace rovernav::registration

@@ -31,7 +31,7 @@ bool read_point_cloud(const std::string& path, PointCloud* cloud, std::string* e
 //! Reads an ASCII or binary-little-endian PLY file; false with `*error` set on failure.
 bool read_ply(const std::string& path, PointCloud* cloud, std::string* error);
 
-//! Reads an ASCII PCD v0.7 file; false with `*error` set on failure.
+//! Reads an ASCII PCD v0.7 file (0.5 and 0.6 headers too); false with `*error` set on failure.
 bool read_pcd(const std::string& path, PointCloud* cloud, std::string* error);
 
 //! Writes `count` points as binary-little-endian PLY (float x y z), atomically; false with
