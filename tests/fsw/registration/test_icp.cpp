@@ -80,10 +80,12 @@ std::size_t events_with(std::uint16_t id) {
 
 }  // namespace
 
-TEST_GROUP(Icp){void setup() override{events::log().clear();
-}
-}
-;
+// (clang-format would mangle a TEST_GROUP body)
+// clang-format off
+TEST_GROUP(Icp) {
+  void setup() override { events::log().clear(); }
+};
+// clang-format on
 
 TEST(Icp, ConfigureValidatesEveryField) {
   // GIVEN the defaults  THEN they are valid

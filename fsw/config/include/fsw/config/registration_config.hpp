@@ -42,6 +42,6 @@ constexpr double kIcpConvergenceRotationRad = 1.0e-4;    //!< converged: change 
 constexpr double kIcpMaxCorrectionTranslationM = 0.5;    //!< diverged: |T - T_initial| above
 constexpr double kIcpMaxCorrectionRotationRad = 0.5236;  //!< diverged: angle(R R_init^T) > 30 deg
 constexpr std::uint32_t kIcpMinMatches = 30;             //!< too few matches below this count
-constexpr double kIcpMinMatchedFraction = 0.10;          //!< too few: matched / source below
+constexpr double kIcpMinMatchedFraction = 0.30;          //!< too few: matched / source below
 
 }  // namespace rovernav::config
