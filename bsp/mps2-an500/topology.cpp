@@ -6,6 +6,7 @@
 #include "fsw/rangemap/camera_rig.hpp"
 #include "fsw/rangemap/self_check.hpp"
 #include "fsw/reactive/reactive.hpp"
+#include "fsw/registration/self_check.hpp"
 #include "hal/null/null_devices.hpp"
 #include "platform/time.hpp"
 
@@ -30,6 +31,7 @@ planning::Planner planner;
 planning::ObstacleExtractor obstacle_extractor;
 reactive::ReactiveAvoider reactive_avoider;
 motion::StepExecutor step_executor;
+registration::RangeMapIcp registration_icp;  // range-map registration at flight capacity
 
 namespace {
 // Rate divisors count board ticks (config::kTickPeriodNs); budgets are in ns, which under
@@ -63,6 +65,8 @@ bool configure() {
        reactive_avoider.configure(reactive::default_reactive_config()) &&
        step_executor.configure(motion::default_motion_config(&motor_drive, &wheel_encoders)) &&
        planning_self_check();
+  ok = ok && registration_icp.configure(registration::default_config()) &&
+       registration::self_check(registration_icp);  // built-in test at boot
   ok = ok &&
        scheduler.configure(sched::Config{kSchedule, sizeof(kSchedule) / sizeof(kSchedule[0]),
                                          config::kTickPeriodNs, platform::monotonic_ns, nullptr});

@@ -7,6 +7,7 @@
 #include "fsw/planning/planner.hpp"
 #include "fsw/rangemap/camera_rig.hpp"
 #include "fsw/rangemap/generator.hpp"
+#include "fsw/registration/self_check.hpp"
 #include "fsw/sched/scheduler.hpp"
 
 namespace rovernav::topology {
@@ -23,6 +24,7 @@ extern std::uint8_t left_frame[hal::kFrameBytes];  //!< the stereo pair the rang
 extern std::uint8_t right_frame[hal::kFrameBytes];
 extern planning::Planner planner;
 extern motion::StepExecutor step_executor;
+extern registration::RangeMapIcp registration_icp;
 
 //! Configures every component and the schedule; false when any configuration is rejected.
 bool configure();
