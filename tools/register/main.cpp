@@ -9,6 +9,7 @@
 
 #include "fsw/config/registration_config.hpp"
 #include "fsw/registration/icp.hpp"
+#include "tools/common/file_io.hpp"
 #include "tools/common/point_cloud_io.hpp"
 #include "transform_io.hpp"
 

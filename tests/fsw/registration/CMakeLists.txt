@@ -3,5 +3,5 @@
 rovernav_add_unit_test(fsw_registration
   SOURCES test_kd_tree.cpp test_rigid_motion.cpp test_adaptive_threshold.cpp test_icp.cpp
           test_real_data.cpp test_synthetic.cpp
-  LIBS fsw_registration tools_common
+  LIBS fsw_registration fsw_rangemap tools_common
   TIMEOUT 600)

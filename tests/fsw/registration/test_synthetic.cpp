@@ -2,8 +2,10 @@
 // motion (dx forward, dy left, dtheta CCW in the previous rover frame) against the truth.
 #include <cmath>
 #include <cstdio>
+#include <limits>
 #include <vector>
 
+#include "fsw/rangemap/range_map.hpp"
 #include "fsw/registration/icp.hpp"
 #include "fsw/registration/point_cloud.hpp"
 #include "synthetic_terrain.hpp"
@@ -22,6 +24,21 @@ constexpr double kPi = 3.14159265358979323846;
 constexpr double kRadPerDeg = kPi / 180.0;
 
 registration::Icp<config::kRegistrationCapacityPoints> icp;
+rangemap::StaticRangeMap<4096> previous_map;
+rangemap::StaticRangeMap<4096> current_map;
+
+void fill(rangemap::RangeMap* map, const std::vector<Eigen::Vector3f>& points, bool metric) {
+  map->reset(metric);
+  const float nan = std::numeric_limits<float>::quiet_NaN();
+  for (const Eigen::Vector3f& p : points) {
+    rangemap::RangePoint point{};
+    point.x_m = metric ? p.x() : nan;
+    point.y_m = metric ? p.y() : nan;
+    point.z_m = metric ? p.z() : nan;
+    point.level_px = 4;
+    CHECK_TRUE(map->push(point));
+  }
+}
 
 struct Case {
   double dx_m;
@@ -82,4 +99,31 @@ TEST(SyntheticRangeMaps, InPlaneMotionWithinOneCentimetreAndPointTwoDegrees) {
     CHECK_TRUE(std::hypot(error_x_m, error_y_m) <= 0.01);
     CHECK_TRUE(std::fabs(error_theta_deg) <= 0.2);
   }
+}
+
+TEST(SyntheticRangeMaps, RegistersRangeMapsThroughTheirAdaptor) {
+  // GIVEN two range maps (fsw/rangemap) of the terrain, the rover having turned 8 degrees left
+  // and driven 15 cm
+  const test::Terrain terrain(42, 400);
+  const test::RoverPose previous{0.3, -0.2, 0.4};
+  const test::RoverPose current{previous.x_m + 0.15 * std::cos(previous.theta_rad),
+                                previous.y_m + 0.15 * std::sin(previous.theta_rad),
+                                previous.theta_rad + 8.0 * kRadPerDeg};
+  fill(&previous_map, test::range_map(terrain, previous, 40, 50, 0.002, 3), true);
+  fill(&current_map, test::range_map(terrain, current, 40, 50, 0.002, 4), true);
+  CHECK_TRUE(icp.configure(registration::default_config()));
+  // WHEN the current map is registered onto the previous one, read in place, from dead
+  // reckoning that says 12 cm and 6 degrees
+  Eigen::Isometry3d guess = Eigen::Isometry3d::Identity();
+  guess.linear() = Eigen::AngleAxisd(6.0 * kRadPerDeg, Eigen::Vector3d::UnitZ()).toRotationMatrix();
+  guess.translation() = Eigen::Vector3d(0.12, 0.0, 0.0);
+  const Result r = icp.register_maps(current_map, previous_map, guess);
+  // THEN the motion comes back in the previous rover frame
+  CHECK_TRUE(r.status == Status::kOk);
+  DOUBLES_EQUAL(0.15, r.dx_m, 0.01);
+  DOUBLES_EQUAL(0.0, r.dy_m, 0.01);
+  DOUBLES_EQUAL(8.0, r.dtheta_rad / kRadPerDeg, 0.2);
+  // AND a rectified (non-metric) map, whose points have no xyz, is refused as bad input
+  fill(&current_map, test::range_map(terrain, current, 10, 10, 0.0, 4), false);
+  CHECK_TRUE(icp.register_source(current_map, previous_map, guess).status == Status::kBadInput);
 }

@@ -1,6 +1,6 @@
 #include "tools/common/point_cloud_io.hpp"
 
-#include <unistd.h>
+#include "tools/common/file_io.hpp"
 
 #include <cerrno>
 #include <cmath>
@@ -8,7 +8,6 @@
 #include <cstdio>
 #include <cstdlib>
 #include <cstring>
-#include <fstream>
 #include <limits>
 #include <sstream>
 
@@ -21,20 +20,6 @@ bool fail(const std::string& path, const std::string& problem, std::string* erro
     *error = path + ": " + problem;
   }
   return false;
-}
-
-bool read_whole_file(const std::string& path, std::string* bytes, std::string* error) {
-  std::ifstream in(path, std::ios::binary);
-  if (!in) {
-    return fail(path, std::string("cannot open: ") + std::strerror(errno), error);
-  }
-  std::ostringstream buffer;
-  buffer << in.rdbuf();
-  if (in.bad()) {
-    return fail(path, "read error", error);
-  }
-  *bytes = buffer.str();
-  return true;
 }
 
 std::vector<std::string> split_words(const std::string& line) {
@@ -681,7 +666,7 @@ void append_le32(std::string* out, std::uint32_t word) {
 bool read_ply(const std::string& path, PointCloud* cloud, std::string* error) {
   cloud->points.clear();
   std::string bytes;
-  if (!read_whole_file(path, &bytes, error)) {
+  if (!read_file(path, &bytes, error)) {
     return false;
   }
   PlyFormat format = PlyFormat::kAscii;
@@ -709,7 +694,7 @@ bool read_ply(const std::string& path, PointCloud* cloud, std::string* error) {
 bool read_pcd(const std::string& path, PointCloud* cloud, std::string* error) {
   cloud->points.clear();
   std::string bytes;
-  if (!read_whole_file(path, &bytes, error)) {
+  if (!read_file(path, &bytes, error)) {
     return false;
   }
   const bool ok = read_pcd_text(path, bytes, cloud, error);
@@ -729,30 +714,6 @@ bool read_point_cloud(const std::string& path, PointCloud* cloud, std::string* e
   }
   cloud->points.clear();
   return fail(path, "unknown point-cloud format (expected a .ply or .pcd file)", error);
-}
-
-bool write_file_atomically(const std::string& path, const std::string& bytes, std::string* error) {
-  const std::string temp = path + ".tmp." + std::to_string(static_cast<long>(::getpid()));
-  {
-    std::ofstream out(temp, std::ios::binary | std::ios::trunc);
-    if (!out) {
-      return fail(path, std::string("cannot create temporary file: ") + std::strerror(errno),
-                  error);
-    }
-    out.write(bytes.data(), static_cast<std::streamsize>(bytes.size()));
-    out.flush();
-    if (!out) {
-      out.close();
-      std::remove(temp.c_str());
-      return fail(path, "write failed", error);
-    }
-  }
-  if (std::rename(temp.c_str(), path.c_str()) != 0) {
-    const std::string reason = std::strerror(errno);
-    std::remove(temp.c_str());
-    return fail(path, "cannot rename the temporary file into place: " + reason, error);
-  }
-  return true;
 }
 
 bool write_ply(const std::string& path, const Eigen::Vector3f* points, std::size_t count,

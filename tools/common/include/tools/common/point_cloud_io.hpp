@@ -34,13 +34,11 @@ bool read_ply(const std::string& path, PointCloud* cloud, std::string* error);
 //! Reads an ASCII PCD v0.7 file (0.5 and 0.6 headers too); false with `*error` set on failure.
 bool read_pcd(const std::string& path, PointCloud* cloud, std::string* error);
 
-//! Writes `count` points as binary-little-endian PLY (float x y z), atomically; false with
-//! `*error` set when a point is not finite or the file cannot be written.
+//! Writes `count` points as binary-little-endian PLY (float x y z), atomically (file_io.hpp's
+//! write_file_atomically); false with `*error` set when a point is not finite or the file cannot
+//! be written.
 bool write_ply(const std::string& path, const Eigen::Vector3f* points, std::size_t count,
                std::string* error);
-
-//! Writes `bytes` to `path` through a temporary file and a rename; false with `*error` set.
-bool write_file_atomically(const std::string& path, const std::string& bytes, std::string* error);
 
 //! At most `max_points` points spread evenly over `cloud` (every point when it has no more).
 PointCloud subsample_evenly(const PointCloud& cloud, std::size_t max_points);
