@@ -65,8 +65,7 @@ bool configure() {
        reactive_avoider.configure(reactive::default_reactive_config()) &&
        step_executor.configure(motion::default_motion_config(&motor_drive, &wheel_encoders)) &&
        planning_self_check();
-  ok = ok && registration_icp.configure(registration::default_config()) &&
-       registration::self_check(registration_icp);  // built-in test at boot
+  ok = ok && registration::self_check(registration_icp);  // leaves it configured with the defaults
   ok = ok &&
        scheduler.configure(sched::Config{kSchedule, sizeof(kSchedule) / sizeof(kSchedule[0]),
                                          config::kTickPeriodNs, platform::monotonic_ns, nullptr});

@@ -58,16 +58,30 @@ class Patch {
 
 }  // namespace
 
-bool self_check(RangeMapIcp& icp) {
+Config self_check_config() {
+  Config config = default_config();
+  config.surface = Surface::kPoints;
+  config.convergence_translation_m = 1.0e-7;
+  config.convergence_rotation_rad = 1.0e-7;
+  return config;
+}
+
+bool self_check(RangeMapIcp& icp, const Config& config) {
   const double yaw_rad = 2.0 * 3.14159265358979323846 / 180.0;
   const Eigen::Matrix3d rotation(Eigen::AngleAxisd(yaw_rad, Eigen::Vector3d::UnitZ()));
   const Eigen::Vector3d translation(0.03, -0.01, 0.0);
   const MovedPatch source(rotation.cast<float>(), translation.cast<float>());
   const Patch target;
-  const Result result = icp.register_maps(source, target, Eigen::Isometry3d::Identity());
-  return result.status == Status::kOk && std::fabs(result.dx_m - translation.x()) < 3.0e-3 &&
-         std::fabs(result.dy_m - translation.y()) < 3.0e-3 &&
-         std::fabs(result.dtheta_rad - yaw_rad) < 2.0e-3;
+  bool ok = icp.configure(config);
+  if (ok) {
+    const Result result = icp.register_maps(source, target, Eigen::Isometry3d::Identity());
+    ok = result.status == Status::kOk && result.converged &&
+         std::fabs(result.dx_m - translation.x()) < 1.0e-4 &&
+         std::fabs(result.dy_m - translation.y()) < 1.0e-4 &&
+         std::fabs(result.dtheta_rad - yaw_rad) < 1.0e-4;
+  }
+  const bool configured = icp.configure(default_config());
+  return ok && configured;
 }
 
 }  // namespace rovernav::registration

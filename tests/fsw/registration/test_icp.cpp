@@ -324,12 +324,17 @@ TEST(Icp, AccelerationCutsIterationsNotAccuracy) {
 }
 
 TEST(Icp, BootSelfCheckPassesAndCanFail) {
-  // GIVEN the flight instance with the executive's defaults  THEN the built-in test passes
-  CHECK_TRUE(icp.configure(registration::default_config()));
+  // GIVEN the flight instance  THEN the built-in test passes without a warning and leaves the
+  // executive's defaults configured
   CHECK_TRUE(registration::self_check(icp));
-  // GIVEN a configuration that cannot reach the motion  THEN it fails
-  Config c = registration::default_config();
+  LONGS_EQUAL(0, events::log().size());
+  CHECK_TRUE(icp.config().surface == registration::default_config().surface);
+  CHECK_EQUAL(registration::default_config().max_iterations, icp.config().max_iterations);
+  // GIVEN a configuration that cannot reach the motion, or an invalid one  THEN it fails
+  Config c = registration::self_check_config();
   c.max_iterations = 1;
-  CHECK_TRUE(icp.configure(c));
-  CHECK_FALSE(registration::self_check(icp));
+  CHECK_FALSE(registration::self_check(icp, c));
+  c.max_iterations = 0;
+  CHECK_FALSE(registration::self_check(icp, c));
+  CHECK_TRUE(registration::is_valid(icp.config()));
 }
