@@ -14,6 +14,7 @@
 #include <CppUTest/TestHarness.h>
 
 using namespace rovernav;
+using registration::Config;
 using registration::PointArrayView;
 using registration::Result;
 using registration::Status;
@@ -50,6 +51,7 @@ struct Case {
 // half of its rotation and translation removed; returns the result and the true motion.
 Result register_case(const test::Terrain& terrain, const test::RoverPose& previous,
                      const Case& motion, Eigen::Isometry3d* truth) {
+  // (the maps, 3,000 points each, are generated per case: deterministic seeds)
   const double c = std::cos(previous.theta_rad);
   const double s = std::sin(previous.theta_rad);
   const test::RoverPose current{previous.x_m + c * motion.dx_m - s * motion.dy_m,
@@ -126,4 +128,24 @@ TEST(SyntheticRangeMaps, RegistersRangeMapsThroughTheirAdaptor) {
   // AND a rectified (non-metric) map, whose points have no xyz, is refused as bad input
   fill(&current_map, test::range_map(terrain, current, 10, 10, 0.0, 4), false);
   CHECK_TRUE(icp.register_source(current_map, previous_map, guess).status == Status::kBadInput);
+}
+
+TEST(SyntheticRangeMaps, PairingWithPointsHoldsToTheSamplingGrid) {
+  // GIVEN the hardest motion above (15 degrees right, 25 cm forward, 10 cm right)
+  const test::Terrain terrain(42, 400);
+  Config c = registration::default_config();
+  c.surface = registration::Surface::kPoints;
+  CHECK_TRUE(icp.configure(c));
+  // WHEN paired with the closest points themselves (eq. (7) as written)
+  Eigen::Isometry3d truth;
+  const Result r =
+      register_case(terrain, test::RoverPose{0.3, -0.2, 0.4}, Case{0.25, -0.10, -15.0}, &truth);
+  const double error_m =
+      std::hypot(r.dx_m - truth.translation().x(), r.dy_m - truth.translation().y());
+  const double error_deg = std::fabs(r.dtheta_rad + 15.0 * kRadPerDeg) / kRadPerDeg;
+  std::printf("\n  pairing with points: error %.4f m %.3f deg", error_m, error_deg);
+  // THEN the motion misses the tolerance that tangent-plane pairing meets (the reason for
+  // Surface::kTangentPlanes: the other map's sample points hold the in-plane motion back)
+  CHECK_TRUE(r.status == Status::kOk);
+  CHECK_TRUE(error_m > 0.01 || error_deg > 0.2);
 }

@@ -16,8 +16,10 @@
 // Surface::kTangentPlanes the closed-form step pairs each source point with the foot of its
 // perpendicular on the tangent plane of that closest point, a closer approximation of d(x, S) in
 // eq. (6): on ground-dominated range maps, pairs with the sample points themselves hold the
-// in-plane motion to the other map's sampling grid (measured: 8 deg off on a 15-degree turn from
-// a 50 % wrong initial guess, against 0.05 deg with tangent planes).
+// in-plane motion to the other map's sampling grid (tests/fsw/registration, synthetic maps, a
+// 15-degree turn with 27 cm of travel from a guess 50 % short: 0.5 deg and 2 cm off with points,
+// 0.1 deg and 1.4 mm with tangent planes). Tangent planes converge more slowly (flat-ground pairs
+// still vote against sliding), which the acceleration below makes up for.
 //
 // Clouds are read through adaptors (point_cloud.hpp) and never copied. Memory per instance:
 // Capacity * (2 index + 1 axis) bytes for the tree, Capacity * 1 index for the matches (an index
