@@ -1,0 +1,209 @@
+#pragma once
+// The navigation executive: one stop-look-think-move iteration after another (DESIGN.md):
+//   acquire a stereo pair -> range map (section 2.1) -> register it against the reference map
+//   (section 2.2) -> Kalman filter update (section 3) -> plan (section 5.2, or reactive
+//   avoidance) -> start the bang-bang step -> when the step executor (a tick task) reports it
+//   done, propagate the filter with the step's wheel rotations.
+// It is the scheduler's background job: every step() does one stage and returns; the tick work
+// (the step executor's motor control) preempts it on the board.
+//
+// Vision: the reference range map is the one the last used vision motion ended on (or the first
+// map). A vision failure (no frame, too thin a map, registration failed or implausible) or a
+// rejection by the filter's gate makes the current map the new reference and the filter carries
+// on by dead reckoning for that step; the failures are counted and raised as events.
+#include <cstdint>
+
+#include "fsw/camera/cahvor.hpp"
+#include "fsw/config/config.hpp"
+#include "fsw/config/navigation_config.hpp"
+#include "fsw/estimation/estimator.hpp"
+#include "fsw/events/events.hpp"
+#include "fsw/geometry/pose2.hpp"
+#include "fsw/motion/step.hpp"
+#include "fsw/planning/obstacle_extractor.hpp"
+#include "fsw/planning/planner.hpp"
+#include "fsw/rangemap/camera_rig.hpp"
+#include "fsw/rangemap/generator.hpp"
+#include "fsw/rangemap/range_map.hpp"
+#include "fsw/reactive/reactive.hpp"
+#include "fsw/registration/icp.hpp"
+#include "fsw/sched/scheduler.hpp"
+#include "hal/frame_grabber.hpp"
+
+namespace rovernav::navigation {
+
+//! What the rover is doing.
+enum class Mode : std::uint8_t {
+  kIdle = 0,      //!< nothing: step() has no work
+  kReactive = 1,  //!< roam, avoiding what the range map shows (no goal)
+  kGoToGoal = 2,  //!< potential-flow path to the goal around the obstacles
+};
+
+//! What became of one iteration's vision motion.
+enum class VisionStatus : std::uint8_t {
+  kNone = 0,      //!< nothing to register against yet (the first map)
+  kUsed = 1,      //!< fused by the filter
+  kRejected = 2,  //!< refused by the filter's gate
+  kFailed = 3,    //!< no usable motion (see VisionFailure)
+};
+
+//! Why vision produced no motion.
+enum class VisionFailure : std::uint8_t {
+  kNone = 0,
+  kAcquire = 1,       //!< the frame grabber returned no good pair
+  kRangeMap = 2,      //!< the range-map generator refused the pair
+  kThinMap = 3,       //!< too few range points to register
+  kRegistration = 4,  //!< ICP failed or did not converge
+  kImplausible = 5,   //!< ICP's motion is larger than one step can be
+  kCount = 6,
+};
+
+//! Short lower-case names ("used", "thin_map", "reactive").
+const char* vision_status_name(VisionStatus status);
+const char* vision_failure_name(VisionFailure failure);
+const char* mode_name(Mode mode);
+
+//! Event ids.
+enum EventId : std::uint16_t {
+  kEventIteration = events::kNavigationBase + 1,      //!< arg0 iteration, arg1 VisionStatus
+  kEventVisionFailed = events::kNavigationBase + 2,   //!< arg0 VisionFailure, arg1 iteration
+  kEventGoalReached = events::kNavigationBase + 3,    //!< arg0 iteration, arg1 distance in mm
+  kEventMissionEnded = events::kNavigationBase + 4,   //!< arg0 iterations, arg1 goal reached
+  kEventStepNotStarted = events::kNavigationBase + 5,  //!< arg0 StepKind, arg1 iteration
+};
+
+//! Telemetry of one iteration, taken after the filter update while the rover stands still.
+struct IterationRecord {
+  std::uint32_t iteration;  //!< from 0
+  geometry::Pose2 filtered;
+  double p_xx_m2;
+  double p_yy_m2;
+  double p_tt_rad2;
+  geometry::Pose2 dead_reckoned;
+  VisionStatus vision;
+  VisionFailure failure;
+  geometry::Pose2 vision_motion;  //!< the registered motion (rover frame at the reference)
+  std::uint32_t range_points;
+  std::uint32_t icp_iterations;
+  double icp_matched_fraction;
+  double icp_mu_m;
+  motion::StepKind step;  //!< the step chosen after this record (kNone at the end)
+  std::uint64_t stage_ns[4];  //!< range map, registration, filter, planning
+};
+
+//! Counts since configure().
+struct ExecutiveStats {
+  std::uint32_t iterations;
+  std::uint32_t vision_used;
+  std::uint32_t vision_rejected;
+  std::uint32_t vision_failed[static_cast<std::size_t>(VisionFailure::kCount)];
+  std::uint32_t turns_left;
+  std::uint32_t turns_right;
+  std::uint32_t forwards;
+  std::uint32_t steps_stalled;
+};
+
+//! Everything one mission needs.
+struct ExecutiveConfig {
+  hal::FrameGrabber* grabber;
+  motion::StepExecutor* motion;  //!< configured by the board; the scheduler runs it every tick
+  camera::Cahvor left_camera;    //!< rover frame
+  camera::Cahvor right_camera;
+  Mode mode;
+  double goal_x_m;  //!< world frame (go-to-goal)
+  double goal_y_m;
+  std::uint32_t max_iterations;  //!< 1 .. config::kMaxNavigationIterations
+  std::uint8_t level_px;         //!< requested range-map level: 16, 8, 4, 2 or 1
+  bool map_obstacles;            //!< go-to-goal: add obstacles found in the range maps
+  std::uint32_t min_map_points;  //!< thinner maps are not registered
+  estimation::FilterConfig filter;
+  registration::Config icp;
+  planning::PlannerConfig planner;
+  planning::ExtractorConfig extractor;
+  reactive::ReactiveConfig reactive;
+};
+
+//! The flight defaults for a mission in `mode` starting at `start`.
+ExecutiveConfig default_executive_config(hal::FrameGrabber* grabber, motion::StepExecutor* motion,
+                                         const camera::Cahvor& left, const camera::Cahvor& right,
+                                         Mode mode, const geometry::Pose2& start);
+
+class Executive final : public sched::BackgroundJob {
+ public:
+  Executive() = default;
+  Executive(const Executive&) = delete;
+  Executive& operator=(const Executive&) = delete;
+
+  //! Validates and applies a mission; resets every component and counter. False (nothing runs)
+  //! when any part is refused.
+  bool configure(const ExecutiveConfig& config);
+
+  //! Adds a user-designated obstacle (world frame); false when it is invalid or the list is full.
+  bool add_obstacle(const planning::Obstacle& obstacle);
+
+  //! One stage of the iteration; true while there is more to do before the next tick, false
+  //! while waiting for the step executor, and once the mission has ended.
+  bool step() override;
+
+  //! True once the iteration bound or the goal ended the mission (or in idle mode).
+  bool finished() const { return stage_ == Stage::kFinished; }
+  bool goal_reached() const { return goal_reached_; }
+  //! Iterations recorded so far; last_record() is the newest.
+  std::uint32_t records() const { return records_; }
+  const IterationRecord& last_record() const { return record_; }
+  const ExecutiveStats& stats() const { return stats_; }
+  const estimation::Estimator& estimator() const { return estimator_; }
+  const planning::Planner& planner() const { return planner_; }
+  //! The range map of the latest iteration (empty when it failed).
+  const rangemap::RangeMap& latest_map() const { return maps_[latest_]; }
+  //! Bytes of static storage one executive takes.
+  static constexpr std::size_t static_bytes() { return sizeof(Executive); }
+
+ private:
+  enum class Stage : std::uint8_t {
+    kAcquire,
+    kRangeMap,
+    kRegister,
+    kPlan,
+    kMoving,
+    kFinished,
+  };
+
+  void acquire();
+  void make_range_map();
+  void register_and_update();
+  void plan_and_move();
+  void finish_step();
+  void fail_vision(VisionFailure failure);
+  void adopt_current_map_as_reference();
+  void take_reference();
+  motion::StepKind choose_goal_step();
+  void end_mission();
+
+  ExecutiveConfig config_{};
+  bool configured_ = false;
+  Stage stage_ = Stage::kFinished;
+  std::uint32_t iteration_ = 0;
+  std::uint32_t records_ = 0;
+  bool goal_reached_ = false;
+  bool have_map_ = false;        // this iteration produced a usable map in maps_[latest_]
+  bool have_reference_ = false;  // maps_[reference_] is the reference map
+  std::uint8_t latest_ = 0;
+  std::uint8_t reference_ = 0;
+  std::uint32_t reference_iteration_ = 0;
+  IterationRecord record_{};
+  ExecutiveStats stats_{};
+
+  std::uint8_t left_image_[hal::kFrameBytes] = {};
+  std::uint8_t right_image_[hal::kFrameBytes] = {};
+  rangemap::CameraRig rig_;
+  rangemap::FlightRangeMapGenerator generator_;
+  rangemap::FlightRangeMap maps_[2];
+  registration::Icp<config::kRangeMapCapacityPoints> icp_;
+  estimation::Estimator estimator_;
+  planning::Planner planner_;
+  planning::ObstacleExtractor extractor_;
+  reactive::ReactiveAvoider reactive_;
+};
+
+}  // namespace rovernav::navigation

@@ -1,0 +1,371 @@
+#include "fsw/navigation/executive.hpp"
+
+#include <cmath>
+
+#include "platform/assert.hpp"
+#include "platform/time.hpp"
+
+namespace rovernav::navigation {
+namespace {
+
+using platform::Severity;
+
+Eigen::Isometry3d planar_isometry(const geometry::Pose2& motion) {
+  Eigen::Isometry3d t = Eigen::Isometry3d::Identity();
+  t.linear() = Eigen::AngleAxisd(motion.theta_rad, Eigen::Vector3d::UnitZ()).toRotationMatrix();
+  t.translation() = Eigen::Vector3d(motion.x_m, motion.y_m, 0.0);
+  return t;
+}
+
+bool level_valid(std::uint8_t level_px) {
+  return level_px == 16U || level_px == 8U || level_px == 4U || level_px == 2U || level_px == 1U;
+}
+
+}  // namespace
+
+const char* vision_status_name(VisionStatus status) {
+  switch (status) {
+    case VisionStatus::kNone:
+      return "none";
+    case VisionStatus::kUsed:
+      return "used";
+    case VisionStatus::kRejected:
+      return "rejected";
+    case VisionStatus::kFailed:
+      return "failed";
+  }
+  return "?";
+}
+
+const char* vision_failure_name(VisionFailure failure) {
+  switch (failure) {
+    case VisionFailure::kNone:
+      return "none";
+    case VisionFailure::kAcquire:
+      return "acquire";
+    case VisionFailure::kRangeMap:
+      return "range_map";
+    case VisionFailure::kThinMap:
+      return "thin_map";
+    case VisionFailure::kRegistration:
+      return "registration";
+    case VisionFailure::kImplausible:
+      return "implausible";
+    case VisionFailure::kCount:
+      break;
+  }
+  return "?";
+}
+
+const char* mode_name(Mode mode) {
+  switch (mode) {
+    case Mode::kIdle:
+      return "idle";
+    case Mode::kReactive:
+      return "reactive";
+    case Mode::kGoToGoal:
+      return "go_to_goal";
+  }
+  return "?";
+}
+
+ExecutiveConfig default_executive_config(hal::FrameGrabber* grabber, motion::StepExecutor* motion,
+                                         const camera::Cahvor& left, const camera::Cahvor& right,
+                                         Mode mode, const geometry::Pose2& start) {
+  ExecutiveConfig c{};
+  c.grabber = grabber;
+  c.motion = motion;
+  c.left_camera = left;
+  c.right_camera = right;
+  c.mode = mode;
+  c.goal_x_m = start.x_m;
+  c.goal_y_m = start.y_m;
+  c.max_iterations = config::kDefaultNavigationIterations;
+  c.level_px = config::kFinalStepPx;
+  c.map_obstacles = false;
+  c.min_map_points = config::kMinRegistrationPoints;
+  c.filter = estimation::default_filter_config();
+  c.filter.initial_pose = start;
+  c.icp = registration::default_config();
+  c.planner = planning::default_planner_config();
+  c.extractor = planning::default_extractor_config();
+  c.reactive = reactive::default_reactive_config();
+  return c;
+}
+
+bool Executive::configure(const ExecutiveConfig& config) {
+  configured_ = false;
+  stage_ = Stage::kFinished;
+  if (config.grabber == nullptr || config.motion == nullptr || config.max_iterations == 0U ||
+      config.max_iterations > config::kMaxNavigationIterations || !level_valid(config.level_px) ||
+      config.min_map_points < 3U) {
+    return false;
+  }
+  rangemap::GeneratorConfig generator = rangemap::default_generator_config(
+      config.left_camera.width_px, config.left_camera.height_px);
+  generator.final_step_px = config.level_px;
+  const rangemap::CameraRigConfig rig =
+      rangemap::default_camera_rig_config(config.left_camera, config.right_camera);
+  if (!rig_.configure(rig) || !generator_.configure(generator) || !icp_.configure(config.icp) ||
+      !estimator_.configure(config.filter) || !planner_.configure(config.planner) ||
+      !extractor_.configure(config.extractor) || !reactive_.configure(config.reactive)) {
+    return false;
+  }
+  planner_.obstacles().clear();
+  planner_.clear_goal();
+  if (config.mode == Mode::kGoToGoal && !planner_.set_goal(config.goal_x_m, config.goal_y_m)) {
+    return false;
+  }
+  config_ = config;
+  iteration_ = 0;
+  records_ = 0;
+  goal_reached_ = false;
+  have_map_ = false;
+  have_reference_ = false;
+  latest_ = 0;
+  reference_ = 0;
+  reference_iteration_ = 0;
+  record_ = IterationRecord{};
+  stats_ = ExecutiveStats{};
+  stage_ = (config.mode == Mode::kIdle) ? Stage::kFinished : Stage::kAcquire;
+  configured_ = true;
+  return true;
+}
+
+bool Executive::add_obstacle(const planning::Obstacle& obstacle) {
+  RN_ASSERT(configured_);
+  return planner_.obstacles().add_commanded(obstacle, estimator_.state()) ==
+         planning::MapStatus::kAdded;
+}
+
+bool Executive::step() {
+  if (!configured_) {
+    return false;
+  }
+  switch (stage_) {
+    case Stage::kAcquire:
+      acquire();
+      return true;
+    case Stage::kRangeMap:
+      make_range_map();
+      return true;
+    case Stage::kRegister:
+      register_and_update();
+      return true;
+    case Stage::kPlan:
+      plan_and_move();
+      return stage_ != Stage::kFinished;
+    case Stage::kMoving:
+      if (config_.motion->busy()) {
+        return false;
+      }
+      finish_step();
+      return stage_ != Stage::kFinished;
+    case Stage::kFinished:
+      return false;
+  }
+  return false;
+}
+
+void Executive::acquire() {
+  record_ = IterationRecord{};
+  record_.iteration = iteration_;
+  record_.step = motion::StepKind::kNone;
+  have_map_ = false;
+  hal::FrameInfo info{};
+  const hal::Status status =
+      config_.grabber->acquire(left_image_, right_image_, hal::kFrameBytes, &info);
+  if (status != hal::Status::kOk || info.width_px != config_.left_camera.width_px ||
+      info.height_px != config_.left_camera.height_px) {
+    fail_vision(VisionFailure::kAcquire);
+    stage_ = Stage::kPlan;
+    return;
+  }
+  stage_ = Stage::kRangeMap;
+}
+
+void Executive::make_range_map() {
+  const std::uint64_t start_ns = platform::monotonic_ns();
+  const imaging::GreyView left{left_image_, config_.left_camera.width_px,
+                               config_.left_camera.height_px};
+  const imaging::GreyView right{right_image_, config_.right_camera.width_px,
+                                config_.right_camera.height_px};
+  latest_ = have_reference_ ? static_cast<std::uint8_t>(1U - reference_) : std::uint8_t{0};
+  rangemap::RangeMap& map = maps_[latest_];
+  const rangemap::GenerateStatus status = generator_.generate(left, right, rig_, &rig_, &map);
+  record_.stage_ns[0] = platform::monotonic_ns() - start_ns;
+  record_.range_points = static_cast<std::uint32_t>(map.size());
+  if (status != rangemap::GenerateStatus::kOk) {
+    fail_vision(VisionFailure::kRangeMap);
+    stage_ = Stage::kPlan;
+    return;
+  }
+  have_map_ = map.size() >= config_.min_map_points;
+  stage_ = Stage::kRegister;
+}
+
+void Executive::register_and_update() {
+  stage_ = Stage::kPlan;
+  if (!have_map_) {
+    // Too thin to register; the reference stays, and the next map is measured against it.
+    fail_vision(VisionFailure::kThinMap);
+    return;
+  }
+  if (!have_reference_) {
+    take_reference();
+    record_.vision = VisionStatus::kNone;
+    return;
+  }
+  const std::uint64_t start_ns = platform::monotonic_ns();
+  // The initial guess is the filter's own prediction: the reference propagated by the wheels.
+  const geometry::Pose2 predicted =
+      geometry::relative_pose(estimator_.vision_reference(), estimator_.state());
+  const registration::Result result =
+      icp_.register_maps(maps_[latest_], maps_[reference_], planar_isometry(predicted));
+  record_.stage_ns[1] = platform::monotonic_ns() - start_ns;
+  record_.icp_iterations = result.iterations;
+  record_.icp_matched_fraction = result.matched_fraction;
+  record_.icp_mu_m = result.mu_m;
+  if (result.status != registration::Status::kOk || !result.converged) {
+    fail_vision(VisionFailure::kRegistration);
+    take_reference();
+    return;
+  }
+  const geometry::Pose2 motion{result.dx_m, result.dy_m, result.dtheta_rad};
+  record_.vision_motion = motion;
+  const double steps = static_cast<double>(iteration_ - reference_iteration_);
+  if (std::hypot(motion.x_m, motion.y_m) > config::kMaxVisionStepM * steps ||
+      std::fabs(motion.theta_rad) > config::kMaxVisionTurnRad * steps) {
+    fail_vision(VisionFailure::kImplausible);
+    take_reference();
+    return;
+  }
+  const std::uint64_t filter_start_ns = platform::monotonic_ns();
+  const estimation::VisionOutcome outcome = estimator_.update_vision(motion);
+  record_.stage_ns[2] = platform::monotonic_ns() - filter_start_ns;
+  if (outcome.status == estimation::VisionStatus::kUsed) {
+    record_.vision = VisionStatus::kUsed;
+    ++stats_.vision_used;
+    // The filter made the updated state its reference; this map is where it was taken.
+    adopt_current_map_as_reference();
+    return;
+  }
+  record_.vision = VisionStatus::kRejected;
+  ++stats_.vision_rejected;
+  take_reference();
+}
+
+void Executive::adopt_current_map_as_reference() {
+  have_reference_ = true;
+  reference_ = latest_;  // the next map goes into the other buffer
+  reference_iteration_ = iteration_;
+}
+
+void Executive::take_reference() {
+  estimator_.set_vision_reference();
+  adopt_current_map_as_reference();
+}
+
+void Executive::fail_vision(VisionFailure failure) {
+  record_.vision = VisionStatus::kFailed;
+  record_.failure = failure;
+  ++stats_.vision_failed[static_cast<std::size_t>(failure)];
+  events::raise(kEventVisionFailed, Severity::kWarning, static_cast<std::int32_t>(failure),
+                static_cast<std::int32_t>(iteration_));
+}
+
+motion::StepKind Executive::choose_goal_step() {
+  const geometry::Pose2 pose = estimator_.state();
+  const planning::PlanResult plan = planner_.plan(pose);
+  switch (plan.status) {
+    case planning::PlanStatus::kGoalReached:
+      goal_reached_ = true;
+      events::raise(kEventGoalReached, Severity::kInfo, static_cast<std::int32_t>(iteration_),
+                    static_cast<std::int32_t>(plan.goal_distance_m * 1000.0));
+      return motion::StepKind::kNone;
+    case planning::PlanStatus::kSteer:
+      return motion::choose_step(pose.theta_rad, plan.heading_rad, plan.forward_clear,
+                                 config_.planner.heading_tolerance_rad);
+    case planning::PlanStatus::kNoSafeHeading:
+      return motion::StepKind::kTurnLeft;  // every forward step is blocked: turn in place
+    case planning::PlanStatus::kNoGoal:
+      break;
+  }
+  return motion::StepKind::kNone;
+}
+
+void Executive::plan_and_move() {
+  const std::uint64_t start_ns = platform::monotonic_ns();
+  const geometry::Pose2 pose = estimator_.state();
+  const rangemap::RangeMap& map = maps_[latest_];
+  motion::StepKind step = motion::StepKind::kNone;
+  if (config_.mode == Mode::kGoToGoal) {
+    if (config_.map_obstacles && have_map_) {
+      (void)extractor_.extract(map, pose, &planner_.obstacles());
+    }
+    step = choose_goal_step();
+  } else if (config_.mode == Mode::kReactive) {
+    if (have_map_) {
+      step = reactive_.decide(map).step;
+    } else {
+      step = motion::StepKind::kTurnLeft;  // blind: turning in place is the safe move
+    }
+  }
+  record_.stage_ns[3] = platform::monotonic_ns() - start_ns;
+
+  const estimation::Matrix3& p = estimator_.covariance();
+  record_.filtered = pose;
+  record_.p_xx_m2 = p(0, 0);
+  record_.p_yy_m2 = p(1, 1);
+  record_.p_tt_rad2 = p(2, 2);
+  record_.dead_reckoned = estimator_.dead_reckoning();
+  record_.step = step;
+  ++records_;
+  ++stats_.iterations;
+  events::raise(kEventIteration, Severity::kDebug, static_cast<std::int32_t>(iteration_),
+                static_cast<std::int32_t>(record_.vision));
+
+  if (step == motion::StepKind::kNone || iteration_ + 1U >= config_.max_iterations) {
+    end_mission();
+    return;
+  }
+  if (!config_.motion->start(step)) {
+    events::raise(kEventStepNotStarted, Severity::kError, static_cast<std::int32_t>(step),
+                  static_cast<std::int32_t>(iteration_));
+    end_mission();
+    return;
+  }
+  switch (step) {
+    case motion::StepKind::kTurnLeft:
+      ++stats_.turns_left;
+      break;
+    case motion::StepKind::kTurnRight:
+      ++stats_.turns_right;
+      break;
+    case motion::StepKind::kForward:
+      ++stats_.forwards;
+      break;
+    case motion::StepKind::kNone:
+      break;
+  }
+  stage_ = Stage::kMoving;
+}
+
+void Executive::finish_step() {
+  const motion::StepRecord step = config_.motion->last_step();
+  if (step.outcome == motion::StepOutcome::kStalled) {
+    ++stats_.steps_stalled;
+  }
+  // The wheels' own rotation drives the filter, whatever the step's outcome (eqs. (8)-(13)).
+  estimator_.propagate(step.left_wheel_rad, step.right_wheel_rad);
+  ++iteration_;
+  stage_ = Stage::kAcquire;
+}
+
+void Executive::end_mission() {
+  stage_ = Stage::kFinished;
+  events::raise(kEventMissionEnded, Severity::kInfo, static_cast<std::int32_t>(records_),
+                goal_reached_ ? 1 : 0);
+}
+
+}  // namespace rovernav::navigation
