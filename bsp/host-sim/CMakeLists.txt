@@ -1,7 +1,12 @@
 # The flight software as a host process (software in the loop).
-add_executable(rovernav-host-sim topology.cpp main.cpp)
-target_include_directories(rovernav-host-sim PRIVATE ${CMAKE_CURRENT_SOURCE_DIR})
-target_link_libraries(rovernav-host-sim PRIVATE fsw_heartbeat fsw_sched fsw_events hal_null platform)
+# The topology (every flight component instance) is a library so that the bench links the same one.
+add_library(host_sim_topology STATIC topology.cpp)
+target_include_directories(host_sim_topology PUBLIC ${CMAKE_CURRENT_SOURCE_DIR})
+target_link_libraries(host_sim_topology PUBLIC fsw_navigation fsw_motion fsw_heartbeat fsw_sched
+                      fsw_events hal_null platform)
+
+add_executable(rovernav-host-sim main.cpp)
+target_link_libraries(rovernav-host-sim PRIVATE host_sim_topology)
 
 # HAL backends on the bench simulator. bench_sim is defined later (tools/bench, added after bsp/);
 # CMake resolves target names when it generates, so linking it here works.

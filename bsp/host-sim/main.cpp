@@ -8,6 +8,7 @@
 #include "platform/assert.hpp"
 #include "platform/console.hpp"
 #include "platform/tick.hpp"
+#include "platform/time.hpp"
 #include "topology.hpp"
 
 namespace {
@@ -45,7 +46,7 @@ int main(int argc, char** argv) {
     return 2;
   }
   platform::console_print("rovernav flight software, board host-sim\n");
-  RN_ASSERT(topology::configure());
+  RN_ASSERT(topology::configure(topology::null_devices(), platform::monotonic_ns));
   RN_ASSERT(platform::tick_start(config::kTickPeriodNs, on_tick, &topology::scheduler));
   while (topology::scheduler.stats().ticks < static_cast<std::uint32_t>(ticks)) {
     if (!topology::scheduler.run_background()) {

@@ -2,30 +2,36 @@
 
 #include "fsw/config/config.hpp"
 #include "hal/null/null_devices.hpp"
-#include "platform/time.hpp"
 
 namespace rovernav::topology {
 
-// Null backends until the bench simulator wires its own.
-hal::NullFrameGrabber frame_grabber;
-hal::NullMotorDrive motor_drive;
-hal::NullWheelEncoders wheel_encoders;
+namespace {
+hal::NullFrameGrabber null_grabber;
+hal::NullMotorDrive null_motors;
+hal::NullWheelEncoders null_encoders;
+}  // namespace
 
 sched::Scheduler scheduler;
 heartbeat::Heartbeat heartbeat;
+motion::StepExecutor step_executor;
+navigation::Executive executive;
 
 namespace {
-// Rate divisors count board ticks (config::kTickPeriodNs); budgets are in ns of host time.
+// Rate divisors count board ticks (config::kTickPeriodNs); budgets are in ns of the scheduler's
+// clock (host time, or the bench's simulated time).
 const sched::TaskEntry kSchedule[] = {
-    {"heartbeat", &heartbeat, 10, 20'000},
+    {"motion", &step_executor, 1, 200'000},
+    {"heartbeat", &heartbeat, 100, 20'000},
 };
 }  // namespace
 
-bool configure() {
+Devices null_devices() { return Devices{&null_grabber, &null_motors, &null_encoders}; }
+
+bool configure(const Devices& devices, sched::ClockFn clock) {
   bool ok = heartbeat.configure(heartbeat::Config{1});
-  ok = ok &&
-       scheduler.configure(sched::Config{kSchedule, sizeof(kSchedule) / sizeof(kSchedule[0]),
-                                         config::kTickPeriodNs, platform::monotonic_ns, nullptr});
+  ok = ok && step_executor.configure(motion::default_motion_config(devices.motors, devices.encoders));
+  ok = ok && scheduler.configure(sched::Config{kSchedule, sizeof(kSchedule) / sizeof(kSchedule[0]),
+                                               config::kTickPeriodNs, clock, &executive});
   return ok;
 }
 

@@ -1,0 +1,300 @@
+// rovernav-bench: the paper's trials (section 5, Table 1) with the flight software closed in a
+// loop with the simulated rover in the simulated sand pit.
+#include <sys/stat.h>
+
+#include <algorithm>
+#include <cerrno>
+#include <cmath>
+#include <cstdio>
+#include <cstdlib>
+#include <cstring>
+#include <ctime>
+#include <string>
+#include <vector>
+
+#include "tools/bench/trials.hpp"
+#include "tools/common/file_io.hpp"
+
+namespace {
+
+using namespace rovernav::bench;
+
+constexpr const char* kUsage =
+    "usage: rovernav-bench [--scenario reactive|unobstructed|obstructed|all] [--seed N]\n"
+    "                      [--level 16|8|4|2|1] [--iterations N] [--seeds COUNT] [--no-slip]\n"
+    "                      [--out DIR]\n"
+    "\n"
+    "Runs the paper's section-5 trials: the flight software, as built for the host-sim board,\n"
+    "drives a simulated six-wheel rover in a simulated 9.1 x 4.5 m sand pit with wheel slip,\n"
+    "seeing it only through its stereo cameras and wheel encoders.\n"
+    "\n"
+    "  --scenario S   reactive (a roam of 80 iterations), unobstructed (a goal reachable almost\n"
+    "                 directly), obstructed (a goal behind a row of rocks), or all (default)\n"
+    "  --seed N       world, slip and sensor-noise seed (default 1); same seed, same output\n"
+    "  --level L      range-map level (default 4)\n"
+    "  --iterations N iteration bound per trial (default: 80 reactive, 200 goal trials)\n"
+    "  --seeds COUNT  run seeds N .. N+COUNT-1, each into DIR/seed-<n>/, and summarise how the\n"
+    "                 figures spread in DIR/spread.csv\n"
+    "  --no-slip      the body follows the wheels exactly (dead reckoning is then exact)\n"
+    "  --out DIR      output folder (default: a new bench-YYYYmmdd-HHMMSS in the current one)\n"
+    "\n"
+    "Writes per trial <trial>.csv (truth, filter, dead reckoning, covariance, step, vision per\n"
+    "iteration), <trial>_trajectory.png and <trial>_error.png, and table.csv; prints the table\n"
+    "beside the paper's Table 1. Exit status: 0 done, 1 a trial could not run or write, 2 usage.\n";
+
+bool parse_uint(const char* text, unsigned long long max, unsigned long long* value) {
+  if (text == nullptr || *text == '\0') {
+    return false;
+  }
+  char* end = nullptr;
+  errno = 0;
+  const unsigned long long v = std::strtoull(text, &end, 10);
+  if (errno != 0 || *end != '\0' || v > max || text[0] == '-') {
+    return false;
+  }
+  *value = v;
+  return true;
+}
+
+bool make_dir(const std::string& path, std::string* error) {
+  if (mkdir(path.c_str(), 0755) == 0 || errno == EEXIST) {
+    struct stat st {};
+    if (stat(path.c_str(), &st) == 0 && S_ISDIR(st.st_mode)) {
+      return true;
+    }
+  }
+  *error = path + ": cannot create the output folder (" + std::strerror(errno) + ")";
+  return false;
+}
+
+std::string default_out_dir() {
+  char stamp[32];
+  const std::time_t now = std::time(nullptr);
+  std::strftime(stamp, sizeof(stamp), "bench-%Y%m%d-%H%M%S", std::localtime(&now));
+  return stamp;
+}
+
+struct Options {
+  std::vector<Scenario> scenarios{Scenario::kReactive, Scenario::kUnobstructed,
+                                  Scenario::kObstructed};
+  TrialOptions trial;
+  unsigned long long seeds = 1;
+  std::string out_dir;
+};
+
+int parse(int argc, char** argv, Options* o) {
+  for (int i = 1; i < argc; ++i) {
+    const std::string arg = argv[i];
+    const char* value = (i + 1 < argc) ? argv[i + 1] : nullptr;
+    unsigned long long v = 0;
+    if (arg == "--help" || arg == "-h") {
+      std::fputs(kUsage, stdout);
+      return 0;
+    }
+    if (arg == "--no-slip") {
+      o->trial.slip = false;
+      continue;
+    }
+    if (value == nullptr) {
+      std::fprintf(stderr, "rovernav-bench: %s needs a value (see --help)\n", arg.c_str());
+      return 2;
+    }
+    ++i;
+    if (arg == "--scenario") {
+      Scenario s{};
+      if (std::strcmp(value, "all") == 0) {
+        continue;
+      }
+      if (!parse_scenario(value, &s)) {
+        std::fprintf(stderr, "rovernav-bench: unknown scenario '%s'\n", value);
+        return 2;
+      }
+      o->scenarios = {s};
+    } else if (arg == "--seed" && parse_uint(value, 1ULL << 40, &v)) {
+      o->trial.seed = v;
+    } else if (arg == "--level" && parse_uint(value, 16, &v) &&
+               (v == 16 || v == 8 || v == 4 || v == 2 || v == 1)) {
+      o->trial.level_px = static_cast<std::uint8_t>(v);
+    } else if (arg == "--iterations" && parse_uint(value, 1000, &v) && v > 0) {
+      o->trial.iterations = static_cast<std::uint32_t>(v);
+    } else if (arg == "--seeds" && parse_uint(value, 1000, &v) && v > 0) {
+      o->seeds = v;
+    } else if (arg == "--out") {
+      o->out_dir = value;
+    } else {
+      std::fprintf(stderr, "rovernav-bench: bad %s '%s' (see --help)\n", arg.c_str(), value);
+      return 2;
+    }
+  }
+  return -1;
+}
+
+void progress_line(const std::string& name, std::uint64_t seed, const TrialRecord& r,
+                   std::uint32_t max_iterations) {
+  const double filter_m = std::hypot(r.filter.x_m - r.truth.x_m, r.filter.y_m - r.truth.y_m);
+  const double dr_m =
+      std::hypot(r.dead_reckoned.x_m - r.truth.x_m, r.dead_reckoned.y_m - r.truth.y_m);
+  std::fprintf(stderr,
+               "\r[%s seed %llu] iteration %3d/%u  filter error %5.2f m  dead reckoning %5.2f m"
+               "  vision %-22s",
+               name.c_str(), static_cast<unsigned long long>(seed), r.iteration, max_iterations,
+               filter_m, dr_m, r.vision.c_str());
+  std::fflush(stderr);
+}
+
+// Runs every scenario for one seed into dir; appends the table rows.
+bool run_seed(const Options& o, std::uint64_t seed, const std::string& dir,
+              std::vector<TableRow>* rows, std::string* error) {
+  if (!make_dir(dir, error)) {
+    return false;
+  }
+  TrialOptions trial = o.trial;
+  trial.seed = seed;
+  std::vector<TableRow> seed_rows;
+  for (Scenario scenario : o.scenarios) {
+    const TrialSetup setup = make_trial(scenario, trial);
+    TrialResult result;
+    const auto progress = [&](const TrialRecord& r, std::uint32_t max_iterations) {
+      progress_line(setup.name, seed, r, max_iterations);
+    };
+    if (!run_trial(setup, progress, &result, error)) {
+      return false;
+    }
+    std::fprintf(stderr, "\n");
+    const std::string base = dir + "/" + setup.name;
+    TrajectoryPlot plot;
+    plot.title = setup.name + " trial, seed " + std::to_string(seed);
+    plot.rocks = result.rocks;
+    plot.obstacles = result.obstacles;
+    plot.has_goal = setup.mode == rovernav::navigation::Mode::kGoToGoal;
+    plot.goal_x_m = setup.goal_x_m;
+    plot.goal_y_m = setup.goal_y_m;
+    if (!write_trial_csv(base + ".csv", result.records, error) ||
+        !plot_trajectories(base + "_trajectory.png", result.records, plot, error) ||
+        !plot_errors(base + "_error.png", result.records, plot.title, error)) {
+      return false;
+    }
+    if (plot.has_goal) {
+      std::fprintf(stderr, "[%s seed %llu] goal %s: true final distance %.2f m\n",
+                   setup.name.c_str(), static_cast<unsigned long long>(seed),
+                   result.row.goal_reached.c_str(), result.true_goal_distance_m);
+    }
+    seed_rows.push_back(result.row);
+  }
+  if (!write_table_csv(dir + "/table.csv", seed_rows, error)) {
+    return false;
+  }
+  std::printf("== seed %llu (%s)\n", static_cast<unsigned long long>(seed), dir.c_str());
+  print_table(stdout, seed_rows);
+  rows->insert(rows->end(), seed_rows.begin(), seed_rows.end());
+  return true;
+}
+
+// Per trial, the minimum, median and maximum of each figure over the seeds.
+bool write_spread(const std::string& dir, std::uint64_t first_seed, const std::vector<TableRow>& rows,
+                  std::string* error) {
+  std::vector<std::string> trials;
+  for (const TableRow& r : rows) {
+    if (std::find(trials.begin(), trials.end(), r.trial) == trials.end()) {
+      trials.push_back(r.trial);
+    }
+  }
+  std::string csv =
+      "trial,statistic,seeds,iterations,distance_m,filter_max_m,filter_mean_m,dr_max_m,dr_mean_m,"
+      "final_filter_m,final_dr_m,goals_reached,collisions\n";
+  std::printf("== spread over seeds %llu.. (min / median / max)\n",
+              static_cast<unsigned long long>(first_seed));
+  std::printf("%-13s %-20s %-20s %-20s %-20s %s\n", "trial", "filter_mean_m", "filter_max_m",
+              "dr_mean_m", "dr_max_m", "goals/collisions");
+  for (const std::string& trial : trials) {
+    std::vector<const TableRow*> of;
+    for (const TableRow& r : rows) {
+      if (r.trial == trial) {
+        of.push_back(&r);
+      }
+    }
+    const auto stat = [&](auto field, int which) {
+      std::vector<double> v;
+      for (const TableRow* r : of) {
+        v.push_back(static_cast<double>(field(*r)));
+      }
+      std::sort(v.begin(), v.end());
+      if (which == 0) {
+        return v.front();
+      }
+      if (which == 2) {
+        return v.back();
+      }
+      const std::size_t n = v.size();
+      return (n % 2U == 1U) ? v[n / 2U] : 0.5 * (v[n / 2U - 1U] + v[n / 2U]);
+    };
+    int goals = 0;
+    int collisions = 0;
+    for (const TableRow* r : of) {
+      goals += (r->goal_reached == "yes") ? 1 : 0;
+      collisions += r->collisions;
+    }
+    const char* names[3] = {"min", "median", "max"};
+    for (int w = 0; w < 3; ++w) {
+      char line[512];
+      std::snprintf(line, sizeof(line), "%s,%s,%zu,%.0f,%.3f,%.3f,%.3f,%.3f,%.3f,%.3f,%.3f,%d,%d\n",
+                    trial.c_str(), names[w], of.size(),
+                    stat([](const TableRow& r) { return r.iterations; }, w),
+                    stat([](const TableRow& r) { return r.distance_m; }, w),
+                    stat([](const TableRow& r) { return r.filter_max_m; }, w),
+                    stat([](const TableRow& r) { return r.filter_mean_m; }, w),
+                    stat([](const TableRow& r) { return r.dr_max_m; }, w),
+                    stat([](const TableRow& r) { return r.dr_mean_m; }, w),
+                    stat([](const TableRow& r) { return r.final_filter_m; }, w),
+                    stat([](const TableRow& r) { return r.final_dr_m; }, w), goals, collisions);
+      csv += line;
+    }
+    const auto triple = [&](auto field) {
+      char text[64];
+      std::snprintf(text, sizeof(text), "%.2f/%.2f/%.2f", stat(field, 0), stat(field, 1),
+                    stat(field, 2));
+      return std::string(text);
+    };
+    std::printf("%-13s %-20s %-20s %-20s %-20s %d of %zu / %d\n", trial.c_str(),
+                triple([](const TableRow& r) { return r.filter_mean_m; }).c_str(),
+                triple([](const TableRow& r) { return r.filter_max_m; }).c_str(),
+                triple([](const TableRow& r) { return r.dr_mean_m; }).c_str(),
+                triple([](const TableRow& r) { return r.dr_max_m; }).c_str(), goals, of.size(),
+                collisions);
+  }
+  return rovernav::tools::write_file_atomically(dir + "/spread.csv", csv, error);
+}
+
+}  // namespace
+
+int main(int argc, char** argv) {
+  Options o;
+  const int parsed = parse(argc, argv, &o);
+  if (parsed >= 0) {
+    return parsed;
+  }
+  if (o.out_dir.empty()) {
+    o.out_dir = default_out_dir();
+  }
+  std::string error;
+  if (!make_dir(o.out_dir, &error)) {
+    std::fprintf(stderr, "rovernav-bench: %s\n", error.c_str());
+    return 1;
+  }
+  std::vector<TableRow> rows;
+  for (unsigned long long k = 0; k < o.seeds; ++k) {
+    const std::uint64_t seed = o.trial.seed + k;
+    const std::string dir =
+        (o.seeds == 1) ? o.out_dir : o.out_dir + "/seed-" + std::to_string(seed);
+    if (!run_seed(o, seed, dir, &rows, &error)) {
+      std::fprintf(stderr, "\nrovernav-bench: %s\n", error.c_str());
+      return 1;
+    }
+  }
+  if (o.seeds > 1 && !write_spread(o.out_dir, o.trial.seed, rows, &error)) {
+    std::fprintf(stderr, "rovernav-bench: %s\n", error.c_str());
+    return 1;
+  }
+  std::printf("outputs in %s\n", o.out_dir.c_str());
+  return 0;
+}

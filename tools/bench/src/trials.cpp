@@ -1,0 +1,214 @@
+#include "tools/bench/trials.hpp"
+
+#include <cmath>
+
+#include "host_sim/sim_devices.hpp"
+#include "topology.hpp"
+
+namespace rovernav::bench {
+namespace {
+
+constexpr double kHalfPi = 1.57079632679489661923;
+constexpr double kTickS = static_cast<double>(config::kTickPeriodNs) * 1e-9;
+std::uint64_t g_sim_time_ns = 0;  // the scheduler's clock on the bench: simulated time
+std::uint64_t sim_now_ns() { return g_sim_time_ns; }
+
+std::string vision_text(const navigation::IterationRecord& r) {
+  if (r.vision == navigation::VisionStatus::kFailed) {
+    return std::string("failed_") + navigation::vision_failure_name(r.failure);
+  }
+  return navigation::vision_status_name(r.vision);
+}
+
+TrialRecord to_trial_record(const navigation::IterationRecord& r, const Simulator& sim) {
+  TrialRecord rec;
+  rec.iteration = static_cast<int>(r.iteration);
+  rec.truth = sim.rover().true_pose2();
+  rec.filter = r.filtered;
+  rec.dead_reckoned = r.dead_reckoned;
+  rec.p_xx_m2 = r.p_xx_m2;
+  rec.p_yy_m2 = r.p_yy_m2;
+  rec.p_tt_rad2 = r.p_tt_rad2;
+  rec.step = motion::step_name(r.step);
+  rec.vision = vision_text(r);
+  return rec;
+}
+
+}  // namespace
+
+const char* scenario_name(Scenario scenario) {
+  switch (scenario) {
+    case Scenario::kReactive:
+      return "reactive";
+    case Scenario::kUnobstructed:
+      return "unobstructed";
+    case Scenario::kObstructed:
+      return "obstructed";
+  }
+  return "?";
+}
+
+bool parse_scenario(const std::string& name, Scenario* scenario) {
+  for (Scenario s : {Scenario::kReactive, Scenario::kUnobstructed, Scenario::kObstructed}) {
+    if (name == scenario_name(s)) {
+      *scenario = s;
+      return true;
+    }
+  }
+  return false;
+}
+
+TrialSetup make_trial(Scenario scenario, const TrialOptions& options) {
+  TrialSetup t;
+  t.scenario = scenario;
+  t.name = scenario_name(scenario);
+  t.sim.world.seed = options.seed;
+  t.sim.slip.seed = options.seed * 7919U + 13U;
+  t.sim.render.noise_seed = options.seed * 104729U + 5U;
+  if (!options.slip) {
+    t.sim.slip = SlipConfig::none();
+  }
+  t.level_px = options.level_px;
+  switch (scenario) {
+    case Scenario::kReactive:
+      // A roam of about 80 iterations among rocks (section 5.1's trial).
+      t.mode = navigation::Mode::kReactive;
+      t.start = {1.2, 2.25, 0.0};
+      t.goal_x_m = t.start.x_m;
+      t.goal_y_m = t.start.y_m;
+      t.max_iterations = 80;
+      t.sim.world.random_rock_count = 20;
+      t.sim.world.keep_clear = {{t.start.x_m, t.start.y_m, 0.8}};
+      break;
+    case Scenario::kUnobstructed:
+      // A goal reachable almost directly, over soft sand and past medium rocks (Fig. 18).
+      t.mode = navigation::Mode::kGoToGoal;
+      t.start = {1.0, 1.2, 0.3};
+      t.goal_x_m = 7.8;
+      t.goal_y_m = 3.2;
+      t.max_iterations = 200;
+      t.sim.world.random_rock_count = 14;
+      t.sim.world.keep_clear = {{t.start.x_m, t.start.y_m, 0.8}, {t.goal_x_m, t.goal_y_m, 0.6}};
+      break;
+    case Scenario::kObstructed: {
+      // A goal behind an obstruction: a row of rocks across the direct line (Fig. 19).
+      t.mode = navigation::Mode::kGoToGoal;
+      t.start = {1.0, 2.0, 0.0};
+      t.goal_x_m = 8.0;
+      t.goal_y_m = 2.3;
+      t.max_iterations = 200;
+      t.sim.world.random_rock_count = 10;
+      t.sim.world.keep_clear = {{t.start.x_m, t.start.y_m, 0.8},
+                                {t.goal_x_m, t.goal_y_m, 0.6},
+                                {4.5, 2.25, 1.6}};
+      for (int i = 0; i < 7; ++i) {
+        t.sim.world.placed_rocks.push_back(Rock{4.5, 1.35 + 0.3 * i, 0.2, 0.16});
+      }
+      // The operator bounds the row with one ellipse (grown by the rover's half width).
+      const double grow_m = t.sim.rover.half_width_m;
+      t.obstacles.push_back(ObstacleEllipse{4.5, 2.25, 0.9 + 0.2 + grow_m, 0.2 + grow_m, kHalfPi});
+      break;
+    }
+  }
+  if (options.iterations != 0U) {
+    t.max_iterations = options.iterations;
+  }
+  t.sim.rover.start = t.start;
+  return t;
+}
+
+bool run_trial(const TrialSetup& setup, const ProgressFn& progress, TrialResult* result,
+               std::string* error) {
+  Simulator sim(setup.sim);
+  hostsim::SimFrameGrabber grabber(sim);
+  hostsim::SimMotorDrive motors(sim);
+  hostsim::SimWheelEncoders encoders(sim);
+  g_sim_time_ns = 0;
+  if (!topology::configure(topology::Devices{&grabber, &motors, &encoders}, sim_now_ns)) {
+    *error = "the host-sim topology refused its configuration";
+    return false;
+  }
+  navigation::ExecutiveConfig mission = navigation::default_executive_config(
+      &grabber, &topology::step_executor, sim.rig().left_model(), sim.rig().right_model(),
+      setup.mode, setup.start);
+  mission.goal_x_m = setup.goal_x_m;
+  mission.goal_y_m = setup.goal_y_m;
+  mission.max_iterations = setup.max_iterations;
+  mission.level_px = setup.level_px;
+  if (!topology::executive.configure(mission)) {
+    *error = "the navigation executive refused the mission";
+    return false;
+  }
+  // User-designated obstacles, as in the paper: the rocks the rover must not touch, bounded by
+  // circles grown by the rover's half width, plus any the scenario adds.
+  std::vector<ObstacleEllipse> obstacles = setup.obstacles;
+  for (const ObstacleEllipse& rock : rock_obstacles(sim.world(), setup.sim.rover.half_width_m)) {
+    bool covered = false;  // rocks inside an operator's ellipse are not designated again
+    for (const ObstacleEllipse& e : setup.obstacles) {
+      const double c = std::cos(e.tilt_rad);
+      const double s = std::sin(e.tilt_rad);
+      const double u = (rock.x_m - e.x_m) * c + (rock.y_m - e.y_m) * s;
+      const double v = -(rock.x_m - e.x_m) * s + (rock.y_m - e.y_m) * c;
+      covered = covered || (u * u) / (e.a_m * e.a_m) + (v * v) / (e.b_m * e.b_m) <= 1.0;
+    }
+    if (!covered) {
+      obstacles.push_back(rock);
+    }
+  }
+  if (setup.mode == navigation::Mode::kGoToGoal) {
+    for (const ObstacleEllipse& e : obstacles) {
+      const planning::Obstacle o{
+          std::fabs(e.a_m - e.b_m) < 1e-9 ? planning::ObstacleKind::kCylinder
+                                          : planning::ObstacleKind::kEllipse,
+          e.x_m, e.y_m, e.a_m, e.b_m, e.tilt_rad};
+      if (!topology::executive.add_obstacle(o)) {
+        *error = "the planner refused an obstacle (list full?)";
+        return false;
+      }
+    }
+  }
+  result->rocks = sim.world().rocks();
+  if (setup.mode == navigation::Mode::kGoToGoal) {
+    result->obstacles = obstacles;
+  }
+
+  const std::uint64_t max_ticks = std::uint64_t{setup.max_iterations} * 2000U;
+  std::uint32_t seen = 0;
+  std::uint64_t tick = 0;
+  for (; tick < max_ticks && !topology::executive.finished(); ++tick) {
+    topology::scheduler.on_tick();
+    // The background job runs until it waits for the step executor (each call is one stage).
+    for (int slice = 0; slice < 64; ++slice) {
+      const bool more = topology::scheduler.run_background();
+      if (topology::executive.records() != seen) {
+        // Recorded after the filter update, before the next step starts: the rover stands still.
+        seen = topology::executive.records();
+        result->records.push_back(to_trial_record(topology::executive.last_record(), sim));
+        if (progress) {
+          progress(result->records.back(), setup.max_iterations);
+        }
+      }
+      if (!more) {
+        break;
+      }
+    }
+    sim.advance(kTickS);
+    g_sim_time_ns += config::kTickPeriodNs;
+  }
+  result->ticks = tick;
+  result->sim_time_s = static_cast<double>(tick) * kTickS;
+  result->stats = topology::executive.stats();
+  result->goal_declared = topology::executive.goal_reached();
+  result->wall_contacts = sim.rover().wall_contacts();
+  const geometry::Pose2 truth = sim.rover().true_pose2();
+  result->true_goal_distance_m = std::hypot(truth.x_m - setup.goal_x_m, truth.y_m - setup.goal_y_m);
+  std::string goal = "n/a";
+  if (setup.mode == navigation::Mode::kGoToGoal) {
+    goal = (result->goal_declared && result->true_goal_distance_m <= kGoalToleranceM) ? "yes" : "no";
+  }
+  result->row = summarize_trial(setup.name, result->records, goal,
+                                static_cast<int>(sim.rover().rock_collisions()));
+  return true;
+}
+
+}  // namespace rovernav::bench
