@@ -62,6 +62,19 @@ int main() {
 
   events::dump_to_console();
   sched::dump_to_console(topology::scheduler);
+  const navigation::ExecutiveStats& nav = topology::executive.stats();
+  platform::console_print("NAV iterations=");
+  platform::console_print_uint(nav.iterations);
+  platform::console_print(" vision_used=");
+  platform::console_print_uint(nav.vision_used);
+  platform::console_print(" vision_failed_acquire=");
+  platform::console_print_uint(
+      nav.vision_failed[static_cast<std::size_t>(navigation::VisionFailure::kAcquire)]);
+  platform::console_print(" turns_left=");
+  platform::console_print_uint(nav.turns_left);
+  platform::console_print(" forwards=");
+  platform::console_print_uint(nav.forwards);
+  platform::console_print("\n");
   platform::console_print("BOOT OK ticks=");
   platform::console_print_uint(topology::scheduler.stats().ticks);
   platform::console_print("\n");

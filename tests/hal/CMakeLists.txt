@@ -1,1 +1,2 @@
 rovernav_add_unit_test(hal_null_devices SOURCES test_null_devices.cpp LIBS hal_null platform)
+rovernav_add_unit_test(hal_loopback_wheels SOURCES test_loopback_wheels.cpp LIBS hal_loopback platform)

@@ -2,6 +2,8 @@
 
 #include <cmath>
 
+#include "fsw/planning/range_map_adaptor.hpp"
+#include "fsw/rangemap/self_check.hpp"
 #include "platform/assert.hpp"
 #include "platform/time.hpp"
 
@@ -22,6 +24,21 @@ bool level_valid(std::uint8_t level_px) {
 }
 
 }  // namespace
+
+void NearPoints::select(const rangemap::RangeMap& map, double max_range_m) {
+  map_ = &map;
+  count_ = 0;
+  const float max_sq = static_cast<float>(max_range_m * max_range_m);
+  const std::size_t n = map.size() < config::kRangeMapCapacityPoints
+                            ? map.size()
+                            : std::size_t{config::kRangeMapCapacityPoints};
+  for (std::size_t i = 0; i < n; ++i) {
+    const Eigen::Vector3f p = map.point(i);
+    if (p.squaredNorm() <= max_sq) {
+      index_[count_++] = static_cast<std::uint16_t>(i);
+    }
+  }
+}
 
 const char* vision_status_name(VisionStatus status) {
   switch (status) {
@@ -84,6 +101,8 @@ ExecutiveConfig default_executive_config(hal::FrameGrabber* grabber, motion::Ste
   c.level_px = config::kFinalStepPx;
   c.map_obstacles = false;
   c.min_map_points = config::kMinRegistrationPoints;
+  c.registration_range_m = config::kRegistrationRangeM;
+  c.max_registration_mu_m = config::kMaxRegistrationMuM;
   c.filter = estimation::default_filter_config();
   c.filter.initial_pose = start;
   c.icp = registration::default_config();
@@ -98,7 +117,8 @@ bool Executive::configure(const ExecutiveConfig& config) {
   stage_ = Stage::kFinished;
   if (config.grabber == nullptr || config.motion == nullptr || config.max_iterations == 0U ||
       config.max_iterations > config::kMaxNavigationIterations || !level_valid(config.level_px) ||
-      config.min_map_points < 3U) {
+      config.min_map_points < 3U || !(config.registration_range_m > 0.0) ||
+      !(config.max_registration_mu_m > 0.0)) {
     return false;
   }
   rangemap::GeneratorConfig generator = rangemap::default_generator_config(
@@ -130,6 +150,31 @@ bool Executive::configure(const ExecutiveConfig& config) {
   stage_ = (config.mode == Mode::kIdle) ? Stage::kFinished : Stage::kAcquire;
   configured_ = true;
   return true;
+}
+
+bool Executive::self_check(const camera::Cahvor& left, const camera::Cahvor& right) {
+  configured_ = false;
+  stage_ = Stage::kFinished;
+  const planning::EmptyRangeMap none;
+  const geometry::Pose2 origin{0.0, 0.0, 0.0};
+  bool ok = camera::self_check(left, right);
+  ok = ok && rangemap::self_check(&generator_, &maps_[0], left_image_, right_image_,
+                                  hal::kFrameWidthPx, hal::kFrameHeightPx);
+  ok = ok && icp_.configure(registration::default_config()) && registration::self_check(icp_);
+  ok = ok && estimation::self_check(estimator_);
+  ok = ok && planner_.configure(planning::default_planner_config()) &&
+       extractor_.configure(planning::default_extractor_config()) &&
+       reactive_.configure(reactive::default_reactive_config());
+  if (ok) {
+    planner_.obstacles().clear();
+    (void)extractor_.extract(none, origin, &planner_.obstacles());
+    ok = planner_.set_goal(1.0, 0.0) &&
+         planner_.plan(origin).status == planning::PlanStatus::kSteer &&
+         reactive_.decide(none).step == motion::StepKind::kForward;
+    planner_.clear_goal();
+  }
+  maps_[0].reset(true);
+  return ok;
 }
 
 bool Executive::add_obstacle(const planning::Obstacle& obstacle) {
@@ -200,7 +245,8 @@ void Executive::make_range_map() {
     stage_ = Stage::kPlan;
     return;
   }
-  have_map_ = map.size() >= config_.min_map_points;
+  near_[latest_].select(map, config_.registration_range_m);
+  have_map_ = near_[latest_].size() >= config_.min_map_points;
   stage_ = Stage::kRegister;
 }
 
@@ -221,14 +267,17 @@ void Executive::register_and_update() {
   const geometry::Pose2 predicted =
       geometry::relative_pose(estimator_.vision_reference(), estimator_.state());
   const registration::Result result =
-      icp_.register_maps(maps_[latest_], maps_[reference_], planar_isometry(predicted));
+      icp_.register_maps(near_[latest_], near_[reference_], planar_isometry(predicted));
   record_.stage_ns[1] = platform::monotonic_ns() - start_ns;
   record_.icp_iterations = result.iterations;
   record_.icp_matched_fraction = result.matched_fraction;
   record_.icp_mu_m = result.mu_m;
-  if (result.status != registration::Status::kOk || !result.converged) {
+  // A registration is trusted when its pairs fit: a mean pair distance above the bound means ICP
+  // settled in a wrong alignment (converged or not), one below it that the alignment holds even
+  // if the motion still wandered at the iteration bound.
+  if (result.status != registration::Status::kOk || !(result.mu_m <= config_.max_registration_mu_m)) {
     fail_vision(VisionFailure::kRegistration);
-    take_reference();
+    keep_or_renew_reference();
     return;
   }
   const geometry::Pose2 motion{result.dx_m, result.dy_m, result.dtheta_rad};
@@ -237,7 +286,7 @@ void Executive::register_and_update() {
   if (std::hypot(motion.x_m, motion.y_m) > config::kMaxVisionStepM * steps ||
       std::fabs(motion.theta_rad) > config::kMaxVisionTurnRad * steps) {
     fail_vision(VisionFailure::kImplausible);
-    take_reference();
+    keep_or_renew_reference();
     return;
   }
   const std::uint64_t filter_start_ns = platform::monotonic_ns();
@@ -252,7 +301,15 @@ void Executive::register_and_update() {
   }
   record_.vision = VisionStatus::kRejected;
   ++stats_.vision_rejected;
-  take_reference();
+  keep_or_renew_reference();
+}
+
+void Executive::keep_or_renew_reference() {
+  // The next map is registered against the same reference, over a longer motion, so that the
+  // motion of a failed step is still measured; a reference too old to overlap is replaced.
+  if (iteration_ - reference_iteration_ >= config::kMaxReferenceAgeIterations) {
+    take_reference();
+  }
 }
 
 void Executive::adopt_current_map_as_reference() {

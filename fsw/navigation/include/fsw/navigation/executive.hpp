@@ -8,9 +8,11 @@
 // (the step executor's motor control) preempts it on the board.
 //
 // Vision: the reference range map is the one the last used vision motion ended on (or the first
-// map). A vision failure (no frame, too thin a map, registration failed or implausible) or a
-// rejection by the filter's gate makes the current map the new reference and the filter carries
-// on by dead reckoning for that step; the failures are counted and raised as events.
+// map). After a vision failure (no frame, too thin a map, registration failed or implausible) or
+// a rejection by the filter's gate, the filter carries on by dead reckoning and the next map is
+// registered against the same reference, so the failed step's motion is still measured; once
+// the reference is config::kMaxReferenceAgeIterations old, the current map replaces it. The
+// failures are counted and raised as events.
 #include <cstdint>
 
 #include "fsw/camera/cahvor.hpp"
@@ -27,6 +29,7 @@
 #include "fsw/rangemap/range_map.hpp"
 #include "fsw/reactive/reactive.hpp"
 #include "fsw/registration/icp.hpp"
+#include "fsw/registration/self_check.hpp"
 #include "fsw/sched/scheduler.hpp"
 #include "hal/frame_grabber.hpp"
 
@@ -103,6 +106,23 @@ struct ExecutiveStats {
   std::uint32_t steps_stalled;
 };
 
+//! The points of a range map nearer than a range, read through the nanoflann-style adaptor
+//! (size(), point(i)) without copying them: registration uses only the points whose range
+//! error is small (stereo range error grows with the square of range).
+class NearPoints {
+ public:
+  //! Indexes the points of `map` within `max_range_m` of the rover-frame origin.
+  void select(const rangemap::RangeMap& map, double max_range_m);
+  std::size_t size() const { return count_; }
+  Eigen::Vector3f point(std::size_t i) const { return map_->point(index_[i]); }
+
+ private:
+  const rangemap::RangeMap* map_ = nullptr;
+  std::size_t count_ = 0;
+  std::uint16_t index_[config::kRangeMapCapacityPoints] = {};
+};
+static_assert(config::kRangeMapCapacityPoints <= 65536U, "NearPoints indexes with uint16");
+
 //! Everything one mission needs.
 struct ExecutiveConfig {
   hal::FrameGrabber* grabber;
@@ -116,6 +136,8 @@ struct ExecutiveConfig {
   std::uint8_t level_px;         //!< requested range-map level: 16, 8, 4, 2 or 1
   bool map_obstacles;            //!< go-to-goal: add obstacles found in the range maps
   std::uint32_t min_map_points;  //!< thinner maps are not registered
+  double registration_range_m;   //!< only points nearer than this are registered
+  double max_registration_mu_m;  //!< a registration whose pairs lie farther apart failed
   estimation::FilterConfig filter;
   registration::Config icp;
   planning::PlannerConfig planner;
@@ -137,6 +159,11 @@ class Executive final : public sched::BackgroundJob {
   //! Validates and applies a mission; resets every component and counter. False (nothing runs)
   //! when any part is refused.
   bool configure(const ExecutiveConfig& config);
+
+  //! Built-in test at boot, before configure(): runs every component's self-check on the
+  //! executive's own instances (camera pair, range map on a synthetic pair, registration,
+  //! filter, planning and reactive avoidance). Leaves the executive unconfigured.
+  bool self_check(const camera::Cahvor& left, const camera::Cahvor& right);
 
   //! Adds a user-designated obstacle (world frame); false when it is invalid or the list is full.
   bool add_obstacle(const planning::Obstacle& obstacle);
@@ -177,6 +204,7 @@ class Executive final : public sched::BackgroundJob {
   void fail_vision(VisionFailure failure);
   void adopt_current_map_as_reference();
   void take_reference();
+  void keep_or_renew_reference();
   motion::StepKind choose_goal_step();
   void end_mission();
 
@@ -199,7 +227,8 @@ class Executive final : public sched::BackgroundJob {
   rangemap::CameraRig rig_;
   rangemap::FlightRangeMapGenerator generator_;
   rangemap::FlightRangeMap maps_[2];
-  registration::Icp<config::kRangeMapCapacityPoints> icp_;
+  NearPoints near_[2];  // the registered points of maps_[i]
+  registration::RangeMapIcp icp_;
   estimation::Estimator estimator_;
   planning::Planner planner_;
   planning::ObstacleExtractor extractor_;

@@ -40,6 +40,7 @@ struct TrialSetup {
   std::uint32_t max_iterations;
   std::uint8_t level_px;
   std::vector<ObstacleEllipse> obstacles;  //!< user-designated (world frame), as in the paper
+  estimation::FilterConfig filter;         //!< the operator's tuning (initial pose = start)
 };
 
 //! The setup of a scenario for the options.

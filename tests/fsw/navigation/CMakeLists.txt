@@ -1,0 +1,2 @@
+rovernav_add_unit_test(fsw_navigation SOURCES test_executive.cpp
+  LIBS fsw_navigation hal_null hal_loopback)

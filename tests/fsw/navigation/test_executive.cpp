@@ -1,0 +1,52 @@
+#include <CppUTest/TestHarness.h>
+
+#include "fsw/events/events.hpp"
+#include "fsw/navigation/executive.hpp"
+#include "hal/loopback/loopback_wheels.hpp"
+#include "hal/null/null_devices.hpp"
+
+using namespace rovernav;
+
+namespace {
+// Large: static, as on the board.
+navigation::Executive g_executive;
+motion::StepExecutor g_motion;
+hal::NullFrameGrabber g_grabber;
+hal::LoopbackWheels g_wheels(1'000'000);
+
+navigation::ExecutiveConfig mission(navigation::Mode mode) {
+  camera::Cahvor left{};
+  camera::Cahvor right{};
+  camera::nominal_stereo_pair(&left, &right);
+  return navigation::default_executive_config(&g_grabber, &g_motion, left, right, mode,
+                                              geometry::Pose2{1.0, 2.0, 0.5});
+}
+}  // namespace
+
+TEST_GROUP(Executive) {
+  void setup() override {
+    events::log().clear();
+    CHECK(g_motion.configure(motion::default_motion_config(&g_wheels, &g_wheels)));
+  }
+};
+
+TEST(Executive, BuiltInTestPassesOnTheNominalPair) {
+  camera::Cahvor left{};
+  camera::Cahvor right{};
+  camera::nominal_stereo_pair(&left, &right);
+  CHECK(g_executive.self_check(left, right));
+  CHECK(g_executive.finished());
+}
+
+TEST(Executive, AcceptsTheFlightDefaultsAndRefusesBadMissions) {
+  CHECK(g_executive.configure(mission(navigation::Mode::kReactive)));
+  navigation::ExecutiveConfig bad = mission(navigation::Mode::kReactive);
+  bad.level_px = 3;
+  CHECK_FALSE(g_executive.configure(bad));
+  bad = mission(navigation::Mode::kReactive);
+  bad.grabber = nullptr;
+  CHECK_FALSE(g_executive.configure(bad));
+  bad = mission(navigation::Mode::kReactive);
+  bad.max_iterations = 0;
+  CHECK_FALSE(g_executive.configure(bad));
+}
