@@ -25,11 +25,14 @@ const sched::TaskEntry kSchedule[] = {
 };
 }  // namespace
 
-Devices null_devices() { return Devices{&null_grabber, &null_motors, &null_encoders}; }
+Devices null_devices() {
+  return Devices{&null_grabber, &null_motors, &null_encoders};
+}
 
 bool configure(const Devices& devices, sched::ClockFn clock) {
   bool ok = heartbeat.configure(heartbeat::Config{1});
-  ok = ok && step_executor.configure(motion::default_motion_config(devices.motors, devices.encoders));
+  ok = ok &&
+       step_executor.configure(motion::default_motion_config(devices.motors, devices.encoders));
   ok = ok && scheduler.configure(sched::Config{kSchedule, sizeof(kSchedule) / sizeof(kSchedule[0]),
                                                config::kTickPeriodNs, clock, &executive});
   return ok;

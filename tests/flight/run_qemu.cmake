@@ -15,7 +15,8 @@ if(MODE STREQUAL "demo")
   # Slipped ticks are reported, not required to be zero: under host load QEMU delivers a SysTick
   # late now and then, which the scheduler counts as it would on the board.
   foreach(expected "BOOT OK ticks=100" "TASK name=heartbeat runs=10 overruns=0"
-                   "SCHED ticks=100 slipped=" "id=0x0301 arg0=10" "EVENTS held=")
+                   "SCHED ticks=100 slipped=" "id=0x0301 arg0=10" "EVENTS held="
+                   "NAV iterations=")
     string(FIND "${out}" "${expected}" at)
     if(at EQUAL -1)
       message(FATAL_ERROR "flight image output lacks '${expected}'")

@@ -121,8 +121,8 @@ bool Executive::configure(const ExecutiveConfig& config) {
       !(config.max_registration_mu_m > 0.0)) {
     return false;
   }
-  rangemap::GeneratorConfig generator = rangemap::default_generator_config(
-      config.left_camera.width_px, config.left_camera.height_px);
+  rangemap::GeneratorConfig generator =
+      rangemap::default_generator_config(config.left_camera.width_px, config.left_camera.height_px);
   generator.final_step_px = config.level_px;
   const rangemap::CameraRigConfig rig =
       rangemap::default_camera_rig_config(config.left_camera, config.right_camera);
@@ -275,7 +275,8 @@ void Executive::register_and_update() {
   // A registration is trusted when its pairs fit: a mean pair distance above the bound means ICP
   // settled in a wrong alignment (converged or not), one below it that the alignment holds even
   // if the motion still wandered at the iteration bound.
-  if (result.status != registration::Status::kOk || !(result.mu_m <= config_.max_registration_mu_m)) {
+  if (result.status != registration::Status::kOk ||
+      !(result.mu_m <= config_.max_registration_mu_m)) {
     fail_vision(VisionFailure::kRegistration);
     keep_or_renew_reference();
     return;

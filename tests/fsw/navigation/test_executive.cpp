@@ -1,9 +1,10 @@
-#include <CppUTest/TestHarness.h>
-
+// The project headers come first: CppUTest's leak-detector macros must not see the standard ones.
 #include "fsw/events/events.hpp"
 #include "fsw/navigation/executive.hpp"
 #include "hal/loopback/loopback_wheels.hpp"
 #include "hal/null/null_devices.hpp"
+
+#include <CppUTest/TestHarness.h>
 
 using namespace rovernav;
 
@@ -23,12 +24,11 @@ navigation::ExecutiveConfig mission(navigation::Mode mode) {
 }
 }  // namespace
 
-TEST_GROUP(Executive) {
-  void setup() override {
-    events::log().clear();
-    CHECK(g_motion.configure(motion::default_motion_config(&g_wheels, &g_wheels)));
-  }
-};
+TEST_GROUP(Executive){void setup() override{events::log().clear();
+CHECK(g_motion.configure(motion::default_motion_config(&g_wheels, &g_wheels)));
+}
+}
+;
 
 TEST(Executive, BuiltInTestPassesOnTheNominalPair) {
   camera::Cahvor left{};

@@ -191,8 +191,8 @@ bool run_seed(const Options& o, std::uint64_t seed, const std::string& dir,
 }
 
 // Per trial, the minimum, median and maximum of each figure over the seeds.
-bool write_spread(const std::string& dir, std::uint64_t first_seed, const std::vector<TableRow>& rows,
-                  std::string* error) {
+bool write_spread(const std::string& dir, std::uint64_t first_seed,
+                  const std::vector<TableRow>& rows, std::string* error) {
   std::vector<std::string> trials;
   for (const TableRow& r : rows) {
     if (std::find(trials.begin(), trials.end(), r.trial) == trials.end()) {

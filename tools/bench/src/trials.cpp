@@ -13,7 +13,9 @@ namespace {
 constexpr double kHalfPi = 1.57079632679489661923;
 constexpr double kTickS = static_cast<double>(config::kTickPeriodNs) * 1e-9;
 std::uint64_t g_sim_time_ns = 0;  // the scheduler's clock on the bench: simulated time
-std::uint64_t sim_now_ns() { return g_sim_time_ns; }
+std::uint64_t sim_now_ns() {
+  return g_sim_time_ns;
+}
 
 std::string vision_text(const navigation::IterationRecord& r) {
   if (r.vision == navigation::VisionStatus::kFailed) {
@@ -100,9 +102,8 @@ TrialSetup make_trial(Scenario scenario, const TrialOptions& options) {
       t.goal_y_m = 2.3;
       t.max_iterations = 200;
       t.sim.world.random_rock_count = 10;
-      t.sim.world.keep_clear = {{t.start.x_m, t.start.y_m, 0.8},
-                                {t.goal_x_m, t.goal_y_m, 0.6},
-                                {4.5, 2.25, 1.6}};
+      t.sim.world.keep_clear = {
+          {t.start.x_m, t.start.y_m, 0.8}, {t.goal_x_m, t.goal_y_m, 0.6}, {4.5, 2.25, 1.6}};
       for (int i = 0; i < 7; ++i) {
         t.sim.world.placed_rocks.push_back(Rock{4.5, 1.35 + 0.3 * i, 0.2, 0.16});
       }
@@ -167,10 +168,13 @@ bool run_trial(const TrialSetup& setup, const ProgressFn& progress, TrialResult*
   }
   if (setup.mode == navigation::Mode::kGoToGoal) {
     for (const ObstacleEllipse& e : obstacles) {
-      const planning::Obstacle o{
-          std::fabs(e.a_m - e.b_m) < 1e-9 ? planning::ObstacleKind::kCylinder
-                                          : planning::ObstacleKind::kEllipse,
-          e.x_m, e.y_m, e.a_m, e.b_m, e.tilt_rad};
+      const planning::Obstacle o{std::fabs(e.a_m - e.b_m) < 1e-9 ? planning::ObstacleKind::kCylinder
+                                                                 : planning::ObstacleKind::kEllipse,
+                                 e.x_m,
+                                 e.y_m,
+                                 e.a_m,
+                                 e.b_m,
+                                 e.tilt_rad};
       if (!topology::executive.add_obstacle(o)) {
         *error = "the planner refused an obstacle (list full?)";
         return false;
@@ -199,13 +203,14 @@ bool run_trial(const TrialSetup& setup, const ProgressFn& progress, TrialResult*
           static geometry::Pose2 prev_truth{};
           const geometry::Pose2 truth = sim.rover().true_pose2();
           const geometry::Pose2 d = geometry::relative_pose(prev_truth, truth);
-          std::fprintf(stderr,
-                       "\n it %u pts %u icp_it %u frac %.2f mu %.4f vis %s/%s motion %.3f %.3f %.4f "
-                       "truth %.3f %.3f %.4f",
-                       r.iteration, r.range_points, r.icp_iterations, r.icp_matched_fraction,
-                       r.icp_mu_m, navigation::vision_status_name(r.vision),
-                       navigation::vision_failure_name(r.failure), r.vision_motion.x_m,
-                       r.vision_motion.y_m, r.vision_motion.theta_rad, d.x_m, d.y_m, d.theta_rad);
+          std::fprintf(
+              stderr,
+              "\n it %u pts %u icp_it %u frac %.2f mu %.4f vis %s/%s motion %.3f %.3f %.4f "
+              "truth %.3f %.3f %.4f",
+              r.iteration, r.range_points, r.icp_iterations, r.icp_matched_fraction, r.icp_mu_m,
+              navigation::vision_status_name(r.vision), navigation::vision_failure_name(r.failure),
+              r.vision_motion.x_m, r.vision_motion.y_m, r.vision_motion.theta_rad, d.x_m, d.y_m,
+              d.theta_rad);
           prev_truth = truth;
         }
         if (progress) {
@@ -228,7 +233,8 @@ bool run_trial(const TrialSetup& setup, const ProgressFn& progress, TrialResult*
   result->true_goal_distance_m = std::hypot(truth.x_m - setup.goal_x_m, truth.y_m - setup.goal_y_m);
   std::string goal = "n/a";
   if (setup.mode == navigation::Mode::kGoToGoal) {
-    goal = (result->goal_declared && result->true_goal_distance_m <= kGoalToleranceM) ? "yes" : "no";
+    goal =
+        (result->goal_declared && result->true_goal_distance_m <= kGoalToleranceM) ? "yes" : "no";
   }
   result->row = summarize_trial(setup.name, result->records, goal,
                                 static_cast<int>(sim.rover().rock_collisions()));

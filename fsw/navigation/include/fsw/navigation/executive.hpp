@@ -68,10 +68,10 @@ const char* mode_name(Mode mode);
 
 //! Event ids.
 enum EventId : std::uint16_t {
-  kEventIteration = events::kNavigationBase + 1,      //!< arg0 iteration, arg1 VisionStatus
-  kEventVisionFailed = events::kNavigationBase + 2,   //!< arg0 VisionFailure, arg1 iteration
-  kEventGoalReached = events::kNavigationBase + 3,    //!< arg0 iteration, arg1 distance in mm
-  kEventMissionEnded = events::kNavigationBase + 4,   //!< arg0 iterations, arg1 goal reached
+  kEventIteration = events::kNavigationBase + 1,       //!< arg0 iteration, arg1 VisionStatus
+  kEventVisionFailed = events::kNavigationBase + 2,    //!< arg0 VisionFailure, arg1 iteration
+  kEventGoalReached = events::kNavigationBase + 3,     //!< arg0 iteration, arg1 distance in mm
+  kEventMissionEnded = events::kNavigationBase + 4,    //!< arg0 iterations, arg1 goal reached
   kEventStepNotStarted = events::kNavigationBase + 5,  //!< arg0 StepKind, arg1 iteration
 };
 
@@ -90,7 +90,7 @@ struct IterationRecord {
   std::uint32_t icp_iterations;
   double icp_matched_fraction;
   double icp_mu_m;
-  motion::StepKind step;  //!< the step chosen after this record (kNone at the end)
+  motion::StepKind step;      //!< the step chosen after this record (kNone at the end)
   std::uint64_t stage_ns[4];  //!< range map, registration, filter, planning
 };
 

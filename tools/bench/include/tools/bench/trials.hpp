@@ -50,7 +50,7 @@ TrialSetup make_trial(Scenario scenario, const TrialOptions& options);
 struct TrialResult {
   std::vector<TrialRecord> records;  //!< one per navigation iteration
   TableRow row;
-  bool goal_declared = false;        //!< the flight software said it reached the goal
+  bool goal_declared = false;         //!< the flight software said it reached the goal
   double true_goal_distance_m = 0.0;  //!< from the true final position (goal trials)
   navigation::ExecutiveStats stats{};
   std::uint64_t ticks = 0;
