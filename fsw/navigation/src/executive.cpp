@@ -106,6 +106,11 @@ ExecutiveConfig default_executive_config(hal::FrameGrabber* grabber, motion::Ste
   c.filter = estimation::default_filter_config();
   c.filter.initial_pose = start;
   c.icp = registration::default_config();
+  // Range maps of a sand pit hold mostly rock points (the sand's texture is the ground band).
+  // Pairing with tangent planes lets those sparse points slide along the rocks, so ICP stops near
+  // the prediction; pairing with the points themselves measures the step (bench, reactive trial,
+  // seed 1: filter mean error 1.03 m with planes, 0.45 m with points).
+  c.icp.surface = registration::Surface::kPoints;
   c.planner = planning::default_planner_config();
   c.extractor = planning::default_extractor_config();
   c.reactive = reactive::default_reactive_config();

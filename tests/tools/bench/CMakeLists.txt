@@ -9,3 +9,6 @@ if(TARGET fsw_rangemap)
   rovernav_add_unit_test(bench_rangemap_flat SOURCES test_rangemap_flat.cpp
                          LIBS bench_sim fsw_rangemap)
 endif()
+# The closed-loop regression: a few iterations of the reactive trial, flight code in the loop.
+rovernav_add_unit_test(bench_closed_loop SOURCES test_closed_loop.cpp LIBS bench_trials
+                       TIMEOUT 600 LABELS bench)

@@ -1,8 +1,6 @@
 #include "tools/bench/trials.hpp"
 
 #include <cmath>
-#include <cstdio>
-#include <cstdlib>
 
 #include "host_sim/sim_devices.hpp"
 #include "topology.hpp"
@@ -198,21 +196,6 @@ bool run_trial(const TrialSetup& setup, const ProgressFn& progress, TrialResult*
         // Recorded after the filter update, before the next step starts: the rover stands still.
         seen = topology::executive.records();
         result->records.push_back(to_trial_record(topology::executive.last_record(), sim));
-        if (std::getenv("ROVERNAV_BENCH_DEBUG") != nullptr) {
-          const navigation::IterationRecord& r = topology::executive.last_record();
-          static geometry::Pose2 prev_truth{};
-          const geometry::Pose2 truth = sim.rover().true_pose2();
-          const geometry::Pose2 d = geometry::relative_pose(prev_truth, truth);
-          std::fprintf(
-              stderr,
-              "\n it %u pts %u icp_it %u frac %.2f mu %.4f vis %s/%s motion %.3f %.3f %.4f "
-              "truth %.3f %.3f %.4f",
-              r.iteration, r.range_points, r.icp_iterations, r.icp_matched_fraction, r.icp_mu_m,
-              navigation::vision_status_name(r.vision), navigation::vision_failure_name(r.failure),
-              r.vision_motion.x_m, r.vision_motion.y_m, r.vision_motion.theta_rad, d.x_m, d.y_m,
-              d.theta_rad);
-          prev_truth = truth;
-        }
         if (progress) {
           progress(result->records.back(), setup.max_iterations);
         }

@@ -1,0 +1,68 @@
+// The bench's short closed-loop regression: the flight software (host-sim topology) drives the
+// simulated rover for a few iterations of a reactive roam.
+#include "tools/bench/trials.hpp"
+
+#include <CppUTest/TestHarness.h>
+
+#include <cmath>
+
+using namespace rovernav::bench;
+
+namespace {
+
+constexpr std::uint32_t kIterations = 8;
+
+TrialResult run_roam(std::uint64_t seed, bool slip) {
+  TrialOptions options;
+  options.seed = seed;
+  options.iterations = kIterations;
+  options.slip = slip;
+  TrialResult result;
+  std::string error;
+  CHECK_TEXT(run_trial(make_trial(Scenario::kReactive, options), nullptr, &result, &error),
+             error.c_str());
+  return result;
+}
+
+double position_error_m(const rovernav::geometry::Pose2& a, const rovernav::geometry::Pose2& b) {
+  return std::hypot(a.x_m - b.x_m, a.y_m - b.y_m);
+}
+
+}  // namespace
+
+TEST_GROUP(BenchClosedLoop){};
+
+TEST(BenchClosedLoop, TheRoverMovesTheFilterBeatsDeadReckoningNothingCollides) {
+  // GIVEN a reactive roam in soft sand with slip  WHEN the flight software runs 8 iterations
+  const TrialResult result = run_roam(1, true);
+  // THEN every iteration is recorded and the rover went somewhere
+  LONGS_EQUAL(kIterations, result.records.size());
+  CHECK(result.row.distance_m > 0.5);
+  // AND vision was used, and the filtered track is closer to the truth than dead reckoning's
+  CHECK(result.stats.vision_used >= kIterations / 2U);
+  CHECK(result.row.filter_mean_m < result.row.dr_mean_m);
+  CHECK(result.row.final_filter_m < result.row.final_dr_m);
+  // AND no rock was touched
+  LONGS_EQUAL(0, result.row.collisions);
+}
+
+TEST(BenchClosedLoop, TheSameSeedGivesTheSameRun) {
+  const TrialResult a = run_roam(2, true);
+  const TrialResult b = run_roam(2, true);
+  LONGS_EQUAL(a.records.size(), b.records.size());
+  for (std::size_t i = 0; i < a.records.size(); ++i) {
+    // Bit-identical: the simulator and the flight software are deterministic for a seed.
+    CHECK(a.records[i].truth.x_m == b.records[i].truth.x_m);
+    CHECK(a.records[i].filter.x_m == b.records[i].filter.x_m);
+    CHECK(a.records[i].filter.theta_rad == b.records[i].filter.theta_rad);
+    CHECK(a.records[i].vision == b.records[i].vision);
+  }
+}
+
+TEST(BenchClosedLoop, WithoutSlipDeadReckoningFollowsTheTruth) {
+  // GIVEN no slip  THEN dead reckoning from the encoders stays within quantisation of the truth
+  const TrialResult result = run_roam(3, false);
+  for (const TrialRecord& r : result.records) {
+    CHECK(position_error_m(r.dead_reckoned, r.truth) < 0.01);
+  }
+}
