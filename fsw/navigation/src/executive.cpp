@@ -99,6 +99,7 @@ ExecutiveConfig default_executive_config(hal::FrameGrabber* grabber, motion::Ste
   c.goal_y_m = start.y_m;
   c.max_iterations = config::kDefaultNavigationIterations;
   c.level_px = config::kFinalStepPx;
+  c.danger_distance_m = config::kRefineDistanceM;
   c.map_obstacles = false;
   c.min_map_points = config::kMinRegistrationPoints;
   c.registration_range_m = config::kRegistrationRangeM;
@@ -123,12 +124,13 @@ bool Executive::configure(const ExecutiveConfig& config) {
   if (config.grabber == nullptr || config.motion == nullptr || config.max_iterations == 0U ||
       config.max_iterations > config::kMaxNavigationIterations || !level_valid(config.level_px) ||
       config.min_map_points < 3U || !(config.registration_range_m > 0.0) ||
-      !(config.max_registration_mu_m > 0.0)) {
+      !(config.danger_distance_m > 0.0) || !(config.max_registration_mu_m > 0.0)) {
     return false;
   }
   rangemap::GeneratorConfig generator =
       rangemap::default_generator_config(config.left_camera.width_px, config.left_camera.height_px);
   generator.final_step_px = config.level_px;
+  generator.danger_distance_m = config.danger_distance_m;
   const rangemap::CameraRigConfig rig =
       rangemap::default_camera_rig_config(config.left_camera, config.right_camera);
   if (!rig_.configure(rig) || !generator_.configure(generator) || !icp_.configure(config.icp) ||

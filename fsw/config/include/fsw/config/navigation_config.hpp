@@ -12,6 +12,11 @@ constexpr double kMaxVisionStepM = 0.6;
 constexpr double kMaxVisionTurnRad = 0.6;
 //! A reference map this many iterations old is replaced after a vision failure.
 constexpr std::uint32_t kMaxReferenceAgeIterations = 1;
+//! The executive refines range-map points nearer than this to the requested level. Farther than
+//! the danger distance (config::kDangerDistanceM, the reactive corridor): the rock-only maps of a
+//! sand pit hold too few points at 1 m for registration (bench, unobstructed trial, seed 10:
+//! vision yaw error 0.058 rad rms per step refining to 1.0 m, 0.026 rad to 2.5 m).
+constexpr double kRefineDistanceM = 2.5;
 //! Range-map points farther than this from the rover are not registered.
 constexpr double kRegistrationRangeM = 3.0;
 //! A registration whose matched pairs lie farther apart than this on average has failed.

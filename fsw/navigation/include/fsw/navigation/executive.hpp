@@ -134,6 +134,7 @@ struct ExecutiveConfig {
   double goal_y_m;
   std::uint32_t max_iterations;  //!< 1 .. config::kMaxNavigationIterations
   std::uint8_t level_px;         //!< requested range-map level: 16, 8, 4, 2 or 1
+  double danger_distance_m;      //!< range-map points nearer than this are refined to level_px
   bool map_obstacles;            //!< go-to-goal: add obstacles found in the range maps
   std::uint32_t min_map_points;  //!< thinner maps are not registered
   double registration_range_m;   //!< only points nearer than this are registered
