@@ -716,20 +716,13 @@ bool read_point_cloud(const std::string& path, PointCloud* cloud, std::string* e
   return fail(path, "unknown point-cloud format (expected a .ply or .pcd file)", error);
 }
 
-bool write_ply(const std::string& path, const Eigen::Vector3f* points, std::size_t count,
-               std::string* error) {
-  if (count > 0U && points == nullptr) {
-    return fail(path, "no points given", error);
-  }
-  std::string bytes =
-      "ply\nformat binary_little_endian 1.0\ncomment written by rovernav\nelement vertex " +
-      std::to_string(count) +
-      "\nproperty float x\nproperty float y\nproperty float z\nend_header\n";
+std::string ply_bytes(const Eigen::Vector3f* points, std::size_t count,
+                      const std::string& comment) {
+  std::string bytes = "ply\nformat binary_little_endian 1.0\ncomment " + comment +
+                      "\nelement vertex " + std::to_string(count) +
+                      "\nproperty float x\nproperty float y\nproperty float z\nend_header\n";
   bytes.reserve(bytes.size() + 12U * count);
   for (std::size_t i = 0; i < count; ++i) {
-    if (!points[i].allFinite()) {
-      return fail(path, "point " + std::to_string(i) + " is not finite", error);
-    }
     for (int axis = 0; axis < 3; ++axis) {
       std::uint32_t word = 0;
       const float value = points[i][axis];
@@ -737,7 +730,20 @@ bool write_ply(const std::string& path, const Eigen::Vector3f* points, std::size
       append_le32(&bytes, word);
     }
   }
-  return write_file_atomically(path, bytes, error);
+  return bytes;
+}
+
+bool write_ply(const std::string& path, const Eigen::Vector3f* points, std::size_t count,
+               std::string* error) {
+  if (count > 0U && points == nullptr) {
+    return fail(path, "no points given", error);
+  }
+  for (std::size_t i = 0; i < count; ++i) {
+    if (!points[i].allFinite()) {
+      return fail(path, "point " + std::to_string(i) + " is not finite", error);
+    }
+  }
+  return write_file_atomically(path, ply_bytes(points, count, "written by rovernav"), error);
 }
 
 PointCloud subsample_evenly(const PointCloud& cloud, std::size_t max_points) {

@@ -1,20 +1,13 @@
 #include <cstdio>
 #include <cstring>
+#include <vector>
 
 #include "rangemap_tool/rangemap_tool.hpp"
+#include "tools/common/point_cloud_io.hpp"
 
 namespace rovernav::rangemap_tool {
 
 namespace {
-
-void append_le_float(std::string* out, float v) {
-  static_assert(sizeof(float) == 4, "PLY float is 4 bytes");
-  std::uint32_t bits = 0;
-  std::memcpy(&bits, &v, sizeof(bits));
-  for (int i = 0; i < 4; ++i) {
-    out->push_back(static_cast<char>((bits >> (8 * i)) & 0xFFU));
-  }
-}
 
 void put(tools::GreyImage* img, int x, int y, std::uint8_t v) {
   if (x >= 0 && y >= 0 && x < img->width_px && y < img->height_px) {
@@ -40,20 +33,11 @@ std::string matches_csv(const rangemap::RangeMap& map) {
 }
 
 std::string points_ply(const rangemap::RangeMap& map) {
-  // A minimal writer (x, y, z only); tools/common gains a shared PLY writer with registration.
-  std::string ply =
-      "ply\nformat binary_little_endian 1.0\ncomment rovernav range map, metres, rover frame\n"
-      "element vertex " +
-      std::to_string(map.size()) + "\nproperty float x\nproperty float y\nproperty float z\n" +
-      "end_header\n";
-  ply.reserve(ply.size() + map.size() * 12U);
+  std::vector<Eigen::Vector3f> points(map.size());
   for (std::size_t i = 0; i < map.size(); ++i) {
-    const Eigen::Vector3f p = map.point(i);
-    append_le_float(&ply, p.x());
-    append_le_float(&ply, p.y());
-    append_le_float(&ply, p.z());
+    points[i] = map.point(i);
   }
-  return ply;
+  return tools::ply_bytes(points.data(), points.size(), "rovernav range map, metres, rover frame");
 }
 
 tools::GreyImage overlay(const tools::GreyImage& left, const rangemap::RangeMap& map) {

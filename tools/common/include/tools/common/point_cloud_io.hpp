@@ -34,6 +34,10 @@ bool read_ply(const std::string& path, PointCloud* cloud, std::string* error);
 //! Reads an ASCII PCD v0.7 file (0.5 and 0.6 headers too); false with `*error` set on failure.
 bool read_pcd(const std::string& path, PointCloud* cloud, std::string* error);
 
+//! The bytes of a binary-little-endian PLY file of `count` finite points (float x y z), with a
+//! comment line; for writers that commit several files together.
+std::string ply_bytes(const Eigen::Vector3f* points, std::size_t count, const std::string& comment);
+
 //! Writes `count` points as binary-little-endian PLY (float x y z), atomically (file_io.hpp's
 //! write_file_atomically); false with `*error` set when a point is not finite or the file cannot
 //! be written.
