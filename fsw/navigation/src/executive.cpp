@@ -304,7 +304,7 @@ void Executive::register_and_update() {
     record_.vision = VisionStatus::kUsed;
     ++stats_.vision_used;
     // The filter made the updated state its reference; this map is where it was taken.
-    adopt_current_map_as_reference();
+    adopt_latest_map_as_reference();
     return;
   }
   record_.vision = VisionStatus::kRejected;
@@ -320,7 +320,7 @@ void Executive::keep_or_renew_reference() {
   }
 }
 
-void Executive::adopt_current_map_as_reference() {
+void Executive::adopt_latest_map_as_reference() {
   have_reference_ = true;
   reference_ = latest_;  // the next map goes into the other buffer
   reference_iteration_ = iteration_;
@@ -328,7 +328,7 @@ void Executive::adopt_current_map_as_reference() {
 
 void Executive::take_reference() {
   estimator_.set_vision_reference();
-  adopt_current_map_as_reference();
+  adopt_latest_map_as_reference();
 }
 
 void Executive::fail_vision(VisionFailure failure) {

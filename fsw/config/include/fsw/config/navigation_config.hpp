@@ -10,7 +10,11 @@ constexpr std::uint32_t kMinRegistrationPoints = 30;  //!< a thinner range map i
 //! A vision motion that claims more than this over one iteration is a registration failure.
 constexpr double kMaxVisionStepM = 0.6;
 constexpr double kMaxVisionTurnRad = 0.6;
-//! A reference map this many iterations old is replaced after a vision failure.
+//! After a failed or rejected registration, a reference map this many iterations old is replaced
+//! by the latest map. 1 replaces it at once: keeping it for 3 iterations, so that the next map
+//! measures the failed step too, made the bench's reactive trial worse (filter mean error 1.79 m
+//! against 1.04 m, seed 1, measured with an earlier registration), as longer motions registered
+//! less reliably.
 constexpr std::uint32_t kMaxReferenceAgeIterations = 1;
 //! The executive refines range-map points nearer than this to the requested level. Farther than
 //! the danger distance (config::kDangerDistanceM, the reactive corridor): the rock-only maps of a

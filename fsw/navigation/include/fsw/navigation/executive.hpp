@@ -8,11 +8,11 @@
 // (the step executor's motor control) preempts it on the board.
 //
 // Vision: the reference range map is the one the last used vision motion ended on (or the first
-// map). After a vision failure (no frame, too thin a map, registration failed or implausible) or
-// a rejection by the filter's gate, the filter carries on by dead reckoning and the next map is
-// registered against the same reference, so the failed step's motion is still measured; once
-// the reference is config::kMaxReferenceAgeIterations old, the current map replaces it. The
-// failures are counted and raised as events.
+// map). After a vision failure or a rejection by the filter's gate, the filter carries on by dead
+// reckoning; a map too thin to register leaves the reference as it is (the next map measures both
+// steps), while a failed or rejected registration replaces the reference by the latest map once
+// it is config::kMaxReferenceAgeIterations old (at once, with the flight value 1). The failures
+// are counted and raised as events.
 #include <cstdint>
 
 #include "fsw/camera/cahvor.hpp"
@@ -203,7 +203,7 @@ class Executive final : public sched::BackgroundJob {
   void plan_and_move();
   void finish_step();
   void fail_vision(VisionFailure failure);
-  void adopt_current_map_as_reference();
+  void adopt_latest_map_as_reference();
   void take_reference();
   void keep_or_renew_reference();
   motion::StepKind choose_goal_step();
