@@ -8,7 +8,7 @@ ReactiveConfig default_reactive_config() {
   return ReactiveConfig{
       planning::GroundFitConfig{config::kGroundFitRangeM, config::kGroundInlierBandM,
                                 config::kGroundFitIterations, config::kRangeMapCapacityPoints},
-      config::kRoverHalfWidthM,
+      config::kReactiveCorridorHalfWidthM,
       config::kDangerDistanceM,
       config::kReactiveObstacleHeightM,
       config::kReactiveSideWidthM,

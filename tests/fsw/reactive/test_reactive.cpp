@@ -1,4 +1,4 @@
-// Reactive avoidance: a corridor one rover width wide up to the danger distance.
+// Reactive avoidance: a corridor the rover's width plus margins up to the danger distance.
 #include "../support/synthetic_range_map.hpp"
 #include "fsw/reactive/reactive.hpp"
 
@@ -35,7 +35,7 @@ TEST_GROUP(Reactive) {
 TEST(Reactive, FreeCorridorDrivesForward) {
   // GIVEN tilted ground, a rock beside the corridor and one beyond the danger distance
   SyntheticRangeMap map = ground_only();
-  add_rock(&map, kGround, 0.6, 0.8, 0.40, 0.60, 0.15);   // left of the 0.25 m half width
+  add_rock(&map, kGround, 0.6, 0.8, 0.40, 0.60, 0.15);   // left of the 0.35 m half width
   add_rock(&map, kGround, 1.3, 1.5, -0.10, 0.10, 0.15);  // straight ahead, but past 1.0 m
   // WHEN it decides  THEN it drives forward; the tilted ground made no obstacle points
   const reactive::ReactiveDecision d = avoider.decide(map);
@@ -45,6 +45,17 @@ TEST(Reactive, FreeCorridorDrivesForward) {
   CHECK(d.ground.fitted);
   DOUBLES_EQUAL(kGround.sx, d.ground.dzdx, 1e-3);
   DOUBLES_EQUAL(kGround.sy, d.ground.dzdy, 1e-3);
+}
+
+TEST(Reactive, ARockWithinTheMarginBesideTheRoverBlocks) {
+  // GIVEN a rock clear of the rover's own half width (0.25 m) but within the corridor's margin,
+  // where a turn in place would sweep a corner into it (the corners reach 0.39 m)
+  SyntheticRangeMap map = ground_only();
+  add_rock(&map, kGround, 0.6, 0.8, 0.28, 0.34, 0.15);
+  // WHEN it decides  THEN the corridor is blocked and it turns away, to the right
+  const reactive::ReactiveDecision d = avoider.decide(map);
+  CHECK(d.corridor_points > 0U);
+  CHECK(d.step == motion::StepKind::kTurnRight);
 }
 
 TEST(Reactive, BlockedOnTheLeftTurnsRight) {

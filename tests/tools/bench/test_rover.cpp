@@ -272,7 +272,7 @@ TEST(BenchRover, DefaultSlipMakesDeadReckoningDriftLikeThePaper) {
     mean_sum_m += r.dr_mean_error_m;
   }
   // THEN dead reckoning's mean error is about the paper's 1.34 m (bench-sim-check --slip
-  // measured 1.36 m over 30 seeds; over these 10 it must stay within 1.0 .. 2.0 m)
+  // measured 1.386 m over 30 seeds; over these 10 it must stay within 1.0 .. 2.0 m)
   const double mean_m = mean_sum_m / 10.0;
   CHECK(mean_m > 1.0);
   CHECK(mean_m < 2.0);

@@ -22,6 +22,11 @@ std::string vision_text(const navigation::IterationRecord& r) {
   return navigation::vision_status_name(r.vision);
 }
 
+//! The radius the footprint sweeps turning in place about its centre.
+double swept_radius_m(const RoverConfig& rover) {
+  return std::hypot(rover.half_length_m, rover.half_width_m);
+}
+
 TrialRecord to_trial_record(const navigation::IterationRecord& r, const Simulator& sim) {
   TrialRecord rec;
   rec.iteration = static_cast<int>(r.iteration);
@@ -105,8 +110,9 @@ TrialSetup make_trial(Scenario scenario, const TrialOptions& options) {
       for (int i = 0; i < 7; ++i) {
         t.sim.world.placed_rocks.push_back(Rock{4.5, 1.35 + 0.3 * i, 0.2, 0.16});
       }
-      // The operator bounds the row with one ellipse (grown by the rover's half width).
-      const double grow_m = t.sim.rover.half_width_m;
+      // The operator bounds the row with one ellipse, grown by the radius the rover sweeps
+      // turning in place (the planner steers the rover's centre).
+      const double grow_m = swept_radius_m(t.sim.rover);
       t.obstacles.push_back(ObstacleEllipse{4.5, 2.25, 0.9 + 0.2 + grow_m, 0.2 + grow_m, kHalfPi});
       break;
     }
@@ -149,9 +155,9 @@ bool run_trial(const TrialSetup& setup, const ProgressFn& progress, TrialResult*
     return false;
   }
   // User-designated obstacles, as in the paper: the rocks the rover must not touch, bounded by
-  // circles grown by the rover's half width, plus any the scenario adds.
+  // circles grown by the radius the rover sweeps turning in place, plus any the scenario adds.
   std::vector<ObstacleEllipse> obstacles = setup.obstacles;
-  for (const ObstacleEllipse& rock : rock_obstacles(sim.world(), setup.sim.rover.half_width_m)) {
+  for (const ObstacleEllipse& rock : rock_obstacles(sim.world(), swept_radius_m(setup.sim.rover))) {
     bool covered = false;  // rocks inside an operator's ellipse are not designated again
     for (const ObstacleEllipse& e : setup.obstacles) {
       const double c = std::cos(e.tilt_rad);

@@ -23,7 +23,7 @@ namespace rovernav::reactive {
 
 struct ReactiveConfig {
   planning::GroundFitConfig ground;
-  double half_width_m;                //!< half the corridor width (the rover's half width)
+  double half_width_m;                //!< half the corridor width (rover half width + margin)
   double danger_distance_m;           //!< corridor length ahead of the rover
   double obstacle_height_m;           //!< above the ground fit by more than this: obstacle point
   double side_width_m;                //!< each side window reaches this far beyond the corridor

@@ -36,8 +36,8 @@ struct RoverConfig {
   double wheel_radius_m = config::kWheelRadiusM;       //!< R
   double half_wheel_base_m = config::kHalfWheelBaseM;  //!< B: centre to left/right wheels
   double half_wheel_span_m = 0.20;  //!< centre to front and rear axles (middle axle at 0)
-  double half_length_m = 0.30;      //!< body footprint, for collisions
-  double half_width_m = config::kRoverHalfWidthM;  //!< body footprint, for collisions
+  double half_length_m = config::kRoverHalfLengthM;  //!< body footprint, for collisions
+  double half_width_m = config::kRoverHalfWidthM;    //!< body footprint, for collisions
   std::int32_t encoder_counts_per_rev = config::kEncoderCountsPerRev;
   //! Rim speed of a powered wheel, = ground speed without slip (paper's LSR: 35 cm/s top).
   double wheel_speed_m_s = 0.10;
@@ -50,14 +50,14 @@ struct RoverConfig {
 struct SlipConfig {
   bool enabled = true;  //!< false: the body moves exactly as the wheels say
   std::uint64_t seed = 7;
-  double forward_slip_mean = 0.25;  //!< travel lost driving straight, soft sand, flat
+  double forward_slip_mean = 0.30;  //!< travel lost driving straight, soft sand, flat
   double forward_slip_sd = 0.08;
-  double turn_slip_mean = 0.30;  //!< rotation lost turning in place
+  double turn_slip_mean = 0.50;  //!< rotation lost turning in place
   double turn_slip_sd = 0.12;
-  double heading_drift_sd_rad_per_m = 0.15;   //!< yaw while driving, per metre of wheel travel
-  double heading_drift_bias_rad_per_m = 0.2;  //!< steady veer (+ = left) per metre of travel
-  double lateral_drift_sd = 0.03;             //!< sideways metres per metre of wheel travel
-  double turn_drift_sd_m_per_rad = 0.02;      //!< centre drift per radian turned in place
+  double heading_drift_sd_rad_per_m = 0.15;    //!< yaw while driving, per metre of wheel travel
+  double heading_drift_bias_rad_per_m = 0.05;  //!< steady veer (+ = left) per metre of travel
+  double lateral_drift_sd = 0.03;              //!< sideways metres per metre of wheel travel
+  double turn_drift_sd_m_per_rad = 0.02;       //!< centre drift per radian turned in place
   double uphill_slip_per_grade = 1.0;       //!< extra forward slip per unit uphill grade (rise/run)
   double side_slope_drift_per_grade = 0.5;  //!< downhill drift per unit side grade, per metre
   double rock_slip = 0.25;                  //!< extra slip when all wheels are on rocks
