@@ -31,6 +31,7 @@ struct Increment {
   double dpsi_rad;
   double ds_m;
   double dtheta_rad;
+  bool turn_in_place;  // the sides turned opposite ways: skid, no travel
 };
 
 Increment wheel_increment(double dphi_left_rad, double dphi_right_rad, double wheel_radius_m,
@@ -42,12 +43,13 @@ Increment wheel_increment(double dphi_left_rad, double dphi_right_rad, double wh
     // Turn in place, eqs. (11)-(12): psi = (phi_r - phi_l) / 2, no translation. A net rotation
     // of the two sides (unequal magnitudes) is skid, not travel, as in the paper's model.
     const double dpsi_rad = 0.5 * (dphi_right_rad - dphi_left_rad);
-    return {dpsi_rad, 0.0, r_over_b * dpsi_rad};
+    return {dpsi_rad, 0.0, r_over_b * dpsi_rad, true};
   }
   // eq. (9): psi = (phi_r + phi_l) / 2. eq. (10): u = (dphi_r - dphi_l) / (dphi_r + dphi_l), so
   // dtheta = (R/B) u dpsi = (R/B) (dphi_r - dphi_l) / 2 without the division.
   const double dpsi_rad = 0.5 * (dphi_right_rad + dphi_left_rad);
-  return {dpsi_rad, wheel_radius_m * dpsi_rad, r_over_b * 0.5 * (dphi_right_rad - dphi_left_rad)};
+  return {dpsi_rad, wheel_radius_m * dpsi_rad, r_over_b * 0.5 * (dphi_right_rad - dphi_left_rad),
+          false};
 }
 
 // sin(a) / a, exact to double precision near 0.
@@ -136,6 +138,8 @@ FilterConfig default_filter_config() {
   c.half_base_m = config::kHalfWheelBaseM;
   c.q_per_psi = Vector3(config::kEstimationDefaultQxxPerPsi, config::kEstimationDefaultQyyPerPsi,
                         config::kEstimationDefaultQttPerPsi);
+  c.turn_noise_separate = false;
+  c.q_turn_per_psi = c.q_per_psi;
   c.r_spec = MeasurementNoiseSpec::kGains;
   c.r_diag = Vector3::Zero();
   c.gains = Vector3(config::kEstimationDefaultGainX, config::kEstimationDefaultGainY,
@@ -163,7 +167,9 @@ ConfigStatus check_config(const FilterConfig& config) {
   if (!std::isfinite(config.half_base_m) || config.half_base_m <= 0.0) {
     return ConfigStatus::kBadHalfBase;
   }
-  if (!finite3(config.q_per_psi) || !all_at_least(config.q_per_psi, 0.0)) {
+  if (!finite3(config.q_per_psi) || !all_at_least(config.q_per_psi, 0.0) ||
+      (config.turn_noise_separate &&
+       (!finite3(config.q_turn_per_psi) || !all_at_least(config.q_turn_per_psi, 0.0)))) {
     return ConfigStatus::kBadProcessNoise;
   }
   if (config.r_spec == MeasurementNoiseSpec::kGains) {
@@ -293,7 +299,8 @@ void Estimator::propagate(double dphi_left_rad, double dphi_right_rad) {
   const double h_psi_rad = travel_psi_rad / static_cast<double>(n);
   const double ds_m = inc.ds_m / static_cast<double>(n);
   const double dtheta_rad = inc.dtheta_rad / static_cast<double>(n);
-  const Vector3& q = config_.q_per_psi;
+  const Vector3& q = (inc.turn_in_place && config_.turn_noise_separate) ? config_.q_turn_per_psi
+                                                                        : config_.q_per_psi;
   for (std::uint32_t k = 0; k < n; ++k) {
     const double theta_rad = x_(kTheta);
     arc_chord(theta_rad, ds_m, dtheta_rad, &dx_m, &dy_m);

@@ -75,6 +75,11 @@ TEST(EstimatorConfig, RefusesEachBadField) {
   add(ConfigStatus::kBadHalfBase).half_base_m = -0.2;
   add(ConfigStatus::kBadProcessNoise).q_per_psi(1) = -1e-6;
   add(ConfigStatus::kBadProcessNoise).q_per_psi(2) = nan;
+  {
+    FilterConfig& c = add(ConfigStatus::kBadProcessNoise);  // a negative turn Q, in use
+    c.turn_noise_separate = true;
+    c.q_turn_per_psi(2) = -1e-6;
+  }
   add(ConfigStatus::kBadMeasurementNoise).gains(0) = 0.0;
   {
     FilterConfig& c = add(ConfigStatus::kBadMeasurementNoise);  // gains with a zero Q

@@ -138,6 +138,28 @@ TEST(EstimatorPropagation, TurnInPlaceRotatesOnlyAndAddsQPerPsi) {
   DOUBLES_EQUAL(0.125 + 12e-3, e.covariance()(2, 2), 1e-15);
 }
 
+TEST(EstimatorPropagation, TurnsInPlaceCanHaveTheirOwnProcessNoise) {
+  // GIVEN turns in place with their own Q, ten times the drive's in heading
+  FilterConfig c = test_config({0.0, 0.0, 0.0});
+  c.turn_noise_separate = true;
+  c.q_turn_per_psi = Vector3(1e-4, 1e-4, 3e-2);
+  Estimator e;
+  CHECK(e.configure(c));
+  // WHEN it turns in place by psi = 2  THEN P grows by the turn's Q times psi
+  e.propagate(-2.0, 2.0);
+  Matrix3 expected = Matrix3::Zero();
+  expected.diagonal() = Vector3(2e-4, 2e-4, 6e-2);
+  CHECK(max_abs_diff(expected, e.covariance()) < 1e-15);
+  // WHEN it then drives  THEN the heading noise grows by the drive's Q (3e-3 per psi)
+  e.propagate(1.0, 1.0);
+  DOUBLES_EQUAL(6e-2 + 3e-3, e.covariance()(2, 2), 1e-12);
+  // and without the switch the same turn adds the drive's Q
+  c.turn_noise_separate = false;
+  CHECK(e.configure(c));
+  e.propagate(-2.0, 2.0);
+  DOUBLES_EQUAL(6e-3, e.covariance()(2, 2), 1e-15);
+}
+
 TEST(EstimatorPropagation, UnequalOppositeSidesAreATurnInPlace) {
   // GIVEN sides turning opposite ways by different amounts  THEN eq. (11): psi = (dr - dl) / 2
   // and no translation (the net rotation is skid)

@@ -189,3 +189,62 @@ TEST(BenchTrialOutput, RockObstaclesAreTheTallRocksInflated) {
   DOUBLES_EQUAL(0.5, o[0].a_m, 1e-12);
   DOUBLES_EQUAL(0.5, o[0].b_m, 1e-12);
 }
+
+namespace {
+
+// True when every point of the circle's outline lies in one of `ellipses`.
+bool circle_covered(const ObstacleEllipse& circle, const std::vector<ObstacleEllipse>& ellipses) {
+  for (int k = 0; k < 360; ++k) {
+    const double a = k * 3.14159265358979323846 / 180.0;
+    const double x = circle.x_m + circle.a_m * std::cos(a);
+    const double y = circle.y_m + circle.a_m * std::sin(a);
+    bool inside = false;
+    for (const ObstacleEllipse& e : ellipses) {
+      // A hair of slack: the outline's own points lie on the bounding ellipse.
+      const ObstacleEllipse grown{e.x_m, e.y_m, e.a_m + 1e-9, e.b_m + 1e-9, e.tilt_rad};
+      inside = inside || ellipse_contains(grown, x, y);
+    }
+    if (!inside) {
+      return false;
+    }
+  }
+  return true;
+}
+
+}  // namespace
+
+TEST(BenchTrialOutput, CrowdedRocksAreBoundedByOneEllipse) {
+  // GIVEN two circles 5 cm apart edge to edge, a third 3 cm from the second, and one far away
+  const std::vector<ObstacleEllipse> circles{{2.0, 2.0, 0.4, 0.4, 0.0},
+                                             {2.8, 2.3, 0.4, 0.4, 0.0},
+                                             {3.4, 2.9, 0.42, 0.42, 0.0},
+                                             {6.0, 1.0, 0.5, 0.5, 0.0}};
+  // WHEN an operator bounds those closer than 10 cm
+  const std::vector<ObstacleEllipse> merged = merge_crowded(circles, 0.10, {});
+  // THEN the first three become one ellipse holding all of them, the far one stays a circle
+  LONGS_EQUAL(2, merged.size());
+  CHECK(merged[0].a_m >= merged[0].b_m);
+  for (std::size_t i = 0; i < 3; ++i) {
+    CHECK(circle_covered(circles[i], {merged[0]}));
+  }
+  // and it is not much bigger than it must be: the group spans about 2.4 m end to end
+  CHECK(merged[0].a_m < 1.6);
+  DOUBLES_EQUAL(6.0, merged[1].x_m, 1e-12);
+  DOUBLES_EQUAL(0.5, merged[1].a_m, 1e-12);
+  DOUBLES_EQUAL(0.5, merged[1].b_m, 1e-12);
+}
+
+TEST(BenchTrialOutput, CrowdedRocksStayCirclesWhenTheirEllipseWouldCoverTheGoal) {
+  // GIVEN two circles close together and a goal in the notch between their outlines
+  const std::vector<ObstacleEllipse> circles{{2.0, 2.0, 0.4, 0.4, 0.0}, {2.85, 2.0, 0.4, 0.4, 0.0}};
+  const FreePoint goal{2.425, 2.38};
+  CHECK_FALSE(ellipse_contains(circles[0], goal.x_m, goal.y_m));
+  CHECK_FALSE(ellipse_contains(circles[1], goal.x_m, goal.y_m));
+  // WHEN they are merged with the goal kept free  THEN both stay as they were
+  const std::vector<ObstacleEllipse> merged = merge_crowded(circles, 0.10, {goal});
+  LONGS_EQUAL(2, merged.size());
+  DOUBLES_EQUAL(2.0, merged[0].x_m, 1e-12);
+  DOUBLES_EQUAL(2.85, merged[1].x_m, 1e-12);
+  // and without the goal to keep free they merge
+  LONGS_EQUAL(1, merge_crowded(circles, 0.10, {}).size());
+}

@@ -12,6 +12,9 @@
 #include <sstream>
 #include <vector>
 
+#include <Eigen/Core>
+#include <Eigen/Eigenvalues>
+
 #include "tools/common/file_io.hpp"
 
 namespace rovernav::bench {
@@ -153,6 +156,125 @@ std::vector<ObstacleEllipse> rock_obstacles(const World& world, double inflate_m
     if (r.height_m > world.config().rock_clearance_m) {
       out.push_back(
           ObstacleEllipse{r.x_m, r.y_m, r.radius_m + inflate_m, r.radius_m + inflate_m, 0.0});
+    }
+  }
+  return out;
+}
+
+bool ellipse_contains(const ObstacleEllipse& e, double x_m, double y_m) {
+  const double c = std::cos(e.tilt_rad);
+  const double s = std::sin(e.tilt_rad);
+  const double u = (x_m - e.x_m) * c + (y_m - e.y_m) * s;
+  const double v = -(x_m - e.x_m) * s + (y_m - e.y_m) * c;
+  return (u * u) / (e.a_m * e.a_m) + (v * v) / (e.b_m * e.b_m) <= 1.0;
+}
+
+namespace {
+
+// The ellipse along the principal axes of the circles' outlines that holds every circle.
+ObstacleEllipse bounding_ellipse(const std::vector<ObstacleEllipse>& circles,
+                                 const std::vector<std::size_t>& members) {
+  constexpr int kSamples = 64;
+  constexpr double kPi = 3.14159265358979323846;
+  // The vertices of polygons circumscribing the circles: an ellipse (convex) that holds every
+  // vertex holds every polygon, so every circle.
+  std::vector<Eigen::Vector2d> outline;
+  for (std::size_t m : members) {
+    const ObstacleEllipse& c = circles[m];
+    const double r_m = c.a_m / std::cos(kPi / kSamples);
+    for (int k = 0; k < kSamples; ++k) {
+      const double a = 2.0 * kPi * k / kSamples;
+      outline.emplace_back(c.x_m + r_m * std::cos(a), c.y_m + r_m * std::sin(a));
+    }
+  }
+  Eigen::Vector2d mean = Eigen::Vector2d::Zero();
+  for (const Eigen::Vector2d& p : outline) {
+    mean += p;
+  }
+  mean /= static_cast<double>(outline.size());
+  Eigen::Matrix2d scatter = Eigen::Matrix2d::Zero();
+  for (const Eigen::Vector2d& p : outline) {
+    scatter += (p - mean) * (p - mean).transpose();
+  }
+  const Eigen::SelfAdjointEigenSolver<Eigen::Matrix2d> eigen(scatter);
+  const Eigen::Vector2d major = eigen.eigenvectors().col(1);
+  const Eigen::Vector2d minor(-major.y(), major.x());
+  // The box of the outline in those axes, then the ellipse through its corners' worst point.
+  double u_lo = 1e9, u_hi = -1e9, v_lo = 1e9, v_hi = -1e9;
+  for (const Eigen::Vector2d& p : outline) {
+    u_lo = std::min(u_lo, (p - mean).dot(major));
+    u_hi = std::max(u_hi, (p - mean).dot(major));
+    v_lo = std::min(v_lo, (p - mean).dot(minor));
+    v_hi = std::max(v_hi, (p - mean).dot(minor));
+  }
+  const Eigen::Vector2d centre = mean + 0.5 * (u_lo + u_hi) * major + 0.5 * (v_lo + v_hi) * minor;
+  const double a0 = 0.5 * (u_hi - u_lo);
+  const double b0 = 0.5 * (v_hi - v_lo);
+  double scale = 1.0;
+  for (const Eigen::Vector2d& p : outline) {
+    const double u = (p - centre).dot(major);
+    const double v = (p - centre).dot(minor);
+    scale = std::max(scale, std::sqrt((u * u) / (a0 * a0) + (v * v) / (b0 * b0)));
+  }
+  ObstacleEllipse e{centre.x(), centre.y(), scale * a0, scale * b0,
+                    std::atan2(major.y(), major.x())};
+  if (e.b_m > e.a_m) {
+    std::swap(e.a_m, e.b_m);
+    e.tilt_rad += 0.5 * kPi;
+  }
+  return e;
+}
+
+}  // namespace
+
+std::vector<ObstacleEllipse> merge_crowded(const std::vector<ObstacleEllipse>& circles,
+                                           double gap_m, const std::vector<FreePoint>& free) {
+  // Groups: connected components of "closer than gap_m edge to edge".
+  const std::size_t n = circles.size();
+  std::vector<std::size_t> group(n);
+  for (std::size_t i = 0; i < n; ++i) {
+    group[i] = i;
+  }
+  bool changed = true;
+  while (changed) {  // label propagation; at most n passes
+    changed = false;
+    for (std::size_t i = 0; i < n; ++i) {
+      for (std::size_t j = i + 1; j < n; ++j) {
+        const double d =
+            std::hypot(circles[i].x_m - circles[j].x_m, circles[i].y_m - circles[j].y_m);
+        if (d - circles[i].a_m - circles[j].a_m < gap_m && group[i] != group[j]) {
+          const std::size_t g = std::min(group[i], group[j]);
+          group[i] = g;
+          group[j] = g;
+          changed = true;
+        }
+      }
+    }
+  }
+  std::vector<ObstacleEllipse> out;
+  for (std::size_t g = 0; g < n; ++g) {
+    std::vector<std::size_t> members;
+    for (std::size_t i = 0; i < n; ++i) {
+      if (group[i] == g) {
+        members.push_back(i);
+      }
+    }
+    if (members.empty()) {
+      continue;
+    }
+    if (members.size() >= 2U) {
+      const ObstacleEllipse e = bounding_ellipse(circles, members);
+      bool covers_free = false;
+      for (const FreePoint& p : free) {
+        covers_free = covers_free || ellipse_contains(e, p.x_m, p.y_m);
+      }
+      if (!covers_free) {
+        out.push_back(e);
+        continue;
+      }
+    }
+    for (std::size_t m : members) {
+      out.push_back(circles[m]);
     }
   }
   return out;

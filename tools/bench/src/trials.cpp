@@ -117,12 +117,19 @@ TrialSetup make_trial(Scenario scenario, const TrialOptions& options) {
       break;
     }
   }
-  // The operator's tuning for this terrain (section 3.2): Q from how much the wheels slip in the
-  // pit's soft sand, R from how well range-map registration measures a step.
+  // The operator's tuning for this terrain (section 3.2), measured on calibration seeds outside
+  // the 1-10 that the bench reports (seed 12, all three trials, bench defaults): per 20 cm drive
+  // the wheels' prediction is off by 8.7 cm rms along the track (the sand's forward slip), 0.7 cm
+  // across it and 0.036 rad in heading; per 10-degree turn in place by 0.4 cm, 0.3 cm and
+  // 0.095 rad (turns lose half their rotation). Q per unit psi is that squared over the psi of the
+  // step (3.08 rad driving, 0.54 rad turning), turns with their own Q. R is the rms error of
+  // registration over both kinds of step: 5 cm, 3.5 cm and 0.032 rad.
   t.filter = estimation::default_filter_config();
-  t.filter.q_per_psi = estimation::Vector3(1.0e-3, 1.0e-3, 2.0e-3);
+  t.filter.q_per_psi = estimation::Vector3(2.4e-3, 5.0e-5, 4.3e-4);
+  t.filter.turn_noise_separate = true;
+  t.filter.q_turn_per_psi = estimation::Vector3(1.0e-4, 1.0e-4, 1.7e-2);
   t.filter.r_spec = estimation::MeasurementNoiseSpec::kVariances;
-  t.filter.r_diag = estimation::Vector3(1.6e-3, 1.6e-3, 7.0e-4);
+  t.filter.r_diag = estimation::Vector3(2.5e-3, 1.2e-3, 1.0e-3);
   if (options.iterations != 0U) {
     t.max_iterations = options.iterations;
   }
@@ -157,18 +164,21 @@ bool run_trial(const TrialSetup& setup, const ProgressFn& progress, TrialResult*
   // User-designated obstacles, as in the paper: the rocks the rover must not touch, bounded by
   // circles grown by the radius the rover sweeps turning in place, plus any the scenario adds.
   std::vector<ObstacleEllipse> obstacles = setup.obstacles;
+  std::vector<ObstacleEllipse> rocks;
   for (const ObstacleEllipse& rock : rock_obstacles(sim.world(), swept_radius_m(setup.sim.rover))) {
     bool covered = false;  // rocks inside an operator's ellipse are not designated again
     for (const ObstacleEllipse& e : setup.obstacles) {
-      const double c = std::cos(e.tilt_rad);
-      const double s = std::sin(e.tilt_rad);
-      const double u = (rock.x_m - e.x_m) * c + (rock.y_m - e.y_m) * s;
-      const double v = -(rock.x_m - e.x_m) * s + (rock.y_m - e.y_m) * c;
-      covered = covered || (u * u) / (e.a_m * e.a_m) + (v * v) / (e.b_m * e.b_m) <= 1.0;
+      covered = covered || ellipse_contains(e, rock.x_m, rock.y_m);
     }
     if (!covered) {
-      obstacles.push_back(rock);
+      rocks.push_back(rock);
     }
+  }
+  // Rocks that crowd together are bounded by one ellipse, as the paper's operator drew them.
+  const std::vector<FreePoint> free{{setup.start.x_m, setup.start.y_m},
+                                    {setup.goal_x_m, setup.goal_y_m}};
+  for (const ObstacleEllipse& e : merge_crowded(rocks, kCrowdedGapM, free)) {
+    obstacles.push_back(e);
   }
   if (setup.mode == navigation::Mode::kGoToGoal) {
     for (const ObstacleEllipse& e : obstacles) {

@@ -88,9 +88,13 @@ enum class UpdateForm : std::uint8_t {
 
 //! Everything the filter needs; default_filter_config() gives the flight defaults.
 struct FilterConfig {
-  double wheel_radius_m;         //!< R of eq. (8), > 0
-  double half_base_m;            //!< B of eq. (8), half the wheel base, > 0
-  Vector3 q_per_psi;             //!< diag Q per unit psi (m^2/rad, m^2/rad, rad^2/rad), >= 0
+  double wheel_radius_m;  //!< R of eq. (8), > 0
+  double half_base_m;     //!< B of eq. (8), half the wheel base, > 0
+  Vector3 q_per_psi;      //!< diag Q per unit psi (m^2/rad, m^2/rad, rad^2/rad), >= 0
+  //! Turns in place slip differently from drives (a skid steer's wheels scrub sideways): with
+  //! turn_noise_separate, a turn in place integrates q_turn_per_psi instead of q_per_psi.
+  bool turn_noise_separate;
+  Vector3 q_turn_per_psi;        //!< diag Q per unit psi turning in place, >= 0 (when separate)
   MeasurementNoiseSpec r_spec;   //!< whether r_diag or gains define R
   Vector3 r_diag;                //!< diag R (m^2, m^2, rad^2), rover frame, > 0 (kVariances)
   Vector3 gains;                 //!< G (sqrt(rad)), > 0 with Q_jj > 0 (kGains)

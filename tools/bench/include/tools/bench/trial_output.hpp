@@ -46,6 +46,23 @@ struct ObstacleEllipse {
 //! inflate_m), e.g. for the planner's user-designated obstacles or the plot.
 std::vector<ObstacleEllipse> rock_obstacles(const World& world, double inflate_m);
 
+//! True when (x_m, y_m) lies in the ellipse or on its outline.
+bool ellipse_contains(const ObstacleEllipse& e, double x_m, double y_m);
+
+//! A point an obstacle must leave free (the start, the goal).
+struct FreePoint {
+  double x_m;
+  double y_m;
+};
+
+//! How an operator bounds rocks that crowd together: circles closer than `gap_m` (edge to
+//! edge; overlapping ones too) are grouped, and each group of two or more is bounded by one
+//! ellipse (principal axes of the group, scaled until it holds every circle) -- unless that
+//! ellipse would cover one of `free`, when the group's circles stay as they are. The planner's
+//! flow cannot pass between obstacles that touch, and a rover led into such a gap is trapped.
+std::vector<ObstacleEllipse> merge_crowded(const std::vector<ObstacleEllipse>& circles,
+                                           double gap_m, const std::vector<FreePoint>& free);
+
 //! What the trajectory plot shows besides the three trajectories.
 struct TrajectoryPlot {
   std::string title;

@@ -67,6 +67,10 @@ using ProgressFn = std::function<void(const TrialRecord& record, std::uint32_t m
 bool run_trial(const TrialSetup& setup, const ProgressFn& progress, TrialResult* result,
                std::string* error);
 
+//! Designated rocks closer than this edge to edge (after growing them by the swept radius) are
+//! bounded together by one ellipse (merge_crowded).
+constexpr double kCrowdedGapM = 0.10;
+
 //! The goal counts as reached when the rover declares it and its TRUE position is this close.
 constexpr double kGoalToleranceM = 0.5;
 
