@@ -273,6 +273,8 @@ void Executive::register_and_update() {
   // The initial guess is the filter's own prediction: the reference propagated by the wheels.
   const geometry::Pose2 predicted =
       geometry::relative_pose(estimator_.vision_reference(), estimator_.state());
+  record_.wheel_motion = predicted;
+  record_.reference_iteration = reference_iteration_;
   const registration::Result result =
       icp_.register_maps(near_[latest_], near_[reference_], planar_isometry(predicted));
   record_.stage_ns[1] = platform::monotonic_ns() - start_ns;
@@ -290,6 +292,7 @@ void Executive::register_and_update() {
   }
   const geometry::Pose2 motion{result.dx_m, result.dy_m, result.dtheta_rad};
   record_.vision_motion = motion;
+  record_.motion_measured = true;
   const double steps = static_cast<double>(iteration_ - reference_iteration_);
   if (std::hypot(motion.x_m, motion.y_m) > config::kMaxVisionStepM * steps ||
       std::fabs(motion.theta_rad) > config::kMaxVisionTurnRad * steps) {

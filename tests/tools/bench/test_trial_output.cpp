@@ -76,7 +76,9 @@ TEST(BenchTrialOutput, TrialCsvHasTheHeaderAndOneLinePerIteration) {
   std::getline(lines, line);
   STRCMP_EQUAL(
       "iteration,true_x_m,true_y_m,true_theta_rad,filter_x_m,filter_y_m,filter_theta_rad,dr_x_m,"
-      "dr_y_m,dr_theta_rad,p_xx_m2,p_yy_m2,p_tt_rad2,step,vision",
+      "dr_y_m,dr_theta_rad,p_xx_m2,p_yy_m2,p_tt_rad2,step,vision,vision_dx_m,vision_dy_m,"
+      "vision_dtheta_rad,wheel_dx_m,wheel_dy_m,wheel_dtheta_rad,true_dx_m,true_dy_m,"
+      "true_dtheta_rad",
       line.c_str());
   int count = 0;
   while (std::getline(lines, line)) {
@@ -85,11 +87,46 @@ TEST(BenchTrialOutput, TrialCsvHasTheHeaderAndOneLinePerIteration) {
       // iteration 4: truth x = 1.8, filter x = 1.83, dr x = 1.88, vision failed
       STRCMP_CONTAINS("4,1.800000,", line.c_str());
       STRCMP_CONTAINS(",1.830000,", line.c_str());
-      STRCMP_CONTAINS(",0.001,0.002,0.0001,turn_left,failed", line.c_str());
+      // and no motion was measured: nine empty fields
+      STRCMP_CONTAINS(",0.001,0.002,0.0001,turn_left,failed,,,,,,,,,", line.c_str());
     }
   }
   LONGS_EQUAL(6, count);
   LONGS_EQUAL(1, dir.entries());  // no temp file left behind
+}
+
+TEST(BenchTrialOutput, MotionErrorsCountOnlyTheRegistrationsTheFilterUsed) {
+  // GIVEN three records with measured motions: two used (vision 3 cm and 4 cm long, 0.01 rad
+  // left; wheels 6 cm long), one rejected (wildly off), and one record without a motion
+  std::vector<TrialRecord> records = sample_records(3);
+  const geometry::Pose2 truth{0.14, 0.0, 0.2};
+  for (int i = 1; i <= 3; ++i) {
+    records[i].motion_measured = true;
+    records[i].true_motion = truth;
+    records[i].vision = i == 3 ? "rejected" : "used";
+    records[i].vision_motion = {0.14 + (i == 1 ? 0.03 : 0.04), 0.0, 0.21};
+    records[i].wheel_motion = {0.20, 0.0, 0.2};
+  }
+  records[3].vision_motion = {1.0, 1.0, 1.0};
+  // WHEN they are summarised  THEN only the two used ones count
+  const MotionErrorStats m = summarize_motion_errors(records);
+  LONGS_EQUAL(2, m.steps);
+  DOUBLES_EQUAL(std::sqrt((0.03 * 0.03 + 0.04 * 0.04) / 2.0), m.vision_dx_rms_m, 1e-12);
+  DOUBLES_EQUAL(0.0, m.vision_dy_rms_m, 1e-12);
+  DOUBLES_EQUAL(0.01, m.vision_dtheta_rms_rad, 1e-12);
+  DOUBLES_EQUAL(0.06, m.wheel_dx_rms_m, 1e-12);
+  // and the CSV holds the header and one line per trial
+  Scratch dir;
+  std::string error;
+  CHECK_TRUE(write_motion_error_csv(dir.file("m.csv"), {{"reactive", m}}, &error));
+  const std::string text = read_text(dir.file("m.csv"));
+  STRCMP_CONTAINS(
+      "trial,steps,vision_dx_rms_m,vision_dy_rms_m,vision_dtheta_rms_rad,wheel_dx_rms_m,"
+      "wheel_dy_rms_m,wheel_dtheta_rms_rad\nreactive,2,0.03536,0.00000,0.01000,0.06000,",
+      text.c_str());
+  CHECK_FALSE(write_motion_error_csv(dir.file("bad.csv"), {{"a,b", m}}, &error));
+  STRCMP_CONTAINS("a,b", error.c_str());
+  LONGS_EQUAL(1, dir.entries());
 }
 
 TEST(BenchTrialOutput, BadFieldsAndBadPathsFailClearlyWithoutPartialFiles) {

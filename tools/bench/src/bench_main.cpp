@@ -39,8 +39,11 @@ constexpr const char* kUsage =
     "  --out DIR      output folder (default: a new bench-YYYYmmdd-HHMMSS in the current one)\n"
     "\n"
     "Writes per trial <trial>.csv (truth, filter, dead reckoning, covariance, step, vision per\n"
-    "iteration), <trial>_trajectory.png and <trial>_error.png, and table.csv; prints the table\n"
-    "beside the paper's Table 1. Exit status: 0 done, 1 a trial could not run or write, 2 usage.\n";
+    "iteration, and the motion since the vision reference that registration measured, the\n"
+    "wheels said and the rover made), <trial>_trajectory.png and <trial>_error.png; table.csv;\n"
+    "and motion_errors.csv (per trial, rms error of the registrations the filter used against\n"
+    "the truth, and of the wheels over the same steps). Prints the table beside the paper's\n"
+    "Table 1. Exit status: 0 done, 1 a trial could not run or write, 2 usage.\n";
 
 bool parse_uint(const char* text, unsigned long long max, unsigned long long* value) {
   if (text == nullptr || *text == '\0') {
@@ -151,6 +154,7 @@ bool run_seed(const Options& o, std::uint64_t seed, const std::string& dir,
   TrialOptions trial = o.trial;
   trial.seed = seed;
   std::vector<TableRow> seed_rows;
+  std::vector<std::pair<std::string, MotionErrorStats>> motion_rows;
   for (Scenario scenario : o.scenarios) {
     const TrialSetup setup = make_trial(scenario, trial);
     TrialResult result;
@@ -180,12 +184,22 @@ bool run_seed(const Options& o, std::uint64_t seed, const std::string& dir,
                    result.row.goal_reached.c_str(), result.true_goal_distance_m);
     }
     seed_rows.push_back(result.row);
+    motion_rows.emplace_back(setup.name, summarize_motion_errors(result.records));
   }
-  if (!write_table_csv(dir + "/table.csv", seed_rows, error)) {
+  if (!write_table_csv(dir + "/table.csv", seed_rows, error) ||
+      !write_motion_error_csv(dir + "/motion_errors.csv", motion_rows, error)) {
     return false;
   }
   std::printf("== seed %llu (%s)\n", static_cast<unsigned long long>(seed), dir.c_str());
   print_table(stdout, seed_rows);
+  for (const auto& m : motion_rows) {
+    std::printf(
+        "%-13s per-step rms error, %3d registrations used: vision %.3f/%.3f m %.4f rad, "
+        "wheels %.3f/%.3f m %.4f rad (dx/dy dtheta)\n",
+        m.first.c_str(), m.second.steps, m.second.vision_dx_rms_m, m.second.vision_dy_rms_m,
+        m.second.vision_dtheta_rms_rad, m.second.wheel_dx_rms_m, m.second.wheel_dy_rms_m,
+        m.second.wheel_dtheta_rms_rad);
+  }
   rows->insert(rows->end(), seed_rows.begin(), seed_rows.end());
   return true;
 }

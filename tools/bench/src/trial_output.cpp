@@ -21,7 +21,12 @@ namespace rovernav::bench {
 
 const char* const kTrialCsvHeader =
     "iteration,true_x_m,true_y_m,true_theta_rad,filter_x_m,filter_y_m,filter_theta_rad,dr_x_m,"
-    "dr_y_m,dr_theta_rad,p_xx_m2,p_yy_m2,p_tt_rad2,step,vision";
+    "dr_y_m,dr_theta_rad,p_xx_m2,p_yy_m2,p_tt_rad2,step,vision,vision_dx_m,vision_dy_m,"
+    "vision_dtheta_rad,wheel_dx_m,wheel_dy_m,wheel_dtheta_rad,true_dx_m,true_dy_m,"
+    "true_dtheta_rad";
+const char* const kMotionErrorCsvHeader =
+    "trial,steps,vision_dx_rms_m,vision_dy_rms_m,vision_dtheta_rms_rad,wheel_dx_rms_m,"
+    "wheel_dy_rms_m,wheel_dtheta_rms_rad";
 const char* const kTableCsvHeader =
     "trial,iterations,distance_m,filter_max_m,filter_mean_m,dr_max_m,dr_mean_m,final_filter_m,"
     "final_dr_m,goal_reached,collisions";
@@ -145,7 +150,68 @@ bool write_trial_csv(const std::string& path, const std::vector<TrialRecord>& re
                   r.truth.x_m, r.truth.y_m, r.truth.theta_rad, r.filter.x_m, r.filter.y_m,
                   r.filter.theta_rad, r.dead_reckoned.x_m, r.dead_reckoned.y_m,
                   r.dead_reckoned.theta_rad, r.p_xx_m2, r.p_yy_m2, r.p_tt_rad2);
-    text += buffer_line + r.step + "," + r.vision + "\n";
+    text += buffer_line + r.step + "," + r.vision;
+    if (r.motion_measured) {
+      std::snprintf(buffer_line, sizeof(buffer_line),
+                    ",%.6f,%.6f,%.6f,%.6f,%.6f,%.6f,%.6f,%.6f,%.6f\n", r.vision_motion.x_m,
+                    r.vision_motion.y_m, r.vision_motion.theta_rad, r.wheel_motion.x_m,
+                    r.wheel_motion.y_m, r.wheel_motion.theta_rad, r.true_motion.x_m,
+                    r.true_motion.y_m, r.true_motion.theta_rad);
+      text += buffer_line;
+    } else {
+      text += ",,,,,,,,,\n";
+    }
+  }
+  return write_atomically(path, text, error);
+}
+
+MotionErrorStats summarize_motion_errors(const std::vector<TrialRecord>& records) {
+  MotionErrorStats s;
+  double sums[6] = {0.0, 0.0, 0.0, 0.0, 0.0, 0.0};
+  for (const TrialRecord& r : records) {
+    if (!r.motion_measured || r.vision != "used") {
+      continue;
+    }
+    const geometry::Pose2& t = r.true_motion;
+    const double e[6] = {r.vision_motion.x_m - t.x_m,
+                         r.vision_motion.y_m - t.y_m,
+                         geometry::wrap_angle_rad(r.vision_motion.theta_rad - t.theta_rad),
+                         r.wheel_motion.x_m - t.x_m,
+                         r.wheel_motion.y_m - t.y_m,
+                         geometry::wrap_angle_rad(r.wheel_motion.theta_rad - t.theta_rad)};
+    for (int k = 0; k < 6; ++k) {
+      sums[k] += e[k] * e[k];
+    }
+    ++s.steps;
+  }
+  if (s.steps > 0) {
+    const double n = static_cast<double>(s.steps);
+    s.vision_dx_rms_m = std::sqrt(sums[0] / n);
+    s.vision_dy_rms_m = std::sqrt(sums[1] / n);
+    s.vision_dtheta_rms_rad = std::sqrt(sums[2] / n);
+    s.wheel_dx_rms_m = std::sqrt(sums[3] / n);
+    s.wheel_dy_rms_m = std::sqrt(sums[4] / n);
+    s.wheel_dtheta_rms_rad = std::sqrt(sums[5] / n);
+  }
+  return s;
+}
+
+bool write_motion_error_csv(const std::string& path,
+                            const std::vector<std::pair<std::string, MotionErrorStats>>& rows,
+                            std::string* error) {
+  std::string text = std::string(kMotionErrorCsvHeader) + "\n";
+  char line[256];
+  for (const auto& row : rows) {
+    if (!plain_field(row.first)) {
+      *error = "motion-error CSV '" + path + "': trial name '" + row.first +
+               "' contains a comma, quote or line break";
+      return false;
+    }
+    const MotionErrorStats& m = row.second;
+    std::snprintf(line, sizeof(line), ",%d,%.5f,%.5f,%.5f,%.5f,%.5f,%.5f\n", m.steps,
+                  m.vision_dx_rms_m, m.vision_dy_rms_m, m.vision_dtheta_rms_rad, m.wheel_dx_rms_m,
+                  m.wheel_dy_rms_m, m.wheel_dtheta_rms_rad);
+    text += row.first + line;
   }
   return write_atomically(path, text, error);
 }

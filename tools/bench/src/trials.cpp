@@ -27,7 +27,8 @@ double swept_radius_m(const RoverConfig& rover) {
   return std::hypot(rover.half_length_m, rover.half_width_m);
 }
 
-TrialRecord to_trial_record(const navigation::IterationRecord& r, const Simulator& sim) {
+TrialRecord to_trial_record(const navigation::IterationRecord& r, const Simulator& sim,
+                            const std::vector<geometry::Pose2>& truth_by_iteration) {
   TrialRecord rec;
   rec.iteration = static_cast<int>(r.iteration);
   rec.truth = sim.rover().true_pose2();
@@ -38,6 +39,12 @@ TrialRecord to_trial_record(const navigation::IterationRecord& r, const Simulato
   rec.p_tt_rad2 = r.p_tt_rad2;
   rec.step = motion::step_name(r.step);
   rec.vision = vision_text(r);
+  if (r.motion_measured && r.reference_iteration < truth_by_iteration.size()) {
+    rec.motion_measured = true;
+    rec.vision_motion = r.vision_motion;
+    rec.wheel_motion = r.wheel_motion;
+    rec.true_motion = geometry::relative_pose(truth_by_iteration[r.reference_iteration], rec.truth);
+  }
   return rec;
 }
 
@@ -203,6 +210,7 @@ bool run_trial(const TrialSetup& setup, const ProgressFn& progress, TrialResult*
   const std::uint64_t max_ticks = std::uint64_t{setup.max_iterations} * 2000U;
   std::uint32_t seen = 0;
   std::uint64_t tick = 0;
+  std::vector<geometry::Pose2> truth_by_iteration;  // the true pose each record was taken at
   for (; tick < max_ticks && !topology::executive.finished(); ++tick) {
     topology::scheduler.on_tick();
     // The background job runs until it waits for the step executor (each call is one stage).
@@ -211,7 +219,10 @@ bool run_trial(const TrialSetup& setup, const ProgressFn& progress, TrialResult*
       if (topology::executive.records() != seen) {
         // Recorded after the filter update, before the next step starts: the rover stands still.
         seen = topology::executive.records();
-        result->records.push_back(to_trial_record(topology::executive.last_record(), sim));
+        const navigation::IterationRecord& last = topology::executive.last_record();
+        truth_by_iteration.resize(last.iteration + 1U, sim.rover().true_pose2());
+        truth_by_iteration[last.iteration] = sim.rover().true_pose2();
+        result->records.push_back(to_trial_record(last, sim, truth_by_iteration));
         if (progress) {
           progress(result->records.back(), setup.max_iterations);
         }

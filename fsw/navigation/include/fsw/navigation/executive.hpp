@@ -85,7 +85,10 @@ struct IterationRecord {
   geometry::Pose2 dead_reckoned;
   VisionStatus vision;
   VisionFailure failure;
+  bool motion_measured;           //!< registration gave a motion (used, rejected or implausible)
   geometry::Pose2 vision_motion;  //!< the registered motion (rover frame at the reference)
+  geometry::Pose2 wheel_motion;   //!< the wheels' motion since the reference (ICP's first guess)
+  std::uint32_t reference_iteration;  //!< the iteration whose map was the reference
   std::uint32_t range_points;
   std::uint32_t icp_iterations;
   double icp_matched_fraction;

@@ -4,6 +4,7 @@
 // Every writer reports a clear error and leaves no partial file behind (temp file + rename).
 #include <cstdio>
 #include <string>
+#include <utility>
 #include <vector>
 
 #include "fsw/geometry/pose2.hpp"
@@ -27,7 +28,36 @@ struct TrialRecord {
   double p_tt_rad2;
   std::string step;    //!< motion made this iteration, e.g. forward, turn_left, turn_right, none
   std::string vision;  //!< vision status this iteration, e.g. ok, failed
+  //! Registration measured a motion since the reference (used, rejected or implausible); the
+  //! three motions below are then in the rover frame at the reference.
+  bool motion_measured = false;
+  geometry::Pose2 vision_motion{0.0, 0.0, 0.0};  //!< what registration measured
+  geometry::Pose2 wheel_motion{0.0, 0.0, 0.0};   //!< what the wheels said (ICP's first guess)
+  geometry::Pose2 true_motion{0.0, 0.0, 0.0};    //!< what the rover did (ground truth)
 };
+
+//! Per-step error of the motions registration measured and the filter used, against the truth
+//! (and the wheels' over the same steps, for comparison): root mean square per component.
+struct MotionErrorStats {
+  int steps = 0;  //!< registrations used by the filter
+  double vision_dx_rms_m = 0.0;
+  double vision_dy_rms_m = 0.0;
+  double vision_dtheta_rms_rad = 0.0;
+  double wheel_dx_rms_m = 0.0;
+  double wheel_dy_rms_m = 0.0;
+  double wheel_dtheta_rms_rad = 0.0;
+};
+
+//! The statistics over the records whose vision is "used".
+MotionErrorStats summarize_motion_errors(const std::vector<TrialRecord>& records);
+
+//! The header of motion_errors.csv.
+extern const char* const kMotionErrorCsvHeader;
+
+//! Writes motion_errors.csv: one line per (trial name, statistics).
+bool write_motion_error_csv(const std::string& path,
+                            const std::vector<std::pair<std::string, MotionErrorStats>>& rows,
+                            std::string* error);
 
 //! Writes `records` as CSV (kTrialCsvHeader, one line per record) to `path`.
 bool write_trial_csv(const std::string& path, const std::vector<TrialRecord>& records,
