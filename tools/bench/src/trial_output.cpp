@@ -241,7 +241,7 @@ namespace {
 ObstacleEllipse bounding_ellipse(const std::vector<ObstacleEllipse>& circles,
                                  const std::vector<std::size_t>& members) {
   constexpr int kSamples = 64;
-  constexpr double kPi = 3.14159265358979323846;
+  constexpr double kPi = geometry::kPi;
   // The vertices of polygons circumscribing the circles: an ellipse (convex) that holds every
   // vertex holds every polygon, so every circle.
   std::vector<Eigen::Vector2d> outline;
@@ -383,7 +383,7 @@ bool plot_trajectories(const std::string& png_path, const std::vector<TrialRecor
   std::ostringstream ellipses;
   for (const ObstacleEllipse& e : plot.obstacles) {
     ellipses << e.x_m << ' ' << e.y_m << ' ' << 2.0 * e.a_m << ' ' << 2.0 * e.b_m << ' '
-             << e.tilt_rad * 180.0 / 3.141592653589793 << '\n';
+             << e.tilt_rad * 180.0 / geometry::kPi << '\n';
   }
   const TrialRecord& first = records.front();
   std::ostringstream marks;

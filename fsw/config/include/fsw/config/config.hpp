@@ -33,17 +33,10 @@ constexpr double kHalfWheelBaseM = 0.20;  //!< B, half the distance between left
 constexpr std::int32_t kEncoderCountsPerRev = 2048;  //!< wheel encoder counts per wheel turn
 constexpr double kRoverHalfWidthM = 0.25;            //!< half the rover's overall width
 constexpr double kRoverHalfLengthM = 0.30;           //!< half the rover's overall length
-//! The radius the body sweeps turning in place: hypot(half length, half width).
-constexpr double kRoverSweptRadiusM = 0.390512483795333;
-constexpr double kRoverSweptRadiusSquareErrorM2 =
-    kRoverSweptRadiusM * kRoverSweptRadiusM -
-    (kRoverHalfLengthM * kRoverHalfLengthM + kRoverHalfWidthM * kRoverHalfWidthM);
-static_assert(kRoverSweptRadiusSquareErrorM2 < 1e-12 && kRoverSweptRadiusSquareErrorM2 > -1e-12,
-              "the swept radius is hypot(half length, half width)");
-constexpr double kStereoBaselineM = 0.10;  //!< stereo pair baseline (paper section 4.2)
-constexpr double kMinRangeM = 0.4;         //!< nearest range the stereo search looks for
-constexpr double kMaxRangeM = 5.0;         //!< farthest range the stereo search looks for
-constexpr double kDangerDistanceM = 1.0;   //!< refine the range map nearer than this
+constexpr double kStereoBaselineM = 0.10;            //!< stereo pair baseline (paper section 4.2)
+constexpr double kMinRangeM = 0.4;                   //!< nearest range the stereo search looks for
+constexpr double kMaxRangeM = 5.0;                   //!< farthest range the stereo search looks for
+constexpr double kDangerDistanceM = 1.0;             //!< refine the range map nearer than this
 
 // --- Motion steps (paper section 5.2.3) ------------------------------------------------------
 constexpr double kForwardStepM = 0.20;                        //!< nominal forward step

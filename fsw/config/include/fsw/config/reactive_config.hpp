@@ -9,8 +9,8 @@ namespace rovernav::config {
 constexpr double kReactiveObstacleHeightM = 0.08;  //!< higher above the ground fit: obstacle
 //! Half the corridor's width: the rover's half width plus a margin, so that a rock passed beside
 //! the corridor stays clear of the corners when the rover later turns in place (they sweep
-//! config::kRoverSweptRadiusM). Bench, reactive trial, seeds 1-10, one simulator slip setting:
-//! 15 rock contacts with the bare half width (0.25 m), none with 0.35 m.
+//! hypot(kRoverHalfLengthM, kRoverHalfWidthM) = 0.39 m). Bench, reactive trial, seeds 1-10, one
+//! simulator slip setting: 15 rock contacts with the bare half width (0.25 m), none with 0.35 m.
 constexpr double kReactiveCorridorHalfWidthM = 0.35;
 static_assert(kReactiveCorridorHalfWidthM >= kRoverHalfWidthM, "the corridor holds the rover");
 constexpr double kReactiveSideWidthM = 0.50;  //!< width of each side window beside the corridor
