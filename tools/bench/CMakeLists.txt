@@ -28,3 +28,7 @@ target_include_directories(bench_trials PUBLIC ${CMAKE_CURRENT_SOURCE_DIR}/inclu
 target_link_libraries(bench_trials PUBLIC bench_sim host_sim_devices host_sim_topology)
 add_executable(rovernav-bench src/bench_main.cpp)
 target_link_libraries(rovernav-bench PRIVATE bench_trials tools_common)
+
+# Registration accuracy per navigation step on rendered pairs (a benchmark, not a test).
+add_executable(bench-registration src/registration_check_main.cpp)
+target_link_libraries(bench-registration PRIVATE bench_trials)

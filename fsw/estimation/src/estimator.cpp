@@ -140,6 +140,9 @@ FilterConfig default_filter_config() {
                         config::kEstimationDefaultQttPerPsi);
   c.turn_noise_separate = false;
   c.q_turn_per_psi = c.q_per_psi;
+  c.drive_slip = 0.0;
+  c.turn_slip = 0.0;
+  c.veer_rad_per_m = 0.0;
   c.r_spec = MeasurementNoiseSpec::kGains;
   c.r_diag = Vector3::Zero();
   c.gains = Vector3(config::kEstimationDefaultGainX, config::kEstimationDefaultGainY,
@@ -171,6 +174,11 @@ ConfigStatus check_config(const FilterConfig& config) {
       (config.turn_noise_separate &&
        (!finite3(config.q_turn_per_psi) || !all_at_least(config.q_turn_per_psi, 0.0)))) {
     return ConfigStatus::kBadProcessNoise;
+  }
+  if (!(config.drive_slip >= 0.0 && config.drive_slip < 1.0) ||
+      !(config.turn_slip >= 0.0 && config.turn_slip < 1.0) ||
+      !std::isfinite(config.veer_rad_per_m)) {
+    return ConfigStatus::kBadMeanSlip;
   }
   if (config.r_spec == MeasurementNoiseSpec::kGains) {
     if (!finite3(config.gains) || !all_above(config.gains, 0.0)) {
@@ -215,6 +223,8 @@ const char* config_status_name(ConfigStatus status) {
       return "bad half base";
     case ConfigStatus::kBadProcessNoise:
       return "bad process noise Q";
+    case ConfigStatus::kBadMeanSlip:
+      return "bad mean slip";
     case ConfigStatus::kBadMeasurementNoise:
       return "bad measurement noise R or gains";
     case ConfigStatus::kBadGate:
@@ -296,9 +306,18 @@ void Estimator::propagate(double dphi_left_rad, double dphi_right_rad) {
   const std::uint32_t n = wanted >= static_cast<double>(max_substeps)
                               ? max_substeps
                               : (wanted < 1.0 ? 1U : static_cast<std::uint32_t>(wanted));
+  // The filter predicts what the wheels' motion realises on average on this terrain.
+  double step_ds_m = inc.ds_m;
+  double step_dtheta_rad = inc.dtheta_rad;
+  if (inc.turn_in_place) {
+    step_dtheta_rad *= 1.0 - config_.turn_slip;
+  } else {
+    step_ds_m *= 1.0 - config_.drive_slip;
+    step_dtheta_rad += config_.veer_rad_per_m * std::fabs(step_ds_m);
+  }
   const double h_psi_rad = travel_psi_rad / static_cast<double>(n);
-  const double ds_m = inc.ds_m / static_cast<double>(n);
-  const double dtheta_rad = inc.dtheta_rad / static_cast<double>(n);
+  const double ds_m = step_ds_m / static_cast<double>(n);
+  const double dtheta_rad = step_dtheta_rad / static_cast<double>(n);
   const Vector3& q = (inc.turn_in_place && config_.turn_noise_separate) ? config_.q_turn_per_psi
                                                                         : config_.q_per_psi;
   for (std::uint32_t k = 0; k < n; ++k) {
@@ -324,11 +343,12 @@ void Estimator::propagate(double dphi_left_rad, double dphi_right_rad) {
   counters_.substeps += n;
 }
 
-VisionOutcome Estimator::update_vision(const geometry::Pose2& motion_in_reference_frame) {
+VisionOutcome Estimator::update_vision(const geometry::Pose2& motion_in_reference_frame,
+                                       double noise_scale) {
   RN_ASSERT(configured_);
   const Vector3 m(motion_in_reference_frame.x_m, motion_in_reference_frame.y_m,
                   motion_in_reference_frame.theta_rad);
-  if (!finite3(m)) {
+  if (!finite3(m) || !std::isfinite(noise_scale) || !(noise_scale > 0.0)) {
     ++counters_.vision_invalid;
     events::raise(kEventBadVisionInput, platform::Severity::kWarning,
                   static_cast<std::int32_t>(counters_.vision_invalid));
@@ -349,7 +369,7 @@ VisionOutcome Estimator::update_vision(const geometry::Pose2& motion_in_referenc
   rot(0, 1) = -s;
   rot(1, 0) = s;
   rot(1, 1) = c;
-  const Matrix3 r_world = rot * r_diag_.asDiagonal() * rot.transpose();
+  const Matrix3 r_world = noise_scale * (rot * r_diag_.asDiagonal() * rot.transpose());
   Matrix3 j = Matrix3::Identity();  // d z / d reference
   j(kX, kTheta) = -step_y_m;
   j(kY, kTheta) = step_x_m;

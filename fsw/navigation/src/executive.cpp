@@ -104,14 +104,14 @@ ExecutiveConfig default_executive_config(hal::FrameGrabber* grabber, motion::Ste
   c.min_map_points = config::kMinRegistrationPoints;
   c.registration_range_m = config::kRegistrationRangeM;
   c.max_registration_mu_m = config::kMaxRegistrationMuM;
+  c.vision_noise_reference_matches = 0;
   c.filter = estimation::default_filter_config();
   c.filter.initial_pose = start;
+  // Tangent planes (the registration default): on the bench's rock-only maps, pairing with the
+  // points themselves measures 20 cm drives short and turns in place short of the truth
+  // (`bench-registration --seeds 6 --stops 40`: drives 3.7 cm and 0.022 rad rms with points, 2.0
+  // cm and 0.017 rad with planes; turns -0.015 rad mean bias with points, -0.0004 with planes).
   c.icp = registration::default_config();
-  // Range maps of a sand pit hold mostly rock points (the sand's texture is the ground band).
-  // Pairing with tangent planes lets those sparse points slide along the rocks, so ICP stops near
-  // the prediction; pairing with the points themselves measures the step (bench, reactive trial,
-  // seed 1: filter mean error 1.03 m with planes, 0.45 m with points).
-  c.icp.surface = registration::Surface::kPoints;
   c.planner = planning::default_planner_config();
   c.extractor = planning::default_extractor_config();
   c.reactive = reactive::default_reactive_config();
@@ -281,6 +281,7 @@ void Executive::register_and_update() {
   record_.icp_iterations = result.iterations;
   record_.icp_matched_fraction = result.matched_fraction;
   record_.icp_mu_m = result.mu_m;
+  record_.icp_matches = result.matches;
   // A registration is trusted when its pairs fit: a mean pair distance above the bound means ICP
   // settled in a wrong alignment (converged or not), one below it that the alignment holds even
   // if the motion still wandered at the iteration bound.
@@ -293,6 +294,7 @@ void Executive::register_and_update() {
   const geometry::Pose2 motion{result.dx_m, result.dy_m, result.dtheta_rad};
   record_.vision_motion = motion;
   record_.motion_measured = true;
+  record_.vision_noise_scale = vision_noise_scale(result.matches);
   const double steps = static_cast<double>(iteration_ - reference_iteration_);
   if (std::hypot(motion.x_m, motion.y_m) > config::kMaxVisionStepM * steps ||
       std::fabs(motion.theta_rad) > config::kMaxVisionTurnRad * steps) {
@@ -301,7 +303,8 @@ void Executive::register_and_update() {
     return;
   }
   const std::uint64_t filter_start_ns = platform::monotonic_ns();
-  const estimation::VisionOutcome outcome = estimator_.update_vision(motion);
+  const estimation::VisionOutcome outcome =
+      estimator_.update_vision(motion, record_.vision_noise_scale);
   record_.stage_ns[2] = platform::monotonic_ns() - filter_start_ns;
   if (outcome.status == estimation::VisionStatus::kUsed) {
     record_.vision = VisionStatus::kUsed;
@@ -313,6 +316,18 @@ void Executive::register_and_update() {
   record_.vision = VisionStatus::kRejected;
   ++stats_.vision_rejected;
   keep_or_renew_reference();
+}
+
+double Executive::vision_noise_scale(std::uint32_t matches) const {
+  if (config_.vision_noise_reference_matches == 0U || matches == 0U) {
+    return 1.0;
+  }
+  const double ratio =
+      static_cast<double>(config_.vision_noise_reference_matches) / static_cast<double>(matches);
+  const double scale = ratio * ratio;
+  return scale < config::kVisionNoiseScaleMin
+             ? config::kVisionNoiseScaleMin
+             : (scale > config::kVisionNoiseScaleMax ? config::kVisionNoiseScaleMax : scale);
 }
 
 void Executive::keep_or_renew_reference() {

@@ -90,6 +90,9 @@ TEST(EstimatorConfig, RefusesEachBadField) {
     c.r_spec = MeasurementNoiseSpec::kVariances;
     c.r_diag = Vector3(1e-3, -1e-3, 1e-3);
   }
+  add(ConfigStatus::kBadMeanSlip).drive_slip = 1.0;
+  add(ConfigStatus::kBadMeanSlip).turn_slip = -0.1;
+  add(ConfigStatus::kBadMeanSlip).veer_rad_per_m = nan;
   add(ConfigStatus::kBadGate).gate_chi2 = 0.0;
   add(ConfigStatus::kBadInitialPose).initial_pose.y_m = nan;
   add(ConfigStatus::kBadInitialCovariance).p0_diag(0) = -1e-9;

@@ -160,6 +160,32 @@ TEST(EstimatorPropagation, TurnsInPlaceCanHaveTheirOwnProcessNoise) {
   DOUBLES_EQUAL(6e-3, e.covariance()(2, 2), 1e-15);
 }
 
+TEST(EstimatorPropagation, MeanSlipIsTakenOutOfThePredictionNotOutOfDeadReckoning) {
+  // GIVEN a terrain where drives lose 30 % and veer 0.1 rad/m, and turns in place lose 50 %
+  FilterConfig c = test_config({0.0, 0.0, 0.0});
+  c.drive_slip = 0.3;
+  c.veer_rad_per_m = 0.1;
+  c.turn_slip = 0.5;
+  Estimator e;
+  CHECK(e.configure(c));
+  // WHEN the sides turn 2 rad in opposite ways  THEN the filter turns half of what the wheels
+  // say, dead reckoning all of it, and the noise grows by Q psi as without slip
+  e.propagate(-2.0, 2.0);
+  DOUBLES_EQUAL(0.5 * kR / kB * 2.0, e.state().theta_rad, 1e-15);
+  DOUBLES_EQUAL(kR / kB * 2.0, e.dead_reckoning().theta_rad, 1e-15);
+  DOUBLES_EQUAL(6e-3, e.covariance()(2, 2), 1e-15);
+  // WHEN it then drives straight for 1 rad of wheel rotation (kR metres)
+  CHECK(e.configure(c));
+  e.propagate(1.0, 1.0);
+  // THEN the filter travels 0.7 kR on an arc that turns 0.1 rad/m of it; dead reckoning kR ahead
+  const double s_m = 0.7 * kR;
+  const double turn_rad = 0.1 * s_m;
+  DOUBLES_EQUAL(turn_rad, e.state().theta_rad, 1e-15);
+  DOUBLES_EQUAL(s_m * std::sin(turn_rad) / turn_rad, e.state().x_m, 1e-12);
+  DOUBLES_EQUAL(s_m * (1.0 - std::cos(turn_rad)) / turn_rad, e.state().y_m, 1e-12);
+  check_pose({kR, 0.0, 0.0}, e.dead_reckoning(), 1e-15);
+}
+
 TEST(EstimatorPropagation, UnequalOppositeSidesAreATurnInPlace) {
   // GIVEN sides turning opposite ways by different amounts  THEN eq. (11): psi = (dr - dl) / 2
   // and no translation (the net rotation is skid)

@@ -249,3 +249,34 @@ TEST(EstimatorUpdate, InvalidVisionMotionChangesNothing) {
   LONGS_EQUAL(0, e.counters().vision_used);
   LONGS_EQUAL(1, events::log().count_of(kEventBadVisionInput));
 }
+
+TEST(EstimatorUpdate, NoiseScaleMultipliesR) {
+  // GIVEN two filters after the same drive, one with R and one with 4 R
+  FilterConfig c = test_config();
+  c.r_spec = MeasurementNoiseSpec::kVariances;
+  c.r_diag = Vector3(1e-3, 2e-3, 5e-4);
+  FilterConfig c4 = c;
+  c4.r_diag = 4.0 * c.r_diag;
+  Estimator e;
+  Estimator e4;
+  CHECK(e.configure(c));
+  CHECK(e4.configure(c4));
+  e.propagate(3.0, 3.0);
+  e4.propagate(3.0, 3.0);
+  // WHEN the first fuses a motion with noise_scale 4 and the second the same motion unscaled
+  const geometry::Pose2 motion{0.12, 0.01, 0.02};
+  CHECK(e.update_vision(motion, 4.0).status == VisionStatus::kUsed);
+  CHECK(e4.update_vision(motion).status == VisionStatus::kUsed);
+  // THEN both end in the same state and covariance
+  DOUBLES_EQUAL(e4.state().x_m, e.state().x_m, 1e-15);
+  DOUBLES_EQUAL(e4.state().y_m, e.state().y_m, 1e-15);
+  DOUBLES_EQUAL(e4.state().theta_rad, e.state().theta_rad, 1e-15);
+  CHECK((e4.covariance() - e.covariance()).cwiseAbs().maxCoeff() < 1e-18);
+  // AND a scale that is not positive and finite is refused as invalid input
+  const Matrix3 p = e.covariance();
+  CHECK(e.update_vision(motion, 0.0).status == VisionStatus::kInvalidInput);
+  CHECK(e.update_vision(motion, std::numeric_limits<double>::infinity()).status ==
+        VisionStatus::kInvalidInput);
+  CHECK(p == e.covariance());
+  LONGS_EQUAL(2, e.counters().vision_invalid);
+}

@@ -12,3 +12,9 @@ endif()
 # The closed-loop regression: a few iterations of the reactive trial, flight code in the loop.
 rovernav_add_unit_test(bench_closed_loop SOURCES test_closed_loop.cpp LIBS bench_trials
                        TIMEOUT 600 LABELS bench)
+# bench-registration's command line and a two-stop run.
+add_test(NAME tools_bench_registration_cli
+         COMMAND ${CMAKE_COMMAND} -DEXE=$<TARGET_FILE:bench-registration>
+                 -DWORK=${CMAKE_CURRENT_BINARY_DIR}
+                 -P ${CMAKE_CURRENT_SOURCE_DIR}/check_registration_cli.cmake)
+set_tests_properties(tools_bench_registration_cli PROPERTIES LABELS tools TIMEOUT 300)

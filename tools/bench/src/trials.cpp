@@ -44,6 +44,8 @@ TrialRecord to_trial_record(const navigation::IterationRecord& r, const Simulato
     rec.vision_motion = r.vision_motion;
     rec.wheel_motion = r.wheel_motion;
     rec.true_motion = geometry::relative_pose(truth_by_iteration[r.reference_iteration], rec.truth);
+    rec.registration_matches = r.icp_matches;
+    rec.vision_noise_scale = r.vision_noise_scale;
   }
   return rec;
 }
@@ -124,17 +126,25 @@ TrialSetup make_trial(Scenario scenario, const TrialOptions& options) {
       break;
     }
   }
-  // The operator's tuning for this terrain (section 3.2), measured on calibration seeds outside
-  // the 1-10 that the bench reports (seed 12, all three trials, bench defaults): per 20 cm drive
-  // the wheels' prediction is off by 8.7 cm rms along the track (the sand's forward slip), 0.7 cm
-  // across it and 0.036 rad in heading; per 10-degree turn in place by 0.4 cm, 0.3 cm and
-  // 0.095 rad (turns lose half their rotation). Q per unit psi is that squared over the psi of the
-  // step (3.08 rad driving, 0.54 rad turning), turns with their own Q. R is the rms error of
-  // registration over both kinds of step: 5 cm, 3.5 cm and 0.032 rad.
+  // The operator's tuning for this terrain (section 3.2), measured on seed 12 (all three trials),
+  // outside the seeds the bench reports. The sand's mean slip, which the filter takes out of its
+  // prediction (dead reckoning keeps it): drives realise 67.2 % of the wheels' travel and veer
+  // 0.079 rad/m left, turns in place realise 48.6 % of the wheels' rotation. About that mean, per
+  // 20 cm drive the wheels are off by 2.7 cm along the track, 0.6 cm across it and 0.027 rad; per
+  // 10-degree turn by 0.3 cm, 0.3 cm and 0.026 rad. Q per unit psi is that squared over the psi of
+  // the step (3.08 rad driving, 0.54 rad turning), turns with their own Q.
+  // R: registration's error grows as maps thin out (bench-registration: heading 0.006 rad rms
+  // with 730-1200 pairs, 0.044 rad with 130-350), so R is scaled by (500 / pairs)^2
+  // (kVisionNoiseReferenceMatches); at 500 pairs it is 5 cm, 3.5 cm and 0.032 rad. That is 1.2 to 2
+  // times the rms error measured on seed 12 at 500 pairs (2.5 cm, 2.9 cm, 0.018 rad): the errors
+  // have heavy tails and come in runs, and R set to the measured rms made the filter worse.
   t.filter = estimation::default_filter_config();
-  t.filter.q_per_psi = estimation::Vector3(2.4e-3, 5.0e-5, 4.3e-4);
+  t.filter.drive_slip = 0.328;
+  t.filter.veer_rad_per_m = 0.079;
+  t.filter.turn_slip = 0.514;
+  t.filter.q_per_psi = estimation::Vector3(2.3e-4, 1.2e-5, 2.35e-4);
   t.filter.turn_noise_separate = true;
-  t.filter.q_turn_per_psi = estimation::Vector3(1.0e-4, 1.0e-4, 1.7e-2);
+  t.filter.q_turn_per_psi = estimation::Vector3(2.1e-5, 2.0e-5, 1.27e-3);
   t.filter.r_spec = estimation::MeasurementNoiseSpec::kVariances;
   t.filter.r_diag = estimation::Vector3(2.5e-3, 1.2e-3, 1.0e-3);
   if (options.iterations != 0U) {
@@ -163,6 +173,7 @@ bool run_trial(const TrialSetup& setup, const ProgressFn& progress, TrialResult*
   mission.max_iterations = setup.max_iterations;
   mission.level_px = setup.level_px;
   mission.filter = setup.filter;
+  mission.vision_noise_reference_matches = kVisionNoiseReferenceMatches;
   mission.filter.initial_pose = setup.start;
   if (!topology::executive.configure(mission)) {
     *error = "the navigation executive refused the mission";

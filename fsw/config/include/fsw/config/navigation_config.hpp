@@ -23,6 +23,10 @@ constexpr std::uint32_t kMaxReferenceAgeIterations = 1;
 constexpr double kRefineDistanceM = 2.5;
 //! Range-map points farther than this from the rover are not registered.
 constexpr double kRegistrationRangeM = 3.0;
+//! Bounds of the scale on R for a registration's number of matched pairs
+//! (ExecutiveConfig::vision_noise_reference_matches).
+constexpr double kVisionNoiseScaleMin = 0.25;
+constexpr double kVisionNoiseScaleMax = 16.0;
 //! A registration whose matched pairs lie farther apart than this on average has failed.
 constexpr double kMaxRegistrationMuM = 1.0;
 

@@ -10,6 +10,8 @@
 //   Q = diag(q_X, q_Y, q_theta) is the process noise (wheel slip) per unit of psi, the wheel
 //   rotation of eq. (9) or (11) in radians: X, Y in m^2/rad, theta in rad^2/rad. It accumulates
 //   with |dpsi| whichever way the wheels turn (driving backwards adds noise too).
+//   The mean slip (FilterConfig::drive_slip, turn_slip, veer_rad_per_m; zero by default) is
+//   taken out of the prediction before Q applies: soft soil loses a steady share of every step.
 //   R = diag(R_X, R_Y, R_theta) is the variance of one vision motion (m^2, m^2, rad^2), in the
 //   rover frame at the vision reference (x forward, y left), where registration measures it; it
 //   is rotated into the world frame for the update (equal R_X and R_Y make that a no-op).
@@ -94,7 +96,14 @@ struct FilterConfig {
   //! Turns in place slip differently from drives (a skid steer's wheels scrub sideways): with
   //! turn_noise_separate, a turn in place integrates q_turn_per_psi instead of q_per_psi.
   bool turn_noise_separate;
-  Vector3 q_turn_per_psi;        //!< diag Q per unit psi turning in place, >= 0 (when separate)
+  Vector3 q_turn_per_psi;  //!< diag Q per unit psi turning in place, >= 0 (when separate)
+  //! The terrain's mean slip, which the filter's prediction takes out and dead reckoning keeps
+  //! (an operator's calibration, like Q): a drive realises (1 - drive_slip) of the wheels'
+  //! travel and veers by veer_rad_per_m per metre realised; a turn in place realises
+  //! (1 - turn_slip) of the wheels' rotation. Q then models the slip about this mean.
+  double drive_slip;             //!< [0, 1)
+  double turn_slip;              //!< [0, 1)
+  double veer_rad_per_m;         //!< finite, + = left
   MeasurementNoiseSpec r_spec;   //!< whether r_diag or gains define R
   Vector3 r_diag;                //!< diag R (m^2, m^2, rad^2), rover frame, > 0 (kVariances)
   Vector3 gains;                 //!< G (sqrt(rad)), > 0 with Q_jj > 0 (kGains)
@@ -112,6 +121,7 @@ enum class ConfigStatus : std::uint8_t {
   kBadWheelRadius,
   kBadHalfBase,
   kBadProcessNoise,
+  kBadMeanSlip,
   kBadMeasurementNoise,
   kBadGate,
   kBadInitialPose,
@@ -172,8 +182,10 @@ class Estimator {
   //! Integrates the wheel rotations since the last call (mean per side, rad, forward positive).
   void propagate(double dphi_left_rad, double dphi_right_rad);
 
-  //! Fuses the rover's motion since the vision reference, in the rover frame at the reference.
-  VisionOutcome update_vision(const geometry::Pose2& motion_in_reference_frame);
+  //! Fuses the rover's motion since the vision reference, in the rover frame at the reference,
+  //! with R times `noise_scale` (> 0; e.g. larger for a registration of sparse maps).
+  VisionOutcome update_vision(const geometry::Pose2& motion_in_reference_frame,
+                              double noise_scale = 1.0);
 
   //! Makes the current state and covariance the vision reference without an update.
   void set_vision_reference();

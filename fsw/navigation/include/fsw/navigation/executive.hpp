@@ -93,6 +93,8 @@ struct IterationRecord {
   std::uint32_t icp_iterations;
   double icp_matched_fraction;
   double icp_mu_m;
+  std::uint32_t icp_matches;  //!< pairs of the registration's last iteration
+  double vision_noise_scale;  //!< the scale on R of the vision update (1 without one)
   motion::StepKind step;      //!< the step chosen after this record (kNone at the end)
   std::uint64_t stage_ns[4];  //!< range map, registration, filter, planning
 };
@@ -142,6 +144,9 @@ struct ExecutiveConfig {
   std::uint32_t min_map_points;  //!< thinner maps are not registered
   double registration_range_m;   //!< only points nearer than this are registered
   double max_registration_mu_m;  //!< a registration whose pairs lie farther apart failed
+  //! Sparse maps register worse: with N matched pairs the filter takes R times (N_ref / N)^2,
+  //! clamped to config::kVisionNoiseScaleMin..Max, where N_ref is this (0: R as configured).
+  std::uint32_t vision_noise_reference_matches;
   estimation::FilterConfig filter;
   registration::Config icp;
   planning::PlannerConfig planner;
@@ -208,6 +213,7 @@ class Executive final : public sched::BackgroundJob {
   void fail_vision(VisionFailure failure);
   void adopt_latest_map_as_reference();
   void take_reference();
+  double vision_noise_scale(std::uint32_t matches) const;  // R scale for a registration
   void keep_or_renew_reference();
   motion::StepKind choose_goal_step();
   void end_mission();

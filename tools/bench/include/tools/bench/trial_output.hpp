@@ -34,6 +34,8 @@ struct TrialRecord {
   geometry::Pose2 vision_motion{0.0, 0.0, 0.0};  //!< what registration measured
   geometry::Pose2 wheel_motion{0.0, 0.0, 0.0};   //!< what the wheels said (ICP's first guess)
   geometry::Pose2 true_motion{0.0, 0.0, 0.0};    //!< what the rover did (ground truth)
+  std::uint32_t registration_matches = 0;        //!< registration's pairs
+  double vision_noise_scale = 1.0;               //!< the filter's scale on R (1 if not fused)
 };
 
 //! Per-step error of the motions registration measured and the filter used, against the truth

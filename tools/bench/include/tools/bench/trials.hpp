@@ -73,5 +73,8 @@ constexpr double kCrowdedGapM = 0.10;
 
 //! The goal counts as reached when the rover declares it and its TRUE position is this close.
 constexpr double kGoalToleranceM = 0.5;
+//! The bench's N_ref for the scale on R
+//! (navigation::ExecutiveConfig::vision_noise_reference_matches; see the tuning in trials.cpp).
+constexpr std::uint32_t kVisionNoiseReferenceMatches = 500;
 
 }  // namespace rovernav::bench

@@ -1,0 +1,305 @@
+// bench-registration: how well range-map registration measures one navigation step, against
+// the simulator's truth. At random free stops in a trial's pit the rover takes a stereo pair,
+// turns 10 degrees or drives 20 cm with slip drawn as the bench's slip model does, and takes
+// another; both pairs go through the flight range-map generator and the flight registration
+// (the navigation executive's configuration), started from the commanded motion (what the wheels
+// claim) and from the true motion. Prints the rms error of dx, dy, dtheta per motion kind.
+#include <cmath>
+#include <cstdio>
+#include <cstdlib>
+#include <cstring>
+#include <memory>
+#include <random>
+#include <string>
+#include <vector>
+
+#include "fsw/navigation/executive.hpp"
+#include "tools/bench/simulator.hpp"
+#include "tools/bench/trials.hpp"
+#include "tools/common/file_io.hpp"
+
+namespace {
+
+using namespace rovernav;
+
+void usage(FILE* out) {
+  std::fprintf(out,
+               "usage: bench-registration [--seed N] [--seeds N] [--stops N] [--scenario S]\n"
+               "                          [--surface points|planes] [--range-m M] [--csv FILE]\n"
+               "  --seed N       first world seed (default 1)\n"
+               "  --seeds N      number of worlds (default 3)\n"
+               "  --stops N      stops per world, half turns, half drives (default 20)\n"
+               "  --scenario S   whose pit: reactive, unobstructed or obstructed (reactive)\n"
+               "  --surface P    registration pairing: points (the executive's) or planes\n"
+               "  --range-m M    register points within M of the rover (default: the executive's)\n"
+               "  --csv FILE     also write every registration's errors to FILE\n"
+               "prints per motion kind the rms registration error (dx, dy in m, dtheta in rad)\n"
+               "from the commanded motion and from the true motion, and the wheels' own error;\n"
+               "means mirror dy and dtheta of right turns (negative: short of the turn)\n");
+}
+
+bool parse_int(const char* text, int lo, int hi, int* out) {
+  char* end = nullptr;
+  const long v = std::strtol(text, &end, 10);
+  if (end == text || *end != '\0' || v < lo || v > hi) {
+    return false;
+  }
+  *out = static_cast<int>(v);
+  return true;
+}
+
+// The flight pipeline on one pair: range map and the points the executive registers.
+struct Look {
+  rangemap::FlightRangeMap map;
+  navigation::NearPoints near;
+};
+
+class Pipeline {
+ public:
+  bool configure(const camera::Cahvor& left, const camera::Cahvor& right,
+                 const navigation::ExecutiveConfig& exec) {
+    rangemap::GeneratorConfig g = rangemap::default_generator_config(left.width_px, left.height_px);
+    g.final_step_px = exec.level_px;
+    g.danger_distance_m = exec.danger_distance_m;
+    range_m_ = exec.registration_range_m;
+    return rig_.configure(rangemap::default_camera_rig_config(left, right)) &&
+           generator_.configure(g) && icp_.configure(exec.icp);
+  }
+  bool look(const std::vector<std::uint8_t>& left, const std::vector<std::uint8_t>& right,
+            Look* out) {
+    const imaging::GreyView l{left.data(), hal::kFrameWidthPx, hal::kFrameHeightPx};
+    const imaging::GreyView r{right.data(), hal::kFrameWidthPx, hal::kFrameHeightPx};
+    if (generator_.generate(l, r, rig_, &rig_, &out->map) != rangemap::GenerateStatus::kOk) {
+      return false;
+    }
+    out->near.select(out->map, range_m_);
+    return out->near.size() >= config::kMinRegistrationPoints;
+  }
+  registration::Result reg(const Look& current, const Look& reference,
+                           const geometry::Pose2& guess) {
+    Eigen::Isometry3d t = Eigen::Isometry3d::Identity();
+    t.linear() = Eigen::AngleAxisd(guess.theta_rad, Eigen::Vector3d::UnitZ()).toRotationMatrix();
+    t.translation() = Eigen::Vector3d(guess.x_m, guess.y_m, 0.0);
+    return icp_.register_maps(current.near, reference.near, t);
+  }
+
+ private:
+  double range_m_ = 3.0;
+  rangemap::CameraRig rig_;
+  rangemap::FlightRangeMapGenerator generator_;
+  registration::Icp<config::kRangeMapCapacityPoints> icp_;
+};
+
+struct Errors {
+  int n = 0;
+  int failed = 0;
+  double sum_sq[3] = {0.0, 0.0, 0.0};
+  double sum[3] = {0.0, 0.0, 0.0};
+  // `side` is +1 or -1: mirrors dy and dtheta so that a bias toward or away from the turn shows.
+  void add(const geometry::Pose2& measured, const geometry::Pose2& truth, double side) {
+    const double e[3] = {measured.x_m - truth.x_m, side * (measured.y_m - truth.y_m),
+                         side * geometry::wrap_angle_rad(measured.theta_rad - truth.theta_rad)};
+    for (int k = 0; k < 3; ++k) {
+      sum_sq[k] += e[k] * e[k];
+      sum[k] += e[k];
+    }
+    ++n;
+  }
+  void print(const char* kind, const char* from) const {
+    if (n == 0) {
+      std::printf("%-6s %-9s    0 pairs\n", kind, from);
+      return;
+    }
+    std::printf("%-6s %-9s %4d  %8.4f %8.4f %9.4f   %8.4f %8.4f %9.4f  %3d\n", kind, from, n,
+                std::sqrt(sum_sq[0] / n), std::sqrt(sum_sq[1] / n), std::sqrt(sum_sq[2] / n),
+                sum[0] / n, sum[1] / n, sum[2] / n, failed);
+  }
+};
+
+}  // namespace
+
+int main(int argc, char** argv) {
+  int seed = 1;
+  int seeds = 3;
+  int stops = 20;
+  bench::Scenario scenario = bench::Scenario::kReactive;
+  registration::Surface surface = registration::Surface::kPoints;
+  double range_m = 0.0;
+  std::string csv_path;
+  double used_range_m = 0.0;
+  for (int i = 1; i < argc; ++i) {
+    const std::string a = argv[i];
+    const bool has_value = i + 1 < argc;
+    if (a == "--help" || a == "-h") {
+      usage(stdout);
+      return 0;
+    } else if (a == "--seed" && has_value) {
+      if (!parse_int(argv[++i], 0, 1000000, &seed)) {
+        std::fprintf(stderr, "bench-registration: --seed wants a whole number 0..1000000\n");
+        return 2;
+      }
+    } else if (a == "--seeds" && has_value) {
+      if (!parse_int(argv[++i], 1, 1000, &seeds)) {
+        std::fprintf(stderr, "bench-registration: --seeds wants a whole number 1..1000\n");
+        return 2;
+      }
+    } else if (a == "--stops" && has_value) {
+      if (!parse_int(argv[++i], 2, 10000, &stops)) {
+        std::fprintf(stderr, "bench-registration: --stops wants a whole number 2..10000\n");
+        return 2;
+      }
+    } else if (a == "--scenario" && has_value) {
+      if (!bench::parse_scenario(argv[++i], &scenario)) {
+        std::fprintf(stderr, "bench-registration: unknown scenario '%s'\n", argv[i]);
+        return 2;
+      }
+    } else if (a == "--surface" && has_value) {
+      const std::string s = argv[++i];
+      if (s == "points") {
+        surface = registration::Surface::kPoints;
+      } else if (s == "planes") {
+        surface = registration::Surface::kTangentPlanes;
+      } else {
+        std::fprintf(stderr, "bench-registration: --surface wants points or planes\n");
+        return 2;
+      }
+    } else if (a == "--range-m" && has_value) {
+      char* end = nullptr;
+      range_m = std::strtod(argv[++i], &end);
+      if (*end != '\0' || !(range_m >= 0.5) || range_m > 10.0) {
+        std::fprintf(stderr, "bench-registration: --range-m wants metres 0.5..10\n");
+        return 2;
+      }
+    } else if (a == "--csv" && has_value) {
+      csv_path = argv[++i];
+    } else {
+      std::fprintf(stderr, "bench-registration: unknown argument '%s'\n", argv[i]);
+      usage(stderr);
+      return 2;
+    }
+  }
+
+  // Turns lose 30-70 % (mean 50 %), drives 10-50 % (mean 30 %), as the bench's slip model.
+  constexpr double kTurnRad = 10.0 * geometry::kPi / 180.0;
+  constexpr double kDriveM = 0.20;
+  Errors errors[2][3];  // [turn, drive][from command, from truth, wheels]
+  // Every registration's errors, written in one piece at the end (and tried at the start, so a
+  // bad path fails before the run).
+  std::string csv = csv_path.empty() ? std::string()
+                                     : std::string(
+                                           "seed,motion,start,reference_points,"
+                                           "current_points,matches,mu_m,true_dx_m,"
+                                           "true_dy_m,true_dtheta_rad,error_dx_m,"
+                                           "error_dy_m,error_dtheta_rad\n");
+  std::string io_error;
+  if (!csv_path.empty() && !tools::write_file_atomically(csv_path, csv, &io_error)) {
+    std::fprintf(stderr, "bench-registration: %s\n", io_error.c_str());
+    return 1;
+  }
+  auto pipeline = std::make_unique<Pipeline>();
+  auto before = std::make_unique<Look>();
+  auto after = std::make_unique<Look>();
+  std::vector<std::uint8_t> left(hal::kFrameBytes);
+  std::vector<std::uint8_t> right(hal::kFrameBytes);
+  std::shared_ptr<const bench::StereoRig> rig;
+  for (int s = 0; s < seeds; ++s) {
+    bench::TrialOptions options;
+    options.seed = static_cast<std::uint64_t>(seed + s);
+    const bench::TrialSetup setup = bench::make_trial(scenario, options);
+    std::mt19937_64 rng(options.seed * 7919U + 17U);
+    std::uniform_real_distribution<double> unit(0.0, 1.0);
+    bench::SimConfig sim_config = setup.sim;
+    int done = 0;
+    for (int attempt = 0; done < stops && attempt < 50 * stops; ++attempt) {
+      const bool turn = (done % 2) == 0;
+      const double w = sim_config.world.size_x_m;
+      const double h = sim_config.world.size_y_m;
+      const geometry::Pose2 a{0.8 + unit(rng) * (w - 1.6), 0.8 + unit(rng) * (h - 1.6),
+                              -geometry::kPi + 2.0 * geometry::kPi * unit(rng)};
+      geometry::Pose2 command{0.0, 0.0, 0.0};
+      double side = 1.0;
+      geometry::Pose2 motion{0.0, 0.0, 0.0};
+      if (turn) {
+        side = unit(rng) < 0.5 ? -1.0 : 1.0;
+        command.theta_rad = side * kTurnRad;
+        motion.theta_rad = command.theta_rad * (1.0 - (0.3 + 0.4 * unit(rng)));
+        motion.x_m = 0.01 * (unit(rng) - 0.5);
+        motion.y_m = 0.01 * (unit(rng) - 0.5);
+      } else {
+        command.x_m = kDriveM;
+        motion.x_m = kDriveM * (1.0 - (0.1 + 0.4 * unit(rng)));
+        motion.theta_rad = 0.02 * (unit(rng) - 0.5);
+        motion.y_m = 0.5 * motion.x_m * motion.theta_rad;
+      }
+      const geometry::Pose2 b = geometry::compose_pose(a, motion);
+      sim_config.rover.start = a;
+      bench::Simulator sim_a(sim_config, rig);
+      rig = sim_a.shared_rig();
+      sim_config.rover.start = b;
+      bench::Simulator sim_b(sim_config, rig);
+      if (sim_a.rover().colliding() || sim_b.rover().colliding()) {
+        continue;
+      }
+      sim_a.render_pair(left.data(), right.data());
+      navigation::ExecutiveConfig exec = navigation::default_executive_config(
+          nullptr, nullptr, rig->left_model(), rig->right_model(), navigation::Mode::kReactive, a);
+      exec.icp.surface = surface;
+      exec.registration_range_m = range_m > 0.0 ? range_m : exec.registration_range_m;
+      used_range_m = exec.registration_range_m;
+      if (!pipeline->configure(rig->left_model(), rig->right_model(), exec)) {
+        std::fprintf(stderr, "bench-registration: the flight pipeline refused its config\n");
+        return 1;
+      }
+      if (!pipeline->look(left, right, before.get())) {
+        continue;
+      }
+      sim_b.render_pair(left.data(), right.data());
+      if (!pipeline->look(left, right, after.get())) {
+        continue;
+      }
+      const geometry::Pose2 truth =
+          geometry::relative_pose(sim_a.rover().true_pose2(), sim_b.rover().true_pose2());
+      Errors* row = errors[turn ? 0 : 1];
+      const geometry::Pose2 starts[2] = {command, truth};
+      for (int k = 0; k < 2; ++k) {
+        const registration::Result r = pipeline->reg(*after, *before, starts[k]);
+        if (r.status != registration::Status::kOk) {
+          ++row[k].failed;
+          continue;
+        }
+        row[k].add({r.dx_m, r.dy_m, r.dtheta_rad}, truth, side);
+        if (!csv_path.empty()) {
+          char line[256];
+          std::snprintf(line, sizeof(line),
+                        "%d,%s,%s,%zu,%zu,%u,%.4f,%.6f,%.6f,%.6f,%.6f,%.6f,%.6f\n", seed + s,
+                        turn ? "turn" : "drive", k == 0 ? "command" : "truth", before->near.size(),
+                        after->near.size(), r.matches, r.mu_m, truth.x_m, truth.y_m,
+                        truth.theta_rad, r.dx_m - truth.x_m, side * (r.dy_m - truth.y_m),
+                        side * geometry::wrap_angle_rad(r.dtheta_rad - truth.theta_rad));
+          csv += line;
+        }
+      }
+      row[2].add(command, truth, side);
+      ++done;
+      std::fprintf(stderr, "\rseed %d stop %d/%d", seed + s, done, stops);
+    }
+  }
+  std::fprintf(stderr, "\n");
+  if (!csv_path.empty() && !tools::write_file_atomically(csv_path, csv, &io_error)) {
+    std::fprintf(stderr, "bench-registration: %s\n", io_error.c_str());
+    return 1;
+  }
+  std::printf("# %s pit, seeds %d..%d, pairing %s, ", bench::scenario_name(scenario), seed,
+              seed + seeds - 1, surface == registration::Surface::kPoints ? "points" : "planes");
+  std::printf("range %.2f m\n", used_range_m);
+  std::printf("%-6s %-9s %4s  %8s %8s %9s   %8s %8s %9s  %3s\n", "motion", "start", "n", "rms_dx_m",
+              "rms_dy_m", "rms_dth_rad", "mean_dx_m", "mean_dy_m", "mean_dth_rad", "failed");
+  const char* from[3] = {"command", "truth", "wheels"};
+  for (int k = 0; k < 3; ++k) {
+    errors[0][k].print("turn", from[k]);
+  }
+  for (int k = 0; k < 3; ++k) {
+    errors[1][k].print("drive", from[k]);
+  }
+  return 0;
+}
