@@ -40,6 +40,17 @@ void NearPoints::select(const rangemap::RangeMap& map, double max_range_m) {
   }
 }
 
+double vision_noise_scale(std::uint32_t reference_matches, std::uint32_t matches) {
+  if (reference_matches == 0U || matches == 0U) {
+    return 1.0;
+  }
+  const double ratio = static_cast<double>(reference_matches) / static_cast<double>(matches);
+  const double scale = ratio * ratio;
+  return scale < config::kVisionNoiseScaleMin
+             ? config::kVisionNoiseScaleMin
+             : (scale > config::kVisionNoiseScaleMax ? config::kVisionNoiseScaleMax : scale);
+}
+
 const char* vision_status_name(VisionStatus status) {
   switch (status) {
     case VisionStatus::kNone:
@@ -294,7 +305,8 @@ void Executive::register_and_update() {
   const geometry::Pose2 motion{result.dx_m, result.dy_m, result.dtheta_rad};
   record_.vision_motion = motion;
   record_.motion_measured = true;
-  record_.vision_noise_scale = vision_noise_scale(result.matches);
+  record_.vision_noise_scale =
+      vision_noise_scale(config_.vision_noise_reference_matches, result.matches);
   const double steps = static_cast<double>(iteration_ - reference_iteration_);
   if (std::hypot(motion.x_m, motion.y_m) > config::kMaxVisionStepM * steps ||
       std::fabs(motion.theta_rad) > config::kMaxVisionTurnRad * steps) {
@@ -316,18 +328,6 @@ void Executive::register_and_update() {
   record_.vision = VisionStatus::kRejected;
   ++stats_.vision_rejected;
   keep_or_renew_reference();
-}
-
-double Executive::vision_noise_scale(std::uint32_t matches) const {
-  if (config_.vision_noise_reference_matches == 0U || matches == 0U) {
-    return 1.0;
-  }
-  const double ratio =
-      static_cast<double>(config_.vision_noise_reference_matches) / static_cast<double>(matches);
-  const double scale = ratio * ratio;
-  return scale < config::kVisionNoiseScaleMin
-             ? config::kVisionNoiseScaleMin
-             : (scale > config::kVisionNoiseScaleMax ? config::kVisionNoiseScaleMax : scale);
 }
 
 void Executive::keep_or_renew_reference() {

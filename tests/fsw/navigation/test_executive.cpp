@@ -50,3 +50,20 @@ TEST(Executive, AcceptsTheFlightDefaultsAndRefusesBadMissions) {
   bad.max_iterations = 0;
   CHECK_FALSE(g_executive.configure(bad));
 }
+
+TEST(Executive, VisionNoiseGrowsAsRegistrationPairsThinOut) {
+  // GIVEN R measured at 500 pairs
+  // THEN 500 pairs keep R, 250 pairs quadruple it, 1000 quarter it
+  DOUBLES_EQUAL(1.0, navigation::vision_noise_scale(500, 500), 1e-15);
+  DOUBLES_EQUAL(4.0, navigation::vision_noise_scale(500, 250), 1e-15);
+  DOUBLES_EQUAL(0.25, navigation::vision_noise_scale(500, 1000), 1e-15);
+  // AND the scale stays within its bounds however many pairs there are
+  DOUBLES_EQUAL(config::kVisionNoiseScaleMin, navigation::vision_noise_scale(500, 5000), 1e-15);
+  DOUBLES_EQUAL(config::kVisionNoiseScaleMax, navigation::vision_noise_scale(500, 30), 1e-15);
+  // AND without a reference count (the flight default) R is used as configured
+  DOUBLES_EQUAL(1.0, navigation::vision_noise_scale(0, 30), 1e-15);
+  LONGS_EQUAL(0, navigation::default_executive_config(nullptr, nullptr, camera::Cahvor{},
+                                                      camera::Cahvor{}, navigation::Mode::kIdle,
+                                                      geometry::Pose2{0.0, 0.0, 0.0})
+                     .vision_noise_reference_matches);
+}

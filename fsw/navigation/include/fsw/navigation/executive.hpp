@@ -128,6 +128,10 @@ class NearPoints {
 };
 static_assert(config::kRangeMapCapacityPoints <= 65536U, "NearPoints indexes with uint16");
 
+//! The scale on R for a registration with `matches` pairs: (reference_matches / matches)^2 within
+//! config::kVisionNoiseScaleMin..Max; 1 when reference_matches (or matches) is 0.
+double vision_noise_scale(std::uint32_t reference_matches, std::uint32_t matches);
+
 //! Everything one mission needs.
 struct ExecutiveConfig {
   hal::FrameGrabber* grabber;
@@ -213,7 +217,6 @@ class Executive final : public sched::BackgroundJob {
   void fail_vision(VisionFailure failure);
   void adopt_latest_map_as_reference();
   void take_reference();
-  double vision_noise_scale(std::uint32_t matches) const;  // R scale for a registration
   void keep_or_renew_reference();
   motion::StepKind choose_goal_step();
   void end_mission();
