@@ -39,11 +39,12 @@ constexpr const char* kUsage =
     "  --out DIR      output folder (default: a new bench-YYYYmmdd-HHMMSS in the current one)\n"
     "\n"
     "Writes per trial <trial>.csv (truth, filter, dead reckoning, covariance, step, vision per\n"
-    "iteration, and the motion since the vision reference that registration measured, the\n"
-    "wheels said and the rover made), <trial>_trajectory.png and <trial>_error.png; table.csv;\n"
-    "and motion_errors.csv (per trial, rms error of the registrations the filter used against\n"
-    "the truth, and of the wheels over the same steps). Prints the table beside the paper's\n"
-    "Table 1. Exit status: 0 done, 1 a trial could not run or write, 2 usage.\n";
+    "iteration; the motion since the vision reference that registration measured, the\n"
+    "wheels said less the filter's mean slip, and the rover made; registration's pairs and the\n"
+    "scale on R), <trial>_trajectory.png and <trial>_error.png; table.csv; and\n"
+    "motion_errors.csv (per trial, rms error of the registrations the filter used against the\n"
+    "truth, and of the wheels' prediction over the same steps). Prints the table beside the\n"
+    "paper's Table 1. Exit status: 0 done, 1 a trial could not run or write, 2 usage.\n";
 
 bool parse_uint(const char* text, unsigned long long max, unsigned long long* value) {
   if (text == nullptr || *text == '\0') {

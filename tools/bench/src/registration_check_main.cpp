@@ -25,13 +25,15 @@ using namespace rovernav;
 void usage(FILE* out) {
   std::fprintf(out,
                "usage: bench-registration [--seed N] [--seeds N] [--stops N] [--scenario S]\n"
-               "                          [--surface points|planes] [--range-m M] [--csv FILE]\n"
+               "                          [--surface points|planes] [--range-m M] [--level L]\n"
+               "                          [--csv FILE]\n"
                "  --seed N       first world seed (default 1)\n"
                "  --seeds N      number of worlds (default 3)\n"
                "  --stops N      stops per world, half turns, half drives (default 20)\n"
                "  --scenario S   whose pit: reactive, unobstructed or obstructed (reactive)\n"
-               "  --surface P    registration pairing: points (the executive's) or planes\n"
+               "  --surface P    registration pairing: points or planes (the executive's)\n"
                "  --range-m M    register points within M of the rover (default: the executive's)\n"
+               "  --level L      range-map level: 16, 8, 4 (the bench's default), 2 or 1\n"
                "  --csv FILE     also write every registration's errors to FILE\n"
                "prints per motion kind the rms registration error (dx, dy in m, dtheta in rad)\n"
                "from the commanded motion and from the true motion, and the wheels' own error;\n"
@@ -123,8 +125,10 @@ int main(int argc, char** argv) {
   int seeds = 3;
   int stops = 20;
   bench::Scenario scenario = bench::Scenario::kReactive;
-  registration::Surface surface = registration::Surface::kPoints;
+  bool surface_set = false;  // otherwise the executive's
+  registration::Surface surface = registration::Surface::kTangentPlanes;
   double range_m = 0.0;
+  int level = 4;
   std::string csv_path;
   double used_range_m = 0.0;
   for (int i = 1; i < argc; ++i) {
@@ -155,6 +159,7 @@ int main(int argc, char** argv) {
       }
     } else if (a == "--surface" && has_value) {
       const std::string s = argv[++i];
+      surface_set = true;
       if (s == "points") {
         surface = registration::Surface::kPoints;
       } else if (s == "planes") {
@@ -168,6 +173,11 @@ int main(int argc, char** argv) {
       range_m = std::strtod(argv[++i], &end);
       if (*end != '\0' || !(range_m >= 0.5) || range_m > 10.0) {
         std::fprintf(stderr, "bench-registration: --range-m wants metres 0.5..10\n");
+        return 2;
+      }
+    } else if (a == "--level" && has_value) {
+      if (!parse_int(argv[++i], 1, 16, &level) || (level & (level - 1)) != 0) {
+        std::fprintf(stderr, "bench-registration: --level wants 16, 8, 4, 2 or 1\n");
         return 2;
       }
     } else if (a == "--csv" && has_value) {
@@ -243,7 +253,11 @@ int main(int argc, char** argv) {
       sim_a.render_pair(left.data(), right.data());
       navigation::ExecutiveConfig exec = navigation::default_executive_config(
           nullptr, nullptr, rig->left_model(), rig->right_model(), navigation::Mode::kReactive, a);
-      exec.icp.surface = surface;
+      if (surface_set) {
+        exec.icp.surface = surface;
+      }
+      surface = exec.icp.surface;
+      exec.level_px = static_cast<std::uint8_t>(level);
       exec.registration_range_m = range_m > 0.0 ? range_m : exec.registration_range_m;
       used_range_m = exec.registration_range_m;
       if (!pipeline->configure(rig->left_model(), rig->right_model(), exec)) {
@@ -291,7 +305,7 @@ int main(int argc, char** argv) {
   }
   std::printf("# %s pit, seeds %d..%d, pairing %s, ", bench::scenario_name(scenario), seed,
               seed + seeds - 1, surface == registration::Surface::kPoints ? "points" : "planes");
-  std::printf("range %.2f m\n", used_range_m);
+  std::printf("range %.2f m, level %d\n", used_range_m, level);
   std::printf("%-6s %-9s %4s  %8s %8s %9s   %8s %8s %9s  %3s\n", "motion", "start", "n", "rms_dx_m",
               "rms_dy_m", "rms_dth_rad", "mean_dx_m", "mean_dy_m", "mean_dth_rad", "failed");
   const char* from[3] = {"command", "truth", "wheels"};

@@ -87,7 +87,9 @@ struct IterationRecord {
   VisionFailure failure;
   bool motion_measured;           //!< registration gave a motion (used, rejected or implausible)
   geometry::Pose2 vision_motion;  //!< the registered motion (rover frame at the reference)
-  geometry::Pose2 wheel_motion;   //!< the wheels' motion since the reference (ICP's first guess)
+  //! The filter's prediction since the reference: the wheels' motion less the configured mean
+  //! slip (ICP's first guess).
+  geometry::Pose2 wheel_motion;
   std::uint32_t reference_iteration;  //!< the iteration whose map was the reference
   std::uint32_t range_points;
   std::uint32_t icp_iterations;

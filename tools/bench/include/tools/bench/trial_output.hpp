@@ -32,7 +32,7 @@ struct TrialRecord {
   //! three motions below are then in the rover frame at the reference.
   bool motion_measured = false;
   geometry::Pose2 vision_motion{0.0, 0.0, 0.0};  //!< what registration measured
-  geometry::Pose2 wheel_motion{0.0, 0.0, 0.0};   //!< what the wheels said (ICP's first guess)
+  geometry::Pose2 wheel_motion{0.0, 0.0, 0.0};   //!< the wheels less the mean slip (ICP's guess)
   geometry::Pose2 true_motion{0.0, 0.0, 0.0};    //!< what the rover did (ground truth)
   std::uint32_t registration_matches = 0;        //!< registration's pairs
   double vision_noise_scale = 1.0;               //!< the filter's scale on R (1 if not fused)
