@@ -16,12 +16,12 @@ if(rc EQUAL 0 OR NOT err MATCHES "no-such-dir/registration.csv")
   message(FATAL_ERROR "unwritable --csv: exit ${rc}, message: ${err}")
 endif()
 
-# Two stops (a turn and a drive), each registered from the command and from the truth.
+# Two stops (a turn and a drive), each registered from the prediction and from the truth.
 set(out ${WORK}/registration.csv)
 file(REMOVE ${out})
 execute_process(COMMAND ${EXE} --seeds 1 --stops 2 --csv ${out} RESULT_VARIABLE rc
                 OUTPUT_VARIABLE table ERROR_VARIABLE err)
-if(NOT rc EQUAL 0 OR NOT table MATCHES "turn +command +1 " OR NOT table MATCHES "drive +truth +1 ")
+if(NOT rc EQUAL 0 OR NOT table MATCHES "turn +predicted +1 " OR NOT table MATCHES "drive +truth +1 ")
   message(FATAL_ERROR "good run: exit ${rc}, output:\n${table}\n${err}")
 endif()
 file(STRINGS ${out} lines)

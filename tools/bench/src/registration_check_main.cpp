@@ -1,9 +1,11 @@
 // bench-registration: how well range-map registration measures one navigation step, against
 // the simulator's truth. At random free stops in a trial's pit the rover takes a stereo pair,
-// turns 10 degrees or drives 20 cm with slip drawn as the bench's slip model does, and takes
+// turns 10 degrees or drives 20 cm with slip of the bench's size (turns lose 30-70 %, drives
+// 10-50 % with a little yaw; the terrain terms of the bench's model are left out), and takes
 // another; both pairs go through the flight range-map generator and the flight registration
-// (the navigation executive's configuration), started from the commanded motion (what the wheels
-// claim) and from the true motion. Prints the rms error of dx, dy, dtheta per motion kind.
+// (the navigation executive's configuration), started from the filter's prediction (the commanded
+// motion less the trial's mean slip, as in the closed loop) and from the true motion. Prints the
+// rms error of dx, dy, dtheta per motion kind.
 #include <cmath>
 #include <cstdio>
 #include <cstdlib>
@@ -36,7 +38,8 @@ void usage(FILE* out) {
                "  --level L      range-map level: 16, 8, 4 (the bench's default), 2 or 1\n"
                "  --csv FILE     also write every registration's errors to FILE\n"
                "prints per motion kind the rms registration error (dx, dy in m, dtheta in rad)\n"
-               "from the commanded motion and from the true motion, and the wheels' own error;\n"
+               "from the filter's prediction (the command less the trial's mean slip) and from\n"
+               "the true motion, and the prediction's own error (wheels);\n"
                "means mirror dy and dtheta of right turns (negative: short of the turn)\n");
 }
 
@@ -189,10 +192,10 @@ int main(int argc, char** argv) {
     }
   }
 
-  // Turns lose 30-70 % (mean 50 %), drives 10-50 % (mean 30 %), as the bench's slip model.
+  // Turns lose 30-70 % (mean 50 %), drives 10-50 % (mean 30 %), the bench slip model's means.
   constexpr double kTurnRad = 10.0 * geometry::kPi / 180.0;
   constexpr double kDriveM = 0.20;
-  Errors errors[2][3];  // [turn, drive][from command, from truth, wheels]
+  Errors errors[2][3];  // [turn, drive][from the prediction, from the truth, the prediction]
   // Every registration's errors, written in one piece at the end (and tried at the start, so a
   // bad path fails before the run).
   std::string csv = csv_path.empty() ? std::string()
@@ -274,7 +277,16 @@ int main(int argc, char** argv) {
       const geometry::Pose2 truth =
           geometry::relative_pose(sim_a.rover().true_pose2(), sim_b.rover().true_pose2());
       Errors* row = errors[turn ? 0 : 1];
-      const geometry::Pose2 starts[2] = {command, truth};
+      // The filter's prediction, ICP's first guess: the command less the trial's mean slip.
+      geometry::Pose2 predicted = command;
+      if (turn) {
+        predicted.theta_rad *= 1.0 - setup.filter.turn_slip;
+      } else {
+        predicted.x_m *= 1.0 - setup.filter.drive_slip;
+        predicted.theta_rad = setup.filter.veer_rad_per_m * predicted.x_m;
+        predicted.y_m = 0.5 * predicted.x_m * predicted.theta_rad;
+      }
+      const geometry::Pose2 starts[2] = {predicted, truth};
       for (int k = 0; k < 2; ++k) {
         const registration::Result r = pipeline->reg(*after, *before, starts[k]);
         if (r.status != registration::Status::kOk) {
@@ -286,14 +298,14 @@ int main(int argc, char** argv) {
           char line[256];
           std::snprintf(line, sizeof(line),
                         "%d,%s,%s,%zu,%zu,%u,%.4f,%.6f,%.6f,%.6f,%.6f,%.6f,%.6f\n", seed + s,
-                        turn ? "turn" : "drive", k == 0 ? "command" : "truth", before->near.size(),
-                        after->near.size(), r.matches, r.mu_m, truth.x_m, truth.y_m,
-                        truth.theta_rad, r.dx_m - truth.x_m, side * (r.dy_m - truth.y_m),
+                        turn ? "turn" : "drive", k == 0 ? "predicted" : "truth",
+                        before->near.size(), after->near.size(), r.matches, r.mu_m, truth.x_m,
+                        truth.y_m, truth.theta_rad, r.dx_m - truth.x_m, side * (r.dy_m - truth.y_m),
                         side * geometry::wrap_angle_rad(r.dtheta_rad - truth.theta_rad));
           csv += line;
         }
       }
-      row[2].add(command, truth, side);
+      row[2].add(predicted, truth, side);
       ++done;
       std::fprintf(stderr, "\rseed %d stop %d/%d", seed + s, done, stops);
     }
@@ -308,7 +320,7 @@ int main(int argc, char** argv) {
   std::printf("range %.2f m, level %d\n", used_range_m, level);
   std::printf("%-6s %-9s %4s  %8s %8s %9s   %8s %8s %9s  %3s\n", "motion", "start", "n", "rms_dx_m",
               "rms_dy_m", "rms_dth_rad", "mean_dx_m", "mean_dy_m", "mean_dth_rad", "failed");
-  const char* from[3] = {"command", "truth", "wheels"};
+  const char* from[3] = {"predicted", "truth", "wheels"};
   for (int k = 0; k < 3; ++k) {
     errors[0][k].print("turn", from[k]);
   }
