@@ -22,8 +22,10 @@ bool parse_scenario(const std::string& name, Scenario* scenario);
 
 //! What the command line sets.
 struct TrialOptions {
-  std::uint64_t seed = 1;        //!< world, slip and sensor noise
-  std::uint8_t level_px = 4;     //!< range-map level
+  std::uint64_t seed = 1;  //!< world, slip and sensor noise
+  //! Range-map level: 2 on the bench, where turns register twice as well as at Level 4 for 3.3
+  //! times the range map's instructions (tools/bench/README.md, "Measured").
+  std::uint8_t level_px = 2;
   std::uint32_t iterations = 0;  //!< 0: the scenario's own bound
   bool slip = true;              //!< false: the body follows the wheels exactly
 };
