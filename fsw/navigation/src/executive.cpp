@@ -234,6 +234,7 @@ bool Executive::step() {
 void Executive::acquire() {
   record_ = IterationRecord{};
   record_.iteration = iteration_;
+  record_.vision_noise_scale = 1.0;
   record_.step = motion::StepKind::kNone;
   have_map_ = false;
   hal::FrameInfo info{};
@@ -306,8 +307,6 @@ void Executive::register_and_update() {
   const geometry::Pose2 motion{result.dx_m, result.dy_m, result.dtheta_rad};
   record_.vision_motion = motion;
   record_.motion_measured = true;
-  record_.vision_noise_scale =
-      vision_noise_scale(config_.vision_noise_reference_matches, result.matches);
   const double steps = static_cast<double>(iteration_ - reference_iteration_);
   if (std::hypot(motion.x_m, motion.y_m) > config::kMaxVisionStepM * steps ||
       std::fabs(motion.theta_rad) > config::kMaxVisionTurnRad * steps) {
@@ -315,6 +314,8 @@ void Executive::register_and_update() {
     keep_or_renew_reference();
     return;
   }
+  record_.vision_noise_scale =
+      vision_noise_scale(config_.vision_noise_reference_matches, result.matches);
   const std::uint64_t filter_start_ns = platform::monotonic_ns();
   const estimation::VisionOutcome outcome =
       estimator_.update_vision(motion, record_.vision_noise_scale);

@@ -69,7 +69,11 @@ TEST_GROUP(BenchTrialOutput){};
 TEST(BenchTrialOutput, TrialCsvHasTheHeaderAndOneLinePerIteration) {
   Scratch dir;
   std::string error;
-  const auto records = sample_records(5);
+  auto records = sample_records(5);
+  // iteration 2 measured a motion: registration's pairs and the filter's scale on R end its line
+  records[2].motion_measured = true;
+  records[2].registration_matches = 812;
+  records[2].vision_noise_scale = 0.379;
   CHECK_TRUE(write_trial_csv(dir.file("trial.csv"), records, &error));
   std::istringstream lines(read_text(dir.file("trial.csv")));
   std::string line;
@@ -83,6 +87,10 @@ TEST(BenchTrialOutput, TrialCsvHasTheHeaderAndOneLinePerIteration) {
   int count = 0;
   while (std::getline(lines, line)) {
     ++count;
+    if (count == 3) {
+      CHECK_TRUE(line.size() > 10);
+      STRCMP_EQUAL(",812,0.379", line.substr(line.size() - 10).c_str());
+    }
     if (count == 5) {
       // iteration 4: truth x = 1.8, filter x = 1.83, dr x = 1.88, vision failed
       STRCMP_CONTAINS("4,1.800000,", line.c_str());

@@ -9,7 +9,6 @@
 #include <cmath>
 #include <cstdio>
 #include <cstdlib>
-#include <cstring>
 #include <memory>
 #include <random>
 #include <string>
@@ -25,22 +24,23 @@ namespace {
 using namespace rovernav;
 
 void usage(FILE* out) {
-  std::fprintf(out,
-               "usage: bench-registration [--seed N] [--seeds N] [--stops N] [--scenario S]\n"
-               "                          [--surface points|planes] [--range-m M] [--level L]\n"
-               "                          [--csv FILE]\n"
-               "  --seed N       first world seed (default 1)\n"
-               "  --seeds N      number of worlds (default 3)\n"
-               "  --stops N      stops per world, half turns, half drives (default 20)\n"
-               "  --scenario S   whose pit: reactive, unobstructed or obstructed (reactive)\n"
-               "  --surface P    registration pairing: points or planes (the executive's)\n"
-               "  --range-m M    register points within M of the rover (default: the executive's)\n"
-               "  --level L      range-map level: 16, 8, 4 (the bench's default), 2 or 1\n"
-               "  --csv FILE     also write every registration's errors to FILE\n"
-               "prints per motion kind the rms registration error (dx, dy in m, dtheta in rad)\n"
-               "from the filter's prediction (the command less the trial's mean slip) and from\n"
-               "the true motion, and the prediction's own error (wheels);\n"
-               "means mirror dy and dtheta of right turns (negative: short of the turn)\n");
+  std::fprintf(
+      out,
+      "usage: bench-registration [--seed N] [--seeds N] [--stops N] [--scenario S]\n"
+      "                          [--surface points|planes] [--range-m M] [--level L]\n"
+      "                          [--csv FILE]\n"
+      "  --seed N       first world seed (default 1)\n"
+      "  --seeds N      number of worlds (default 3)\n"
+      "  --stops N      stops per world, half turns, half drives (default 20)\n"
+      "  --scenario S   whose pit: reactive, unobstructed or obstructed (reactive)\n"
+      "  --surface P    registration pairing: points or planes (the executive's)\n"
+      "  --range-m M    register points within M of the rover (default: the executive's)\n"
+      "  --level L      range-map level: 16, 8, 4 (default), 2 or 1 (rovernav-bench uses 2)\n"
+      "  --csv FILE     also write every successful registration's errors to FILE\n"
+      "prints per motion kind the rms registration error (dx, dy in m, dtheta in rad)\n"
+      "from the filter's prediction (the command less the trial's mean slip) and from\n"
+      "the true motion, and the prediction's own error (wheels);\n"
+      "means mirror dy and dtheta of right turns (negative: short of the turn)\n");
 }
 
 bool parse_int(const char* text, int lo, int hi, int* out) {
@@ -67,6 +67,8 @@ class Pipeline {
     g.final_step_px = exec.level_px;
     g.danger_distance_m = exec.danger_distance_m;
     range_m_ = exec.registration_range_m;
+    min_points_ = exec.min_map_points;
+    max_mu_m_ = exec.max_registration_mu_m;
     return rig_.configure(rangemap::default_camera_rig_config(left, right)) &&
            generator_.configure(g) && icp_.configure(exec.icp);
   }
@@ -78,7 +80,7 @@ class Pipeline {
       return false;
     }
     out->near.select(out->map, range_m_);
-    return out->near.size() >= config::kMinRegistrationPoints;
+    return out->near.size() >= min_points_;
   }
   registration::Result reg(const Look& current, const Look& reference,
                            const geometry::Pose2& guess) {
@@ -87,9 +89,15 @@ class Pipeline {
     t.translation() = Eigen::Vector3d(guess.x_m, guess.y_m, 0.0);
     return icp_.register_maps(current.near, reference.near, t);
   }
+  //! True when the executive would use the result: status kOk and pairs within its mean bound.
+  bool accepted(const registration::Result& r) const {
+    return r.status == registration::Status::kOk && r.mu_m <= max_mu_m_;
+  }
 
  private:
   double range_m_ = 3.0;
+  std::uint32_t min_points_ = 3;
+  double max_mu_m_ = 1.0;
   rangemap::CameraRig rig_;
   rangemap::FlightRangeMapGenerator generator_;
   registration::Icp<config::kRangeMapCapacityPoints> icp_;
@@ -112,7 +120,7 @@ struct Errors {
   }
   void print(const char* kind, const char* from) const {
     if (n == 0) {
-      std::printf("%-6s %-9s    0 pairs\n", kind, from);
+      std::printf("%-6s %-9s    0 registrations, %d failed\n", kind, from, failed);
       return;
     }
     std::printf("%-6s %-9s %4d  %8.4f %8.4f %9.4f   %8.4f %8.4f %9.4f  %3d\n", kind, from, n,
@@ -185,6 +193,10 @@ int main(int argc, char** argv) {
       }
     } else if (a == "--csv" && has_value) {
       csv_path = argv[++i];
+    } else if (!has_value && a.size() > 2 && a[0] == '-' && a != "--help") {
+      std::fprintf(stderr, "bench-registration: %s needs a value (or is unknown)\n", a.c_str());
+      usage(stderr);
+      return 2;
     } else {
       std::fprintf(stderr, "bench-registration: unknown argument '%s'\n", argv[i]);
       usage(stderr);
@@ -270,6 +282,8 @@ int main(int argc, char** argv) {
       if (!pipeline->look(left, right, before.get())) {
         continue;
       }
+      // The second exposure of the stop: its own sensor noise, as in the closed loop.
+      sim_b.render_pair(left.data(), right.data());
       sim_b.render_pair(left.data(), right.data());
       if (!pipeline->look(left, right, after.get())) {
         continue;
@@ -289,7 +303,7 @@ int main(int argc, char** argv) {
       const geometry::Pose2 starts[2] = {predicted, truth};
       for (int k = 0; k < 2; ++k) {
         const registration::Result r = pipeline->reg(*after, *before, starts[k]);
-        if (r.status != registration::Status::kOk) {
+        if (!pipeline->accepted(r)) {
           ++row[k].failed;
           continue;
         }

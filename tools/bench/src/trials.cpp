@@ -138,7 +138,8 @@ TrialSetup make_trial(Scenario scenario, const TrialOptions& options) {
   // (kVisionNoiseReferenceMatches); at 500 pairs it is 5 cm, 3.5 cm and 0.032 rad. That is 1.2 to 2
   // times the rms error measured on seed 12 at 500 pairs (2.5 cm, 2.9 cm, 0.018 rad): the errors
   // have heavy tails and come in runs, and R set to the measured rms made the filter worse (seeds
-  // 1-10, Level 4, median of the mean errors: 0.36 / 0.43 / 0.43 m against 0.23 / 0.30 / 0.32 m).
+  // 1-10, Level 4, veer then 0.0788 rad/m, median of the mean errors: 0.36 / 0.43 / 0.43 m
+  // against 0.23 / 0.30 / 0.32 m).
   t.filter = estimation::default_filter_config();
   t.filter.drive_slip = 0.328;
   t.filter.veer_rad_per_m = 0.079;
@@ -148,6 +149,11 @@ TrialSetup make_trial(Scenario scenario, const TrialOptions& options) {
   t.filter.q_turn_per_psi = estimation::Vector3(2.1e-5, 2.0e-5, 1.27e-3);
   t.filter.r_spec = estimation::MeasurementNoiseSpec::kVariances;
   t.filter.r_diag = estimation::Vector3(2.5e-3, 1.2e-3, 1.0e-3);
+  if (!options.slip) {  // the body follows the wheels: there is no mean slip to take out
+    t.filter.drive_slip = 0.0;
+    t.filter.veer_rad_per_m = 0.0;
+    t.filter.turn_slip = 0.0;
+  }
   if (options.iterations != 0U) {
     t.max_iterations = options.iterations;
   }

@@ -96,7 +96,7 @@ struct IterationRecord {
   double icp_matched_fraction;
   double icp_mu_m;
   std::uint32_t icp_matches;  //!< pairs of the registration's last iteration
-  double vision_noise_scale;  //!< the scale on R of the vision update (1 without one)
+  double vision_noise_scale;  //!< the scale on R given to the filter (1 when none was fused)
   motion::StepKind step;      //!< the step chosen after this record (kNone at the end)
   std::uint64_t stage_ns[4];  //!< range map, registration, filter, planning
 };
