@@ -120,9 +120,9 @@ ExecutiveConfig default_executive_config(hal::FrameGrabber* grabber, motion::Ste
   c.filter.initial_pose = start;
   // Tangent planes (the registration default): on the bench's rock-only maps, pairing with the
   // points themselves measures 20 cm drives and turns in place shorter (`bench-registration
-  // --seeds 6 --stops 40`, Level 4: drives 4.0 cm and 0.023 rad rms, 1.7 cm short, with points;
-  // 2.5 cm and 0.018 rad, 1.3 cm short, with planes; turns 0.033 rad rms, 0.019 rad short, with
-  // points; 0.026 rad, 0.010 rad short, with planes).
+  // --seeds 6 --stops 40`, Level 4: drives 3.6 cm rms, 1.7 cm short, with points; 2.4 cm, 1.2 cm
+  // short, with planes; turns 0.033 rad rms, 0.019 rad short, with points; 0.024 rad, 0.010 rad
+  // short, with planes).
   c.icp = registration::default_config();
   c.planner = planning::default_planner_config();
   c.extractor = planning::default_extractor_config();

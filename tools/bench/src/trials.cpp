@@ -134,7 +134,7 @@ TrialSetup make_trial(Scenario scenario, const TrialOptions& options) {
   // 10-degree turn by 0.3 cm, 0.3 cm and 0.026 rad. Q per unit psi is that squared over the psi of
   // the step (3.08 rad driving, 0.54 rad turning), turns with their own Q.
   // R: registration's error grows as maps thin out (bench-registration, Level 4, turns: heading
-  // 0.006 rad rms with 750-1220 pairs, 0.040 rad with 140-360), so R is scaled by (500 / pairs)^2
+  // 0.006 rad rms with 750-1200 pairs, 0.037 rad with 140-340), so R is scaled by (500 / pairs)^2
   // (kVisionNoiseReferenceMatches); at 500 pairs it is 5 cm, 3.5 cm and 0.032 rad. That is 1.2 to 2
   // times the rms error measured on seed 12 at 500 pairs (2.5 cm, 2.9 cm, 0.018 rad): the errors
   // have heavy tails and come in runs, and R set to the measured rms made the filter worse (seeds
