@@ -17,6 +17,7 @@
 #include "fsw/navigation/executive.hpp"
 #include "tools/bench/simulator.hpp"
 #include "tools/bench/trials.hpp"
+#include "tools/common/args.hpp"
 #include "tools/common/file_io.hpp"
 
 namespace {
@@ -41,16 +42,6 @@ void usage(FILE* out) {
       "from the filter's prediction (the command less the trial's mean slip) and from\n"
       "the true motion, and the prediction's own error (wheels);\n"
       "means mirror dy and dtheta of right turns (negative: short of the turn)\n");
-}
-
-bool parse_int(const char* text, int lo, int hi, int* out) {
-  char* end = nullptr;
-  const long v = std::strtol(text, &end, 10);
-  if (end == text || *end != '\0' || v < lo || v > hi) {
-    return false;
-  }
-  *out = static_cast<int>(v);
-  return true;
 }
 
 // The flight pipeline on one pair: range map and the points the executive registers.
@@ -141,7 +132,6 @@ int main(int argc, char** argv) {
   double range_m = 0.0;
   int level = 4;
   std::string csv_path;
-  double used_range_m = 0.0;
   for (int i = 1; i < argc; ++i) {
     const std::string a = argv[i];
     const bool has_value = i + 1 < argc;
@@ -149,17 +139,17 @@ int main(int argc, char** argv) {
       usage(stdout);
       return 0;
     } else if (a == "--seed" && has_value) {
-      if (!parse_int(argv[++i], 0, 1000000, &seed)) {
+      if (!tools::parse_int(argv[++i], 0, 1000000, &seed)) {
         std::fprintf(stderr, "bench-registration: --seed wants a whole number 0..1000000\n");
         return 2;
       }
     } else if (a == "--seeds" && has_value) {
-      if (!parse_int(argv[++i], 1, 1000, &seeds)) {
+      if (!tools::parse_int(argv[++i], 1, 1000, &seeds)) {
         std::fprintf(stderr, "bench-registration: --seeds wants a whole number 1..1000\n");
         return 2;
       }
     } else if (a == "--stops" && has_value) {
-      if (!parse_int(argv[++i], 2, 10000, &stops)) {
+      if (!tools::parse_int(argv[++i], 2, 10000, &stops)) {
         std::fprintf(stderr, "bench-registration: --stops wants a whole number 2..10000\n");
         return 2;
       }
@@ -187,7 +177,7 @@ int main(int argc, char** argv) {
         return 2;
       }
     } else if (a == "--level" && has_value) {
-      if (!parse_int(argv[++i], 1, 16, &level) || (level & (level - 1)) != 0) {
+      if (!tools::parse_int(argv[++i], 1, 16, &level) || (level & (level - 1)) != 0) {
         std::fprintf(stderr, "bench-registration: --level wants 16, 8, 4, 2 or 1\n");
         return 2;
       }
@@ -226,7 +216,21 @@ int main(int argc, char** argv) {
   auto after = std::make_unique<Look>();
   std::vector<std::uint8_t> left(hal::kFrameBytes);
   std::vector<std::uint8_t> right(hal::kFrameBytes);
-  std::shared_ptr<const bench::StereoRig> rig;
+  // One configuration for every stop: the rig is the trials' nominal pair whatever the seed.
+  const auto rig =
+      std::make_shared<const bench::StereoRig>(bench::make_trial(scenario, {}).sim.rig);
+  navigation::ExecutiveConfig exec =
+      navigation::default_executive_config(nullptr, nullptr, rig->left_model(), rig->right_model(),
+                                           navigation::Mode::kReactive, geometry::Pose2{0, 0, 0});
+  if (surface_set) {
+    exec.icp.surface = surface;
+  }
+  exec.level_px = static_cast<std::uint8_t>(level);
+  exec.registration_range_m = range_m > 0.0 ? range_m : exec.registration_range_m;
+  if (!pipeline->configure(rig->left_model(), rig->right_model(), exec)) {
+    std::fprintf(stderr, "bench-registration: the flight pipeline refused its config\n");
+    return 1;
+  }
   for (int s = 0; s < seeds; ++s) {
     bench::TrialOptions options;
     options.seed = static_cast<std::uint64_t>(seed + s);
@@ -259,26 +263,12 @@ int main(int argc, char** argv) {
       const geometry::Pose2 b = geometry::compose_pose(a, motion);
       sim_config.rover.start = a;
       bench::Simulator sim_a(sim_config, rig);
-      rig = sim_a.shared_rig();
       sim_config.rover.start = b;
       bench::Simulator sim_b(sim_config, rig);
       if (sim_a.rover().colliding() || sim_b.rover().colliding()) {
         continue;
       }
       sim_a.render_pair(left.data(), right.data());
-      navigation::ExecutiveConfig exec = navigation::default_executive_config(
-          nullptr, nullptr, rig->left_model(), rig->right_model(), navigation::Mode::kReactive, a);
-      if (surface_set) {
-        exec.icp.surface = surface;
-      }
-      surface = exec.icp.surface;
-      exec.level_px = static_cast<std::uint8_t>(level);
-      exec.registration_range_m = range_m > 0.0 ? range_m : exec.registration_range_m;
-      used_range_m = exec.registration_range_m;
-      if (!pipeline->configure(rig->left_model(), rig->right_model(), exec)) {
-        std::fprintf(stderr, "bench-registration: the flight pipeline refused its config\n");
-        return 1;
-      }
       if (!pipeline->look(left, right, before.get())) {
         continue;
       }
@@ -330,8 +320,9 @@ int main(int argc, char** argv) {
     return 1;
   }
   std::printf("# %s pit, seeds %d..%d, pairing %s, ", bench::scenario_name(scenario), seed,
-              seed + seeds - 1, surface == registration::Surface::kPoints ? "points" : "planes");
-  std::printf("range %.2f m, level %d\n", used_range_m, level);
+              seed + seeds - 1,
+              exec.icp.surface == registration::Surface::kPoints ? "points" : "planes");
+  std::printf("range %.2f m, level %d\n", exec.registration_range_m, level);
   std::printf("%-6s %-9s %4s  %8s %8s %9s   %8s %8s %9s  %3s\n", "motion", "start", "n", "rms_dx_m",
               "rms_dy_m", "rms_dth_rad", "mean_dx_m", "mean_dy_m", "mean_dth_rad", "failed");
   const char* from[3] = {"predicted", "truth", "wheels"};

@@ -13,6 +13,7 @@
 #include "tools/bench/scripted_roam.hpp"
 #include "tools/bench/simulator.hpp"
 #include "tools/bench/world.hpp"
+#include "tools/common/args.hpp"
 #include "tools/common/image_io.hpp"
 
 namespace {
@@ -35,16 +36,6 @@ void usage(FILE* out) {
                "                  with the rover at X,Y,THETA (m, m, rad; default 1,2.25,0);\n"
                "                  write DIR/left.pgm, right.pgm, left.cahvor, right.cahvor and\n"
                "                  print the mean render time per image over 10 pairs\n");
-}
-
-bool parse_int(const char* text, int lo, int hi, int* out) {
-  char* end = nullptr;
-  const long v = std::strtol(text, &end, 10);
-  if (end == text || *end != '\0' || v < lo || v > hi) {
-    return false;
-  }
-  *out = static_cast<int>(v);
-  return true;
 }
 
 struct SlipParam {
@@ -174,7 +165,7 @@ int main(int argc, char** argv) {
     } else if (a == "--render" && i + 1 < argc) {
       render_dir = argv[++i];
     } else if (a == "--seed" && i + 1 < argc) {
-      if (!parse_int(argv[++i], 0, 1000000, &world_seed)) {
+      if (!tools::parse_int(argv[++i], 0, 1000000, &world_seed)) {
         std::fprintf(stderr, "bench-sim-check: --seed wants a whole number 0..1000000\n");
         return 2;
       }
@@ -184,12 +175,12 @@ int main(int argc, char** argv) {
         return 2;
       }
     } else if (a == "--seeds" && i + 1 < argc) {
-      if (!parse_int(argv[++i], 1, 1000, &seeds)) {
+      if (!tools::parse_int(argv[++i], 1, 1000, &seeds)) {
         std::fprintf(stderr, "bench-sim-check: --seeds wants a whole number 1..1000\n");
         return 2;
       }
     } else if (a == "--iterations" && i + 1 < argc) {
-      if (!parse_int(argv[++i], 1, 100000, &iterations)) {
+      if (!tools::parse_int(argv[++i], 1, 100000, &iterations)) {
         std::fprintf(stderr, "bench-sim-check: --iterations wants a whole number 1..100000\n");
         return 2;
       }

@@ -1,0 +1,17 @@
+#include "tools/common/args.hpp"
+
+#include <cstdlib>
+
+namespace rovernav::tools {
+
+bool parse_int(const char* text, int lo, int hi, int* out) {
+  char* end = nullptr;
+  const long v = std::strtol(text, &end, 10);
+  if (end == text || *end != '\0' || v < lo || v > hi) {
+    return false;
+  }
+  *out = static_cast<int>(v);
+  return true;
+}
+
+}  // namespace rovernav::tools
