@@ -152,6 +152,7 @@ bool Executive::configure(const ExecutiveConfig& config) {
   }
   planner_.obstacles().clear();
   planner_.clear_goal();
+  planner_.clear_workspace();
   if (config.mode == Mode::kGoToGoal && !planner_.set_goal(config.goal_x_m, config.goal_y_m)) {
     return false;
   }
@@ -200,6 +201,11 @@ bool Executive::add_obstacle(const planning::Obstacle& obstacle) {
   RN_ASSERT(configured_);
   return planner_.obstacles().add_commanded(obstacle, estimator_.state()) ==
          planning::MapStatus::kAdded;
+}
+
+bool Executive::set_workspace(const planning::Workspace& workspace) {
+  RN_ASSERT(configured_);
+  return planner_.set_workspace(workspace);
 }
 
 bool Executive::step() {

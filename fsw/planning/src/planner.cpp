@@ -20,11 +20,11 @@ bool non_negative(double value) {
 }  // namespace
 
 PlannerConfig default_planner_config() {
-  return PlannerConfig{config::kGoalRadiusM,         config::kFlowMarginM,
-                       config::kStepClearanceM,      config::kForwardStepM,
-                       config::kHeadingToleranceRad, config::kStagnationRatio,
-                       config::kStagnationNudgeM,    config::kGuardSearchStepRad,
-                       config::kGuardSearchSteps,    config::kGuardReleaseM};
+  return PlannerConfig{
+      config::kGoalRadiusM,      config::kFlowMarginM,         config::kStepClearanceM,
+      config::kForwardStepM,     config::kHeadingToleranceRad, config::kStagnationRatio,
+      config::kStagnationNudgeM, config::kGuardSearchStepRad,  config::kGuardSearchSteps,
+      config::kGuardReleaseM,    config::kGuardReturnSteps,    config::kGuardReturnDistanceM};
 }
 
 bool Planner::configure(const PlannerConfig& config) {
@@ -37,7 +37,8 @@ bool Planner::configure(const PlannerConfig& config) {
       positive(config.guard_step_rad) && config.guard_steps >= 1U &&
       config.guard_steps <= config::kGuardSearchSteps &&
       config.guard_step_rad * static_cast<double>(config.guard_steps) <= geometry::kPi + 1e-9 &&
-      non_negative(config.release_m);
+      non_negative(config.release_m) && config.return_steps <= config.guard_steps &&
+      non_negative(config.return_m);
   if (configured_) {
     config_ = config;
   }
@@ -58,6 +59,33 @@ bool Planner::set_goal(double x_m, double y_m) {
   return true;
 }
 
+bool Planner::set_workspace(const Workspace& w) {
+  if (!std::isfinite(w.x_min_m) || !std::isfinite(w.y_min_m) || !std::isfinite(w.x_max_m) ||
+      !std::isfinite(w.y_max_m) || !(w.x_min_m < w.x_max_m) || !(w.y_min_m < w.y_max_m)) {
+    return false;
+  }
+  workspace_ = w;
+  has_workspace_ = true;
+  return true;
+}
+
+void Planner::clear_workspace() {
+  has_workspace_ = false;
+}
+
+double Planner::outside_workspace_m(double x_m, double y_m) const {
+  if (!has_workspace_) {
+    return 0.0;
+  }
+  const double c = config_.clearance_m;
+  double out = 0.0;
+  out = std::fmax(out, workspace_.x_min_m + c - x_m);
+  out = std::fmax(out, x_m - (workspace_.x_max_m - c));
+  out = std::fmax(out, workspace_.y_min_m + c - y_m);
+  out = std::fmax(out, y_m - (workspace_.y_max_m - c));
+  return out;
+}
+
 void Planner::clear_goal() {
   has_goal_ = false;
   reset_guard();
@@ -68,6 +96,9 @@ void Planner::reset_guard() {
   guard_side_ = 0;
   guard_best_hit_m_ = INFINITY;
   guard_release_distance_m_ = 0.0;
+  guard_has_heading_ = false;
+  guard_flipped_ = false;
+  guard_k_ = 0;
 }
 
 void Planner::build_terms(double alpha_rad) const {
@@ -87,6 +118,12 @@ bool Planner::step_clear(double x_m, double y_m, double heading_rad) const {
   RN_ASSERT(configured_);
   const double x1_m = x_m + config_.step_m * std::cos(heading_rad);
   const double y1_m = y_m + config_.step_m * std::sin(heading_rad);
+  // The workspace is convex: a step whose end is inside it (less the clearance) stays inside. A
+  // rover already outside (its estimate moved) may only step back toward it.
+  const double out1_m = outside_workspace_m(x1_m, y1_m);
+  if (out1_m > 0.0 && !(out1_m < outside_workspace_m(x_m, y_m))) {  // as workspace_blocks
+    return false;
+  }
   // The guard works on the obstacles as the flow sees them (grown by the flow margin): inside
   // that margin the flow of a grown obstacle means nothing, so the rover must never get there.
   for (std::size_t i = 0; i < obstacles_.size(); ++i) {
@@ -96,6 +133,19 @@ bool Planner::step_clear(double x_m, double y_m, double heading_rad) const {
     }
   }
   return true;
+}
+
+bool Planner::workspace_blocks(double x_m, double y_m, double heading_rad) const {
+  const double out0_m = outside_workspace_m(x_m, y_m);
+  for (int edge = -1; edge <= 1; ++edge) {
+    const double h = heading_rad + edge * config_.heading_tolerance_rad;
+    const double out1_m =
+        outside_workspace_m(x_m + config_.step_m * std::cos(h), y_m + config_.step_m * std::sin(h));
+    if (out1_m > 0.0 && !(out1_m < out0_m)) {
+      return true;
+    }
+  }
+  return false;
 }
 
 bool Planner::cone_clear(double x_m, double y_m, double heading_rad) const {
@@ -185,6 +235,8 @@ PlanResult Planner::plan(const geometry::Pose2& pose) {
       guard_side_ = (std::sin(r.streamline_rad - alpha_rad) >= 0.0) ? 1 : -1;
     }
     guard_engaged_ = true;
+    guard_has_heading_ = false;
+    guard_flipped_ = false;
     guard_best_hit_m_ =
         (r.goal_distance_m < guard_best_hit_m_) ? r.goal_distance_m : guard_best_hit_m_;
     guard_release_distance_m_ = guard_best_hit_m_ - config_.release_m;
@@ -197,23 +249,50 @@ PlanResult Planner::plan(const geometry::Pose2& pose) {
   // spot can lead straight back into it; the goal distance cannot.
   r.guarded = true;
   ++stats_.guarded;
-  std::size_t k = 0;
-  int side = guard_side_;
-  if (!first_clear(pose, alpha_rad, side, &k)) {
-    side = -side;
-    if (!first_clear(pose, alpha_rad, side, &k)) {
-      // Boxed in (only when the map changed under the rover): turn in place and look again.
-      ++stats_.no_safe_heading;
-      events::raise(kEventNoSafeHeading, platform::Severity::kWarning,
-                    static_cast<std::int32_t>(std::lround(pose.x_m * 1000.0)),
-                    static_cast<std::int32_t>(std::lround(pose.y_m * 1000.0)));
-      r.status = PlanStatus::kNoSafeHeading;
-      r.heading_rad = geometry::wrap_angle_rad(pose.theta_rad + guard_side_ * 0.5 * geometry::kPi);
-      return r;
+  // The search runs once round the circle on the guard side, from the goal direction; it starts
+  // where the last guarded heading was, turned back toward the goal by return_steps for every
+  // return_m the rover has moved since the last turn back (none in place).
+  const std::size_t full_circle = 2U * config_.guard_steps;
+  std::size_t first_k = 0;
+  if (guard_has_heading_) {
+    const double moved_m = std::hypot(pose.x_m - guard_from_x_m_, pose.y_m - guard_from_y_m_);
+    first_k = guard_k_;
+    if (config_.return_m <= 0.0 || moved_m >= config_.return_m) {
+      first_k = guard_k_ > config_.return_steps ? guard_k_ - config_.return_steps : 0U;
+      guard_from_x_m_ = pose.x_m;
+      guard_from_y_m_ = pose.y_m;
     }
+  } else {
+    guard_from_x_m_ = pose.x_m;
+    guard_from_y_m_ = pose.y_m;
   }
-  r.heading_rad =
-      geometry::wrap_angle_rad(alpha_rad + side * static_cast<double>(k) * config_.guard_step_rad);
+  // A follower that hugs the workspace's edge instead of an obstacle would go round the whole
+  // workspace: once per engagement it changes sides and starts again from the goal direction.
+  if (first_k > 0U && !guard_flipped_ &&
+      workspace_blocks(
+          pose.x_m, pose.y_m,
+          alpha_rad + guard_side_ * static_cast<double>(first_k) * config_.guard_step_rad)) {
+    guard_flipped_ = true;
+    guard_side_ = -guard_side_;
+    first_k = 0U;
+    ++stats_.guard_engagements;
+  }
+  std::size_t k = 0;
+  if (!first_clear(pose, alpha_rad, guard_side_, first_k, full_circle - 1U, &k) &&
+      !(first_k > 0U && first_clear(pose, alpha_rad, guard_side_, 0U, first_k - 1U, &k))) {
+    // Boxed in (only when the map changed under the rover): turn in place and look again.
+    ++stats_.no_safe_heading;
+    events::raise(kEventNoSafeHeading, platform::Severity::kWarning,
+                  static_cast<std::int32_t>(std::lround(pose.x_m * 1000.0)),
+                  static_cast<std::int32_t>(std::lround(pose.y_m * 1000.0)));
+    r.status = PlanStatus::kNoSafeHeading;
+    r.heading_rad = geometry::wrap_angle_rad(pose.theta_rad + guard_side_ * 0.5 * geometry::kPi);
+    return r;
+  }
+  guard_k_ = k;
+  guard_has_heading_ = true;
+  r.heading_rad = geometry::wrap_angle_rad(alpha_rad + guard_side_ * static_cast<double>(k) *
+                                                           config_.guard_step_rad);
   return r;
 }
 
@@ -233,8 +312,8 @@ void Planner::search_sides(const geometry::Pose2& pose, double heading_rad, std:
 }
 
 bool Planner::first_clear(const geometry::Pose2& pose, double from_rad, int side,
-                          std::size_t* k) const {
-  for (std::size_t i = 0; i <= config_.guard_steps; ++i) {
+                          std::size_t first_k, std::size_t last_k, std::size_t* k) const {
+  for (std::size_t i = first_k; i <= last_k; ++i) {
     const double heading_rad = from_rad + side * static_cast<double>(i) * config_.guard_step_rad;
     if (cone_clear(pose.x_m, pose.y_m, heading_rad)) {
       *k = i;

@@ -67,3 +67,17 @@ TEST(Executive, VisionNoiseGrowsAsRegistrationPairsThinOut) {
                                                       geometry::Pose2{0.0, 0.0, 0.0})
                      .vision_noise_reference_matches);
 }
+
+TEST(Executive, TheOperatorsWorkspaceReachesThePlannerUntilTheNextMission) {
+  // GIVEN a go-to-goal mission
+  CHECK(g_executive.configure(mission(navigation::Mode::kGoToGoal)));
+  CHECK_FALSE(g_executive.planner().has_workspace());
+  // WHEN the operator bounds it to a pit  THEN the planner holds the bound; a bad one is refused
+  CHECK_FALSE(g_executive.set_workspace(planning::Workspace{5.0, 0.0, 1.0, 4.5}));
+  CHECK(g_executive.set_workspace(planning::Workspace{0.4, 0.4, 8.7, 4.1}));
+  CHECK(g_executive.planner().has_workspace());
+  CHECK_FALSE(g_executive.planner().step_clear(1.0, 0.5, -1.5707963267948966));
+  // AND the next mission starts unbounded
+  CHECK(g_executive.configure(mission(navigation::Mode::kGoToGoal)));
+  CHECK_FALSE(g_executive.planner().has_workspace());
+}

@@ -189,6 +189,106 @@ TEST(Planner, NoForwardStepEverEntersAnObstacle) {
   CHECK(forwards > 1000);  // the property was exercised
 }
 
+namespace {
+
+//! Plans and steps an ideal rover until the goal or max_steps; false if a step enters `o` or
+//! leaves the workspace. Returns the steps taken (max_steps + 1 when not reached).
+int drive_to_goal(Planner& planner, geometry::Pose2 pose, const Obstacle* obstacles, int count,
+                  int max_steps, bool* entered) {
+  *entered = false;
+  for (int step = 0; step <= max_steps; ++step) {
+    const PlanResult r = planner.plan(pose);
+    if (r.status == PlanStatus::kGoalReached) {
+      return step;
+    }
+    const motion::StepKind k = motion::choose_step(pose.theta_rad, r.heading_rad, r.forward_clear);
+    const geometry::Pose2 next = ideal_step(pose, k);
+    for (int i = 0; i < count; ++i) {
+      *entered = *entered ||
+                 segment_min_radius_sq(obstacles[i], pose.x_m, pose.y_m, next.x_m, next.y_m) < 1.0;
+    }
+    pose = next;
+  }
+  return max_steps + 1;
+}
+
+}  // namespace
+
+TEST(Planner, TheGuardFollowsAPocketWallOutOfThePocket) {
+  // GIVEN the field of the bench's unobstructed trial, seed 1 (rovernav-bench, Level 2): two
+  // designated ellipses and a cylinder that overlap into a pocket which the flow (it sees three
+  // separate obstacles) leads the rover into
+  CHECK(planner.set_goal(7.8, 3.2));
+  const Obstacle field[] = {make_cylinder(1.3367, 4.0156, 0.4982),
+                            make_ellipse(6.3622, 1.1816, 2.1941, 1.4089, -132.7882 * kDeg),
+                            make_ellipse(2.6027, 2.2703, 1.3341, 0.7393, -18.1254 * kDeg),
+                            make_cylinder(4.4581, 1.7691, 0.5476),
+                            make_cylinder(2.0533, 0.6323, 0.6874)};
+  for (const Obstacle& o : field) {
+    CHECK(planner.obstacles().add_commanded(o, {1.0, 1.2, 0.3}) == MapStatus::kAdded);
+  }
+  // WHEN an ideal rover plans and steps from the trial's start for the trial's 200 iterations
+  bool entered = false;
+  const int steps = drive_to_goal(planner, {1.0, 1.2, 0.3}, field, 5, 200, &entered);
+  // THEN it follows the pocket's wall out and round and reaches the goal, never entering an
+  // obstacle (without the guard's memory of its heading it went back and forth in the pocket
+  // until the limit: the first safe heading from the goal direction flipped between its walls)
+  CHECK_FALSE(entered);
+  CHECK(steps <= 200);
+}
+
+TEST(Planner, TheWorkspaceBoundsEveryForwardStep) {
+  // GIVEN a workspace whose lower edge is y = 0 and a cylinder on the straight line to the goal,
+  // nearer to that edge than the other way round it
+  const Workspace pit{0.0, 0.0, 6.0, 3.0};
+  CHECK(planner.set_workspace(pit));
+  CHECK(planner.has_workspace());
+  CHECK(planner.set_goal(4.0, 0.4));
+  const Obstacle rock[] = {make_cylinder(2.0, 0.55, 0.5)};
+  CHECK(planner.obstacles().add_commanded(rock[0], {0.5, 0.4, 0.0}) == MapStatus::kAdded);
+  // THEN a step out of it is refused, a step along it or back into it is not
+  CHECK_FALSE(planner.step_clear(0.5, 0.1, -90.0 * kDeg));
+  CHECK(planner.step_clear(0.5, 0.1, 0.0));
+  CHECK(planner.step_clear(0.5, -0.1, 90.0 * kDeg));  // outside (its estimate moved): back in
+  CHECK_FALSE(planner.step_clear(0.5, -0.1, -90.0 * kDeg));
+  // WHEN an ideal rover drives to the goal
+  geometry::Pose2 pose{0.5, 0.4, 0.0};
+  bool left = false;
+  int steps = 0;
+  for (; steps < 300; ++steps) {
+    const PlanResult r = planner.plan(pose);
+    if (r.status == PlanStatus::kGoalReached) {
+      break;
+    }
+    pose = ideal_step(pose, motion::choose_step(pose.theta_rad, r.heading_rad, r.forward_clear));
+    left = left || pose.y_m < pit.y_min_m + config::kStepClearanceM;
+  }
+  // THEN it never leaves the workspace; where the flow's way below the cylinder meets the edge it
+  // changes sides and passes above (94 steps; without the change it followed the workspace's
+  // edge all the way round, 167 steps)
+  CHECK(steps < 120);
+  CHECK_FALSE(left);
+  // AND without the workspace the same rover takes the way below, out of it
+  planner.clear_workspace();
+  CHECK(planner.set_goal(4.0, 0.4));
+  pose = {0.5, 0.4, 0.0};
+  left = false;
+  for (int i = 0; i < 300 && planner.plan(pose).status != PlanStatus::kGoalReached; ++i) {
+    const PlanResult r = planner.plan(pose);
+    pose = ideal_step(pose, motion::choose_step(pose.theta_rad, r.heading_rad, r.forward_clear));
+    left = left || pose.y_m < 0.0;
+  }
+  CHECK(left);
+}
+
+TEST(Planner, RejectsBadWorkspaces) {
+  CHECK_FALSE(planner.set_workspace({0.0, 0.0, 0.0, 1.0}));
+  CHECK_FALSE(planner.set_workspace({0.0, 2.0, 1.0, 1.0}));
+  CHECK_FALSE(planner.set_workspace({NAN, 0.0, 1.0, 1.0}));
+  CHECK_FALSE(planner.set_workspace({0.0, 0.0, 1.0, INFINITY}));
+  CHECK_FALSE(planner.has_workspace());
+}
+
 TEST(Planner, RejectsBadConfigurationsAndGoals) {
   Planner other;
   PlannerConfig c = default_planner_config();
@@ -196,6 +296,9 @@ TEST(Planner, RejectsBadConfigurationsAndGoals) {
   CHECK_FALSE(other.configure(c));
   c = default_planner_config();
   c.guard_steps = config::kGuardSearchSteps + 1;
+  CHECK_FALSE(other.configure(c));
+  c = default_planner_config();
+  c.return_steps = c.guard_steps + 1;  // more than the search turns in one direction
   CHECK_FALSE(other.configure(c));
   c = default_planner_config();
   c.clearance_m = -0.1;

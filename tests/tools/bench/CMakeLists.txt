@@ -18,3 +18,6 @@ add_test(NAME tools_bench_registration_cli
                  -DWORK=${CMAKE_CURRENT_BINARY_DIR}
                  -P ${CMAKE_CURRENT_SOURCE_DIR}/check_registration_cli.cmake)
 set_tests_properties(tools_bench_registration_cli PROPERTIES LABELS tools TIMEOUT 300)
+# The goal trials' obstacle fields through the planner with ideal localisation.
+rovernav_add_unit_test(bench_goal_fields SOURCES test_goal_fields.cpp LIBS bench_trials plan_sim
+                       LABELS bench)

@@ -53,6 +53,25 @@ TEST(BenchWorld, SameSeedGivesTheSameWorldAndAnotherSeedDoesNot) {
   CHECK(a.rocks()[0].x_m != other.rocks()[0].x_m);
 }
 
+TEST(BenchWorld, AnotherRockDrawMovesTheRocksAndKeepsTheSand) {
+  // GIVEN the same seed with its first and its second draw of random rocks
+  WorldConfig c;
+  c.seed = 42;
+  const World first(c);
+  c.rock_draw = 1;
+  const World second(c);
+  // THEN the rocks differ and the sand relief under them does not
+  CHECK(first.rocks()[0].x_m != second.rocks()[0].x_m);
+  int moved = 0;
+  for (double x = 0.05; x < 9.0; x += 0.37) {
+    for (double y = 0.05; y < 4.4; y += 0.29) {
+      DOUBLES_EQUAL(first.sand_height_m(x, y), second.sand_height_m(x, y), 0.0);
+      moved += (first.rock_index_at(x, y) < 0) != (second.rock_index_at(x, y) < 0);
+    }
+  }
+  CHECK(moved > 5);
+}
+
 TEST(BenchWorld, RandomRocksRespectTheirRangesAndKeepClearAreas) {
   // GIVEN a config with a keep-clear circle at the start
   WorldConfig c;

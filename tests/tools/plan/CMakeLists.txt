@@ -49,6 +49,17 @@ plan_cli_test(malformed_start 2 "--start needs X,Y,THETA"
               ARGS --obstacles ${plan_data}/obstructed.csv --start 1,2 --goal 8,2.3)
 plan_cli_test(missing_file 2 "cannot open"
               ARGS --obstacles ${plan_data}/no_such_file.csv --start 1,2,0 --goal 8,2.3)
+plan_cli_test(workspace_bounds_the_path 0 "reached the goal"
+              OUT ${plan_out}/workspace_path.csv
+              ARGS --obstacles ${plan_data}/obstructed.csv --start 1.0,2.2,0 --goal 8.0,2.3
+                   --workspace 0.39,0.39,8.71,4.11 --out ${plan_out}/workspace_path.csv)
+plan_cli_test(start_outside_workspace 2 "the start (1.000, 2.200) is outside the --workspace"
+              OUT ${plan_out}/bad_path.csv
+              ARGS --obstacles ${plan_data}/obstructed.csv --start 1.0,2.2,0 --goal 8.0,2.3
+                   --workspace 2,0,9,4.5 --out ${plan_out}/bad_path.csv)
+plan_cli_test(malformed_workspace 2 "--workspace needs XMIN,YMIN,XMAX,YMAX"
+              ARGS --obstacles ${plan_data}/obstructed.csv --start 1.0,2.2,0 --goal 8.0,2.3
+                   --workspace 9,0,1,4.5)
 plan_cli_test(plot 0 "plot written to"
               PNG ${plan_out}/obstructed.png
               ARGS --obstacles ${plan_data}/obstructed.csv --start 1.0,2.2,0 --goal 8.0,2.3

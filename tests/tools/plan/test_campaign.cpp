@@ -1,6 +1,7 @@
 // The closed-loop campaign of issue 6: 1,000 seeded random fields in the 9.1 x 4.5 m pit (3 to 12
 // obstacles, every gap >= 0.5 m, goals reachable), the planner and step choice with an ideal
-// motion model. Requirement: >= 99 % reach the goal, none ever enters an obstacle.
+// motion model, bounded by the pit's walls. Requirement: >= 99 % reach the goal, none ever enters
+// an obstacle or crosses a wall.
 // ROVERNAV_CAMPAIGN_FIRST_SEED and ROVERNAV_CAMPAIGN_FIELDS run another seed range (default 0 and
 // 1000), e.g. from build/host-release for a larger campaign.
 #include <cstdio>
@@ -41,6 +42,8 @@ TEST(ClosedLoopCampaign, ThousandSeededPitFields) {
     // WHEN the rover plans and steps until the goal or 1,500 steps
     LoopOptions options;
     options.max_steps = 1500;
+    options.bounded = true;  // the pit's walls
+    options.workspace = planning::Workspace{0.0, 0.0, 9.1, 4.5};
     const LoopResult r = run_closed_loop(f.obstacles, f.start, f.goal_x_m, f.goal_y_m, options);
     plans += r.stats.plans;
     guarded += r.stats.guarded;
@@ -68,7 +71,8 @@ TEST(ClosedLoopCampaign, ThousandSeededPitFields) {
       kFields, first_seed, reached, 100.0 * reached / kFields, entered, ratio_sum / reached,
       static_cast<double>(steps) / reached, left_pit, 100.0 * guarded / plans,
       100.0 * nudged / plans);
-  // THEN at least 99 % reach the goal and no step ever enters an obstacle
+  // THEN at least 99 % reach the goal, no step ever enters an obstacle or leaves the pit
   LONGS_EQUAL(0, entered);
+  LONGS_EQUAL(0, left_pit);
   CHECK(reached >= kFields * 99 / 100);
 }

@@ -2,6 +2,7 @@
 
 #include <cmath>
 
+#include "fsw/config/planning_config.hpp"
 #include "host_sim/sim_devices.hpp"
 #include "topology.hpp"
 
@@ -154,11 +155,122 @@ TrialSetup make_trial(Scenario scenario, const TrialOptions& options) {
     t.filter.veer_rad_per_m = 0.0;
     t.filter.turn_slip = 0.0;
   }
+  const double swept_m = swept_radius_m(t.sim.rover);
+  t.workspace = planning::Workspace{swept_m, swept_m, t.sim.world.size_x_m - swept_m,
+                                    t.sim.world.size_y_m - swept_m};
+  if (t.mode == navigation::Mode::kGoToGoal) {
+    // The trial is defined by a goal the rover can reach: a draw of the random rocks whose
+    // designated obstacles leave no corridor to it inside the pit is drawn again.
+    for (std::uint32_t draw = 0; draw < kMaxRockDraws; ++draw) {
+      t.sim.world.rock_draw = draw;
+      if (goal_reachable(t, designated_obstacles(t, World(t.sim.world)), kGoalCorridorM)) {
+        break;
+      }
+    }
+  }
   if (options.iterations != 0U) {
     t.max_iterations = options.iterations;
   }
   t.sim.rover.start = t.start;
   return t;
+}
+
+std::vector<ObstacleEllipse> designated_obstacles(const TrialSetup& setup, const World& world) {
+  // User-designated obstacles, as in the paper: the rocks the rover must not touch, bounded by
+  // circles grown by the radius the rover sweeps turning in place, plus any the scenario adds.
+  std::vector<ObstacleEllipse> obstacles = setup.obstacles;
+  std::vector<ObstacleEllipse> rocks;
+  for (const ObstacleEllipse& rock : rock_obstacles(world, swept_radius_m(setup.sim.rover))) {
+    bool covered = false;  // rocks inside an operator's ellipse are not designated again
+    for (const ObstacleEllipse& e : setup.obstacles) {
+      covered = covered || ellipse_contains(e, rock.x_m, rock.y_m);
+    }
+    if (!covered) {
+      rocks.push_back(rock);
+    }
+  }
+  // Rocks that crowd together are bounded by one ellipse, as the paper's operator drew them.
+  const std::vector<FreePoint> free{{setup.start.x_m, setup.start.y_m},
+                                    {setup.goal_x_m, setup.goal_y_m}};
+  for (const ObstacleEllipse& e : merge_crowded(rocks, kCrowdedGapM, free)) {
+    obstacles.push_back(e);
+  }
+  return obstacles;
+}
+
+bool goal_reachable(const TrialSetup& setup, const std::vector<ObstacleEllipse>& obstacles,
+                    double corridor_m) {
+  // Breadth-first search over a grid of the workspace: a cell is free when its centre is inside
+  // the workspace less the planner's step clearance and outside every obstacle grown by what the
+  // planner keeps from it plus half the corridor on each side.
+  constexpr double kCellM = 0.05;
+  const planning::Workspace& w = setup.workspace;
+  const double clear_m = config::kStepClearanceM;
+  const double grow_m = config::kFlowMarginM + config::kStepClearanceM + 0.5 * corridor_m;
+  const double x0 = w.x_min_m + clear_m;
+  const double y0 = w.y_min_m + clear_m;
+  const int nx = static_cast<int>(std::floor((w.x_max_m - clear_m - x0) / kCellM)) + 1;
+  const int ny = static_cast<int>(std::floor((w.y_max_m - clear_m - y0) / kCellM)) + 1;
+  if (nx <= 0 || ny <= 0) {
+    return false;
+  }
+  std::vector<std::uint8_t> state(static_cast<std::size_t>(nx * ny), 0);  // 1 blocked, 2 seen
+  for (int iy = 0; iy < ny; ++iy) {
+    for (int ix = 0; ix < nx; ++ix) {
+      const double x = x0 + ix * kCellM;
+      const double y = y0 + iy * kCellM;
+      for (const ObstacleEllipse& e : obstacles) {
+        const ObstacleEllipse grown{e.x_m, e.y_m, e.a_m + grow_m, e.b_m + grow_m, e.tilt_rad};
+        if (ellipse_contains(grown, x, y)) {
+          state[static_cast<std::size_t>(iy * nx + ix)] = 1;
+          break;
+        }
+      }
+    }
+  }
+  const auto cell_of = [&](double x, double y) {
+    const int ix = static_cast<int>(std::lround((x - x0) / kCellM));
+    const int iy = static_cast<int>(std::lround((y - y0) / kCellM));
+    return (ix < 0 || iy < 0 || ix >= nx || iy >= ny) ? -1 : iy * nx + ix;
+  };
+  const int start = cell_of(setup.start.x_m, setup.start.y_m);
+  const int goal = cell_of(setup.goal_x_m, setup.goal_y_m);
+  if (start < 0 || goal < 0 || state[static_cast<std::size_t>(start)] != 0 ||
+      state[static_cast<std::size_t>(goal)] != 0) {
+    return false;
+  }
+  std::vector<int> queue{start};
+  state[static_cast<std::size_t>(start)] = 2;
+  for (std::size_t head = 0; head < queue.size(); ++head) {
+    const int c = queue[head];
+    if (c == goal) {
+      return true;
+    }
+    const int cx = c % nx;
+    const int cy = c / nx;
+    for (int dy = -1; dy <= 1; ++dy) {
+      for (int dx = -1; dx <= 1; ++dx) {
+        const int x = cx + dx;
+        const int y = cy + dy;
+        if (x >= 0 && y >= 0 && x < nx && y < ny &&
+            state[static_cast<std::size_t>(y * nx + x)] == 0) {
+          state[static_cast<std::size_t>(y * nx + x)] = 2;
+          queue.push_back(y * nx + x);
+        }
+      }
+    }
+  }
+  return false;
+}
+
+planning::Obstacle planner_obstacle(const ObstacleEllipse& e) {
+  return planning::Obstacle{std::fabs(e.a_m - e.b_m) < 1e-9 ? planning::ObstacleKind::kCylinder
+                                                            : planning::ObstacleKind::kEllipse,
+                            e.x_m,
+                            e.y_m,
+                            e.a_m,
+                            e.b_m,
+                            e.tilt_rad};
 }
 
 bool run_trial(const TrialSetup& setup, const ProgressFn& progress, TrialResult* result,
@@ -186,35 +298,14 @@ bool run_trial(const TrialSetup& setup, const ProgressFn& progress, TrialResult*
     *error = "the navigation executive refused the mission";
     return false;
   }
-  // User-designated obstacles, as in the paper: the rocks the rover must not touch, bounded by
-  // circles grown by the radius the rover sweeps turning in place, plus any the scenario adds.
-  std::vector<ObstacleEllipse> obstacles = setup.obstacles;
-  std::vector<ObstacleEllipse> rocks;
-  for (const ObstacleEllipse& rock : rock_obstacles(sim.world(), swept_radius_m(setup.sim.rover))) {
-    bool covered = false;  // rocks inside an operator's ellipse are not designated again
-    for (const ObstacleEllipse& e : setup.obstacles) {
-      covered = covered || ellipse_contains(e, rock.x_m, rock.y_m);
-    }
-    if (!covered) {
-      rocks.push_back(rock);
-    }
-  }
-  // Rocks that crowd together are bounded by one ellipse, as the paper's operator drew them.
-  const std::vector<FreePoint> free{{setup.start.x_m, setup.start.y_m},
-                                    {setup.goal_x_m, setup.goal_y_m}};
-  for (const ObstacleEllipse& e : merge_crowded(rocks, kCrowdedGapM, free)) {
-    obstacles.push_back(e);
-  }
+  const std::vector<ObstacleEllipse> obstacles = designated_obstacles(setup, sim.world());
   if (setup.mode == navigation::Mode::kGoToGoal) {
+    if (!topology::executive.set_workspace(setup.workspace)) {
+      *error = "the planner refused the pit as its workspace";
+      return false;
+    }
     for (const ObstacleEllipse& e : obstacles) {
-      const planning::Obstacle o{std::fabs(e.a_m - e.b_m) < 1e-9 ? planning::ObstacleKind::kCylinder
-                                                                 : planning::ObstacleKind::kEllipse,
-                                 e.x_m,
-                                 e.y_m,
-                                 e.a_m,
-                                 e.b_m,
-                                 e.tilt_rad};
-      if (!topology::executive.add_obstacle(o)) {
+      if (!topology::executive.add_obstacle(planner_obstacle(e))) {
         *error = "the planner refused an obstacle (list full?)";
         return false;
       }

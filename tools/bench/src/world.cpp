@@ -72,7 +72,7 @@ World::World(const WorldConfig& config) : config_(config) {
   }
 
   // Random rocks: log-uniform radius, no overlap, clear of the walls and keep-clear circles.
-  Rng rng(mix64(config_.seed ^ kSeedRocks));
+  Rng rng(mix64(config_.seed ^ kSeedRocks) + 0x9E3779B97F4A7C15ULL * config_.rock_draw);
   const auto make_shape = [&](const Rock& rock) {
     RockShape s{};
     s.base_z_m = sand_height_m(rock.x_m, rock.y_m);

@@ -65,6 +65,12 @@ LoopResult run_closed_loop(const std::vector<planning::Obstacle>& obstacles,
     return result;
   }
   planner.obstacles().clear();
+  planner.clear_workspace();
+  if (options.bounded && !planner.set_workspace(options.workspace)) {
+    result.end = LoopEnd::kRejected;
+    result.reason = "the planner rejected the workspace";
+    return result;
+  }
   for (const planning::Obstacle& o : obstacles) {
     if (planner.obstacles().add_commanded(o, start) != planning::MapStatus::kAdded) {
       result.end = LoopEnd::kRejected;
@@ -107,6 +113,10 @@ LoopResult run_closed_loop(const std::vector<planning::Obstacle>& obstacles,
           result.entered_obstacle = static_cast<int>(i);
         }
       }
+      const planning::Workspace& w = options.workspace;
+      result.left_workspace = result.left_workspace ||
+                              (options.bounded && (next.x_m < w.x_min_m || next.x_m > w.x_max_m ||
+                                                   next.y_m < w.y_min_m || next.y_m > w.y_max_m));
     } else if (kind == motion::StepKind::kTurnLeft) {
       ++result.left_turns;
     } else {

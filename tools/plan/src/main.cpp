@@ -27,7 +27,8 @@ constexpr int kExitNotReached = 3;
 
 const char* const kUsage =
     "usage: rovernav-plan --obstacles obs.csv --start X,Y,THETA --goal X,Y\n"
-    "                     [--max-steps N] [--out path.csv] [--plot path.png]\n"
+    "                     [--workspace XMIN,YMIN,XMAX,YMAX] [--max-steps N]\n"
+    "                     [--out path.csv] [--plot path.png]\n"
     "\n"
     "Drives the potential-flow planner of Hoffman et al. 1999, section 5.2, and its step choice\n"
     "(turn 10 deg when the heading is more than 5 deg off the streamline, else drive 20 cm) in\n"
@@ -41,6 +42,10 @@ const char* const kUsage =
     "                    point: give obstacles grown by the rover's half width.\n"
     "  --start X,Y,THETA start pose: metres, heading THETA in radians counter-clockwise from +X\n"
     "  --goal X,Y        goal position, metres; reached within 0.20 m\n"
+    "  --workspace XMIN,YMIN,XMAX,YMAX\n"
+    "                    keep the rover centre inside this rectangle (metres; e.g. a pit's walls\n"
+    "                    less the radius the footprint sweeps turning in place); the start and\n"
+    "                    the goal must be inside it\n"
     "  --max-steps N     steps (turns and drives) before giving up (default 1000)\n"
     "  --out FILE        write the path there (default: standard output) as CSV with the header\n"
     "                    step,x_m,y_m,theta_rad,action: row 0 is the start (action start), row k\n"
@@ -137,6 +142,16 @@ int main(int argc, char** argv) {
         return bad_input("--goal needs X,Y (two numbers, metres), got '" + value + "'");
       }
       have_goal = true;
+    } else if (arg == "--workspace") {
+      double w[4];
+      if (!parse_numbers(value, 4, w) || !(w[0] < w[2]) || !(w[1] < w[3])) {
+        return bad_input(
+            "--workspace needs XMIN,YMIN,XMAX,YMAX (four numbers, metres, min < max), "
+            "got '" +
+            value + "'");
+      }
+      options.bounded = true;
+      options.workspace = planning::Workspace{w[0], w[1], w[2], w[3]};
     } else if (arg == "--max-steps") {
       char* end = nullptr;
       const long n = std::strtol(value.c_str(), &end, 10);
@@ -165,6 +180,19 @@ int main(int argc, char** argv) {
     return bad_input(obstacles_path + " has " + std::to_string(rows.size()) +
                      " obstacles; the planner holds at most " +
                      std::to_string(config::kMaxPlanningObstacles));
+  }
+  const planning::Workspace& w = options.workspace;
+  if (options.bounded) {
+    for (int i = 0; i < 2; ++i) {
+      const double x = i == 0 ? start[0] : goal[0];
+      const double y = i == 0 ? start[1] : goal[1];
+      if (x < w.x_min_m || x > w.x_max_m || y < w.y_min_m || y > w.y_max_m) {
+        char text[160];
+        std::snprintf(text, sizeof text, "the %s (%.3f, %.3f) is outside the --workspace",
+                      i == 0 ? "start" : "goal", x, y);
+        return bad_input(text);
+      }
+    }
   }
   std::vector<planning::Obstacle> obstacles;
   for (const ObstacleRow& row : rows) {
@@ -215,7 +243,9 @@ int main(int argc, char** argv) {
         planner.goal_radius_m,
         planner.flow_margin_m,
         &result,
-        std::string("rovernav-plan: ") + (reached ? "" : "not reached: ") + result.reason};
+        std::string("rovernav-plan: ") + (reached ? "" : "not reached: ") + result.reason,
+        options.bounded,
+        options.workspace};
     if (!write_plot(input, plot_path, &error)) {
       std::fprintf(stderr, "rovernav-plan: %s\n", error.c_str());
       return kExitFailure;

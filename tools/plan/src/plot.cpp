@@ -150,6 +150,10 @@ bool write_plot(const PlotInput& input, const std::string& png_path, std::string
     grow(o.x_m - o.a_m, o.y_m - o.a_m);
     grow(o.x_m + o.a_m, o.y_m + o.a_m);
   }
+  if (input.bounded) {
+    grow(input.workspace.x_min_m, input.workspace.y_min_m);
+    grow(input.workspace.x_max_m, input.workspace.y_max_m);
+  }
   box.x0 -= 0.5;
   box.x1 += 0.5;
   box.y0 -= 0.5;
@@ -203,8 +207,13 @@ bool write_plot(const PlotInput& input, const std::string& png_path, std::string
      << "set xlabel 'X (m)'\nset ylabel 'Y (m)'\nset grid lc rgb '#e0e0e0'\n"
      << "set title " << quoted(input.title) << "\n"
      << "set key outside right top box opaque\n"
-     << "set style fill transparent solid 0.55 border lc rgb '#6b4f2a'\n"
-     << "plot " << quoted(dir + "/streamlines.dat")
+     << "set style fill transparent solid 0.55 border lc rgb '#6b4f2a'\n";
+  if (input.bounded) {  // a dashed frame; the dummy key entry names it
+    gp << "set object 1 rectangle from " << input.workspace.x_min_m << ','
+       << input.workspace.y_min_m << " to " << input.workspace.x_max_m << ','
+       << input.workspace.y_max_m << " fs empty border lc rgb '#333333' dt 2 lw 2 front\n";
+  }
+  gp << "plot " << quoted(dir + "/streamlines.dat")
      << " with lines lc rgb '#8fb3d9' lw 1 title 'streamlines (flow at the start)', \\\n"
      << "  " << quoted(dir + "/obstacles.dat")
      << " with filledcurves closed fc rgb '#c8a882' title 'obstacles', \\\n"
@@ -215,7 +224,9 @@ bool write_plot(const PlotInput& input, const std::string& png_path, std::string
      << "  " << quoted(dir + "/start.dat")
      << " with vectors head filled lc rgb '#1e8449' lw 3 title 'start pose', \\\n"
      << "  " << quoted(dir + "/goal.dat")
-     << " using 1:2 with points pt 3 ps 2.5 lw 2 lc rgb '#8e44ad' title 'goal'\n";
+     << " using 1:2 with points pt 3 ps 2.5 lw 2 lc rgb '#8e44ad' title 'goal'"
+     << (input.bounded ? ", \\\n  NaN with lines dt 2 lw 2 lc rgb '#333333' title 'workspace'\n"
+                       : "\n");
   const bool wrote =
       write_file(dir + "/streamlines.dat",
                  trace_streamlines(planner, alpha_rad, box, input.obstacles, input.flow_margin_m),

@@ -28,6 +28,12 @@ constexpr double kGuardSearchStepRad = 0.08726646259971647;
 constexpr std::size_t kGuardSearchSteps = 36;  //!< up to 180 degrees each way
 //! A guard side is kept until the goal is this much nearer than where the guard engaged.
 constexpr double kGuardReleaseM = 0.30;
+//! While guarded, the heading turns back toward the goal by at most this many search steps
+//! (30 degrees) per kGuardReturnDistanceM the rover has moved; it never turns back in place. A
+//! boundary follower's memory: without it the first safe heading from the goal direction jumps
+//! between the walls of a concave pocket and the rover goes back and forth inside it.
+constexpr std::size_t kGuardReturnSteps = 6;
+constexpr double kGuardReturnDistanceM = 0.10;
 
 // --- Obstacles from the range map ------------------------------------------------------------
 constexpr double kObstacleHeightM = 0.08;    //!< points higher above the ground fit are obstacles

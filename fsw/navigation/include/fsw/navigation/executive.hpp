@@ -182,6 +182,9 @@ class Executive final : public sched::BackgroundJob {
 
   //! Adds a user-designated obstacle (world frame); false when it is invalid or the list is full.
   bool add_obstacle(const planning::Obstacle& obstacle);
+  //! Bounds the go-to-goal steps to a workspace (e.g. a pit's walls less the radius the footprint
+  //! sweeps turning in place); false when the rectangle is not valid. Call after configure().
+  bool set_workspace(const planning::Workspace& workspace);
 
   //! One stage of the iteration; true while there is more to do before the next tick, false
   //! while waiting for the step executor, and once the mission has ended.

@@ -12,8 +12,10 @@
 // small steps to the nearest safe one, to one side, and keeps that side while it slides along the
 // obstacle until the goal is clearly nearer than where the guard engaged (as a Bug algorithm
 // leaves a boundary), so that a spot where the approximate flow points straight into an obstacle
-// cannot trap it. Stagnation points (|velocity| ~ 0) are resolved by evaluating the flow a little
-// to the left of the goal direction.
+// cannot trap it. Like a boundary follower it remembers its heading: the heading turns back toward
+// the goal only as the rover moves on, so it follows the wall of a concave pocket out of it. An
+// optional workspace (a pit's walls) bounds the steps the same way obstacles do. Stagnation points
+// (|velocity| ~ 0) are resolved by evaluating the flow a little to the left of the goal direction.
 #include <array>
 #include <cstddef>
 #include <cstdint>
@@ -37,6 +39,19 @@ struct PlannerConfig {
   double guard_step_rad;         //!< guard search increment
   std::size_t guard_steps;       //!< guard search steps each way (<= config::kGuardSearchSteps)
   double release_m;              //!< guard side kept until the goal is this much nearer
+  //! While guarded the heading turns back toward the goal by at most return_steps search steps
+  //! per return_m moved (<= guard_steps): the boundary follower's memory.
+  std::size_t return_steps;
+  double return_m;
+};
+
+//! The rectangle the rover centre must stay in (world frame), e.g. a pit's walls less the radius
+//! the footprint sweeps turning in place. The flow does not see it; the guard does.
+struct Workspace {
+  double x_min_m;
+  double y_min_m;
+  double x_max_m;
+  double y_max_m;
 };
 
 //! The defaults from fsw/config.
@@ -82,6 +97,12 @@ class Planner {
   bool set_goal(double x_m, double y_m);
   //! Forgets the goal.
   void clear_goal();
+  //! Bounds forward steps to a workspace; false (unchanged) unless finite with min < max.
+  bool set_workspace(const Workspace& workspace);
+  //! Removes the bound.
+  void clear_workspace();
+  //! True while forward steps are bounded to a workspace.
+  bool has_workspace() const { return has_workspace_; }
   //! True while a goal is set.
   bool has_goal() const { return has_goal_; }
   //! The goal, world frame.
@@ -111,7 +132,11 @@ class Planner {
   bool cone_clear(double x_m, double y_m, double heading_rad) const;
   void search_sides(const geometry::Pose2& pose, double heading_rad, std::size_t* left_k,
                     std::size_t* right_k) const;
-  bool first_clear(const geometry::Pose2& pose, double from_rad, int side, std::size_t* k) const;
+  bool first_clear(const geometry::Pose2& pose, double from_rad, int side, std::size_t first_k,
+                   std::size_t last_k, std::size_t* k) const;
+  double outside_workspace_m(double x_m, double y_m) const;
+  //! True when a forward step along any heading of the step choice's cone leaves the workspace.
+  bool workspace_blocks(double x_m, double y_m, double heading_rad) const;
   void reset_guard();
 
   PlannerConfig config_{};
@@ -119,12 +144,19 @@ class Planner {
   bool has_goal_ = false;
   double goal_x_m_ = 0.0;
   double goal_y_m_ = 0.0;
+  bool has_workspace_ = false;
+  Workspace workspace_{};
   ObstacleMap obstacles_;
   mutable std::array<ObstacleTerm, config::kMaxPlanningObstacles> terms_{};
   bool guard_engaged_ = false;
   int guard_side_ = 0;                     // +1 left (counter-clockwise), -1 right
   double guard_best_hit_m_ = 0.0;          // nearest goal distance at which the guard engaged
   double guard_release_distance_m_ = 0.0;  // the flow takes over again nearer than this
+  bool guard_has_heading_ = false;         // guard_k_ holds the last guarded heading
+  bool guard_flipped_ = false;             // the side changed at the workspace's edge
+  std::size_t guard_k_ = 0;                // last guarded heading: goal direction + side * k steps
+  double guard_from_x_m_ = 0.0;            // where the heading last turned back toward the goal
+  double guard_from_y_m_ = 0.0;
   PlannerStats stats_{0, 0, 0, 0, 0};
 };
 

@@ -42,11 +42,28 @@ struct TrialSetup {
   std::uint32_t max_iterations;
   std::uint8_t level_px;
   std::vector<ObstacleEllipse> obstacles;  //!< user-designated (world frame), as in the paper
-  estimation::FilterConfig filter;         //!< the operator's tuning (initial pose = start)
+  //! Goal trials: where the rover centre may go, the pit less the radius the footprint sweeps
+  //! turning in place (the walls stop a rover whose footprint touches them).
+  planning::Workspace workspace;
+  estimation::FilterConfig filter;  //!< the operator's tuning (initial pose = start)
 };
 
 //! The setup of a scenario for the options.
 TrialSetup make_trial(Scenario scenario, const TrialOptions& options);
+
+//! The obstacles the operator designates for a goal trial (world frame): the scenario's own, then
+//! every rock too high to drive over, grown by the radius the rover sweeps turning in place, with
+//! crowded rocks bounded together (merge_crowded, kCrowdedGapM).
+std::vector<ObstacleEllipse> designated_obstacles(const TrialSetup& setup, const World& world);
+
+//! True when a corridor corridor_m wide leads from the setup's start to its goal inside its
+//! workspace, clear of the obstacles as the planner keeps from them (grown by its flow margin and
+//! step clearance): a grid search, independent of the planner.
+bool goal_reachable(const TrialSetup& setup, const std::vector<ObstacleEllipse>& obstacles,
+                    double corridor_m);
+
+//! The planner's form of a designated obstacle (a cylinder when its semi-axes are equal).
+planning::Obstacle planner_obstacle(const ObstacleEllipse& e);
 
 //! What one trial produced.
 struct TrialResult {
@@ -72,6 +89,11 @@ bool run_trial(const TrialSetup& setup, const ProgressFn& progress, TrialResult*
 //! Designated rocks closer than this edge to edge (after growing them by the swept radius) are
 //! bounded together by one ellipse (merge_crowded).
 constexpr double kCrowdedGapM = 0.10;
+
+//! Goal trials: the random rocks are drawn again (WorldConfig::rock_draw) while their designated
+//! obstacles leave no corridor this wide to the goal (goal_reachable), at most kMaxRockDraws times.
+constexpr double kGoalCorridorM = 0.10;
+constexpr std::uint32_t kMaxRockDraws = 20;
 
 //! The goal counts as reached when the rover declares it and its TRUE position is this close.
 constexpr double kGoalToleranceM = 0.5;

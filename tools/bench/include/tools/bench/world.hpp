@@ -48,6 +48,7 @@ struct WorldConfig {
 
   // Rocks: random ones, then the explicit list (both end up in rocks()).
   std::size_t random_rock_count = 20;  //!< rocks placed at random
+  std::uint32_t rock_draw = 0;         //!< which draw of the random rocks (0: the seed's first)
   double rock_radius_min_m = 0.05;     //!< random rock radius range (log-uniform)
   double rock_radius_max_m = 0.35;
   double rock_height_max_m = 0.20;      //!< random heights are 0.4..1.0 x radius, capped here

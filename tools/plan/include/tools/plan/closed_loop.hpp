@@ -15,6 +15,8 @@ namespace rovernav::tools::plan {
 struct LoopOptions {
   int max_steps = 1000;  //!< steps (turns and drives) before giving up
   planning::PlannerConfig planner = planning::default_planner_config();
+  bool bounded = false;             //!< give the planner `workspace`
+  planning::Workspace workspace{};  //!< the rectangle the rover centre must stay in
 };
 
 //! How a run ended.
@@ -38,6 +40,7 @@ struct LoopResult {
   double final_distance_m = 0.0;    //!< rover to goal at the end
   double closest_distance_m = 0.0;  //!< nearest the rover came to the goal
   int entered_obstacle = -1;        //!< index of the obstacle entered, -1 when none
+  bool left_workspace = false;      //!< a step ended outside LoopOptions::workspace (bounded)
   std::string reason;               //!< why it ended, one line
   planning::PlannerStats stats{};
 };

@@ -5,6 +5,7 @@
 #include <string>
 #include <vector>
 
+#include "fsw/planning/planner.hpp"
 #include "fsw/planning/potential_flow.hpp"
 #include "tools/plan/closed_loop.hpp"
 
@@ -18,6 +19,8 @@ struct PlotInput {
   double flow_margin_m;
   const LoopResult* result;
   std::string title;
+  bool bounded = false;             //!< draw `workspace`
+  planning::Workspace workspace{};  //!< where the rover centre may go
 };
 
 //! Writes the PNG at png_path (atomically: a temporary file renamed); false with a message.
