@@ -6,11 +6,14 @@
 #include <cmath>
 #include <cstdio>
 #include <cstdlib>
+#include <string>
+#include <vector>
 
 #include "fsw/config/planning_config.hpp"
 #include "tools/bench/trials.hpp"
 #include "tools/bench/world.hpp"
 #include "tools/plan/closed_loop.hpp"
+#include "tools/plan/obstacle_csv.hpp"
 
 // CppUTest last: its leak detector redefines new, which the standard headers must not see.
 #include <CppUTest/TestHarness.h>
@@ -120,4 +123,31 @@ TEST(GoalTrialFields, RocksAreDrawnAgainOnlyWhereTheyBlockTheGoal) {
   LONGS_EQUAL(used, make_trial(Scenario::kUnobstructed, options).sim.world.rock_draw);
   options.seed = 1;
   LONGS_EQUAL(0, make_trial(Scenario::kUnobstructed, options).sim.world.rock_draw);
+}
+
+TEST(GoalTrialFields, TheObstacleCsvIsWhatRovernavPlanReads) {
+  // GIVEN the designated obstacles of the obstructed trial, seed 1 (the row is an ellipse, the
+  // rocks cylinders)
+  TrialOptions options;
+  const TrialSetup setup = make_trial(Scenario::kObstructed, options);
+  const std::vector<ObstacleEllipse> field = designated_obstacles(setup, World(setup.sim.world));
+  // WHEN the bench writes them and the planner tool reads them back
+  const std::string path = "goal_fields_obstacles.csv";
+  std::string error;
+  CHECK_TRUE_TEXT(write_obstacle_csv(path, field, &error), error.c_str());
+  std::vector<tools::plan::ObstacleRow> rows;
+  CHECK_TRUE_TEXT(tools::plan::read_obstacles_csv(path, &rows, &error), error.c_str());
+  // THEN every obstacle comes back as the planner was given it
+  LONGS_EQUAL(field.size(), rows.size());
+  for (std::size_t i = 0; i < field.size(); ++i) {
+    const planning::Obstacle want = planner_obstacle(field[i]);
+    const planning::Obstacle& got = rows[i].obstacle;
+    CHECK(want.kind == got.kind);
+    DOUBLES_EQUAL(want.x_m, got.x_m, 1e-6);
+    DOUBLES_EQUAL(want.y_m, got.y_m, 1e-6);
+    DOUBLES_EQUAL(want.a_m, got.a_m, 1e-6);
+    DOUBLES_EQUAL(want.b_m, got.b_m, 1e-6);
+    DOUBLES_EQUAL(std::remainder(want.tilt_rad - got.tilt_rad, 3.14159265358979323846), 0.0, 1e-6);
+  }
+  std::remove(path.c_str());
 }

@@ -41,7 +41,9 @@ constexpr const char* kUsage =
     "Writes per trial <trial>.csv (truth, filter, dead reckoning, covariance, step, vision per\n"
     "iteration; the motion since the vision reference that registration measured, the\n"
     "wheels said less the filter's mean slip, and the rover made; registration's pairs and the\n"
-    "scale on R), <trial>_trajectory.png and <trial>_error.png; table.csv; and\n"
+    "scale on R), <trial>_trajectory.png and <trial>_error.png; for goal trials\n"
+    "<trial>_obstacles.csv, the designated obstacles as rovernav-plan reads them (the command\n"
+    "that replays the planner alone is printed); table.csv; and\n"
     "motion_errors.csv (per trial, rms error of the registrations the filter used against the\n"
     "truth, and of the wheels' prediction over the same steps). Prints the table beside the\n"
     "paper's Table 1. Exit status: 0 done, 1 a trial could not run or write, 2 usage.\n";
@@ -180,9 +182,27 @@ bool run_seed(const Options& o, std::uint64_t seed, const std::string& dir,
       return false;
     }
     if (plot.has_goal) {
+      if (!write_obstacle_csv(base + "_obstacles.csv", result.obstacles, error)) {
+        return false;
+      }
+      const unsigned long long s = static_cast<unsigned long long>(seed);
       std::fprintf(stderr, "[%s seed %llu] goal %s: true final distance %.2f m\n",
-                   setup.name.c_str(), static_cast<unsigned long long>(seed),
-                   result.row.goal_reached.c_str(), result.true_goal_distance_m);
+                   setup.name.c_str(), s, result.row.goal_reached.c_str(),
+                   result.true_goal_distance_m);
+      if (setup.sim.world.rock_draw > 0U) {
+        std::fprintf(stderr,
+                     "[%s seed %llu] rocks drawn %u more time(s): the first draw left no corridor "
+                     "to the goal\n",
+                     setup.name.c_str(), s, setup.sim.world.rock_draw);
+      }
+      const rovernav::planning::Workspace& w = setup.workspace;
+      std::fprintf(stderr,
+                   "[%s seed %llu] the planner alone: rovernav-plan --obstacles %s_obstacles.csv "
+                   "--start %.3f,%.3f,%.3f --goal %.3f,%.3f --workspace %.4f,%.4f,%.4f,%.4f "
+                   "--max-steps %u\n",
+                   setup.name.c_str(), s, base.c_str(), setup.start.x_m, setup.start.y_m,
+                   setup.start.theta_rad, setup.goal_x_m, setup.goal_y_m, w.x_min_m, w.y_min_m,
+                   w.x_max_m, w.y_max_m, setup.max_iterations);
     }
     seed_rows.push_back(result.row);
     motion_rows.emplace_back(setup.name, summarize_motion_errors(result.records));

@@ -29,10 +29,12 @@ void usage(FILE* out) {
       out,
       "usage: bench-registration [--seed N] [--seeds N] [--stops N] [--scenario S]\n"
       "                          [--surface points|planes] [--range-m M] [--level L]\n"
-      "                          [--csv FILE]\n"
+      "                          [--turn-steps K] [--csv FILE]\n"
       "  --seed N       first world seed (default 1)\n"
       "  --seeds N      number of worlds (default 3)\n"
       "  --stops N      stops per world, half turns, half drives (default 20)\n"
+      "  --turn-steps K a turn is K back-to-back 10-degree turn steps, registered once\n"
+      "                 (default 1, 1..9)\n"
       "  --scenario S   whose pit: reactive, unobstructed or obstructed (reactive)\n"
       "  --surface P    registration pairing: points or planes (the executive's)\n"
       "  --range-m M    register points within M of the rover (default: the executive's)\n"
@@ -126,6 +128,7 @@ int main(int argc, char** argv) {
   int seed = 1;
   int seeds = 3;
   int stops = 20;
+  int turn_steps = 1;
   bench::Scenario scenario = bench::Scenario::kReactive;
   bool surface_set = false;  // otherwise the executive's
   registration::Surface surface = registration::Surface::kTangentPlanes;
@@ -146,6 +149,11 @@ int main(int argc, char** argv) {
     } else if (a == "--seeds" && has_value) {
       if (!tools::parse_int(argv[++i], 1, 1000, &seeds)) {
         std::fprintf(stderr, "bench-registration: --seeds wants a whole number 1..1000\n");
+        return 2;
+      }
+    } else if (a == "--turn-steps" && has_value) {
+      if (!tools::parse_int(argv[++i], 1, 9, &turn_steps)) {
+        std::fprintf(stderr, "bench-registration: --turn-steps wants a whole number 1..9\n");
         return 2;
       }
     } else if (a == "--stops" && has_value) {
@@ -250,8 +258,12 @@ int main(int argc, char** argv) {
       geometry::Pose2 motion{0.0, 0.0, 0.0};
       if (turn) {
         side = unit(rng) < 0.5 ? -1.0 : 1.0;
-        command.theta_rad = side * kTurnRad;
-        motion.theta_rad = command.theta_rad * (1.0 - (0.3 + 0.4 * unit(rng)));
+        command.theta_rad = side * kTurnRad * turn_steps;
+        double realised = 0.0;  // each step slips on its own
+        for (int k = 0; k < turn_steps; ++k) {
+          realised += (1.0 - (0.3 + 0.4 * unit(rng))) / turn_steps;
+        }
+        motion.theta_rad = command.theta_rad * realised;
         motion.x_m = 0.01 * (unit(rng) - 0.5);
         motion.y_m = 0.01 * (unit(rng) - 0.5);
       } else {

@@ -197,6 +197,22 @@ MotionErrorStats summarize_motion_errors(const std::vector<TrialRecord>& records
   return s;
 }
 
+bool write_obstacle_csv(const std::string& path, const std::vector<ObstacleEllipse>& obstacles,
+                        std::string* error) {
+  std::string text = "kind,x_m,y_m,a_m,b_m,tilt_deg\n";
+  char line[200];
+  for (const ObstacleEllipse& e : obstacles) {
+    if (std::fabs(e.a_m - e.b_m) < 1e-9) {
+      std::snprintf(line, sizeof line, "cylinder,%.6f,%.6f,%.6f,,\n", e.x_m, e.y_m, e.a_m);
+    } else {
+      std::snprintf(line, sizeof line, "ellipse,%.6f,%.6f,%.6f,%.6f,%.6f\n", e.x_m, e.y_m, e.a_m,
+                    e.b_m, e.tilt_rad * 180.0 / geometry::kPi);
+    }
+    text += line;
+  }
+  return write_atomically(path, text, error);
+}
+
 bool write_motion_error_csv(const std::string& path,
                             const std::vector<std::pair<std::string, MotionErrorStats>>& rows,
                             std::string* error) {

@@ -74,6 +74,11 @@ struct ObstacleEllipse {
   double tilt_rad;
 };
 
+//! Writes the designated obstacles as rovernav-plan reads them (header kind,x_m,y_m,a_m,b_m,
+//! tilt_deg; equal semi-axes are a cylinder), so that the planner can be replayed alone.
+bool write_obstacle_csv(const std::string& path, const std::vector<ObstacleEllipse>& obstacles,
+                        std::string* error);
+
 //! The rocks taller than the world's clearance as circular obstacles (a = b = radius +
 //! inflate_m), e.g. for the planner's user-designated obstacles or the plot.
 std::vector<ObstacleEllipse> rock_obstacles(const World& world, double inflate_m);
