@@ -51,12 +51,6 @@ double vision_noise_scale(std::uint32_t reference_matches, std::uint32_t matches
              : (scale > config::kVisionNoiseScaleMax ? config::kVisionNoiseScaleMax : scale);
 }
 
-geometry::Pose2 calibrated_vision_motion(const geometry::Pose2& measured, double translation_scale,
-                                         double rotation_scale) {
-  return geometry::Pose2{measured.x_m * translation_scale, measured.y_m * translation_scale,
-                         measured.theta_rad * rotation_scale};
-}
-
 const char* vision_status_name(VisionStatus status) {
   switch (status) {
     case VisionStatus::kNone:
@@ -122,8 +116,6 @@ ExecutiveConfig default_executive_config(hal::FrameGrabber* grabber, motion::Ste
   c.registration_range_m = config::kRegistrationRangeM;
   c.max_registration_mu_m = config::kMaxRegistrationMuM;
   c.vision_noise_reference_matches = 0;
-  c.vision_translation_scale = 1.0;
-  c.vision_rotation_scale = 1.0;
   c.filter = estimation::default_filter_config();
   c.filter.initial_pose = start;
   // Tangent planes (the registration default): on the bench's rock-only maps, pairing with the
@@ -144,11 +136,7 @@ bool Executive::configure(const ExecutiveConfig& config) {
   if (config.grabber == nullptr || config.motion == nullptr || config.max_iterations == 0U ||
       config.max_iterations > config::kMaxNavigationIterations || !level_valid(config.level_px) ||
       config.min_map_points < 3U || !(config.registration_range_m > 0.0) ||
-      !(config.danger_distance_m > 0.0) || !(config.max_registration_mu_m > 0.0) ||
-      !(config.vision_translation_scale >= config::kVisionScaleMin &&
-        config.vision_translation_scale <= config::kVisionScaleMax) ||
-      !(config.vision_rotation_scale >= config::kVisionScaleMin &&
-        config.vision_rotation_scale <= config::kVisionScaleMax)) {
+      !(config.danger_distance_m > 0.0) || !(config.max_registration_mu_m > 0.0)) {
     return false;
   }
   rangemap::GeneratorConfig generator =
@@ -322,9 +310,7 @@ void Executive::register_and_update() {
     keep_or_renew_reference();
     return;
   }
-  const geometry::Pose2 motion =
-      calibrated_vision_motion({result.dx_m, result.dy_m, result.dtheta_rad},
-                               config_.vision_translation_scale, config_.vision_rotation_scale);
+  const geometry::Pose2 motion{result.dx_m, result.dy_m, result.dtheta_rad};
   record_.vision_motion = motion;
   record_.motion_measured = true;
   const double steps = static_cast<double>(iteration_ - reference_iteration_);

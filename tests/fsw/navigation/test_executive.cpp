@@ -81,24 +81,3 @@ TEST(Executive, TheOperatorsWorkspaceReachesThePlannerUntilTheNextMission) {
   CHECK(g_executive.configure(mission(navigation::Mode::kGoToGoal)));
   CHECK_FALSE(g_executive.planner().has_workspace());
 }
-
-TEST(Executive, RegistrationsBiasIsCalibratedOutBeforeTheFilter) {
-  // GIVEN registration measuring 5 % short on the terrain (scales 1/0.95)
-  const geometry::Pose2 measured{0.19, -0.01, 0.095};
-  const geometry::Pose2 m = navigation::calibrated_vision_motion(measured, 1.0 / 0.95, 1.0 / 0.95);
-  // THEN the filter gets the motion the rover made
-  DOUBLES_EQUAL(0.2, m.x_m, 1e-12);
-  DOUBLES_EQUAL(-0.01 / 0.95, m.y_m, 1e-12);
-  DOUBLES_EQUAL(0.1, m.theta_rad, 1e-12);
-  // AND the flight default leaves it as measured; scales outside the bounds are refused
-  navigation::ExecutiveConfig c = mission(navigation::Mode::kReactive);
-  DOUBLES_EQUAL(1.0, c.vision_translation_scale, 0.0);
-  DOUBLES_EQUAL(1.0, c.vision_rotation_scale, 0.0);
-  c.vision_rotation_scale = 0.0;
-  CHECK_FALSE(g_executive.configure(c));
-  c = mission(navigation::Mode::kReactive);
-  c.vision_translation_scale = NAN;
-  CHECK_FALSE(g_executive.configure(c));
-  c.vision_translation_scale = config::kVisionScaleMax;
-  CHECK(g_executive.configure(c));
-}

@@ -293,8 +293,6 @@ bool run_trial(const TrialSetup& setup, const ProgressFn& progress, TrialResult*
   mission.level_px = setup.level_px;
   mission.filter = setup.filter;
   mission.vision_noise_reference_matches = kVisionNoiseReferenceMatches;
-  mission.vision_translation_scale = kVisionTranslationScale;
-  mission.vision_rotation_scale = kVisionRotationScale;
   mission.filter.initial_pose = setup.start;
   if (!topology::executive.configure(mission)) {
     *error = "the navigation executive refused the mission";

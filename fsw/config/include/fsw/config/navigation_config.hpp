@@ -27,9 +27,6 @@ constexpr double kRegistrationRangeM = 3.0;
 //! (ExecutiveConfig::vision_noise_reference_matches).
 constexpr double kVisionNoiseScaleMin = 0.25;
 constexpr double kVisionNoiseScaleMax = 16.0;
-//! Bounds on the calibrated scales of registration's translation and turn (ExecutiveConfig).
-constexpr double kVisionScaleMin = 0.5;
-constexpr double kVisionScaleMax = 2.0;
 //! A registration whose matched pairs lie farther apart than this on average has failed.
 constexpr double kMaxRegistrationMuM = 1.0;
 

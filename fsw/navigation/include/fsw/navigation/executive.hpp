@@ -134,10 +134,6 @@ static_assert(config::kRangeMapCapacityPoints <= 65536U, "NearPoints indexes wit
 //! config::kVisionNoiseScaleMin..Max; 1 when reference_matches (or matches) is 0.
 double vision_noise_scale(std::uint32_t reference_matches, std::uint32_t matches);
 
-//! The motion the filter gets from a registration: translation and turn times their scales.
-geometry::Pose2 calibrated_vision_motion(const geometry::Pose2& measured, double translation_scale,
-                                         double rotation_scale);
-
 //! Everything one mission needs.
 struct ExecutiveConfig {
   hal::FrameGrabber* grabber;
@@ -157,11 +153,6 @@ struct ExecutiveConfig {
   //! Sparse maps register worse: with N matched pairs the filter takes R times (N_ref / N)^2,
   //! clamped to config::kVisionNoiseScaleMin..Max, where N_ref is this (0: R as configured).
   std::uint32_t vision_noise_reference_matches;
-  //! Registration's bias on the terrain, calibrated: the filter gets the measured translation
-  //! times vision_translation_scale and the measured turn times vision_rotation_scale (1: as
-  //! measured; config::kVisionScaleMin..Max).
-  double vision_translation_scale;
-  double vision_rotation_scale;
   estimation::FilterConfig filter;
   registration::Config icp;
   planning::PlannerConfig planner;

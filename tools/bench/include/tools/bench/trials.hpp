@@ -100,12 +100,5 @@ constexpr double kGoalToleranceM = 0.5;
 //! The bench's N_ref for the scale on R
 //! (navigation::ExecutiveConfig::vision_noise_reference_matches; see the tuning in trials.cpp).
 constexpr std::uint32_t kVisionNoiseReferenceMatches = 500;
-//! Registration measures the bench's motions short. Calibrated on seeds 11-20 (all three trials,
-//! outside the seeds the bench reports; the registrations the filter used, before this
-//! correction): the true drives summed to 1.0862 times what registration measured (876 drives)
-//! and the true turns in place to 1.0628 times (1,968 turns). The executive scales its
-//! measurements by these (ExecutiveConfig::vision_translation_scale, vision_rotation_scale).
-constexpr double kVisionTranslationScale = 1.0862;
-constexpr double kVisionRotationScale = 1.0628;
 
 }  // namespace rovernav::bench
