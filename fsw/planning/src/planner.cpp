@@ -118,10 +118,7 @@ bool Planner::step_clear(double x_m, double y_m, double heading_rad) const {
   RN_ASSERT(configured_);
   const double x1_m = x_m + config_.step_m * std::cos(heading_rad);
   const double y1_m = y_m + config_.step_m * std::sin(heading_rad);
-  // The workspace is convex: a step whose end is inside it (less the clearance) stays inside. A
-  // rover already outside (its estimate moved) may only step back toward it.
-  const double out1_m = outside_workspace_m(x1_m, y1_m);
-  if (out1_m > 0.0 && !(out1_m < outside_workspace_m(x_m, y_m))) {  // as workspace_blocks
+  if (step_leaves_workspace(x_m, y_m, x1_m, y1_m)) {
     return false;
   }
   // The guard works on the obstacles as the flow sees them (grown by the flow margin): inside
@@ -135,13 +132,18 @@ bool Planner::step_clear(double x_m, double y_m, double heading_rad) const {
   return true;
 }
 
+bool Planner::step_leaves_workspace(double x0_m, double y0_m, double x1_m, double y1_m) const {
+  // The workspace is convex: a step whose end is inside it (less the clearance) stays inside. A
+  // rover already outside (its estimate moved) may only step back toward it.
+  const double out1_m = outside_workspace_m(x1_m, y1_m);
+  return out1_m > 0.0 && !(out1_m < outside_workspace_m(x0_m, y0_m));
+}
+
 bool Planner::workspace_blocks(double x_m, double y_m, double heading_rad) const {
-  const double out0_m = outside_workspace_m(x_m, y_m);
   for (int edge = -1; edge <= 1; ++edge) {
     const double h = heading_rad + edge * config_.heading_tolerance_rad;
-    const double out1_m =
-        outside_workspace_m(x_m + config_.step_m * std::cos(h), y_m + config_.step_m * std::sin(h));
-    if (out1_m > 0.0 && !(out1_m < out0_m)) {
+    if (step_leaves_workspace(x_m, y_m, x_m + config_.step_m * std::cos(h),
+                              y_m + config_.step_m * std::sin(h))) {
       return true;
     }
   }

@@ -214,14 +214,17 @@ bool goal_reachable(const TrialSetup& setup, const std::vector<ObstacleEllipse>&
   if (nx <= 0 || ny <= 0) {
     return false;
   }
+  std::vector<ObstacleEllipse> grown;
+  for (const ObstacleEllipse& e : obstacles) {
+    grown.push_back(ObstacleEllipse{e.x_m, e.y_m, e.a_m + grow_m, e.b_m + grow_m, e.tilt_rad});
+  }
   std::vector<std::uint8_t> state(static_cast<std::size_t>(nx * ny), 0);  // 1 blocked, 2 seen
   for (int iy = 0; iy < ny; ++iy) {
     for (int ix = 0; ix < nx; ++ix) {
       const double x = x0 + ix * kCellM;
       const double y = y0 + iy * kCellM;
-      for (const ObstacleEllipse& e : obstacles) {
-        const ObstacleEllipse grown{e.x_m, e.y_m, e.a_m + grow_m, e.b_m + grow_m, e.tilt_rad};
-        if (ellipse_contains(grown, x, y)) {
+      for (const ObstacleEllipse& e : grown) {
+        if (ellipse_contains(e, x, y)) {
           state[static_cast<std::size_t>(iy * nx + ix)] = 1;
           break;
         }

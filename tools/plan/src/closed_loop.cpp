@@ -113,10 +113,6 @@ LoopResult run_closed_loop(const std::vector<planning::Obstacle>& obstacles,
           result.entered_obstacle = static_cast<int>(i);
         }
       }
-      const planning::Workspace& w = options.workspace;
-      result.left_workspace = result.left_workspace ||
-                              (options.bounded && (next.x_m < w.x_min_m || next.x_m > w.x_max_m ||
-                                                   next.y_m < w.y_min_m || next.y_m > w.y_max_m));
     } else if (kind == motion::StepKind::kTurnLeft) {
       ++result.left_turns;
     } else {

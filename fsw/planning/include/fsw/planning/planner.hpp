@@ -135,6 +135,8 @@ class Planner {
   bool first_clear(const geometry::Pose2& pose, double from_rad, int side, std::size_t first_k,
                    std::size_t last_k, std::size_t* k) const;
   double outside_workspace_m(double x_m, double y_m) const;
+  //! True when the step (x0, y0) -> (x1, y1) leaves the workspace (or, outside it, goes no nearer).
+  bool step_leaves_workspace(double x0_m, double y0_m, double x1_m, double y1_m) const;
   //! True when a forward step along any heading of the step choice's cone leaves the workspace.
   bool workspace_blocks(double x_m, double y_m, double heading_rad) const;
   void reset_guard();

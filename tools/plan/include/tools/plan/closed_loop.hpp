@@ -40,7 +40,6 @@ struct LoopResult {
   double final_distance_m = 0.0;    //!< rover to goal at the end
   double closest_distance_m = 0.0;  //!< nearest the rover came to the goal
   int entered_obstacle = -1;        //!< index of the obstacle entered, -1 when none
-  bool left_workspace = false;      //!< a step ended outside LoopOptions::workspace (bounded)
   std::string reason;               //!< why it ended, one line
   planning::PlannerStats stats{};
 };
