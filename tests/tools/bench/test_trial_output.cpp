@@ -123,6 +123,12 @@ TEST(BenchTrialOutput, MotionErrorsCountOnlyTheRegistrationsTheFilterUsed) {
   DOUBLES_EQUAL(0.0, m.vision_dy_rms_m, 1e-12);
   DOUBLES_EQUAL(0.01, m.vision_dtheta_rms_rad, 1e-12);
   DOUBLES_EQUAL(0.06, m.wheel_dx_rms_m, 1e-12);
+  // AND the heading bias is kept by the step before: record 0 drove, record 1 turned left
+  LONGS_EQUAL(1, m.kind_steps[0]);
+  DOUBLES_EQUAL(0.01, m.vision_dtheta_mean_rad[0], 1e-12);
+  LONGS_EQUAL(1, m.kind_steps[1]);
+  DOUBLES_EQUAL(0.01, m.vision_dtheta_mean_rad[1], 1e-12);
+  LONGS_EQUAL(0, m.kind_steps[2]);
   // and the CSV holds the header and one line per trial
   Scratch dir;
   std::string error;
@@ -130,8 +136,11 @@ TEST(BenchTrialOutput, MotionErrorsCountOnlyTheRegistrationsTheFilterUsed) {
   const std::string text = read_text(dir.file("m.csv"));
   STRCMP_CONTAINS(
       "trial,steps,vision_dx_rms_m,vision_dy_rms_m,vision_dtheta_rms_rad,wheel_dx_rms_m,"
-      "wheel_dy_rms_m,wheel_dtheta_rms_rad\nreactive,2,0.03536,0.00000,0.01000,0.06000,",
+      "wheel_dy_rms_m,wheel_dtheta_rms_rad,forward_steps,forward_vision_dtheta_mean_rad,"
+      "turn_left_steps,turn_left_vision_dtheta_mean_rad,turn_right_steps,"
+      "turn_right_vision_dtheta_mean_rad\nreactive,2,0.03536,0.00000,0.01000,0.06000,",
       text.c_str());
+  STRCMP_CONTAINS(",1,0.010000,1,0.010000,0,\n", text.c_str());
   CHECK_FALSE(write_motion_error_csv(dir.file("bad.csv"), {{"a,b", m}}, &error));
   STRCMP_CONTAINS("a,b", error.c_str());
   LONGS_EQUAL(1, dir.entries());

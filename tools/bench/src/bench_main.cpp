@@ -45,7 +45,8 @@ constexpr const char* kUsage =
     "<trial>_obstacles.csv, the designated obstacles as rovernav-plan reads them (the command\n"
     "that replays the planner alone is printed); table.csv; and\n"
     "motion_errors.csv (per trial, rms error of the registrations the filter used against the\n"
-    "truth, and of the wheels' prediction over the same steps). Prints the table beside the\n"
+    "truth, and of the wheels' prediction over the same steps; the registrations' mean\n"
+    "heading error after forward steps, left and right turns). Prints the table beside the\n"
     "paper's Table 1. Exit status: 0 done, 1 a trial could not run or write, 2 usage.\n";
 
 bool parse_uint(const char* text, unsigned long long max, unsigned long long* value) {

@@ -26,7 +26,9 @@ const char* const kTrialCsvHeader =
     "true_dtheta_rad,registration_matches,vision_noise_scale";
 const char* const kMotionErrorCsvHeader =
     "trial,steps,vision_dx_rms_m,vision_dy_rms_m,vision_dtheta_rms_rad,wheel_dx_rms_m,"
-    "wheel_dy_rms_m,wheel_dtheta_rms_rad";
+    "wheel_dy_rms_m,wheel_dtheta_rms_rad,forward_steps,forward_vision_dtheta_mean_rad,"
+    "turn_left_steps,turn_left_vision_dtheta_mean_rad,turn_right_steps,"
+    "turn_right_vision_dtheta_mean_rad";
 const char* const kTableCsvHeader =
     "trial,iterations,distance_m,filter_max_m,filter_mean_m,dr_max_m,dr_mean_m,final_filter_m,"
     "final_dr_m,goal_reached,collisions";
@@ -169,7 +171,10 @@ bool write_trial_csv(const std::string& path, const std::vector<TrialRecord>& re
 MotionErrorStats summarize_motion_errors(const std::vector<TrialRecord>& records) {
   MotionErrorStats s;
   double sums[6] = {0.0, 0.0, 0.0, 0.0, 0.0, 0.0};
-  for (const TrialRecord& r : records) {
+  static const char* const kinds[MotionErrorStats::kStepKinds] = {"forward", "turn_left",
+                                                                  "turn_right"};
+  for (std::size_t i = 0; i < records.size(); ++i) {
+    const TrialRecord& r = records[i];
     if (!r.motion_measured || r.vision != "used") {
       continue;
     }
@@ -184,6 +189,17 @@ MotionErrorStats summarize_motion_errors(const std::vector<TrialRecord>& records
       sums[k] += e[k] * e[k];
     }
     ++s.steps;
+    for (int k = 0; k < MotionErrorStats::kStepKinds && i > 0; ++k) {
+      if (records[i - 1].step == kinds[k]) {
+        ++s.kind_steps[k];
+        s.vision_dtheta_mean_rad[k] += e[2];
+      }
+    }
+  }
+  for (int k = 0; k < MotionErrorStats::kStepKinds; ++k) {
+    if (s.kind_steps[k] > 0) {
+      s.vision_dtheta_mean_rad[k] /= static_cast<double>(s.kind_steps[k]);
+    }
   }
   if (s.steps > 0) {
     const double n = static_cast<double>(s.steps);
@@ -229,6 +245,16 @@ bool write_motion_error_csv(const std::string& path,
                   m.vision_dx_rms_m, m.vision_dy_rms_m, m.vision_dtheta_rms_rad, m.wheel_dx_rms_m,
                   m.wheel_dy_rms_m, m.wheel_dtheta_rms_rad);
     text += row.first + line;
+    text.pop_back();  // the line break goes after the per-kind fields
+    for (int k = 0; k < MotionErrorStats::kStepKinds; ++k) {
+      if (m.kind_steps[k] > 0) {
+        std::snprintf(line, sizeof(line), ",%d,%.6f", m.kind_steps[k], m.vision_dtheta_mean_rad[k]);
+      } else {
+        std::snprintf(line, sizeof(line), ",0,");
+      }
+      text += line;
+    }
+    text += "\n";
   }
   return write_atomically(path, text, error);
 }

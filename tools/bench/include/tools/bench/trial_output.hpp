@@ -39,8 +39,11 @@ struct TrialRecord {
 };
 
 //! Per-step error of the motions registration measured and the filter used, against the truth
-//! (and the wheels' over the same steps, for comparison): root mean square per component.
+//! (and the wheels' over the same steps, for comparison): root mean square per component, and
+//! the mean heading error (its bias) by the step that made the motion.
 struct MotionErrorStats {
+  //! The step kinds whose heading bias is kept: forward, turn_left, turn_right.
+  static constexpr int kStepKinds = 3;
   int steps = 0;  //!< registrations used by the filter
   double vision_dx_rms_m = 0.0;
   double vision_dy_rms_m = 0.0;
@@ -48,9 +51,13 @@ struct MotionErrorStats {
   double wheel_dx_rms_m = 0.0;
   double wheel_dy_rms_m = 0.0;
   double wheel_dtheta_rms_rad = 0.0;
+  //! Per step kind: used registrations after it, and their mean heading error (rad, CCW).
+  int kind_steps[kStepKinds] = {0, 0, 0};
+  double vision_dtheta_mean_rad[kStepKinds] = {0.0, 0.0, 0.0};
 };
 
-//! The statistics over the records whose vision is "used".
+//! The statistics over the records whose vision is "used"; a motion's step is the one the record
+//! before it chose.
 MotionErrorStats summarize_motion_errors(const std::vector<TrialRecord>& records);
 
 //! The header of motion_errors.csv.
