@@ -12,8 +12,8 @@ add_library(bench_sim STATIC
   src/stereo_rig.cpp
   src/simulator.cpp)
 target_include_directories(bench_sim PUBLIC ${CMAKE_CURRENT_SOURCE_DIR}/include)
-target_link_libraries(bench_sim PUBLIC fsw_camera fsw_config fsw_geometry hal tools_common
-                      Eigen3::Eigen)
+target_link_libraries(bench_sim PUBLIC fsw_camera fsw_config fsw_geometry fsw_motion hal
+                      tools_common Eigen3::Eigen)
 target_compile_options(bench_sim PRIVATE -O2)
 
 # Simulator checks: slip calibration (dead reckoning vs truth on a scripted roam), render timing,

@@ -10,6 +10,7 @@
 #include <vector>
 
 #include "fsw/config/planning_config.hpp"
+#include "fsw/geometry/pose2.hpp"
 #include "tools/bench/trials.hpp"
 #include "tools/bench/world.hpp"
 #include "tools/plan/closed_loop.hpp"
@@ -147,7 +148,7 @@ TEST(GoalTrialFields, TheObstacleCsvIsWhatRovernavPlanReads) {
     DOUBLES_EQUAL(want.y_m, got.y_m, 1e-6);
     DOUBLES_EQUAL(want.a_m, got.a_m, 1e-6);
     DOUBLES_EQUAL(want.b_m, got.b_m, 1e-6);
-    DOUBLES_EQUAL(std::remainder(want.tilt_rad - got.tilt_rad, 3.14159265358979323846), 0.0, 1e-6);
+    DOUBLES_EQUAL(std::remainder(want.tilt_rad - got.tilt_rad, geometry::kPi), 0.0, 1e-6);
   }
   std::remove(path.c_str());
 }

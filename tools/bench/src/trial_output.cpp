@@ -15,6 +15,7 @@
 #include <Eigen/Core>
 #include <Eigen/Eigenvalues>
 
+#include "fsw/motion/step.hpp"
 #include "tools/common/file_io.hpp"
 
 namespace rovernav::bench {
@@ -171,8 +172,8 @@ bool write_trial_csv(const std::string& path, const std::vector<TrialRecord>& re
 MotionErrorStats summarize_motion_errors(const std::vector<TrialRecord>& records) {
   MotionErrorStats s;
   double sums[6] = {0.0, 0.0, 0.0, 0.0, 0.0, 0.0};
-  static const char* const kinds[MotionErrorStats::kStepKinds] = {"forward", "turn_left",
-                                                                  "turn_right"};
+  static constexpr motion::StepKind kinds[MotionErrorStats::kStepKinds] = {
+      motion::StepKind::kForward, motion::StepKind::kTurnLeft, motion::StepKind::kTurnRight};
   for (std::size_t i = 0; i < records.size(); ++i) {
     const TrialRecord& r = records[i];
     if (!r.motion_measured || r.vision != "used") {
@@ -189,8 +190,9 @@ MotionErrorStats summarize_motion_errors(const std::vector<TrialRecord>& records
       sums[k] += e[k] * e[k];
     }
     ++s.steps;
-    for (int k = 0; k < MotionErrorStats::kStepKinds && i > 0; ++k) {
-      if (records[i - 1].step == kinds[k]) {
+    // The record before chose the step that made this motion.
+    for (int k = 0; i > 0 && k < MotionErrorStats::kStepKinds; ++k) {
+      if (records[i - 1].step == motion::step_name(kinds[k])) {
         ++s.kind_steps[k];
         s.vision_dtheta_mean_rad[k] += e[2];
       }
@@ -241,11 +243,10 @@ bool write_motion_error_csv(const std::string& path,
       return false;
     }
     const MotionErrorStats& m = row.second;
-    std::snprintf(line, sizeof(line), ",%d,%.5f,%.5f,%.5f,%.5f,%.5f,%.5f\n", m.steps,
+    std::snprintf(line, sizeof(line), ",%d,%.5f,%.5f,%.5f,%.5f,%.5f,%.5f", m.steps,
                   m.vision_dx_rms_m, m.vision_dy_rms_m, m.vision_dtheta_rms_rad, m.wheel_dx_rms_m,
                   m.wheel_dy_rms_m, m.wheel_dtheta_rms_rad);
     text += row.first + line;
-    text.pop_back();  // the line break goes after the per-kind fields
     for (int k = 0; k < MotionErrorStats::kStepKinds; ++k) {
       if (m.kind_steps[k] > 0) {
         std::snprintf(line, sizeof(line), ",%d,%.6f", m.kind_steps[k], m.vision_dtheta_mean_rad[k]);
