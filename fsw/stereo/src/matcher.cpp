@@ -79,6 +79,37 @@ double score_at(const imaging::GreyView& ref, int xr, int yr, const WindowSums& 
   return score(ncc_terms(ref_sums, window_sums(image, x, y), cross_sum(ref, xr, yr, image, x, y)));
 }
 
+// The subpixel offset from the integer best (bx, by) along a unit step (sx, sy), given S there
+// and at the two neighbours. Eq. (5)'s parabola fitted to the integer samples errs by a periodic
+// function of the true offset, pulling estimates toward whole pixels ("pixel locking"), and that
+// error changes sign when the samples move by half a pixel. With `cancel`, a second parabola is
+// fitted to the three half-pixel samples around the first estimate, and the two estimates are
+// averaged (Shimizu and Okutomi, 2001). The first estimate stands when a half sample does not fit.
+double refined_offset(const imaging::GreyView& left, int xl, int yl, const imaging::GreyView& right,
+                      int bx, int by, int sx, int sy, double s_minus, double s_centre,
+                      double s_plus, bool cancel) {
+  if (s_minus < -1.5 || s_plus < -1.5) {
+    return 0.0;
+  }
+  const double first = subpixel_offset(s_minus, s_centre, s_plus);
+  if (!cancel) {
+    return first;
+  }
+  // The half sample at k + 0.5 interpolates the windows at k and k + 1; the middle one of the
+  // three is the half sample nearest the first estimate.
+  const int k = first >= 0.0 ? 0 : -1;
+  double h[3];
+  for (int m = 0; m < 3; ++m) {
+    const int at = k - 1 + m;
+    h[m] = half_sample_score(left, xl, yl, right, bx + at * sx, by + at * sy, sx, sy);
+    if (h[m] < -1.5) {
+      return first;
+    }
+  }
+  const double second = k + 0.5 + subpixel_offset(h[0], h[1], h[2]);
+  return 0.5 * (first + second);
+}
+
 bool in_region(const SearchRegion& region, int x, int y) {
   int y_first = 0;
   int y_last = 0;
@@ -101,7 +132,8 @@ MatchConfig default_match_config() {
                      config::kLeftRightTolerancePx,
                      2.0,
                      true,
-                     config::kHalfWindowThreshold};
+                     config::kHalfWindowThreshold,
+                     true};
 }
 
 const char* outcome_name(MatchOutcome outcome) {
@@ -278,12 +310,14 @@ MatchOutcome Matcher::match(const imaging::GreyView& left, const imaging::GreyVi
       return MatchOutcome::kLeftRightMismatch;
     }
   }
-  const double dx = (s_left < -1.5 || s_right < -1.5) ? 0.0 : subpixel_offset(s_left, s0, s_right);
+  const bool cancel = config_.subpixel_error_cancel;
+  const double dx =
+      refined_offset(left, xl, yl, right, best.x, best.y, 1, 0, s_left, s0, s_right, cancel);
   double dy = 0.0;
   if (region.row_band_px > 0U) {  // rows not searched (a rectified pair) are exact: no offset
     const double s_up = score_at(left, xl, yl, left_sums, right, best.x, best.y - 1);
     const double s_down = score_at(left, xl, yl, left_sums, right, best.x, best.y + 1);
-    dy = (s_up < -1.5 || s_down < -1.5) ? 0.0 : subpixel_offset(s_up, s0, s_down);
+    dy = refined_offset(left, xl, yl, right, best.x, best.y, 0, 1, s_up, s0, s_down, cancel);
   }
   match->right_px = Eigen::Vector2d(best.x + dx, best.y + dy);
   match->right_x_px = best.x;

@@ -132,6 +132,40 @@ double sub_window_score(const imaging::GreyView& a, int xa, int ya, const imagin
   return static_cast<double>(n * sab - sa * sb) / std::sqrt(var_a * var_b);
 }
 
+double half_sample_score(const imaging::GreyView& a, int xa, int ya, const imaging::GreyView& b,
+                         int xb, int yb, int step_x, int step_y) {
+  RN_ASSERT(step_x >= -1 && step_x <= 1 && step_y >= -1 && step_y <= 1);
+  if (!window_fits(a, xa, ya) || !window_fits(b, xb, yb) ||
+      !window_fits(b, xb + step_x, yb + step_y)) {
+    return -2.0;
+  }
+  // Twice the interpolated grey value: 0..510, so the sums below stay well inside 64 bits.
+  std::int64_t sa = 0;
+  std::int64_t sb = 0;
+  std::int64_t saa = 0;
+  std::int64_t sbb = 0;
+  std::int64_t sab = 0;
+  for (int j = -kWindowRadiusPx; j <= kWindowRadiusPx; ++j) {
+    for (int i = -kWindowRadiusPx; i <= kWindowRadiusPx; ++i) {
+      const std::int64_t va = a.at(xa + i, ya + j);
+      const std::int64_t vb =
+          std::int64_t{b.at(xb + i, yb + j)} + b.at(xb + step_x + i, yb + step_y + j);
+      sa += va;
+      sb += vb;
+      saa += va * va;
+      sbb += vb * vb;
+      sab += va * vb;
+    }
+  }
+  constexpr std::int64_t n = kWindowPixels;
+  const double var_a = static_cast<double>(n * saa - sa * sa);
+  const double var_b = static_cast<double>(n * sbb - sb * sb);
+  if (!(var_a > 0.0) || !(var_b > 0.0)) {
+    return 0.0;
+  }
+  return static_cast<double>(n * sab - sa * sb) / std::sqrt(var_a * var_b);
+}
+
 double subpixel_offset(double s_minus, double s_centre, double s_plus) {
   const double curvature = s_minus + s_plus - 2.0 * s_centre;
   if (!(curvature < 0.0)) {

@@ -200,6 +200,56 @@ TEST(RealStereo, ConesLevel1Rectified) {
   CHECK(a.rms_within_1px_px <= 0.3);
 }
 
+namespace {
+
+// Pixel locking: eq. (5) pulls disparities toward whole pixels, so the mean error where the true
+// disparity is a whole pixel and a quarter lies below the mean error where it is three quarters
+// past (Cones' truth comes in quarter pixels). The pull's size is their difference, in px.
+double pull_toward_whole_pixels_px(const RangeMap& m, const tools::FloatImage& truth) {
+  double sum[2] = {0.0, 0.0};
+  int n[2] = {0, 0};
+  for (std::size_t i = 0; i < m.size(); ++i) {
+    const RangePoint& p = m.at(i);
+    const float d_true = truth.at(p.xl_px, p.yl_px);
+    const double e = (p.xl_px - static_cast<double>(p.xr_px)) - d_true;
+    if (!std::isfinite(d_true) || std::fabs(e) > 1.0) {
+      continue;
+    }
+    const double fraction = d_true - std::floor(d_true);
+    const int quarter = static_cast<int>(std::lround(4.0 * fraction));
+    if (quarter == 1 || quarter == 3) {
+      sum[quarter / 2] += e;
+      ++n[quarter / 2];
+    }
+  }
+  CHECK(n[0] > 1000 && n[1] > 1000);
+  return sum[1] / n[1] - sum[0] / n[0];
+}
+
+}  // namespace
+
+TEST(RealStereo, ErrorCancellingCutsThePullTowardWholePixelsOnCones) {
+  // GIVEN Cones  WHEN Level-1 maps are made with eq. (5) alone and with error cancelling
+  const Pair p = load("cones");
+  GeneratorConfig c = level1_config(p);
+  c.refine_all = true;
+  c.match.subpixel_error_cancel = false;
+  const Accuracy a_plain = run_cones(p, c);
+  const double pull_plain_px = pull_toward_whole_pixels_px(map, p.truth);
+  c.match.subpixel_error_cancel = true;
+  const Accuracy a_cancel = run_cones(p, c);
+  const double pull_cancel_px = pull_toward_whole_pixels_px(map, p.truth);
+  print("Cones, Level 1, eq. (5) alone:", a_plain);
+  print("Cones, Level 1, error cancelling:", a_cancel);
+  std::printf("\n  pull toward whole pixels: %.3f px -> %.3f px\n", pull_plain_px, pull_cancel_px);
+  // THEN eq. (5) alone pulls by about a tenth of a pixel, and error cancelling takes out at least
+  // a third of that without losing matches or accuracy
+  CHECK(pull_plain_px > 0.08);
+  CHECK(pull_cancel_px < 0.67 * pull_plain_px);
+  CHECK(a_cancel.matches == a_plain.matches);
+  CHECK(a_cancel.within_1px >= a_plain.within_1px - 0.002);
+}
+
 TEST(RealStereo, EachCheckImprovesConesAtLevel4) {
   // GIVEN Cones  WHEN Level-4 maps are made with each check switched off in turn, and all off
   const Pair p = load("cones");

@@ -1,5 +1,6 @@
 #include <cmath>
 #include <cstdint>
+#include <cstdio>
 #include <vector>
 
 #include "fsw/stereo/epipolar.hpp"
@@ -113,6 +114,53 @@ TEST(Matcher, SubpixelBeatsTheIntegerMatch) {
   // THEN eq. (5) cuts the RMS error several times
   CHECK(n > 200);
   CHECK(std::sqrt(sub_sq / n) < 0.25 * std::sqrt(int_sq / n));
+}
+
+TEST(Matcher, ErrorCancellingTakesOutThePullTowardWholePixels) {
+  // GIVEN disparities 10.0, 10.1 ... 10.9 px of a fine texture (wavelengths 3-6 px, where the
+  // parabola of eq. (5) fits the correlation peak worst)
+  const test::SyntheticTexture tex(23, 24, 3.0, 6.0);
+  const auto left = tex.render(kW, kH);
+  CHECK(geometry.configure(RectifiedConfig{0.0, 20.0, 0, 0}));
+  double worst_bias_px[2] = {0.0, 0.0};  // eq. (5) alone, then with error cancelling
+  double sum_sq_px[2] = {0.0, 0.0};
+  int count[2] = {0, 0};
+  for (int cancel = 0; cancel < 2; ++cancel) {
+    MatchConfig c = default_match_config();
+    c.subpixel_error_cancel = cancel == 1;
+    CHECK(matcher.configure(c));
+    for (int tenth = 0; tenth < 10; ++tenth) {
+      const double disparity = 10.0 + 0.1 * tenth;
+      const auto right = tex.render(kW, kH, disparity, 0.0);
+      const imaging::GreyView l{left.data(), kW, kH};
+      const imaging::GreyView r{right.data(), kW, kH};
+      // WHEN points across the image are matched
+      double sum = 0.0;
+      int n = 0;
+      for (int y = 10; y < kH - 10; y += 3) {
+        for (int x = 30; x < kW - 10; x += 3) {
+          Match m{};
+          if (matcher.match(l, r, geometry, x, y, &m) == MatchOutcome::kAccepted) {
+            const double error = (x - m.right_px.x()) - disparity;
+            sum += error;
+            sum_sq_px[cancel] += error * error;
+            ++n;
+          }
+        }
+      }
+      CHECK(n > 600);  // of 800 points
+      count[cancel] += n;
+      worst_bias_px[cancel] = std::fmax(worst_bias_px[cancel], std::fabs(sum / n));
+    }
+  }
+  const double rms_px[2] = {std::sqrt(sum_sq_px[0] / count[0]), std::sqrt(sum_sq_px[1] / count[1])};
+  std::printf("\n  pixel locking: worst mean error %.4f px -> %.4f px, rms %.4f px -> %.4f px\n",
+              worst_bias_px[0], worst_bias_px[1], rms_px[0], rms_px[1]);
+  // THEN eq. (5) alone pulls the mean disparity toward whole pixels by a few hundredths of a
+  // pixel at some fraction, and cancelling takes out most of that pull and of the RMS error
+  CHECK(worst_bias_px[0] > 0.02);
+  CHECK(worst_bias_px[1] < 0.5 * worst_bias_px[0]);
+  CHECK(rms_px[1] < 0.8 * rms_px[0]);
 }
 
 TEST(Matcher, RecoversAFractionalRowShiftWithARowBand) {

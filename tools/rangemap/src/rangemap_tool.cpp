@@ -38,7 +38,7 @@ void print_help(std::ostream& out) {
          "       [--level 16|8|4|2|1] [--threshold 0.8] [--danger M] [--ground X0,Y0,X1,Y1]\n"
          "       [--roi X0,Y0,X1,Y1] [--band ROWS,COLS] [--no-lr-check] [--no-uniqueness]\n"
          "       [--uniqueness R] [--lr-tolerance PX] [--min-stddev G] [--no-half-window]\n"
-         "       [--half-window S]\n"
+         "       [--half-window S] [--no-subpixel-cancel]\n"
          "       [--out-ply map.ply] [--out-matches matches.csv] [--out-overlay overlay.pgm]\n"
          "\n"
          "Makes a range map of a stereo pair with the flight pipeline (fsw/rangemap, paper\n"
@@ -46,7 +46,7 @@ void print_help(std::ostream& out) {
          "the texture leaves the ground's band, at stepsize 16 over the region of interest; 7x7\n"
          "normalised cross-correlation along the epipolar line, accepted above the threshold,\n"
          "with a uniqueness test, a half-window test and a left-right check; subpixel\n"
-         "refinement (eq. (5));\n"
+         "refinement (eq. (5)) with its pull toward whole pixels cancelled;\n"
          "triangulation; then adaptive refinement: around each point nearer than the danger\n"
          "distance the area stepsize^2 is searched again at stepsize/2, down to the level asked.\n"
          "Pixels: x = column, y = row, integers at pixel centres, (0, 0) the top-left pixel.\n"
@@ -110,6 +110,8 @@ void print_help(std::ostream& out) {
          "  --half-window S     the score each half must reach (default "
       << d.match.half_window_threshold
       << ")\n"
+         "  --no-subpixel-cancel  eq. (5) alone: do not fit again to scores half a pixel off\n"
+         "                      and average (Shimizu and Okutomi's error cancelling)\n"
          "  -h, --help          this text\n"
          "\n"
          "Outputs (each written whole through a temporary file, or not at all)\n"
@@ -184,6 +186,7 @@ struct Options {
   std::optional<double> min_stddev;
   std::optional<double> half_window;
   bool half_window_test = true;
+  bool subpixel_cancel = true;
   double threshold = config::kCorrelationThreshold;
   int level = config::kFinalStepPx;
   bool left_right_check = true;
@@ -248,6 +251,8 @@ bool parse_options(int argc, const char* const* argv, Options* o, std::string* m
       o->uniqueness = false;
     } else if (arg == "--no-half-window") {
       o->half_window_test = false;
+    } else if (arg == "--no-subpixel-cancel") {
+      o->subpixel_cancel = false;
     } else if (arg == "--range") {
       if (!list(2, "MIN_M,MAX_M", &o->range))
         return false;
@@ -488,6 +493,7 @@ int run(int argc, const char* const* argv, std::ostream& out, std::ostream& err)
     cfg.match.min_stddev_grey = *o.min_stddev;
   }
   cfg.match.half_window_test = o.half_window_test;
+  cfg.match.subpixel_error_cancel = o.subpixel_cancel;
   if (o.half_window) {
     cfg.match.half_window_threshold = *o.half_window;
   }

@@ -25,9 +25,12 @@ struct MatchConfig {
   double min_stddev_grey;                 //!< windows flatter than this are not correlated, >= 0
   bool half_window_test;  //!< reject when a half of the window disagrees (a depth edge inside)
   double half_window_threshold;  //!< each textured half must score at least this, in [-1, 1)
+  //! Cancel eq. (5)'s pull toward whole pixels (see match()): fit again to scores sampled half a
+  //! pixel off the integer ones and average the two estimates (Shimizu and Okutomi, 2001).
+  bool subpixel_error_cancel;
 };
 
-//! The flight defaults: threshold 0.8, both checks on.
+//! The flight defaults: threshold 0.8, every check on, subpixel error cancelled.
 MatchConfig default_match_config();
 
 //! What became of one left pixel.
@@ -49,7 +52,7 @@ const char* outcome_name(MatchOutcome outcome);
 
 //! A match: the right pixel to subpixel precision and its score.
 struct Match {
-  Eigen::Vector2d right_px;  //!< integer best plus the eq. (5) offsets
+  Eigen::Vector2d right_px;  //!< integer best plus the subpixel offsets
   int right_x_px;            //!< integer best
   int right_y_px;
   double score;              //!< S at the integer best

@@ -71,6 +71,12 @@ struct SubWindow {
 double sub_window_score(const imaging::GreyView& a, int xa, int ya, const imaging::GreyView& b,
                         int xb, int yb, const SubWindow& part, double min_stddev_grey);
 
+//! S of the window centred on (xa, ya) in a against b sampled half a pixel from (xb, yb) toward
+//! (xb + step_x, yb + step_y), a neighbour: the mean of the two windows there (linear
+//! interpolation). -2 when either window does not fit.
+double half_sample_score(const imaging::GreyView& a, int xa, int ya, const imaging::GreyView& b,
+                         int xb, int yb, int step_x, int step_y);
+
 //! Eq. (5): the parabola vertex offset from the centre sample, in [-0.5, 0.5] (clamped); 0 when
 //! the three samples are not concave.
 double subpixel_offset(double s_minus, double s_centre, double s_plus);
