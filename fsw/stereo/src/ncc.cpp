@@ -24,6 +24,33 @@ Wide multiply(std::uint64_t a, std::uint32_t b) {
   const std::uint64_t hi = (a >> 32U) * b;
   return Wide{hi + (lo >> 32U), static_cast<std::uint32_t>(lo & 0xFFFFFFFFULL)};
 }
+// Sums of two paired samples and of their squares and products (64 bits: exact for any window).
+struct PairSums {
+  std::int64_t sa = 0;
+  std::int64_t sb = 0;
+  std::int64_t saa = 0;
+  std::int64_t sbb = 0;
+  std::int64_t sab = 0;
+  void add(std::int64_t va, std::int64_t vb) {
+    sa += va;
+    sb += vb;
+    saa += va * va;
+    sbb += vb * vb;
+    sab += va * vb;
+  }
+  // n^2 times each sample's variance, over n pairs.
+  double var_a(std::int64_t n) const { return static_cast<double>(n * saa - sa * sa); }
+  double var_b(std::int64_t n) const { return static_cast<double>(n * sbb - sb * sb); }
+  // The correlation coefficient, or `flat` when either side has no variance.
+  double correlation(std::int64_t n, double flat) const {
+    const double va = var_a(n);
+    const double vb = var_b(n);
+    if (!(va > 0.0) || !(vb > 0.0)) {
+      return flat;
+    }
+    return static_cast<double>(n * sab - sa * sb) / std::sqrt(va * vb);
+  }
+};
 }  // namespace
 
 WindowSums window_sums(const imaging::GreyView& image, int x, int y) {
@@ -106,30 +133,18 @@ double sub_window_score(const imaging::GreyView& a, int xa, int ya, const imagin
                         int xb, int yb, const SubWindow& part, double min_stddev_grey) {
   RN_ASSERT(part.dx0 >= -kWindowRadiusPx && part.dx1 <= kWindowRadiusPx && part.dx0 <= part.dx1);
   RN_ASSERT(part.dy0 >= -kWindowRadiusPx && part.dy1 <= kWindowRadiusPx && part.dy0 <= part.dy1);
-  std::int64_t sa = 0;
-  std::int64_t sb = 0;
-  std::int64_t saa = 0;
-  std::int64_t sbb = 0;
-  std::int64_t sab = 0;
+  PairSums sums;
   for (int j = part.dy0; j <= part.dy1; ++j) {
     for (int i = part.dx0; i <= part.dx1; ++i) {
-      const std::int64_t va = a.at(xa + i, ya + j);
-      const std::int64_t vb = b.at(xb + i, yb + j);
-      sa += va;
-      sb += vb;
-      saa += va * va;
-      sbb += vb * vb;
-      sab += va * vb;
+      sums.add(a.at(xa + i, ya + j), b.at(xb + i, yb + j));
     }
   }
   const std::int64_t n = (part.dx1 - part.dx0 + 1) * (part.dy1 - part.dy0 + 1);
-  const double var_a = static_cast<double>(n * saa - sa * sa);
-  const double var_b = static_cast<double>(n * sbb - sb * sb);
   const double floor = static_cast<double>(n * n) * min_stddev_grey * min_stddev_grey;
-  if (var_a <= floor || var_b <= floor || var_a <= 0.0 || var_b <= 0.0) {
+  if (sums.var_a(n) <= floor || sums.var_b(n) <= floor) {
     return 1.0;
   }
-  return static_cast<double>(n * sab - sa * sb) / std::sqrt(var_a * var_b);
+  return sums.correlation(n, 1.0);
 }
 
 double half_sample_score(const imaging::GreyView& a, int xa, int ya, const imaging::GreyView& b,
@@ -139,31 +154,15 @@ double half_sample_score(const imaging::GreyView& a, int xa, int ya, const imagi
       !window_fits(b, xb + step_x, yb + step_y)) {
     return -2.0;
   }
-  // Twice the interpolated grey value: 0..510, so the sums below stay well inside 64 bits.
-  std::int64_t sa = 0;
-  std::int64_t sb = 0;
-  std::int64_t saa = 0;
-  std::int64_t sbb = 0;
-  std::int64_t sab = 0;
+  // Twice the interpolated grey value, 0..510: NCC does not see the factor.
+  PairSums sums;
   for (int j = -kWindowRadiusPx; j <= kWindowRadiusPx; ++j) {
     for (int i = -kWindowRadiusPx; i <= kWindowRadiusPx; ++i) {
-      const std::int64_t va = a.at(xa + i, ya + j);
-      const std::int64_t vb =
-          std::int64_t{b.at(xb + i, yb + j)} + b.at(xb + step_x + i, yb + step_y + j);
-      sa += va;
-      sb += vb;
-      saa += va * va;
-      sbb += vb * vb;
-      sab += va * vb;
+      sums.add(a.at(xa + i, ya + j),
+               std::int64_t{b.at(xb + i, yb + j)} + b.at(xb + step_x + i, yb + step_y + j));
     }
   }
-  constexpr std::int64_t n = kWindowPixels;
-  const double var_a = static_cast<double>(n * saa - sa * sa);
-  const double var_b = static_cast<double>(n * sbb - sb * sb);
-  if (!(var_a > 0.0) || !(var_b > 0.0)) {
-    return 0.0;
-  }
-  return static_cast<double>(n * sab - sa * sb) / std::sqrt(var_a * var_b);
+  return sums.correlation(kWindowPixels, 0.0);
 }
 
 double subpixel_offset(double s_minus, double s_centre, double s_plus) {
