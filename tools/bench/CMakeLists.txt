@@ -32,3 +32,8 @@ target_link_libraries(rovernav-bench PRIVATE bench_trials tools_common)
 # Registration accuracy per navigation step on rendered pairs (a benchmark, not a test).
 add_executable(bench-registration src/registration_check_main.cpp)
 target_link_libraries(bench-registration PRIVATE bench_trials)
+
+# The operator's calibration of the filter's wheel model from trial CSVs (truth against the
+# wheels' dead reckoning).
+add_executable(bench-calibrate src/calibrate_main.cpp)
+target_link_libraries(bench-calibrate PRIVATE bench_sim tools_common)

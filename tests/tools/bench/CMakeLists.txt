@@ -21,3 +21,9 @@ set_tests_properties(tools_bench_registration_cli PROPERTIES LABELS tools TIMEOU
 # The goal trials' obstacle fields through the planner with ideal localisation.
 rovernav_add_unit_test(bench_goal_fields SOURCES test_goal_fields.cpp LIBS bench_trials plan_sim
                        LABELS bench)
+# bench-calibrate's command line, bad input and a CSV of known slip.
+add_test(NAME tools_bench_calibrate_cli
+         COMMAND ${CMAKE_COMMAND} -DEXE=$<TARGET_FILE:bench-calibrate>
+                 -DWORK=${CMAKE_CURRENT_BINARY_DIR}
+                 -P ${CMAKE_CURRENT_SOURCE_DIR}/check_calibrate_cli.cmake)
+set_tests_properties(tools_bench_calibrate_cli PROPERTIES LABELS tools TIMEOUT 60)
