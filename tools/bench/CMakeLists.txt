@@ -36,4 +36,4 @@ target_link_libraries(bench-registration PRIVATE bench_trials)
 # The operator's calibration of the filter's wheel model from trial CSVs (truth against the
 # wheels' dead reckoning).
 add_executable(bench-calibrate src/calibrate_main.cpp)
-target_link_libraries(bench-calibrate PRIVATE bench_sim tools_common)
+target_link_libraries(bench-calibrate PRIVATE fsw_estimation tools_common)

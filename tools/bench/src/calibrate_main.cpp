@@ -9,8 +9,8 @@
 #include <string>
 #include <vector>
 
+#include "fsw/estimation/estimator.hpp"
 #include "fsw/geometry/pose2.hpp"
-#include "tools/bench/rover.hpp"
 #include "tools/common/file_io.hpp"
 
 namespace {
@@ -22,15 +22,18 @@ void usage(FILE* out) {
       out,
       "usage: bench-calibrate TRIAL_CSV...\n"
       "  TRIAL_CSV  a per-trial CSV of rovernav-bench (DIR/seed-N/<trial>.csv), one or more\n"
-      "For every forward step and turn in place between consecutive records, compares the\n"
-      "dead-reckoned motion (the wheels, no slip) with the true motion and prints:\n"
+      "For every forward step and turn in place between consecutive records (records whose\n"
+      "iterations are not consecutive are skipped and counted), compares the dead-reckoned\n"
+      "motion (the wheels, no slip) with the true motion and prints:\n"
       "  drive_slip, veer_rad_per_m (per metre realised, + = left) and turn_slip, the mean slip\n"
       "  the filter takes out of its prediction; the rms error per step about that mean along\n"
       "  and across the track (m) and in heading (rad); and Q per unit psi (the error's\n"
       "  variance over the steps' psi, eq. (13)) for drives and for turns in place\n"
-      "  (FilterConfig::q_per_psi and q_turn_per_psi).\n"
+      "  (FilterConfig::q_per_psi and q_turn_per_psi; the errors are along and across the\n"
+      "  track, while the filter applies Q along world X and Y).\n"
       "Calibrate on seeds the bench does not report (it reports 1-10 and 21-40).\n"
-      "Exit status: 0 done, 1 a file could not be read or holds no steps, 2 usage.\n");
+      "Exit status: 0 done, 1 a file could not be read, is not a trial CSV or holds no forward\n"
+      "step or turn, 2 usage.\n");
 }
 
 struct Row {
@@ -69,7 +72,8 @@ bool read_trial(const std::string& path, std::vector<Row>* rows, std::string* er
   const char* const names[] = {"iteration", "true_x_m", "true_y_m",     "true_theta_rad",
                                "dr_x_m",    "dr_y_m",   "dr_theta_rad", "step"};
   constexpr int kColumns = 8;
-  int column[kColumns];
+  int column[kColumns] = {-1, -1, -1, -1, -1, -1, -1, -1};
+  bool have_header = false;
   std::size_t pos = 0;
   int line_number = 0;
   while (pos < text.size()) {
@@ -85,9 +89,9 @@ bool read_trial(const std::string& path, std::vector<Row>* rows, std::string* er
       continue;
     }
     const std::vector<std::string> cells = split(line);
-    if (line_number == 1) {
+    if (!have_header) {
+      have_header = true;
       for (int k = 0; k < kColumns; ++k) {
-        column[k] = -1;
         for (std::size_t c = 0; c < cells.size(); ++c) {
           column[k] = cells[c] == names[k] ? static_cast<int>(c) : column[k];
         }
@@ -107,6 +111,11 @@ bool read_trial(const std::string& path, std::vector<Row>* rows, std::string* er
         return false;
       }
     }
+    if (!(v[0] >= 0.0 && v[0] <= 1.0e9 && v[0] == std::floor(v[0]))) {
+      *error = path + ":" + std::to_string(line_number) + ": iteration '" +
+               cells[static_cast<std::size_t>(column[0])] + "' is not a whole number";
+      return false;
+    }
     Row row;
     row.iteration = static_cast<int>(v[0]);
     row.truth = {v[1], v[2], v[3]};
@@ -114,7 +123,7 @@ bool read_trial(const std::string& path, std::vector<Row>* rows, std::string* er
     row.step = cells[static_cast<std::size_t>(column[kColumns - 1])];
     rows->push_back(row);
   }
-  if (line_number == 0) {
+  if (!have_header) {
     *error = path + ": empty file";
     return false;
   }
@@ -158,6 +167,7 @@ int main(int argc, char** argv) {
   }
   std::vector<Step> drives;
   std::vector<Step> turns;
+  std::size_t gaps = 0;
   for (const std::string& path : paths) {
     std::vector<Row> rows;
     std::string error;
@@ -165,10 +175,12 @@ int main(int argc, char** argv) {
       std::fprintf(stderr, "bench-calibrate: %s\n", error.c_str());
       return 1;
     }
+    const std::size_t before = drives.size() + turns.size();
     for (std::size_t i = 1; i < rows.size(); ++i) {
       const Row& a = rows[i - 1];
       const Row& b = rows[i];
       if (b.iteration != a.iteration + 1) {
+        ++gaps;
         continue;
       }
       const Step s{geometry::relative_pose(a.dead_reckoned, b.dead_reckoned),
@@ -178,6 +190,13 @@ int main(int argc, char** argv) {
       } else if (a.step == "turn_left" || a.step == "turn_right") {
         turns.push_back(s);
       }
+    }
+    if (drives.size() + turns.size() == before) {
+      std::fprintf(stderr,
+                   "bench-calibrate: %s: no forward step or turn between consecutive "
+                   "records\n",
+                   path.c_str());
+      return 1;
     }
   }
   if (drives.empty() || turns.empty()) {
@@ -212,9 +231,9 @@ int main(int argc, char** argv) {
   const double turn_realised = true_rad / wheel_rad;
 
   // The error about that mean (the filter's prediction of each step) and Q per unit psi.
-  const bench::RoverConfig rover;
-  const double r_m = rover.wheel_radius_m;
-  const double b_m = rover.half_wheel_base_m;
+  const estimation::FilterConfig filter = estimation::default_filter_config();
+  const double r_m = filter.wheel_radius_m;  // psi as the filter counts it
+  const double b_m = filter.half_base_m;
   double drive_sq[3] = {0.0, 0.0, 0.0};
   double drive_psi_rad = 0.0;
   for (const Step& s : drives) {
@@ -240,8 +259,9 @@ int main(int argc, char** argv) {
   }
   const double nd = static_cast<double>(drives.size());
   const double nt = static_cast<double>(turns.size());
-  std::printf("# bench-calibrate: %zu files, %zu forward steps, %zu turns in place\n", paths.size(),
-              drives.size(), turns.size());
+  std::printf(
+      "# bench-calibrate: %zu files, %zu forward steps, %zu turns in place, %zu gaps skipped\n",
+      paths.size(), drives.size(), turns.size(), gaps);
   std::printf("drive_slip       %.3f   (drives realise %.1f %% of the wheels' travel)\n",
               1.0 - drive_realised, 100.0 * drive_realised);
   std::printf("veer_rad_per_m   %.4f  (per metre realised, + = left)\n", veer_rad_per_m);
