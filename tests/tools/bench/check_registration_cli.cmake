@@ -1,6 +1,7 @@
 # Runs bench-registration: -DEXE=<program> -DWORK=<scratch dir>
 execute_process(COMMAND ${EXE} --help RESULT_VARIABLE rc OUTPUT_VARIABLE help)
-if(NOT rc EQUAL 0 OR NOT help MATCHES "--stops N" OR NOT help MATCHES "--csv FILE")
+if(NOT rc EQUAL 0 OR NOT help MATCHES "--stops N" OR NOT help MATCHES "--csv FILE" OR
+   NOT help MATCHES "--true-ranges WHAT")
   message(FATAL_ERROR "--help: exit ${rc}, output:\n${help}")
 endif()
 
@@ -43,4 +44,16 @@ list(GET lines 0 header)
 if(NOT n EQUAL 5 OR NOT header MATCHES "^seed,motion,start,.*,error_dtheta_rad$")
   message(FATAL_ERROR "good run: ${n} CSV lines (expected 5), header '${header}'")
 endif()
-message(STATUS "bench-registration: help, bad arguments and a short run behave")
+execute_process(COMMAND ${EXE} --true-ranges mud RESULT_VARIABLE rc ERROR_VARIABLE err)
+if(NOT rc EQUAL 2 OR NOT err MATCHES "--true-ranges wants")
+  message(FATAL_ERROR "bad --true-ranges: exit ${rc}, message: ${err}")
+endif()
+# With every point on the true surface the drive of the same stops registers from the true motion
+# to within a centimetre (1.7 cm off with the stereo's own points).
+execute_process(COMMAND ${EXE} --seeds 1 --stops 2 --true-ranges all RESULT_VARIABLE rc
+                OUTPUT_VARIABLE table ERROR_VARIABLE err)
+if(NOT rc EQUAL 0 OR NOT table MATCHES "true ranges all" OR
+   NOT table MATCHES "drive +truth +1 +0\\.00[0-9]+ ")
+  message(FATAL_ERROR "--true-ranges all: exit ${rc}, output:\n${table}\n${err}")
+endif()
+message(STATUS "bench-registration: help, bad arguments and short runs behave")

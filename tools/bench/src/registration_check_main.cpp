@@ -29,7 +29,7 @@ void usage(FILE* out) {
       out,
       "usage: bench-registration [--seed N] [--seeds N] [--stops N] [--scenario S]\n"
       "                          [--surface points|planes] [--range-m M] [--level L]\n"
-      "                          [--turn-steps K] [--csv FILE]\n"
+      "                          [--turn-steps K] [--true-ranges WHAT] [--csv FILE]\n"
       "  --seed N       first world seed (default 1)\n"
       "  --seeds N      number of worlds (default 3)\n"
       "  --stops N      stops per world, half turns, half drives (default 20)\n"
@@ -39,12 +39,19 @@ void usage(FILE* out) {
       "  --surface P    registration pairing: points or planes (the executive's)\n"
       "  --range-m M    register points within M of the rover (default: the executive's)\n"
       "  --level L      range-map level: 16, 8, 4 (default), 2 or 1 (rovernav-bench uses 2)\n"
+      "  --true-ranges WHAT  replace the range-map points on WHAT (what the left pixel's ray\n"
+      "                 hits: sand, other (rocks and walls) or all) by the simulator's true\n"
+      "                 point on that ray before registering, to see whose stereo error the\n"
+      "                 registration error comes from (default none)\n"
       "  --csv FILE     also write every successful registration's errors to FILE\n"
       "prints per motion kind the rms registration error (dx, dy in m, dtheta in rad)\n"
       "from the filter's prediction (the command less the trial's mean slip) and from\n"
       "the true motion, and the prediction's own error (wheels);\n"
       "means mirror dy and dtheta of right turns (negative: short of the turn)\n");
 }
+
+//! Which range-map points --true-ranges replaces by the truth.
+enum class TrueRanges { kNone, kSand, kOther, kAll };
 
 // The flight pipeline on one pair: range map and the points the executive registers.
 struct Look {
@@ -74,6 +81,27 @@ class Pipeline {
     }
     out->near.select(out->map, range_m_);
     return out->near.size() >= min_points_;
+  }
+  //! Moves the points of `look` on the chosen surfaces onto the true surface along their left
+  //! pixel's ray (the simulator's range image from the same pose), and selects again.
+  void use_true_points(const bench::Simulator& sim, TrueRanges which, Look* look) const {
+    bench::RangeImage left;
+    bench::RangeImage right;
+    sim.render_truth(&left, &right);
+    for (std::size_t i = 0; i < look->map.size(); ++i) {
+      rangemap::RangePoint& p = look->map.mutable_at(i);
+      const std::size_t pixel = std::size_t{p.yl_px} * left.width_px + p.xl_px;
+      const Eigen::Vector3d truth = left.point_rover[pixel];
+      const bool sand = left.surface[pixel] == bench::Surface::kSand;
+      const bool chosen = which == TrueRanges::kAll || (which == TrueRanges::kSand && sand) ||
+                          (which == TrueRanges::kOther && !sand);
+      if (chosen && truth.allFinite() && std::isfinite(p.x_m)) {
+        p.x_m = static_cast<float>(truth.x());
+        p.y_m = static_cast<float>(truth.y());
+        p.z_m = static_cast<float>(truth.z());
+      }
+    }
+    look->near.select(look->map, range_m_);
   }
   registration::Result reg(const Look& current, const Look& reference,
                            const geometry::Pose2& guess) {
@@ -135,6 +163,7 @@ int main(int argc, char** argv) {
   double range_m = 0.0;
   int level = 4;
   std::string csv_path;
+  TrueRanges true_ranges = TrueRanges::kNone;
   for (int i = 1; i < argc; ++i) {
     const std::string a = argv[i];
     const bool has_value = i + 1 < argc;
@@ -187,6 +216,20 @@ int main(int argc, char** argv) {
     } else if (a == "--level" && has_value) {
       if (!tools::parse_int(argv[++i], 1, 16, &level) || (level & (level - 1)) != 0) {
         std::fprintf(stderr, "bench-registration: --level wants 16, 8, 4, 2 or 1\n");
+        return 2;
+      }
+    } else if (a == "--true-ranges" && has_value) {
+      const std::string w = argv[++i];
+      if (w == "none") {
+        true_ranges = TrueRanges::kNone;
+      } else if (w == "sand") {
+        true_ranges = TrueRanges::kSand;
+      } else if (w == "other") {
+        true_ranges = TrueRanges::kOther;
+      } else if (w == "all") {
+        true_ranges = TrueRanges::kAll;
+      } else {
+        std::fprintf(stderr, "bench-registration: --true-ranges wants none, sand, other or all\n");
         return 2;
       }
     } else if (a == "--csv" && has_value) {
@@ -284,11 +327,17 @@ int main(int argc, char** argv) {
       if (!pipeline->look(left, right, before.get())) {
         continue;
       }
+      if (true_ranges != TrueRanges::kNone) {
+        pipeline->use_true_points(sim_a, true_ranges, before.get());
+      }
       // The second exposure of the stop: its own sensor noise, as in the closed loop.
       sim_b.render_pair(left.data(), right.data());
       sim_b.render_pair(left.data(), right.data());
       if (!pipeline->look(left, right, after.get())) {
         continue;
+      }
+      if (true_ranges != TrueRanges::kNone) {
+        pipeline->use_true_points(sim_b, true_ranges, after.get());
       }
       const geometry::Pose2 truth =
           geometry::relative_pose(sim_a.rover().true_pose2(), sim_b.rover().true_pose2());
@@ -334,7 +383,9 @@ int main(int argc, char** argv) {
   std::printf("# %s pit, seeds %d..%d, pairing %s, ", bench::scenario_name(scenario), seed,
               seed + seeds - 1,
               exec.icp.surface == registration::Surface::kPoints ? "points" : "planes");
-  std::printf("range %.2f m, level %d\n", exec.registration_range_m, level);
+  const char* const truth_names[] = {"none", "sand", "other", "all"};
+  std::printf("range %.2f m, level %d, true ranges %s\n", exec.registration_range_m, level,
+              truth_names[static_cast<int>(true_ranges)]);
   std::printf("%-6s %-9s %4s  %8s %8s %9s   %8s %8s %9s  %3s\n", "motion", "start", "n", "rms_dx_m",
               "rms_dy_m", "rms_dth_rad", "mean_dx_m", "mean_dy_m", "mean_dth_rad", "failed");
   const char* from[3] = {"predicted", "truth", "wheels"};
