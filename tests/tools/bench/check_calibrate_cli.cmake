@@ -11,12 +11,6 @@ execute_process(COMMAND ${EXE} ${WORK}/no-such.csv RESULT_VARIABLE rc ERROR_VARI
 if(NOT rc EQUAL 1 OR NOT err MATCHES "no-such.csv")
   message(FATAL_ERROR "missing file: exit ${rc}, message: ${err}")
 endif()
-set(bad ${WORK}/calibrate_bad.csv)
-file(WRITE ${bad} "iteration,true_x_m,true_y_m,true_theta_rad,step\n0,0,0,0,forward\n")
-execute_process(COMMAND ${EXE} ${bad} RESULT_VARIABLE rc ERROR_VARIABLE err)
-if(NOT rc EQUAL 1 OR NOT err MATCHES "calibrate_bad.csv: no column 'dr_x_m'")
-  message(FATAL_ERROR "CSV without dead reckoning: exit ${rc}, message: ${err}")
-endif()
 
 # Two 20 cm drives that realise 14 cm and yaw 0.01 rad each, and one turn of 0.2 rad by the
 # wheels that realises 0.1 rad: slip 0.3 driving, 0.5 turning, veer 0.02 / 0.28 rad/m.
@@ -57,7 +51,8 @@ endif()
 
 # Bad rows and a file without steps name the file and fail.
 set(header "iteration,true_x_m,true_y_m,true_theta_rad,dr_x_m,dr_y_m,dr_theta_rad,step")
-set(cases "only_header|${header}\n|no forward step or turn"
+set(cases "no_dead_reckoning|iteration,true_x_m,true_y_m,true_theta_rad,step\n0,0,0,0,forward\n|: no column 'dr_x_m'"
+          "only_header|${header}\n|no forward step or turn"
           "not_a_number|${header}\n0,x,0,0,0,0,0,forward\n|:2: column 'true_x_m'"
           "half_iteration|${header}\n0.5,0,0,0,0,0,0,forward\n|:2: iteration '0.5' is not a whole")
 foreach(c IN LISTS cases)

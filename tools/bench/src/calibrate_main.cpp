@@ -11,6 +11,7 @@
 
 #include "fsw/estimation/estimator.hpp"
 #include "fsw/geometry/pose2.hpp"
+#include "tools/common/csv.hpp"
 #include "tools/common/file_io.hpp"
 
 namespace {
@@ -43,26 +44,6 @@ struct Row {
   std::string step;
 };
 
-std::vector<std::string> split(const std::string& line) {
-  std::vector<std::string> out;
-  std::size_t start = 0;
-  for (;;) {
-    const std::size_t comma = line.find(',', start);
-    out.push_back(
-        line.substr(start, comma == std::string::npos ? std::string::npos : comma - start));
-    if (comma == std::string::npos) {
-      return out;
-    }
-    start = comma + 1;
-  }
-}
-
-bool to_double(const std::string& text, double* value) {
-  char* end = nullptr;
-  *value = std::strtod(text.c_str(), &end);
-  return !text.empty() && *end == '\0' && std::isfinite(*value);
-}
-
 // Reads the columns the calibration needs; on failure *error names the file and the problem.
 bool read_trial(const std::string& path, std::vector<Row>* rows, std::string* error) {
   std::string text;
@@ -88,7 +69,7 @@ bool read_trial(const std::string& path, std::vector<Row>* rows, std::string* er
     if (line.empty()) {
       continue;
     }
-    const std::vector<std::string> cells = split(line);
+    const std::vector<std::string> cells = tools::split_fields(line);
     if (!have_header) {
       have_header = true;
       for (int k = 0; k < kColumns; ++k) {
@@ -105,7 +86,8 @@ bool read_trial(const std::string& path, std::vector<Row>* rows, std::string* er
     double v[kColumns - 1];
     for (int k = 0; k < kColumns; ++k) {
       if (static_cast<std::size_t>(column[k]) >= cells.size() ||
-          (k < kColumns - 1 && !to_double(cells[static_cast<std::size_t>(column[k])], &v[k]))) {
+          (k < kColumns - 1 &&
+           !tools::parse_number(cells[static_cast<std::size_t>(column[k])], &v[k]))) {
         *error = path + ":" + std::to_string(line_number) + ": column '" + names[k] +
                  "' is missing or not a number";
         return false;

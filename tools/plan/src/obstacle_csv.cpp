@@ -1,13 +1,12 @@
 #include "tools/plan/obstacle_csv.hpp"
 
 #include <cerrno>
-#include <cmath>
-#include <cstdlib>
 #include <cstring>
 #include <fstream>
 #include <sstream>
 
 #include "fsw/geometry/pose2.hpp"
+#include "tools/common/csv.hpp"
 
 namespace rovernav::tools::plan {
 
@@ -15,39 +14,6 @@ namespace {
 
 const char* const kHeader = "kind,x_m,y_m,a_m,b_m,tilt_deg";
 const char* const kColumns[] = {"kind", "x_m", "y_m", "a_m", "b_m", "tilt_deg"};
-
-std::string trim(const std::string& s) {
-  const char* ws = " \t\r\n";
-  const std::size_t first = s.find_first_not_of(ws);
-  if (first == std::string::npos) {
-    return "";
-  }
-  const std::size_t last = s.find_last_not_of(ws);
-  return s.substr(first, last - first + 1);
-}
-
-std::vector<std::string> split(const std::string& line) {
-  std::vector<std::string> fields;
-  std::size_t start = 0;
-  for (;;) {
-    const std::size_t comma = line.find(',', start);
-    fields.push_back(trim(line.substr(start, comma - start)));
-    if (comma == std::string::npos) {
-      return fields;
-    }
-    start = comma + 1;
-  }
-}
-
-bool parse_number(const std::string& text, double* value) {
-  if (text.empty()) {
-    return false;
-  }
-  char* end = nullptr;
-  errno = 0;
-  *value = std::strtod(text.c_str(), &end);
-  return errno == 0 && end != nullptr && *end == '\0' && std::isfinite(*value);
-}
 
 }  // namespace
 
@@ -76,7 +42,10 @@ bool parse_obstacles_csv(const std::string& text, const std::string& name,
       header_seen = true;
       continue;
     }
-    const std::vector<std::string> f = split(line);
+    std::vector<std::string> f = split_fields(line);
+    for (std::string& field : f) {
+      field = trim(field);
+    }
     if (f.size() != 6) {
       return fail("expected 6 comma-separated fields (" + std::string(kHeader) + "), got " +
                   std::to_string(f.size()));

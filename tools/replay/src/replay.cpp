@@ -16,6 +16,7 @@
 #include "fsw/config/config.hpp"
 #include "fsw/config/estimation_config.hpp"
 #include "fsw/estimation/estimator.hpp"
+#include "tools/common/csv.hpp"
 
 namespace rovernav::replay {
 
@@ -98,38 +99,12 @@ void print_help(std::ostream& out) {
          "command line; 3 the output could not be written.\n";
 }
 
-std::string trim(const std::string& s) {
-  const std::size_t first = s.find_first_not_of(" \t\r");
-  if (first == std::string::npos) {
-    return std::string();
-  }
-  const std::size_t last = s.find_last_not_of(" \t\r");
-  return s.substr(first, last - first + 1);
-}
-
-std::vector<std::string> split(const std::string& s, char sep) {
-  std::vector<std::string> parts;
-  std::string cell;
-  std::istringstream in(s);
-  while (std::getline(in, cell, sep)) {
-    parts.push_back(cell);
-  }
-  if (!s.empty() && s.back() == sep) {
-    parts.emplace_back();  // getline drops a trailing empty cell
-  }
-  return parts;
-}
+using tools::trim;
 
 // A finite number written out in full (no trailing characters), or nothing.
 std::optional<double> parse_number(const std::string& text) {
-  const std::string t = trim(text);
-  if (t.empty()) {
-    return std::nullopt;
-  }
-  errno = 0;
-  char* end = nullptr;
-  const double v = std::strtod(t.c_str(), &end);
-  if (end != t.c_str() + t.size() || errno == ERANGE || !std::isfinite(v)) {
+  double v = 0.0;
+  if (!tools::parse_number(trim(text), &v)) {
     return std::nullopt;
   }
   return v;
@@ -150,7 +125,7 @@ std::optional<long long> parse_integer(const std::string& text) {
 }
 
 std::optional<estimation::Vector3> parse_triple(const std::string& text) {
-  const std::vector<std::string> parts = split(text, ',');
+  const std::vector<std::string> parts = tools::split_fields(text);
   if (parts.size() != 3) {
     return std::nullopt;
   }
@@ -303,7 +278,7 @@ bool read_steps(const std::string& path, std::vector<Step>* steps, std::ostream&
     if (trim(line).empty()) {
       continue;  // blank lines (e.g. at the end) carry nothing
     }
-    const std::vector<std::string> cells = split(trim(line), ',');
+    const std::vector<std::string> cells = tools::split_fields(trim(line));
     if (cells.size() != kColumns.size()) {
       return fail("expected " + std::to_string(kColumns.size()) + " columns, found " +
                   std::to_string(cells.size()));
