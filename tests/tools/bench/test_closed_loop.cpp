@@ -11,12 +11,17 @@ using namespace rovernav::bench;
 namespace {
 
 constexpr std::uint32_t kIterations = 8;
+// The checks that do not measure accuracy run at Level 2, a quarter of the default Level 1's
+// range-map work, so that the group stays around a minute in the debug build.
+constexpr std::uint8_t kQuickLevelPx = 2;
 
-TrialResult run_roam(std::uint64_t seed, bool slip) {
+TrialResult run_roam(std::uint64_t seed, bool slip,
+                     std::uint8_t level_px = TrialOptions{}.level_px) {
   TrialOptions options;
   options.seed = seed;
   options.iterations = kIterations;
   options.slip = slip;
+  options.level_px = level_px;
   TrialResult result;
   std::string error;
   CHECK_TEXT(run_trial(make_trial(Scenario::kReactive, options), nullptr, &result, &error),
@@ -33,7 +38,8 @@ double position_error_m(const rovernav::geometry::Pose2& a, const rovernav::geom
 TEST_GROUP(BenchClosedLoop){};
 
 TEST(BenchClosedLoop, TheRoverMovesTheFilterBeatsDeadReckoningNothingCollides) {
-  // GIVEN a reactive roam in soft sand with slip  WHEN the flight software runs 8 iterations
+  // GIVEN a reactive roam in soft sand with slip  WHEN the flight software runs 8 iterations at
+  // the bench's default level
   const TrialResult result = run_roam(1, true);
   // THEN every iteration is recorded and the rover went somewhere
   LONGS_EQUAL(kIterations, result.records.size());
@@ -47,8 +53,8 @@ TEST(BenchClosedLoop, TheRoverMovesTheFilterBeatsDeadReckoningNothingCollides) {
 }
 
 TEST(BenchClosedLoop, TheSameSeedGivesTheSameRun) {
-  const TrialResult a = run_roam(2, true);
-  const TrialResult b = run_roam(2, true);
+  const TrialResult a = run_roam(2, true, kQuickLevelPx);
+  const TrialResult b = run_roam(2, true, kQuickLevelPx);
   LONGS_EQUAL(a.records.size(), b.records.size());
   for (std::size_t i = 0; i < a.records.size(); ++i) {
     // Bit-identical: the simulator and the flight software are deterministic for a seed.
@@ -61,7 +67,7 @@ TEST(BenchClosedLoop, TheSameSeedGivesTheSameRun) {
 
 TEST(BenchClosedLoop, WithoutSlipDeadReckoningFollowsTheTruth) {
   // GIVEN no slip  THEN dead reckoning from the encoders stays within quantisation of the truth
-  const TrialResult result = run_roam(3, false);
+  const TrialResult result = run_roam(3, false, kQuickLevelPx);
   for (const TrialRecord& r : result.records) {
     CHECK(position_error_m(r.dead_reckoned, r.truth) < 0.01);
   }

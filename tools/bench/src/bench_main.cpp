@@ -31,7 +31,7 @@ constexpr const char* kUsage =
     "  --scenario S   reactive (a roam of 80 iterations), unobstructed (a goal reachable almost\n"
     "                 directly), obstructed (a goal behind a row of rocks), or all (default)\n"
     "  --seed N       world, slip and sensor-noise seed (default 1); same seed, same output\n"
-    "  --level L      range-map level (default 2)\n"
+    "  --level L      range-map level (default 1)\n"
     "  --iterations N iteration bound per trial (default: 80 reactive, 200 goal trials)\n"
     "  --seeds COUNT  run seeds N .. N+COUNT-1, each into DIR/seed-<n>/, and summarise how the\n"
     "                 figures spread in DIR/spread.csv\n"

@@ -23,9 +23,10 @@ bool parse_scenario(const std::string& name, Scenario* scenario);
 //! What the command line sets.
 struct TrialOptions {
   std::uint64_t seed = 1;  //!< world, slip and sensor noise
-  //! Range-map level: 2 on the bench, where turns register twice as well as at Level 4 for 3.3
-  //! times the range map's instructions (tools/bench/README.md, "Measured").
-  std::uint8_t level_px = 2;
+  //! Range-map level: 1 on the bench. Turns register twice as well as at Level 2 (heading rms
+  //! 0.0044 against 0.0093 rad, drives 0.0082 against 0.0115 rad) for 3.7 times the range map's
+  //! instructions, as Level 2 did against Level 4 (tools/bench/README.md, "Measured").
+  std::uint8_t level_px = 1;
   std::uint32_t iterations = 0;  //!< 0: the scenario's own bound
   bool slip = true;              //!< false: the body follows the wheels exactly
 };
