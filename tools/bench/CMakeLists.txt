@@ -37,3 +37,7 @@ target_link_libraries(bench-registration PRIVATE bench_trials)
 # wheels' dead reckoning).
 add_executable(bench-calibrate src/calibrate_main.cpp)
 target_link_libraries(bench-calibrate PRIVATE fsw_estimation tools_common)
+
+# The flight filter run again over recorded trials with the bench's tuning changed (R, the gate).
+add_executable(bench-refilter src/refilter_main.cpp)
+target_link_libraries(bench-refilter PRIVATE bench_trials tools_common)

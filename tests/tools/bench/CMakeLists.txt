@@ -27,3 +27,9 @@ add_test(NAME tools_bench_calibrate_cli
                  -DWORK=${CMAKE_CURRENT_BINARY_DIR}
                  -P ${CMAKE_CURRENT_SOURCE_DIR}/check_calibrate_cli.cmake)
 set_tests_properties(tools_bench_calibrate_cli PROPERTIES LABELS tools TIMEOUT 60)
+# bench-refilter's command line, bad input, and a recorded trial the replay must reproduce.
+add_test(NAME tools_bench_refilter_cli
+         COMMAND ${CMAKE_COMMAND} -DEXE=$<TARGET_FILE:bench-refilter>
+                 -DDATA=${PROJECT_SOURCE_DIR}/tests/data/bench -DWORK=${CMAKE_CURRENT_BINARY_DIR}
+                 -P ${CMAKE_CURRENT_SOURCE_DIR}/check_refilter_cli.cmake)
+set_tests_properties(tools_bench_refilter_cli PROPERTIES LABELS tools TIMEOUT 60)
