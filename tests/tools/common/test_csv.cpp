@@ -1,4 +1,5 @@
 // CSV fields: splitting, trimming and strict numbers.
+#include <cstdio>
 #include <string>
 #include <vector>
 
@@ -39,4 +40,35 @@ TEST(Csv, NumbersMustBeWholeAndFinite) {
   CHECK_FALSE(parse_number("nan", &v));
   CHECK_FALSE(parse_number("inf", &v));
   CHECK_FALSE(parse_number("1e999", &v));
+}
+
+TEST(Csv, ATableIsItsFirstLineWithTextAndTheRowsAfterIt) {
+  // GIVEN a file with a blank first line, CRLF line ends and a blank line between rows
+  const std::string path = "test_csv_table.csv";
+  FILE* f = std::fopen(path.c_str(), "wb");
+  CHECK(f != nullptr);
+  std::fputs("\na,b,c\r\n1,2,3\r\n\n4,,6\n", f);
+  std::fclose(f);
+  // WHEN it is read  THEN the header and rows carry their fields and line numbers
+  rovernav::tools::CsvTable t;
+  std::string error;
+  CHECK_TEXT(rovernav::tools::read_csv_table(path, &t, &error), error.c_str());
+  LONGS_EQUAL(3, t.header.size());
+  STRCMP_EQUAL("c", t.header[2].c_str());
+  LONGS_EQUAL(2, t.rows.size());
+  LONGS_EQUAL(3, t.rows[0].line);
+  STRCMP_EQUAL("3", t.rows[0].fields[2].c_str());
+  LONGS_EQUAL(5, t.rows[1].line);
+  STRCMP_EQUAL("", t.rows[1].fields[1].c_str());
+  LONGS_EQUAL(1, rovernav::tools::column_index(t, "b"));
+  LONGS_EQUAL(-1, rovernav::tools::column_index(t, "d"));
+  // AND a file without text, or none at all, is an error that names it
+  f = std::fopen(path.c_str(), "wb");
+  std::fputs("\n\r\n", f);
+  std::fclose(f);
+  CHECK_FALSE(rovernav::tools::read_csv_table(path, &t, &error));
+  STRCMP_EQUAL("test_csv_table.csv: empty file", error.c_str());
+  std::remove(path.c_str());
+  CHECK_FALSE(rovernav::tools::read_csv_table(path, &t, &error));
+  STRCMP_CONTAINS("test_csv_table.csv", error.c_str());
 }

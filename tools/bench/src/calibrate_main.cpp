@@ -12,7 +12,6 @@
 #include "fsw/estimation/estimator.hpp"
 #include "fsw/geometry/pose2.hpp"
 #include "tools/common/csv.hpp"
-#include "tools/common/file_io.hpp"
 
 namespace {
 
@@ -46,55 +45,35 @@ struct Row {
 
 // Reads the columns the calibration needs; on failure *error names the file and the problem.
 bool read_trial(const std::string& path, std::vector<Row>* rows, std::string* error) {
-  std::string text;
-  if (!tools::read_file(path, &text, error)) {
+  tools::CsvTable table;
+  if (!tools::read_csv_table(path, &table, error)) {
     return false;
   }
   const char* const names[] = {"iteration", "true_x_m", "true_y_m",     "true_theta_rad",
                                "dr_x_m",    "dr_y_m",   "dr_theta_rad", "step"};
   constexpr int kColumns = 8;
-  int column[kColumns] = {-1, -1, -1, -1, -1, -1, -1, -1};
-  bool have_header = false;
-  std::size_t pos = 0;
-  int line_number = 0;
-  while (pos < text.size()) {
-    std::size_t end = text.find('\n', pos);
-    end = end == std::string::npos ? text.size() : end;
-    std::string line = text.substr(pos, end - pos);
-    pos = end + 1;
-    ++line_number;
-    if (!line.empty() && line.back() == '\r') {
-      line.pop_back();
+  int column[kColumns];
+  for (int k = 0; k < kColumns; ++k) {
+    column[k] = tools::column_index(table, names[k]);
+    if (column[k] < 0) {
+      *error = path + ": no column '" + names[k] + "' (not a rovernav-bench trial CSV)";
+      return false;
     }
-    if (line.empty()) {
-      continue;
-    }
-    const std::vector<std::string> cells = tools::split_fields(line);
-    if (!have_header) {
-      have_header = true;
-      for (int k = 0; k < kColumns; ++k) {
-        for (std::size_t c = 0; c < cells.size(); ++c) {
-          column[k] = cells[c] == names[k] ? static_cast<int>(c) : column[k];
-        }
-        if (column[k] < 0) {
-          *error = path + ": no column '" + names[k] + "' (not a rovernav-bench trial CSV)";
-          return false;
-        }
-      }
-      continue;
-    }
+  }
+  for (const tools::CsvRow& line : table.rows) {
+    const std::vector<std::string>& cells = line.fields;
     double v[kColumns - 1];
     for (int k = 0; k < kColumns; ++k) {
       if (static_cast<std::size_t>(column[k]) >= cells.size() ||
           (k < kColumns - 1 &&
            !tools::parse_number(cells[static_cast<std::size_t>(column[k])], &v[k]))) {
-        *error = path + ":" + std::to_string(line_number) + ": column '" + names[k] +
+        *error = path + ":" + std::to_string(line.line) + ": column '" + names[k] +
                  "' is missing or not a number";
         return false;
       }
     }
     if (!(v[0] >= 0.0 && v[0] <= 1.0e9 && v[0] == std::floor(v[0]))) {
-      *error = path + ":" + std::to_string(line_number) + ": iteration '" +
+      *error = path + ":" + std::to_string(line.line) + ": iteration '" +
                cells[static_cast<std::size_t>(column[0])] + "' is not a whole number";
       return false;
     }
@@ -104,10 +83,6 @@ bool read_trial(const std::string& path, std::vector<Row>* rows, std::string* er
     row.dead_reckoned = {v[4], v[5], v[6]};
     row.step = cells[static_cast<std::size_t>(column[kColumns - 1])];
     rows->push_back(row);
-  }
-  if (!have_header) {
-    *error = path + ": empty file";
-    return false;
   }
   return true;
 }

@@ -15,7 +15,6 @@
 #include "fsw/geometry/pose2.hpp"
 #include "tools/bench/trials.hpp"
 #include "tools/common/csv.hpp"
-#include "tools/common/file_io.hpp"
 
 namespace {
 
@@ -73,68 +72,43 @@ constexpr int kColumnCount = static_cast<int>(sizeof(kColumns) / sizeof(kColumns
 constexpr int kVisionColumn = 10;
 
 bool read_trial(const std::string& path, std::vector<Row>* rows, std::string* error) {
-  std::string text;
-  if (!tools::read_file(path, &text, error)) {
+  tools::CsvTable table;
+  if (!tools::read_csv_table(path, &table, error)) {
     return false;
   }
   int column[kColumnCount];
-  std::fill(column, column + kColumnCount, -1);
-  bool have_header = false;
-  std::size_t pos = 0;
-  int line_number = 0;
-  while (pos < text.size()) {
-    std::size_t end = text.find('\n', pos);
-    end = end == std::string::npos ? text.size() : end;
-    std::string line = text.substr(pos, end - pos);
-    pos = end + 1;
-    ++line_number;
-    if (!line.empty() && line.back() == '\r') {
-      line.pop_back();
+  for (int k = 0; k < kColumnCount; ++k) {
+    column[k] = tools::column_index(table, kColumns[k]);
+    if (column[k] < 0) {
+      *error = path + ": no column '" + kColumns[k] + "' (not a rovernav-bench trial CSV)";
+      return false;
     }
-    if (line.empty()) {
-      continue;
-    }
-    const std::vector<std::string> cells = tools::split_fields(line);
-    if (!have_header) {
-      have_header = true;
-      for (int k = 0; k < kColumnCount; ++k) {
-        for (std::size_t c = 0; c < cells.size(); ++c) {
-          column[k] = cells[c] == kColumns[k] ? static_cast<int>(c) : column[k];
-        }
-        if (column[k] < 0) {
-          *error = path + ": no column '" + kColumns[k] + "' (not a rovernav-bench trial CSV)";
-          return false;
-        }
-      }
-      continue;
-    }
-    const auto cell = [&](int k) -> const std::string* {
-      const std::size_t c = static_cast<std::size_t>(column[k]);
-      return c < cells.size() ? &cells[c] : nullptr;
-    };
+  }
+  for (const tools::CsvRow& line : table.rows) {
+    const std::vector<std::string>& cells = line.fields;
+    const std::string where = path + ":" + std::to_string(line.line);
     double v[kColumnCount] = {};
     Row row;
     for (int k = 0; k < kColumnCount; ++k) {
-      const std::string* text_k = cell(k);
+      const std::size_t c = static_cast<std::size_t>(column[k]);
       const bool motion_column = k > kVisionColumn && k < kColumnCount - 1;
       const bool optional = k > kVisionColumn;  // empty when no motion was measured
-      bool ok = text_k != nullptr;
+      bool ok = c < cells.size();
       if (ok && k == kVisionColumn) {
-        row.vision = *text_k;
-      } else if (ok && optional && text_k->empty()) {
+        row.vision = cells[c];
+      } else if (ok && optional && cells[c].empty()) {
         v[k] = k == kColumnCount - 1 ? 1.0 : 0.0;
       } else if (ok) {
-        ok = tools::parse_number(*text_k, &v[k]);
+        ok = tools::parse_number(cells[c], &v[k]);
         row.motion_measured = row.motion_measured || motion_column;
       }
       if (!ok) {
-        *error = path + ":" + std::to_string(line_number) + ": column '" + kColumns[k] +
-                 "' is missing or not a number";
+        *error = where + ": column '" + kColumns[k] + "' is missing or not a number";
         return false;
       }
     }
     if (!(v[0] >= 0.0 && v[0] <= 1.0e9 && v[0] == std::floor(v[0]))) {
-      *error = path + ":" + std::to_string(line_number) + ": iteration is not a whole number";
+      *error = where + ": iteration is not a whole number";
       return false;
     }
     row.iteration = static_cast<int>(v[0]);
@@ -144,13 +118,12 @@ bool read_trial(const std::string& path, std::vector<Row>* rows, std::string* er
     row.vision_motion = {v[11], v[12], v[13]};
     row.noise_scale = v[14];
     if (!rows->empty() && row.iteration != rows->back().iteration + 1) {
-      *error = path + ":" + std::to_string(line_number) + ": iteration " +
-               std::to_string(row.iteration) + " does not follow " +
+      *error = where + ": iteration " + std::to_string(row.iteration) + " does not follow " +
                std::to_string(rows->back().iteration);
       return false;
     }
     if (row.motion_measured && !(row.noise_scale > 0.0)) {
-      *error = path + ":" + std::to_string(line_number) + ": vision_noise_scale must be > 0";
+      *error = where + ": vision_noise_scale must be > 0";
       return false;
     }
     rows->push_back(row);
