@@ -13,6 +13,7 @@
 
 #include "fsw/estimation/estimator.hpp"
 #include "fsw/geometry/pose2.hpp"
+#include "tools/bench/trial_output.hpp"
 #include "tools/bench/trials.hpp"
 #include "tools/common/csv.hpp"
 
@@ -41,17 +42,6 @@ void usage(FILE* out) {
       estimation::default_filter_config().gate_chi2);
 }
 
-struct Row {
-  int iteration = 0;
-  geometry::Pose2 truth{};
-  geometry::Pose2 filter{};
-  geometry::Pose2 dead_reckoned{};
-  std::string vision;
-  bool motion_measured = false;
-  geometry::Pose2 vision_motion{};
-  double noise_scale = 1.0;
-};
-
 // The trial CSV's columns this tool reads, in this order.
 const char* const kColumns[] = {"iteration",
                                 "true_x_m",
@@ -71,7 +61,8 @@ const char* const kColumns[] = {"iteration",
 constexpr int kColumnCount = static_cast<int>(sizeof(kColumns) / sizeof(kColumns[0]));
 constexpr int kVisionColumn = 10;
 
-bool read_trial(const std::string& path, std::vector<Row>* rows, std::string* error) {
+bool read_trial(const std::string& path, std::vector<bench::TrialRecord>* rows,
+                std::string* error) {
   tools::CsvTable table;
   if (!tools::read_csv_table(path, &table, error)) {
     return false;
@@ -88,7 +79,7 @@ bool read_trial(const std::string& path, std::vector<Row>* rows, std::string* er
     const std::vector<std::string>& cells = line.fields;
     const std::string where = path + ":" + std::to_string(line.line);
     double v[kColumnCount] = {};
-    Row row;
+    bench::TrialRecord row;
     for (int k = 0; k < kColumnCount; ++k) {
       const std::size_t c = static_cast<std::size_t>(column[k]);
       const bool motion_column = k > kVisionColumn && k < kColumnCount - 1;
@@ -116,13 +107,13 @@ bool read_trial(const std::string& path, std::vector<Row>* rows, std::string* er
     row.filter = {v[4], v[5], v[6]};
     row.dead_reckoned = {v[7], v[8], v[9]};
     row.vision_motion = {v[11], v[12], v[13]};
-    row.noise_scale = v[14];
+    row.vision_noise_scale = v[14];
     if (!rows->empty() && row.iteration != rows->back().iteration + 1) {
       *error = where + ": iteration " + std::to_string(row.iteration) + " does not follow " +
                std::to_string(rows->back().iteration);
       return false;
     }
-    if (row.motion_measured && !(row.noise_scale > 0.0)) {
+    if (row.motion_measured && !(row.vision_noise_scale > 0.0)) {
       *error = where + ": vision_noise_scale must be > 0";
       return false;
     }
@@ -150,11 +141,9 @@ void wheel_rotations(const geometry::Pose2& m, const estimation::FilterConfig& f
 }
 
 struct Outcome {
-  double mean_m = 0.0;
-  double max_m = 0.0;
+  bench::TableRow replayed;  // errors of the replayed filter (summarize_trial)
+  bench::TableRow recorded;  // errors of the filter the trial recorded
   double final_heading_rad = 0.0;
-  double recorded_mean_m = 0.0;
-  double recorded_max_m = 0.0;
   double recorded_final_heading_rad = 0.0;
   int fused = 0;
   int rejected = 0;
@@ -163,21 +152,17 @@ struct Outcome {
 //! Mean errors closer than this count as the same (the CSV's rounding).
 constexpr double kSameM = 5e-4;
 
-double position_error_m(const geometry::Pose2& a, const geometry::Pose2& b) {
-  return std::hypot(a.x_m - b.x_m, a.y_m - b.y_m);
-}
-
-bool replay(const std::vector<Row>& rows, const estimation::FilterConfig& tuning, Outcome* out) {
+bool replay(const std::vector<bench::TrialRecord>& rows, const estimation::FilterConfig& tuning,
+            Outcome* out) {
   estimation::FilterConfig config = tuning;
   config.initial_pose = rows.front().filter;
   estimation::Estimator filter;
   if (!filter.configure(config)) {
     return false;
   }
-  double sum_m = 0.0;
-  double recorded_sum_m = 0.0;
+  std::vector<bench::TrialRecord> replayed = rows;
   for (std::size_t i = 0; i < rows.size(); ++i) {
-    const Row& r = rows[i];
+    const bench::TrialRecord& r = rows[i];
     if (i > 0) {
       double left = 0.0;
       double right = 0.0;
@@ -189,7 +174,8 @@ bool replay(const std::vector<Row>& rows, const estimation::FilterConfig& tuning
     // a failed registration renews the reference; the first map becomes the reference; a
     // missing or thin map leaves the reference where it was.
     if (r.motion_measured && r.vision != "failed_implausible") {
-      const estimation::VisionOutcome o = filter.update_vision(r.vision_motion, r.noise_scale);
+      const estimation::VisionOutcome o =
+          filter.update_vision(r.vision_motion, r.vision_noise_scale);
       if (o.status == estimation::VisionStatus::kUsed) {
         ++out->fused;
       } else {
@@ -200,20 +186,14 @@ bool replay(const std::vector<Row>& rows, const estimation::FilterConfig& tuning
                r.vision == "failed_implausible") {
       filter.set_vision_reference();
     }
-    const double e_m = position_error_m(filter.state(), r.truth);
-    sum_m += e_m;
-    out->max_m = std::max(out->max_m, e_m);
-    const double recorded_m = position_error_m(r.filter, r.truth);
-    recorded_sum_m += recorded_m;
-    out->recorded_max_m = std::max(out->recorded_max_m, recorded_m);
+    replayed[i].filter = filter.state();
   }
-  const double n = static_cast<double>(rows.size());
-  out->mean_m = sum_m / n;
-  out->recorded_mean_m = recorded_sum_m / n;
-  out->final_heading_rad =
-      geometry::wrap_angle_rad(filter.state().theta_rad - rows.back().truth.theta_rad);
+  out->replayed = bench::summarize_trial("replayed", replayed, "n/a", 0);
+  out->recorded = bench::summarize_trial("recorded", rows, "n/a", 0);
+  const double truth_theta_rad = rows.back().truth.theta_rad;
+  out->final_heading_rad = geometry::wrap_angle_rad(filter.state().theta_rad - truth_theta_rad);
   out->recorded_final_heading_rad =
-      geometry::wrap_angle_rad(rows.back().filter.theta_rad - rows.back().truth.theta_rad);
+      geometry::wrap_angle_rad(rows.back().filter.theta_rad - truth_theta_rad);
   return true;
 }
 
@@ -303,7 +283,7 @@ int main(int argc, char** argv) {
   std::vector<std::string> names;
   std::vector<Outcome> outcomes;
   for (const std::string& path : paths) {
-    std::vector<Row> rows;
+    std::vector<bench::TrialRecord> rows;
     std::string error;
     if (!read_trial(path, &rows, &error)) {
       std::fprintf(stderr, "bench-refilter: %s\n", error.c_str());
@@ -314,9 +294,9 @@ int main(int argc, char** argv) {
       std::fprintf(stderr, "bench-refilter: %s: the filter refused its start pose\n", path.c_str());
       return 1;
     }
-    std::printf("%s,%.4f,%.4f,%.4f,%.4f,%.4f,%.4f,%d,%d\n", path.c_str(), o.mean_m, o.max_m,
-                o.final_heading_rad, o.recorded_mean_m, o.recorded_max_m,
-                o.recorded_final_heading_rad, o.fused, o.rejected);
+    std::printf("%s,%.4f,%.4f,%.4f,%.4f,%.4f,%.4f,%d,%d\n", path.c_str(), o.replayed.filter_mean_m,
+                o.replayed.filter_max_m, o.final_heading_rad, o.recorded.filter_mean_m,
+                o.recorded.filter_max_m, o.recorded_final_heading_rad, o.fused, o.rejected);
     names.push_back(trial_name(path));
     outcomes.push_back(o);
   }
@@ -338,12 +318,12 @@ int main(int argc, char** argv) {
         continue;
       }
       const Outcome& o = outcomes[i];
-      mean.push_back(o.mean_m);
-      max.push_back(o.max_m);
-      recorded_mean.push_back(o.recorded_mean_m);
-      recorded_max.push_back(o.recorded_max_m);
-      lower += o.mean_m < o.recorded_mean_m - kSameM ? 1 : 0;
-      higher += o.mean_m > o.recorded_mean_m + kSameM ? 1 : 0;
+      mean.push_back(o.replayed.filter_mean_m);
+      max.push_back(o.replayed.filter_max_m);
+      recorded_mean.push_back(o.recorded.filter_mean_m);
+      recorded_max.push_back(o.recorded.filter_max_m);
+      lower += o.replayed.filter_mean_m < o.recorded.filter_mean_m - kSameM ? 1 : 0;
+      higher += o.replayed.filter_mean_m > o.recorded.filter_mean_m + kSameM ? 1 : 0;
       rejected += o.rejected;
     }
     std::printf(
