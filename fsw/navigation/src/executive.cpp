@@ -127,6 +127,7 @@ ExecutiveConfig default_executive_config(hal::FrameGrabber* grabber, motion::Ste
   c.planner = planning::default_planner_config();
   c.extractor = planning::default_extractor_config();
   c.reactive = reactive::default_reactive_config();
+  c.landmarks = default_landmark_config();
   return c;
 }
 
@@ -136,7 +137,8 @@ bool Executive::configure(const ExecutiveConfig& config) {
   if (config.grabber == nullptr || config.motion == nullptr || config.max_iterations == 0U ||
       config.max_iterations > config::kMaxNavigationIterations || !level_valid(config.level_px) ||
       config.min_map_points < 3U || !(config.registration_range_m > 0.0) ||
-      !(config.danger_distance_m > 0.0) || !(config.max_registration_mu_m > 0.0)) {
+      !(config.danger_distance_m > 0.0) || !(config.max_registration_mu_m > 0.0) ||
+      !landmark_config_valid(config.landmarks)) {
     return false;
   }
   rangemap::GeneratorConfig generator =
@@ -167,6 +169,7 @@ bool Executive::configure(const ExecutiveConfig& config) {
   reference_iteration_ = 0;
   record_ = IterationRecord{};
   stats_ = ExecutiveStats{};
+  landmark_count_ = 0;
   stage_ = (config.mode == Mode::kIdle) ? Stage::kFinished : Stage::kAcquire;
   configured_ = true;
   return true;
@@ -201,6 +204,19 @@ bool Executive::add_obstacle(const planning::Obstacle& obstacle) {
   RN_ASSERT(configured_);
   return planner_.obstacles().add_commanded(obstacle, estimator_.state()) ==
          planning::MapStatus::kAdded;
+}
+
+bool Executive::add_landmark(const Landmark& landmark) {
+  RN_ASSERT(configured_);
+  if (landmark_count_ >= config::kMaxLandmarks || !std::isfinite(landmark.x_m) ||
+      !std::isfinite(landmark.y_m) || !(landmark.radius_m > 0.0) ||
+      !std::isfinite(landmark.radius_m)) {
+    return false;
+  }
+  landmarks_[landmark_count_] = landmark;
+  fixed_before_[landmark_count_] = false;
+  ++landmark_count_;
+  return true;
 }
 
 bool Executive::set_workspace(const planning::Workspace& workspace) {
@@ -385,14 +401,67 @@ motion::StepKind Executive::choose_goal_step() {
   return motion::StepKind::kNone;
 }
 
+void Executive::fuse_landmarks() {
+  const LandmarkConfig& lc = config_.landmarks;
+  planning::ClusterShape clusters[config::kMaxClustersPerMap] = {};
+  const std::size_t count = extractor_.found() < config::kMaxClustersPerMap
+                                ? extractor_.found()
+                                : std::size_t{config::kMaxClustersPerMap};
+  for (std::size_t i = 0; i < count; ++i) {
+    clusters[i] = extractor_.found_shape(i);
+  }
+  LandmarkAssociation sightings[config::kMaxClustersPerMap] = {};
+  const AssociationResult association = associate_landmarks(
+      clusters, count, landmarks_, landmark_count_, estimator_.state(), lc, sightings);
+  stats_.landmark_inconsistent += association.inconsistent;
+  if (association.sightings < lc.min_sightings) {
+    return;
+  }
+  std::uint32_t fused = 0;
+  for (std::size_t a = 0; a < association.sightings; ++a) {
+    const std::size_t l = sightings[a].landmark;
+    const geometry::Pose2 now = estimator_.state();
+    if (fixed_before_[l]) {
+      // Sightings of one rock from nearly one place err alike: fusing them again adds nothing.
+      const double moved_m =
+          std::hypot(now.x_m - last_fix_pose_[l].x_m, now.y_m - last_fix_pose_[l].y_m);
+      const double turned_rad =
+          std::fabs(geometry::wrap_angle_rad(now.theta_rad - last_fix_pose_[l].theta_rad));
+      if (moved_m < lc.refix_distance_m && turned_rad < lc.refix_turn_rad) {
+        continue;
+      }
+    }
+    const Landmark& rock = landmarks_[l];
+    const estimation::VisionOutcome outcome = estimator_.update_landmark(
+        estimation::LandmarkSighting{rock.x_m, rock.y_m, sightings[a].seen_x_m,
+                                     sightings[a].seen_y_m, lc.sigma_m, lc.gate_chi2});
+    if (outcome.status == estimation::VisionStatus::kUsed) {
+      ++fused;
+      fixed_before_[l] = true;
+      last_fix_pose_[l] = estimator_.state();
+    } else if (outcome.status == estimation::VisionStatus::kRejected) {
+      ++stats_.landmark_rejected;
+    }
+  }
+  if (fused > 0U) {
+    record_.landmark_fixes = static_cast<std::uint8_t>(fused);
+    stats_.landmark_fixes += fused;
+    // The next registration measures the motion from the fixed pose, on this map.
+    take_reference();
+  }
+}
+
 void Executive::plan_and_move() {
   const std::uint64_t start_ns = platform::monotonic_ns();
   const geometry::Pose2 pose = estimator_.state();
   const rangemap::RangeMap& map = maps_[latest_];
   motion::StepKind step = motion::StepKind::kNone;
   if (config_.mode == Mode::kGoToGoal) {
-    if (config_.map_obstacles && have_map_) {
-      (void)extractor_.extract(map, pose, &planner_.obstacles());
+    if (have_map_ && (config_.map_obstacles || landmark_count_ > 0U)) {
+      (void)extractor_.extract(map, pose, config_.map_obstacles ? &planner_.obstacles() : nullptr);
+      if (landmark_count_ > 0U) {
+        fuse_landmarks();
+      }
     }
     step = choose_goal_step();
   } else if (config_.mode == Mode::kReactive) {
@@ -405,7 +474,7 @@ void Executive::plan_and_move() {
   record_.stage_ns[3] = platform::monotonic_ns() - start_ns;
 
   const estimation::Matrix3& p = estimator_.covariance();
-  record_.filtered = pose;
+  record_.filtered = estimator_.state();  // after any landmark fix
   record_.p_xx_m2 = p(0, 0);
   record_.p_yy_m2 = p(1, 1);
   record_.p_tt_rad2 = p(2, 2);

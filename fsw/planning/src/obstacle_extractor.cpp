@@ -42,6 +42,11 @@ const Obstacle& ObstacleExtractor::found_at(std::size_t i) const {
   return found_[i];
 }
 
+const ClusterShape& ObstacleExtractor::found_shape(std::size_t i) const {
+  RN_ASSERT(i < found_count_);
+  return shapes_[i];
+}
+
 bool ObstacleExtractor::cell_of(const Eigen::Vector3f& p, std::size_t* cell) const {
   const double fx =
       (static_cast<double>(p.x()) - config::kObstacleGridMinXM) / config::kObstacleGridCellM;
@@ -134,7 +139,11 @@ void ObstacleExtractor::emit(std::size_t count, const geometry::Pose2& rover,
         geometry::compose_pose(rover, geometry::Pose2{k.mx, k.my, k.tilt_rad});
     const Obstacle ellipse = make_ellipse(centre.x_m, centre.y_m, a_m + config_.inflate_m,
                                           b_m + config_.inflate_m, centre.theta_rad);
+    shapes_[found_count_] = ClusterShape{k.mx, k.my, a_m, b_m, k.points};
     found_[found_count_++] = ellipse;
+    if (obstacles == nullptr) {
+      continue;
+    }
     switch (obstacles->add_mapped(ellipse, k.points, rover)) {
       case MapStatus::kAdded:
         ++result->added;

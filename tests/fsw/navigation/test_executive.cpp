@@ -4,6 +4,8 @@
 #include "hal/loopback/loopback_wheels.hpp"
 #include "hal/null/null_devices.hpp"
 
+#include <cmath>
+
 #include <CppUTest/TestHarness.h>
 
 using namespace rovernav;
@@ -80,4 +82,28 @@ TEST(Executive, TheOperatorsWorkspaceReachesThePlannerUntilTheNextMission) {
   // AND the next mission starts unbounded
   CHECK(g_executive.configure(mission(navigation::Mode::kGoToGoal)));
   CHECK_FALSE(g_executive.planner().has_workspace());
+}
+
+TEST(Executive, LandmarksAreValidatedBoundedAndForgottenByTheNextMission) {
+  // GIVEN a go-to-goal mission
+  CHECK(g_executive.configure(mission(navigation::Mode::kGoToGoal)));
+  // THEN a rock without a positive, finite radius or position is refused
+  CHECK_FALSE(g_executive.add_landmark({2.0, 1.0, 0.0}));
+  CHECK_FALSE(g_executive.add_landmark({std::nan(""), 1.0, 0.3}));
+  CHECK_FALSE(g_executive.add_landmark({2.0, 1.0, HUGE_VAL}));
+  // AND the list holds config::kMaxLandmarks rocks, no more
+  for (std::size_t i = 0; i < config::kMaxLandmarks; ++i) {
+    CHECK(g_executive.add_landmark({0.1 * static_cast<double>(i), 1.0, 0.3}));
+  }
+  CHECK_FALSE(g_executive.add_landmark({9.0, 1.0, 0.3}));
+  // AND the next mission starts with none
+  CHECK(g_executive.configure(mission(navigation::Mode::kGoToGoal)));
+  CHECK(g_executive.add_landmark({9.0, 1.0, 0.3}));
+  // AND a mission with a bad landmark configuration is refused
+  navigation::ExecutiveConfig bad = mission(navigation::Mode::kGoToGoal);
+  bad.landmarks.sigma_m = -0.05;
+  CHECK_FALSE(g_executive.configure(bad));
+  bad = mission(navigation::Mode::kGoToGoal);
+  bad.landmarks.min_sightings = 0;
+  CHECK_FALSE(g_executive.configure(bad));
 }

@@ -56,7 +56,8 @@ list(GET lines 2 row1)
 list(GET lines 4 row3)
 set(cases "no_column|iteration,true_x_m\n0,0\n|no column 'true_y_m'"
           "gap|${header}\n${row0}\n${row1}\n${row3}\n|:4: iteration 3 does not follow 1"
-          "only_header|${header}\n|no records")
+          "only_header|${header}\n|no records"
+          "landmarks|${header},landmark_fixes\n${row0},0\n${row1},2\n|:3: the trial fused landmark")
 foreach(c IN LISTS cases)
   string(REPLACE "|" ";" parts "${c}")
   list(GET parts 0 name)

@@ -72,3 +72,34 @@ TEST(BenchClosedLoop, WithoutSlipDeadReckoningFollowsTheTruth) {
     CHECK(position_error_m(r.dead_reckoned, r.truth) < 0.01);
   }
 }
+
+TEST(BenchClosedLoop, AGoalTrialFixesItsPoseOnTheDesignatedRocks) {
+  // GIVEN the unobstructed goal trial of seed 1, its designated rocks given as landmarks
+  TrialOptions options;
+  options.seed = 1;
+  options.iterations = 8;  // seed 1 sights two rocks at the start and one at iteration 7
+  options.level_px = kQuickLevelPx;
+  options.landmark_sightings = 1;
+  TrialResult with;
+  std::string error;
+  CHECK_TEXT(run_trial(make_trial(Scenario::kUnobstructed, options), nullptr, &with, &error),
+             error.c_str());
+  // THEN rocks are sighted and fused, and each fix leaves the filter near the truth
+  int fixes = 0;
+  for (const TrialRecord& r : with.records) {
+    if (r.landmark_fixes > 0) {
+      fixes += r.landmark_fixes;
+      CHECK(position_error_m(r.filter, r.truth) < 0.05);
+      CHECK(std::fabs(rovernav::geometry::wrap_angle_rad(r.filter.theta_rad - r.truth.theta_rad)) <
+            0.03);
+    }
+  }
+  CHECK(fixes >= 2);
+  LONGS_EQUAL(fixes, with.stats.landmark_fixes);
+  // AND without landmarks (the paper's setup) there is no fix
+  options.landmark_sightings = 0;
+  TrialResult without;
+  CHECK_TEXT(run_trial(make_trial(Scenario::kUnobstructed, options), nullptr, &without, &error),
+             error.c_str());
+  LONGS_EQUAL(0, without.stats.landmark_fixes);
+}

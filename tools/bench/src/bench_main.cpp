@@ -12,6 +12,7 @@
 #include <string>
 #include <vector>
 
+#include "fsw/config/planning_config.hpp"
 #include "tools/bench/trials.hpp"
 #include "tools/common/file_io.hpp"
 
@@ -22,7 +23,7 @@ using namespace rovernav::bench;
 constexpr const char* kUsage =
     "usage: rovernav-bench [--scenario reactive|unobstructed|obstructed|all] [--seed N]\n"
     "                      [--level 16|8|4|2|1] [--iterations N] [--seeds COUNT] [--no-slip]\n"
-    "                      [--out DIR]\n"
+    "                      [--landmarks N] [--out DIR]\n"
     "\n"
     "Runs the paper's section-5 trials: the flight software, as built for the host-sim board,\n"
     "drives a simulated six-wheel rover in a simulated 9.1 x 4.5 m sand pit with wheel slip,\n"
@@ -36,6 +37,9 @@ constexpr const char* kUsage =
     "  --seeds COUNT  run seeds N .. N+COUNT-1, each into DIR/seed-<n>/, and summarise how the\n"
     "                 figures spread in DIR/spread.csv\n"
     "  --no-slip      the body follows the wheels exactly (dead reckoning is then exact)\n"
+    "  --landmarks N  goal trials: the designated rocks of radius 0.2 m or more are landmarks,\n"
+    "                 fused when N sightings that agree are in one range map;\n"
+    "                 0 (default): none, vision motions and wheels alone as in the paper\n"
     "  --out DIR      output folder (default: a new bench-YYYYmmdd-HHMMSS in the current one)\n"
     "\n"
     "Writes per trial <trial>.csv (truth, filter, dead reckoning, covariance, step, vision per\n"
@@ -126,6 +130,9 @@ int parse(int argc, char** argv, Options* o) {
       o->trial.iterations = static_cast<std::uint32_t>(v);
     } else if (arg == "--seeds" && parse_uint(value, 1000, &v) && v > 0) {
       o->seeds = v;
+    } else if (arg == "--landmarks" &&
+               parse_uint(value, rovernav::config::kMaxClustersPerMap, &v)) {
+      o->trial.landmark_sightings = static_cast<std::uint32_t>(v);
     } else if (arg == "--out") {
       o->out_dir = value;
     } else {

@@ -75,9 +75,18 @@ bool read_trial(const std::string& path, std::vector<bench::TrialRecord>* rows,
       return false;
     }
   }
+  // Trials run with landmarks have fixes this replay cannot repeat (it has no range maps).
+  const int fixes_column = tools::column_index(table, "landmark_fixes");
   for (const tools::CsvRow& line : table.rows) {
     const std::vector<std::string>& cells = line.fields;
     const std::string where = path + ":" + std::to_string(line.line);
+    const std::size_t fc = static_cast<std::size_t>(fixes_column);
+    if (fixes_column >= 0 && fc < cells.size() && !cells[fc].empty() && cells[fc] != "0") {
+      *error = where +
+               ": the trial fused landmark sightings, which the replay cannot repeat "
+               "(run the bench with --landmarks 0)";
+      return false;
+    }
     double v[kColumnCount] = {};
     bench::TrialRecord row;
     for (int k = 0; k < kColumnCount; ++k) {

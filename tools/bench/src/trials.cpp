@@ -48,6 +48,7 @@ TrialRecord to_trial_record(const navigation::IterationRecord& r, const Simulato
     rec.registration_matches = r.icp_matches;
     rec.vision_noise_scale = r.vision_noise_scale;
   }
+  rec.landmark_fixes = r.landmark_fixes;
   return rec;
 }
 
@@ -179,6 +180,7 @@ TrialSetup make_trial(Scenario scenario, const TrialOptions& options) {
     t.max_iterations = options.iterations;
   }
   t.sim.rover.start = t.start;
+  t.landmark_sightings = options.landmark_sightings;
   return t;
 }
 
@@ -304,6 +306,9 @@ bool run_trial(const TrialSetup& setup, const ProgressFn& progress, TrialResult*
   mission.filter = setup.filter;
   mission.vision_noise_reference_matches = kVisionNoiseReferenceMatches;
   mission.filter.initial_pose = setup.start;
+  if (setup.landmark_sightings > 0U) {
+    mission.landmarks.min_sightings = setup.landmark_sightings;
+  }
   if (!topology::executive.configure(mission)) {
     *error = "the navigation executive refused the mission";
     return false;
@@ -318,6 +323,18 @@ bool run_trial(const TrialSetup& setup, const ProgressFn& progress, TrialResult*
       if (!topology::executive.add_obstacle(planner_obstacle(e))) {
         *error = "the planner refused an obstacle (list full?)";
         return false;
+      }
+    }
+    if (setup.landmark_sightings > 0U) {
+      // The operator's designated rocks, at their true place (as surveyed from above), large
+      // enough to show as obstacle clusters in a range map.
+      for (const Rock& rock : sim.world().rocks()) {
+        if (rock.height_m > sim.world().config().rock_clearance_m &&
+            rock.radius_m >= kLandmarkMinRadiusM &&
+            !topology::executive.add_landmark({rock.x_m, rock.y_m, rock.radius_m})) {
+          *error = "the executive refused a landmark (list full?)";
+          return false;
+        }
       }
     }
   }

@@ -1,5 +1,6 @@
 #pragma once
 // Bounds and defaults of the navigation executive (the stop-look-think-move iteration).
+#include <cstddef>
 #include <cstdint>
 
 namespace rovernav::config {
@@ -29,5 +30,25 @@ constexpr double kVisionNoiseScaleMin = 0.25;
 constexpr double kVisionNoiseScaleMax = 16.0;
 //! A registration whose matched pairs lie farther apart than this on average has failed.
 constexpr double kMaxRegistrationMuM = 1.0;
+
+// Landmarks (beyond the paper): rocks whose world position and radius the operator designated
+// are sighted as obstacle clusters of the range map and fused as positions in the rover frame.
+constexpr std::size_t kMaxLandmarks = 64;  //!< designated rocks the executive holds
+//! A cluster's centroid lies on the rock's near face: the sighting is moved this many radii
+//! farther from the rover.
+constexpr double kLandmarkCentroidShift = 0.4;
+constexpr double kLandmarkSigmaM = 0.05;    //!< sighting sigma per axis (m)
+constexpr double kLandmarkGateChi2 = 13.8;  //!< chi-square, 2 dof, 99.9 %
+//! A cluster is a sighting of the nearest designated rock within this distance of where the
+//! filter expects it (m), when the next rock is this much farther still (kLandmarkAmbiguityM).
+constexpr double kLandmarkMatchM = 0.5;
+constexpr double kLandmarkAmbiguityM = 0.3;
+//! Two sightings of one map agree when their distance apart differs from their rocks' by less
+//! than this (m): it does not depend on the filter's error.
+constexpr double kLandmarkPairToleranceM = 0.15;
+constexpr double kLandmarkMaxRangeM = 3.0;  //!< farther clusters are not sightings
+//! A rock is fused again only once the rover has moved this far or turned this much since.
+constexpr double kLandmarkRefixDistanceM = 0.3;
+constexpr double kLandmarkRefixTurnRad = 0.35;
 
 }  // namespace rovernav::config

@@ -73,7 +73,8 @@ enum EventId : std::uint16_t {
   kEventVisionRejected =
       events::kEstimationBase + 1,                    //!< arg0 d^2 x 1000, arg1 rejections in a row
   kEventBadWheelInput = events::kEstimationBase + 2,  //!< arg0 bad wheel inputs so far
-  kEventBadVisionInput = events::kEstimationBase + 3,  //!< arg0 bad vision inputs so far
+  kEventBadVisionInput = events::kEstimationBase + 3,    //!< arg0 bad vision inputs so far
+  kEventLandmarkRejected = events::kEstimationBase + 4,  //!< arg0 d^2 x 1000
 };
 
 //! How R is given.
@@ -164,6 +165,20 @@ struct Counters {
   std::uint32_t vision_invalid;       //!< vision motions not finite or numerically unusable
   std::uint32_t rejections_in_a_row;  //!< rejections since the last used update
   std::uint32_t reference_resets;     //!< set_vision_reference() calls
+  std::uint32_t landmarks_used;       //!< landmark sightings fused
+  std::uint32_t landmarks_rejected;   //!< landmark sightings rejected by their gate
+  std::uint32_t landmarks_invalid;    //!< landmark sightings not finite or unusable
+};
+
+//! One sighting of a landmark whose world position is known (e.g. a rock the operator designated
+//! from orbital or descent imagery): where the rover saw it, in the rover frame now.
+struct LandmarkSighting {
+  double landmark_x_m;  //!< world frame
+  double landmark_y_m;
+  double seen_x_m;  //!< rover frame (x forward, y left)
+  double seen_y_m;
+  double sigma_m;    //!< standard deviation of the sighting per axis, > 0
+  double gate_chi2;  //!< Mahalanobis distance squared threshold (2 dof), > 0
 };
 
 //! The extended Kalman filter of section 3 with dead reckoning beside it.
@@ -186,6 +201,14 @@ class Estimator {
   //! with R times `noise_scale` (> 0; e.g. larger for a registration of sparse maps).
   VisionOutcome update_vision(const geometry::Pose2& motion_in_reference_frame,
                               double noise_scale = 1.0);
+
+  //! Fuses a landmark sighting (beyond the paper): the measurement is the landmark's position in
+  //! the rover frame, h(x) = Rot(theta)^T (L - p), a 2-D EKF update in Joseph form that also
+  //! carries the vision reference's cross-covariance (the reference itself is not moved: call
+  //! set_vision_reference() after fusing when the next registration should start here). Unlike a
+  //! vision motion it measures the heading itself, not its change. kRejected when the sighting
+  //! fails its gate; kInvalidInput when it is not finite or sigma or the gate is not positive.
+  VisionOutcome update_landmark(const LandmarkSighting& sighting);
 
   //! Makes the current state and covariance the vision reference without an update.
   void set_vision_reference();

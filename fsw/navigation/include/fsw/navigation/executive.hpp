@@ -22,6 +22,7 @@
 #include "fsw/events/events.hpp"
 #include "fsw/geometry/pose2.hpp"
 #include "fsw/motion/step.hpp"
+#include "fsw/navigation/landmarks.hpp"
 #include "fsw/planning/obstacle_extractor.hpp"
 #include "fsw/planning/planner.hpp"
 #include "fsw/rangemap/camera_rig.hpp"
@@ -95,10 +96,11 @@ struct IterationRecord {
   std::uint32_t icp_iterations;
   double icp_matched_fraction;
   double icp_mu_m;
-  std::uint32_t icp_matches;  //!< pairs of the registration's last iteration
-  double vision_noise_scale;  //!< the scale on R given to the filter (1 when none was fused)
-  motion::StepKind step;      //!< the step chosen after this record (kNone at the end)
-  std::uint64_t stage_ns[4];  //!< range map, registration, filter, planning
+  std::uint32_t icp_matches;    //!< pairs of the registration's last iteration
+  double vision_noise_scale;    //!< the scale on R given to the filter (1 when none was fused)
+  std::uint8_t landmark_fixes;  //!< designated rocks fused this iteration
+  motion::StepKind step;        //!< the step chosen after this record (kNone at the end)
+  std::uint64_t stage_ns[4];    //!< range map, registration, filter, planning
 };
 
 //! Counts since configure().
@@ -111,6 +113,9 @@ struct ExecutiveStats {
   std::uint32_t turns_right;
   std::uint32_t forwards;
   std::uint32_t steps_stalled;
+  std::uint32_t landmark_fixes;         //!< sightings fused
+  std::uint32_t landmark_rejected;      //!< sightings the filter's gate refused
+  std::uint32_t landmark_inconsistent;  //!< sightings whose distances to others did not fit
 };
 
 //! The points of a range map nearer than a range, read through the nanoflann-style adaptor
@@ -158,6 +163,7 @@ struct ExecutiveConfig {
   planning::PlannerConfig planner;
   planning::ExtractorConfig extractor;
   reactive::ReactiveConfig reactive;
+  LandmarkConfig landmarks;
 };
 
 //! The flight defaults for a mission in `mode` starting at `start`.
@@ -182,6 +188,9 @@ class Executive final : public sched::BackgroundJob {
 
   //! Adds a user-designated obstacle (world frame); false when it is invalid or the list is full.
   bool add_obstacle(const planning::Obstacle& obstacle);
+  //! Adds a designated rock as a landmark (go-to-goal); false when it is invalid or the list
+  //! (config::kMaxLandmarks) is full. Call after configure().
+  bool add_landmark(const Landmark& landmark);
   //! Bounds the go-to-goal steps to a workspace (e.g. a pit's walls less the radius the footprint
   //! sweeps turning in place); false when the rectangle is not valid. Call after configure().
   bool set_workspace(const planning::Workspace& workspace);
@@ -224,6 +233,7 @@ class Executive final : public sched::BackgroundJob {
   void take_reference();
   void keep_or_renew_reference();
   motion::StepKind choose_goal_step();
+  void fuse_landmarks();
   void end_mission();
 
   ExecutiveConfig config_{};
@@ -239,6 +249,10 @@ class Executive final : public sched::BackgroundJob {
   std::uint32_t reference_iteration_ = 0;
   IterationRecord record_{};
   ExecutiveStats stats_{};
+  Landmark landmarks_[config::kMaxLandmarks] = {};
+  geometry::Pose2 last_fix_pose_[config::kMaxLandmarks] = {};
+  bool fixed_before_[config::kMaxLandmarks] = {};
+  std::size_t landmark_count_ = 0;
 
   std::uint8_t left_image_[hal::kFrameBytes] = {};
   std::uint8_t right_image_[hal::kFrameBytes] = {};

@@ -32,6 +32,15 @@ struct ExtractorConfig {
 //! The defaults from fsw/config.
 ExtractorConfig default_extractor_config();
 
+//! One kept cluster as the range map showed it, before inflation: rover frame.
+struct ClusterShape {
+  double x_m;  //!< centroid of its points
+  double y_m;
+  double a_m;  //!< semi-axes of the bounding ellipse, a_m >= b_m
+  double b_m;
+  std::uint32_t points;
+};
+
 //! What one extraction did.
 struct ExtractResult {
   std::uint32_t points_read;       //!< range-map points looked at
@@ -53,7 +62,8 @@ class ObstacleExtractor {
   bool configure(const ExtractorConfig& config);
 
   //! Finds the obstacles of one range map seen from `rover` (world pose) and merges them into
-  //! `obstacles`. Reads at most config::kRangeMapCapacityPoints points (event when truncated).
+  //! `obstacles` (nullptr: only finds them, for found_at() and found_shape()). Reads at most
+  //! config::kRangeMapCapacityPoints points (event when truncated).
   template <class RangeMap>
   ExtractResult extract(const RangeMap& map, const geometry::Pose2& rover, ObstacleMap* obstacles);
 
@@ -61,6 +71,8 @@ class ObstacleExtractor {
   std::size_t found() const { return found_count_; }
   //! Ellipse i of the last extract() (i < found()).
   const Obstacle& found_at(std::size_t i) const;
+  //! Cluster i of the last extract() in the rover frame, before inflation (i < found()).
+  const ClusterShape& found_shape(std::size_t i) const;
 
  private:
   struct Cluster {
@@ -83,6 +95,7 @@ class ObstacleExtractor {
   std::array<std::uint16_t, config::kObstacleGridCells> queue_{};
   std::array<Cluster, config::kMaxClustersPerMap> clusters_{};
   std::array<Obstacle, config::kMaxClustersPerMap> found_{};
+  std::array<ClusterShape, config::kMaxClustersPerMap> shapes_{};
   std::size_t found_count_ = 0;
 };
 
@@ -90,7 +103,6 @@ template <class RangeMap>
 ExtractResult ObstacleExtractor::extract(const RangeMap& map, const geometry::Pose2& rover,
                                          ObstacleMap* obstacles) {
   RN_ASSERT(configured_);
-  RN_ASSERT(obstacles != nullptr);
   ExtractResult result{};
   found_count_ = 0;
   const std::size_t offered = map.size();

@@ -29,7 +29,13 @@ struct TrialOptions {
   std::uint8_t level_px = 1;
   std::uint32_t iterations = 0;  //!< 0: the scenario's own bound
   bool slip = true;              //!< false: the body follows the wheels exactly
+  //! Goal trials: the designated rocks of at least kLandmarkMinRadiusM are landmarks, fused when
+  //! this many agreeing sightings are in one range map; 0: no landmarks (the paper's setup).
+  std::uint32_t landmark_sightings = 0;
 };
+
+//! Designated rocks this large (footprint radius) are given to the executive as landmarks.
+constexpr double kLandmarkMinRadiusM = 0.2;
 
 //! One trial, fully specified.
 struct TrialSetup {
@@ -46,7 +52,8 @@ struct TrialSetup {
   //! Goal trials: where the rover centre may go, the pit less the radius the footprint sweeps
   //! turning in place (the walls stop a rover whose footprint touches them).
   planning::Workspace workspace;
-  estimation::FilterConfig filter;  //!< the operator's tuning (initial pose = start)
+  estimation::FilterConfig filter;   //!< the operator's tuning (initial pose = start)
+  std::uint32_t landmark_sightings;  //!< TrialOptions::landmark_sightings
 };
 
 //! The setup of a scenario for the options.

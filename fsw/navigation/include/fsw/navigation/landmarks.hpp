@@ -1,0 +1,79 @@
+#pragma once
+// Landmarks (beyond the paper): rocks whose world position and radius the operator designated
+// (from orbital or descent imagery, or a survey of the pit) are sighted in the range map as the
+// planner's obstacle clusters and fused by the filter as positions in the rover frame
+// (estimation::Estimator::update_landmark). A vision motion measures only the change of the
+// heading since the reference map; a sighting measures the heading itself, so its error stops
+// adding up.
+//
+// Association, per range map:
+//   1. A cluster within LandmarkConfig::max_range_m sights the designated rock nearest to where
+//      the filter expects it, when that rock lies within match_m, its size fits the cluster (the
+//      cluster's semi-major axis between half and twice the rock's radius plus 0.1 m) and no
+//      other rock lies within ambiguity_m farther. The cluster's centroid lies on the rock's
+//      near face, so the sighting is moved centroid_shift radii away from the rover.
+//   2. A rock claimed by two clusters is sighted by neither.
+//   3. The distance between two sightings does not depend on the filter's error, so sightings
+//      must agree pairwise with their rocks' distance (pair_tolerance_m): the one that disagrees
+//      with the most others is dropped, until all that are left agree. This catches a wrong
+//      association even when the estimate has drifted far enough for the gate to pass it.
+#include <cstddef>
+#include <cstdint>
+
+#include "fsw/config/navigation_config.hpp"
+#include "fsw/config/planning_config.hpp"
+#include "fsw/geometry/pose2.hpp"
+#include "fsw/planning/obstacle_extractor.hpp"
+
+namespace rovernav::navigation {
+
+//! A rock the operator designated (world frame).
+struct Landmark {
+  double x_m;
+  double y_m;
+  double radius_m;  //!< > 0
+};
+
+//! How landmark sightings are made and fused.
+struct LandmarkConfig {
+  double sigma_m;               //!< sighting sigma per axis, > 0
+  double gate_chi2;             //!< the filter's gate for a sighting, > 0
+  double match_m;               //!< a cluster this near where a rock is expected sights it, > 0
+  double ambiguity_m;           //!< ... unless another rock is within this much farther, >= 0
+  double pair_tolerance_m;      //!< two sightings agree when their spacing fits to this, > 0
+  double centroid_shift;        //!< radii the sighting moves away from the rover, >= 0
+  double max_range_m;           //!< farther clusters are not sightings, > 0
+  double refix_distance_m;      //!< a rock is fused again after this motion (m) ...
+  double refix_turn_rad;        //!< ... or this turn, since its last fix
+  std::uint32_t min_sightings;  //!< fuse only when this many agreeing sightings are in one map
+};
+
+//! The flight defaults (fsw/config/navigation_config.hpp).
+LandmarkConfig default_landmark_config();
+
+//! True when every field is in range.
+bool landmark_config_valid(const LandmarkConfig& config);
+
+//! One sighting: which landmark, and where the rover saw it (rover frame, shifted).
+struct LandmarkAssociation {
+  std::size_t landmark;  //!< index into the landmark list
+  double seen_x_m;
+  double seen_y_m;
+};
+
+//! What one association did.
+struct AssociationResult {
+  std::size_t sightings;       //!< associations written
+  std::uint32_t candidates;    //!< clusters that matched a rock (step 1)
+  std::uint32_t duplicated;    //!< dropped because two clusters claimed one rock (step 2)
+  std::uint32_t inconsistent;  //!< dropped by the pairwise check (step 3)
+};
+
+//! Associates the clusters of one range map (rover frame) with the landmarks as seen from the
+//! filter's `pose`; writes at most config::kMaxClustersPerMap associations into `out`.
+AssociationResult associate_landmarks(const planning::ClusterShape* clusters,
+                                      std::size_t cluster_count, const Landmark* landmarks,
+                                      std::size_t landmark_count, const geometry::Pose2& pose,
+                                      const LandmarkConfig& config, LandmarkAssociation* out);
+
+}  // namespace rovernav::navigation
