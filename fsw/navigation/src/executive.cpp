@@ -411,8 +411,9 @@ void Executive::fuse_landmarks() {
     clusters[i] = extractor_.found_shape(i);
   }
   LandmarkAssociation sightings[config::kMaxClustersPerMap] = {};
-  const AssociationResult association = associate_landmarks(
-      clusters, count, landmarks_, landmark_count_, estimator_.state(), lc, sightings);
+  const AssociationResult association =
+      associate_landmarks(clusters, count, landmarks_, landmark_count_, estimator_.state(),
+                          estimator_.covariance(), lc, sightings);
   stats_.landmark_inconsistent += association.inconsistent;
   if (association.sightings < lc.min_sightings) {
     return;
@@ -434,7 +435,7 @@ void Executive::fuse_landmarks() {
     const Landmark& rock = landmarks_[l];
     const estimation::VisionOutcome outcome = estimator_.update_landmark(
         estimation::LandmarkSighting{rock.x_m, rock.y_m, sightings[a].seen_x_m,
-                                     sightings[a].seen_y_m, lc.sigma_m, lc.gate_chi2});
+                                     sightings[a].seen_y_m, sightings[a].sigma_m, lc.gate_chi2});
     if (outcome.status == estimation::VisionStatus::kUsed) {
       ++fused;
       fixed_before_[l] = true;

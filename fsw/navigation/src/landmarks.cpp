@@ -15,27 +15,69 @@ bool non_negative(double v) {
   return std::isfinite(v) && v >= 0.0;
 }
 
+// The squared Mahalanobis distance of a sighting `seen` (rover frame) from where the filter at
+// `pose` with `p` expects a rock (`expected`, rover frame), with the sighting's own sigma: the
+// innovation of Estimator::update_landmark. Infinite when the covariance is not usable.
+double sighting_distance_sq(const geometry::Pose2& pose, const estimation::Matrix3& p,
+                            const geometry::Pose2& expected, double seen_x_m, double seen_y_m,
+                            double sigma_m) {
+  const double c = std::cos(pose.theta_rad);
+  const double s = std::sin(pose.theta_rad);
+  Eigen::Matrix<double, 2, 3> h;
+  h << -c, -s, expected.y_m,  //
+      s, -c, -expected.x_m;
+  Eigen::Matrix2d cov = h * p * h.transpose();
+  cov(0, 0) += sigma_m * sigma_m;
+  cov(1, 1) += sigma_m * sigma_m;
+  const double det = cov(0, 0) * cov(1, 1) - cov(0, 1) * cov(1, 0);
+  if (!(det > 0.0) || !std::isfinite(det)) {
+    return HUGE_VAL;
+  }
+  const double ex = seen_x_m - expected.x_m;
+  const double ey = seen_y_m - expected.y_m;
+  return (cov(1, 1) * ex * ex - (cov(0, 1) + cov(1, 0)) * ex * ey + cov(0, 0) * ey * ey) / det;
+}
+
 }  // namespace
 
+double sighting_sigma_m(const LandmarkConfig& config, double range_m) {
+  const double ratio = range_m / config.sigma_range_m;
+  return ratio > 1.0 ? config.sigma_m * ratio * ratio : config.sigma_m;
+}
+
 LandmarkConfig default_landmark_config() {
-  return LandmarkConfig{config::kLandmarkSigmaM,         config::kLandmarkGateChi2,
-                        config::kLandmarkMatchM,         config::kLandmarkAmbiguityM,
-                        config::kLandmarkPairToleranceM, config::kLandmarkCentroidShift,
-                        config::kLandmarkMaxRangeM,      config::kLandmarkRefixDistanceM,
-                        config::kLandmarkRefixTurnRad,   1U};
+  return LandmarkConfig{config::kLandmarkSigmaM,
+                        config::kLandmarkSigmaRangeM,
+                        config::kLandmarkGateChi2,
+                        config::kLandmarkMatchM,
+                        config::kLandmarkAmbiguityM,
+                        config::kLandmarkPairToleranceM,
+                        config::kLandmarkCentroidShift,
+                        config::kLandmarkMaxRangeM,
+                        config::kLandmarkMaxBearingRad,
+                        config::kLandmarkMinSizeRadii,
+                        config::kLandmarkMaxSizeRadii,
+                        config::kLandmarkSizeMarginM,
+                        config::kLandmarkRefixDistanceM,
+                        config::kLandmarkRefixTurnRad,
+                        1U};
 }
 
 bool landmark_config_valid(const LandmarkConfig& c) {
-  return positive(c.sigma_m) && positive(c.gate_chi2) && positive(c.match_m) &&
-         non_negative(c.ambiguity_m) && positive(c.pair_tolerance_m) &&
-         non_negative(c.centroid_shift) && positive(c.max_range_m) &&
-         non_negative(c.refix_distance_m) && non_negative(c.refix_turn_rad) &&
-         c.min_sightings >= 1U && c.min_sightings <= config::kMaxClustersPerMap;
+  return positive(c.sigma_m) && positive(c.sigma_range_m) && positive(c.gate_chi2) &&
+         positive(c.match_m) && non_negative(c.ambiguity_m) && positive(c.pair_tolerance_m) &&
+         non_negative(c.centroid_shift) && positive(c.max_range_m) && positive(c.max_bearing_rad) &&
+         c.max_bearing_rad <= geometry::kPi && positive(c.min_size_radii) &&
+         positive(c.max_size_radii) && c.min_size_radii <= c.max_size_radii &&
+         non_negative(c.size_margin_m) && non_negative(c.refix_distance_m) &&
+         non_negative(c.refix_turn_rad) && c.min_sightings >= 1U &&
+         c.min_sightings <= config::kMaxClustersPerMap;
 }
 
 AssociationResult associate_landmarks(const planning::ClusterShape* clusters,
                                       std::size_t cluster_count, const Landmark* landmarks,
                                       std::size_t landmark_count, const geometry::Pose2& pose,
+                                      const estimation::Matrix3& covariance,
                                       const LandmarkConfig& config, LandmarkAssociation* out) {
   RN_ASSERT(out != nullptr);
   AssociationResult result{};
@@ -50,36 +92,64 @@ AssociationResult associate_landmarks(const planning::ClusterShape* clusters,
   for (std::size_t i = 0; i < n; ++i) {
     const planning::ClusterShape& k = clusters[i];
     const double range_m = std::hypot(k.x_m, k.y_m);
-    if (!(range_m > 0.0) || range_m > config.max_range_m) {
+    if (!(range_m > 0.0) || range_m > config.max_range_m ||
+        std::fabs(std::atan2(k.y_m, k.x_m)) > config.max_bearing_rad) {
       continue;
     }
-    std::size_t best = m;
-    double best_m = HUGE_VAL;
-    double second_m = HUGE_VAL;
-    double best_x_m = 0.0;
-    double best_y_m = 0.0;
-    for (std::size_t l = 0; l < m; ++l) {
+    const double sigma_m = sighting_sigma_m(config, range_m);
+    // The cluster as a sighting of rock l: where it puts the rock, and how far that is from
+    // where the filter expects it (metres, and squared Mahalanobis).
+    const auto score = [&](std::size_t l, double* x_m, double* y_m, double* d_m, double* d2) {
       const Landmark& rock = landmarks[l];
       const double grow = 1.0 + config.centroid_shift * rock.radius_m / range_m;
       const geometry::Pose2 expected =
           geometry::relative_pose(pose, geometry::Pose2{rock.x_m, rock.y_m, 0.0});
-      const double d_m = std::hypot(grow * k.x_m - expected.x_m, grow * k.y_m - expected.y_m);
+      *x_m = grow * k.x_m;
+      *y_m = grow * k.y_m;
+      *d_m = std::hypot(*x_m - expected.x_m, *y_m - expected.y_m);
+      *d2 = sighting_distance_sq(pose, covariance, expected, *x_m, *y_m, sigma_m);
+      return *d2 <= config.gate_chi2 && *d_m <= config.match_m;  // in the gate
+    };
+    std::size_t best = m;
+    double best_d2 = HUGE_VAL;
+    double best_m = HUGE_VAL;
+    double best_x_m = 0.0;
+    double best_y_m = 0.0;
+    for (std::size_t l = 0; l < m; ++l) {
+      double x_m = 0.0;
+      double y_m = 0.0;
+      double d_m = 0.0;
+      double d2 = 0.0;
+      const bool in_gate = score(l, &x_m, &y_m, &d_m, &d2);
       // A cluster much smaller or larger than the rock is some other thing, or part of one.
-      const bool fits = k.a_m >= 0.5 * rock.radius_m && k.a_m <= 2.0 * rock.radius_m + 0.1;
-      if (fits && d_m < best_m) {
-        second_m = best_m < second_m ? best_m : second_m;
+      const double r_m = landmarks[l].radius_m;
+      const bool fits = k.a_m >= config.min_size_radii * r_m &&
+                        k.a_m <= config.max_size_radii * r_m + config.size_margin_m;
+      if (fits && in_gate && d2 < best_d2) {
         best = l;
+        best_d2 = d2;
         best_m = d_m;
-        best_x_m = grow * k.x_m;
-        best_y_m = grow * k.y_m;
-      } else if (d_m < second_m) {
-        second_m = d_m;
+        best_x_m = x_m;
+        best_y_m = y_m;
       }
     }
-    if (best == m || best_m > config.match_m || second_m < best_m + config.ambiguity_m) {
+    if (best == m) {
       continue;
     }
-    found[count] = LandmarkAssociation{best, best_x_m, best_y_m};
+    // Ambiguous when any other rock is in the gate too, or nearly as near.
+    bool ambiguous = false;
+    for (std::size_t l = 0; l < m && !ambiguous; ++l) {
+      double x_m = 0.0;
+      double y_m = 0.0;
+      double d_m = 0.0;
+      double d2 = 0.0;
+      ambiguous =
+          l != best && (score(l, &x_m, &y_m, &d_m, &d2) || d_m < best_m + config.ambiguity_m);
+    }
+    if (ambiguous) {
+      continue;
+    }
+    found[count] = LandmarkAssociation{best, best_x_m, best_y_m, sigma_m};
     keep[count] = true;
     ++count;
   }

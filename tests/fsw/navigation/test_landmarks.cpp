@@ -11,6 +11,15 @@ using namespace rovernav::navigation;
 namespace {
 
 const geometry::Pose2 kOrigin{0.0, 0.0, 0.0};
+// A filter sure of its pose: the gate is the sighting's sigma alone.
+const estimation::Matrix3 kSure = estimation::Matrix3::Zero();
+
+estimation::Matrix3 covariance(double sigma_xy_m, double sigma_theta_rad) {
+  estimation::Matrix3 p = estimation::Matrix3::Zero();
+  p(0, 0) = p(1, 1) = sigma_xy_m * sigma_xy_m;
+  p(2, 2) = sigma_theta_rad * sigma_theta_rad;
+  return p;
+}
 
 // The cluster a rover at `truth` sees of `rock`: its centroid on the near face, pulled toward the
 // rover by the configured shift, the rock's size.
@@ -50,7 +59,7 @@ TEST(Landmarks, AClusterWhereARockIsExpectedSightsIt) {
   LandmarkAssociation out[config::kMaxClustersPerMap];
   // WHEN it is associated
   const AssociationResult r =
-      associate_landmarks(clusters, 1, rocks, 2, kOrigin, default_landmark_config(), out);
+      associate_landmarks(clusters, 1, rocks, 2, kOrigin, kSure, default_landmark_config(), out);
   // THEN it sights rock 0, moved from the near face back to the rock's centre
   LONGS_EQUAL(1, r.sightings);
   LONGS_EQUAL(0, out[0].landmark);
@@ -68,7 +77,7 @@ TEST(Landmarks, ClustersOfTheWrongSizeOrTooFarAreNoSightings) {
   const planning::ClusterShape clusters[] = {small, large, far};
   LandmarkAssociation out[config::kMaxClustersPerMap];
   const AssociationResult r =
-      associate_landmarks(clusters, 3, rocks, 2, kOrigin, default_landmark_config(), out);
+      associate_landmarks(clusters, 3, rocks, 2, kOrigin, kSure, default_landmark_config(), out);
   LONGS_EQUAL(0, r.sightings);
   LONGS_EQUAL(0, r.candidates);
 }
@@ -79,7 +88,7 @@ TEST(Landmarks, AClusterBetweenTwoRocksIsAmbiguous) {
   planning::ClusterShape between = cluster_of(Landmark{2.0, 0.0, 0.25}, kOrigin);
   LandmarkAssociation out[config::kMaxClustersPerMap];
   const AssociationResult r =
-      associate_landmarks(&between, 1, rocks, 2, kOrigin, default_landmark_config(), out);
+      associate_landmarks(&between, 1, rocks, 2, kOrigin, kSure, default_landmark_config(), out);
   // THEN it sights neither
   LONGS_EQUAL(0, r.sightings);
 }
@@ -92,51 +101,106 @@ TEST(Landmarks, ARockClaimedByTwoClustersIsSightedByNeither) {
   const planning::ClusterShape clusters[] = {a, b};
   LandmarkAssociation out[config::kMaxClustersPerMap];
   const AssociationResult r =
-      associate_landmarks(clusters, 2, rocks, 1, kOrigin, default_landmark_config(), out);
+      associate_landmarks(clusters, 2, rocks, 1, kOrigin, kSure, default_landmark_config(), out);
   LONGS_EQUAL(0, r.sightings);
   LONGS_EQUAL(2, r.candidates);
   LONGS_EQUAL(2, r.duplicated);
 }
 
-TEST(Landmarks, AWrongAssociationAfterHeadingDriftIsCaughtByTheRocksSpacing) {
-  // GIVEN a rover at the origin whose filter believes it heads 0.15 rad further left. Rock B, 3 m
-  // ahead, then appears where the filter expects rock C, which the rover does not see (C is B
-  // turned by the heading error about the rover); rocks A and D, nearer, are sighted rightly.
-  const double drift_rad = 0.15;
+TEST(Landmarks, AnotherRockTakenForADesignatedOneIsCaughtByTheRocksSpacing) {
+  // GIVEN designated rocks A, C and D, and a filter unsure of its position by 10 cm. The rover
+  // sees A, D and a rock X that nobody designated, 0.25 m from where C should be (C itself is
+  // hidden): X passes C's gate, and no other rock's.
   const Landmark a{1.0, -0.8, 0.25};
-  const Landmark b{2.9, 0.0, 0.3};
-  const Landmark c{2.9 * std::cos(drift_rad), 2.9 * std::sin(drift_rad), 0.3};
+  const Landmark c{1.8, 0.3, 0.3};
   const Landmark d{1.2, 0.9, 0.25};
-  const Landmark rocks[] = {a, b, c, d};
-  const geometry::Pose2 believed{0.0, 0.0, drift_rad};
-  const planning::ClusterShape clusters[] = {cluster_of(a, kOrigin), cluster_of(b, kOrigin),
+  const Landmark x{1.8, 0.05, 0.3};
+  const Landmark rocks[] = {a, c, d};
+  const planning::ClusterShape clusters[] = {cluster_of(a, kOrigin), cluster_of(x, kOrigin),
                                              cluster_of(d, kOrigin)};
   LandmarkAssociation out[config::kMaxClustersPerMap];
   const LandmarkConfig config = default_landmark_config();
-  const AssociationResult r = associate_landmarks(clusters, 3, rocks, 4, believed, config, out);
-  // THEN all three clusters matched a rock at first (B's cluster matched C) ...
+  const estimation::Matrix3 p = covariance(0.1, 0.01);
+  const AssociationResult r = associate_landmarks(clusters, 3, rocks, 3, kOrigin, p, config, out);
+  // THEN all three clusters matched a rock at first ...
   LONGS_EQUAL(3, r.candidates);
-  // ... and the one whose spacing to the others does not fit its rock's is dropped
+  // ... and X, whose distances to A and D do not fit C's, is dropped
   LONGS_EQUAL(1, r.inconsistent);
   LONGS_EQUAL(2, r.sightings);
   LONGS_EQUAL(0, out[0].landmark);
-  LONGS_EQUAL(3, out[1].landmark);
-  // AND without the pairwise check (an unbounded tolerance) C would have been sighted
+  LONGS_EQUAL(2, out[1].landmark);
+  // AND without the pairwise check (an unbounded tolerance) X would have been taken for C
   LandmarkConfig lax = config;
   lax.pair_tolerance_m = 1e9;
-  LONGS_EQUAL(3, associate_landmarks(clusters, 3, rocks, 4, believed, lax, out).sightings);
-  LONGS_EQUAL(2, out[1].landmark);
+  LONGS_EQUAL(3, associate_landmarks(clusters, 3, rocks, 3, kOrigin, p, lax, out).sightings);
+  LONGS_EQUAL(1, out[1].landmark);
 }
 
 TEST(Landmarks, TwoSightingsThatDisagreeAreBothDropped) {
   // GIVEN two clusters whose spacing is 0.5 m off their rocks' (one of them is wrong, but which?)
-  const Landmark rocks[] = {{2.0, -0.5, 0.3}, {2.0, 0.5, 0.3}};
+  const Landmark rocks[] = {{1.6, -0.5, 0.3}, {1.6, 0.5, 0.3}};
   planning::ClusterShape second = cluster_of(rocks[1], kOrigin);
   second.y_m += 0.45;
   const planning::ClusterShape clusters[] = {cluster_of(rocks[0], kOrigin), second};
   LandmarkAssociation out[config::kMaxClustersPerMap];
-  const AssociationResult r =
-      associate_landmarks(clusters, 2, rocks, 2, kOrigin, default_landmark_config(), out);
+  const AssociationResult r = associate_landmarks(
+      clusters, 2, rocks, 2, kOrigin, covariance(0.2, 0.0), default_landmark_config(), out);
   LONGS_EQUAL(2, r.candidates);
   LONGS_EQUAL(0, r.sightings);
+}
+
+TEST(Landmarks, TheSearchWidensWithTheFiltersUncertainty) {
+  // GIVEN a rover whose filter believes it heads 0.25 rad too far right, seeing a rock 1.8 m
+  // ahead, which it expects 0.45 m to the left of where it sees it
+  const Landmark rocks[] = {{1.8, 0.0, 0.3}};
+  const geometry::Pose2 believed{0.0, 0.0, -0.25};
+  const planning::ClusterShape cluster = cluster_of(rocks[0], kOrigin);
+  LandmarkAssociation out[config::kMaxClustersPerMap];
+  const LandmarkConfig config = default_landmark_config();
+  // WHEN the filter is sure of its heading (0.02 rad)  THEN the cluster is no sighting
+  LONGS_EQUAL(
+      0, associate_landmarks(&cluster, 1, rocks, 1, believed, covariance(0.02, 0.02), config, out)
+             .sightings);
+  // WHEN it knows it is unsure (0.15 rad)  THEN it sights the rock
+  LONGS_EQUAL(
+      1, associate_landmarks(&cluster, 1, rocks, 1, believed, covariance(0.02, 0.15), config, out)
+             .sightings);
+  // AND never beyond match_m, however unsure
+  LandmarkConfig tight = config;
+  tight.match_m = 0.3;
+  LONGS_EQUAL(
+      0, associate_landmarks(&cluster, 1, rocks, 1, believed, covariance(0.02, 0.15), tight, out)
+             .sightings);
+}
+
+TEST(Landmarks, AnUncertainFilterFindsTwoRocksInItsGateAmbiguous) {
+  // GIVEN two rocks 1.8 m away, 0.4 rad apart, a cluster on one of them
+  const Landmark rocks[] = {{1.8, 0.0, 0.3}, {1.8 * std::cos(0.4), 1.8 * std::sin(0.4), 0.3}};
+  const planning::ClusterShape cluster = cluster_of(rocks[0], kOrigin);
+  LandmarkAssociation out[config::kMaxClustersPerMap];
+  const LandmarkConfig config = default_landmark_config();
+  // THEN a sure filter sights the rock, an unsure one (both rocks in its gate) neither
+  LONGS_EQUAL(
+      1, associate_landmarks(&cluster, 1, rocks, 2, kOrigin, covariance(0.02, 0.02), config, out)
+             .sightings);
+  LONGS_EQUAL(
+      0, associate_landmarks(&cluster, 1, rocks, 2, kOrigin, covariance(0.02, 0.3), config, out)
+             .sightings);
+}
+
+TEST(Landmarks, ClustersAtTheEdgeOfTheViewAreNoSightings) {
+  // GIVEN a rock 1.5 m away, 1 rad off the heading (the view's edge cuts it)
+  const Landmark rocks[] = {{1.5 * std::cos(1.0), 1.5 * std::sin(1.0), 0.3}};
+  const planning::ClusterShape cluster = cluster_of(rocks[0], kOrigin);
+  LandmarkAssociation out[config::kMaxClustersPerMap];
+  LONGS_EQUAL(
+      0, associate_landmarks(&cluster, 1, rocks, 1, kOrigin, kSure, default_landmark_config(), out)
+             .sightings);
+}
+
+TEST(Landmarks, SightingsFartherThanTheSigmaRangeAreTrustedLess) {
+  const LandmarkConfig c = default_landmark_config();
+  DOUBLES_EQUAL(c.sigma_m, sighting_sigma_m(c, 0.5), 1e-15);
+  DOUBLES_EQUAL(c.sigma_m, sighting_sigma_m(c, c.sigma_range_m), 1e-15);
+  DOUBLES_EQUAL(4.0 * c.sigma_m, sighting_sigma_m(c, 2.0 * c.sigma_range_m), 1e-15);
 }

@@ -37,16 +37,31 @@ constexpr std::size_t kMaxLandmarks = 64;  //!< designated rocks the executive h
 //! A cluster's centroid lies on the rock's near face: the sighting is moved this many radii
 //! farther from the rover.
 constexpr double kLandmarkCentroidShift = 0.4;
-constexpr double kLandmarkSigmaM = 0.05;    //!< sighting sigma per axis (m)
+//! Sighting sigma per axis (m) out to kLandmarkSigmaRangeM, growing with the square of the range
+//! beyond it (stereo's range error does): 1.5 to 2 times the errors measured below.
+constexpr double kLandmarkSigmaM = 0.05;
+constexpr double kLandmarkSigmaRangeM = 1.5;
 constexpr double kLandmarkGateChi2 = 13.8;  //!< chi-square, 2 dof, 99.9 %
-//! A cluster is a sighting of the nearest designated rock within this distance of where the
-//! filter expects it (m), when the next rock is this much farther still (kLandmarkAmbiguityM).
-constexpr double kLandmarkMatchM = 0.5;
+//! A cluster is a sighting of the designated rock it is nearest to in the filter's gate, never
+//! farther than this from where the filter expects it (m), when no other rock is in the gate or
+//! within kLandmarkAmbiguityM farther.
+constexpr double kLandmarkMatchM = 1.0;
 constexpr double kLandmarkAmbiguityM = 0.3;
 //! Two sightings of one map agree when their distance apart differs from their rocks' by less
 //! than this (m): it does not depend on the filter's error.
 constexpr double kLandmarkPairToleranceM = 0.15;
-constexpr double kLandmarkMaxRangeM = 3.0;  //!< farther clusters are not sightings
+// How well clusters sight rocks (`rovernav-bench --landmarks 1`, unobstructed seed 1, 107
+// sightings against the true rock): within 2 m and 0.85 rad of the heading they err 0.02-0.035 m
+// rms along and 0.013-0.030 m across the line of sight; from 2 to 2.5 m 0.066 and 0.093 m (hence
+// the sigma's growth); beyond 0.85 rad, where the view's edge (60 degrees) cuts the rock, 0.05-0.08
+// m across, up to 0.26 m. Keeping only sightings within 2 m lost too many of them (unobstructed
+// seeds 1-8: goals 5 to 3 against the paper's setup).
+constexpr double kLandmarkMaxRangeM = 2.5;       //!< farther clusters are not sightings
+constexpr double kLandmarkMaxBearingRad = 0.85;  //!< nor are clusters farther off the heading
+//! A cluster sights a rock when its semi-major axis is between these many radii (plus the margin).
+constexpr double kLandmarkMinSizeRadii = 0.5;
+constexpr double kLandmarkMaxSizeRadii = 2.0;
+constexpr double kLandmarkSizeMarginM = 0.1;
 //! A rock is fused again only once the rover has moved this far or turned this much since.
 constexpr double kLandmarkRefixDistanceM = 0.3;
 constexpr double kLandmarkRefixTurnRad = 0.35;

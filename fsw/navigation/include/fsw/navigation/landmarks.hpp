@@ -10,7 +10,8 @@
 //   1. A cluster within LandmarkConfig::max_range_m sights the designated rock nearest to where
 //      the filter expects it, when that rock lies within match_m, its size fits the cluster (the
 //      cluster's semi-major axis between half and twice the rock's radius plus 0.1 m) and no
-//      other rock lies within ambiguity_m farther. The cluster's centroid lies on the rock's
+//      other rock lies within ambiguity_m farther. Clusters off to the side (max_bearing_rad),
+//      which the cameras' view may cut, are not used. The cluster's centroid lies on the rock's
 //      near face, so the sighting is moved centroid_shift radii away from the rover.
 //   2. A rock claimed by two clusters is sighted by neither.
 //   3. The distance between two sightings does not depend on the filter's error, so sightings
@@ -22,6 +23,7 @@
 
 #include "fsw/config/navigation_config.hpp"
 #include "fsw/config/planning_config.hpp"
+#include "fsw/estimation/estimator.hpp"
 #include "fsw/geometry/pose2.hpp"
 #include "fsw/planning/obstacle_extractor.hpp"
 
@@ -36,13 +38,24 @@ struct Landmark {
 
 //! How landmark sightings are made and fused.
 struct LandmarkConfig {
-  double sigma_m;               //!< sighting sigma per axis, > 0
-  double gate_chi2;             //!< the filter's gate for a sighting, > 0
-  double match_m;               //!< a cluster this near where a rock is expected sights it, > 0
-  double ambiguity_m;           //!< ... unless another rock is within this much farther, >= 0
-  double pair_tolerance_m;      //!< two sightings agree when their spacing fits to this, > 0
-  double centroid_shift;        //!< radii the sighting moves away from the rover, >= 0
-  double max_range_m;           //!< farther clusters are not sightings, > 0
+  //! Sighting sigma per axis (m, > 0) out to sigma_range_m (m, > 0); beyond, it grows with the
+  //! square of the range, as stereo's range error does.
+  double sigma_m;
+  double sigma_range_m;
+  double gate_chi2;         //!< the filter's gate for a sighting, > 0
+  double match_m;           //!< a sighting is never farther than this from where expected, > 0
+  double ambiguity_m;       //!< ... unless another rock is within this much farther, >= 0
+  double pair_tolerance_m;  //!< two sightings agree when their spacing fits to this, > 0
+  double centroid_shift;    //!< radii the sighting moves away from the rover, >= 0
+  double max_range_m;       //!< farther clusters are not sightings, > 0
+  //! Clusters farther off the rover's heading than this may be cut by the cameras' view (60
+  //! degrees either side): their centroids are no sightings. In (0, pi].
+  double max_bearing_rad;
+  //! A cluster's semi-major axis must lie between min_size_radii and max_size_radii times the
+  //! rock's radius plus size_margin_m.
+  double min_size_radii;
+  double max_size_radii;
+  double size_margin_m;
   double refix_distance_m;      //!< a rock is fused again after this motion (m) ...
   double refix_turn_rad;        //!< ... or this turn, since its last fix
   std::uint32_t min_sightings;  //!< fuse only when this many agreeing sightings are in one map
@@ -59,7 +72,11 @@ struct LandmarkAssociation {
   std::size_t landmark;  //!< index into the landmark list
   double seen_x_m;
   double seen_y_m;
+  double sigma_m;  //!< the sighting's sigma per axis at its range
 };
+
+//! The sigma per axis of a sighting at `range_m` (LandmarkConfig::sigma_m, sigma_range_m).
+double sighting_sigma_m(const LandmarkConfig& config, double range_m);
 
 //! What one association did.
 struct AssociationResult {
@@ -70,10 +87,12 @@ struct AssociationResult {
 };
 
 //! Associates the clusters of one range map (rover frame) with the landmarks as seen from the
-//! filter's `pose`; writes at most config::kMaxClustersPerMap associations into `out`.
+//! filter's `pose` with its `covariance`; writes at most config::kMaxClustersPerMap associations
+//! into `out`.
 AssociationResult associate_landmarks(const planning::ClusterShape* clusters,
                                       std::size_t cluster_count, const Landmark* landmarks,
                                       std::size_t landmark_count, const geometry::Pose2& pose,
+                                      const estimation::Matrix3& covariance,
                                       const LandmarkConfig& config, LandmarkAssociation* out);
 
 }  // namespace rovernav::navigation
