@@ -421,6 +421,9 @@ void Executive::fuse_landmarks() {
   std::uint32_t fused = 0;
   for (std::size_t a = 0; a < association.sightings; ++a) {
     const std::size_t l = sightings[a].landmark;
+    if (landmarks_[l].radius_m < lc.min_fix_radius_m) {
+      continue;
+    }
     const geometry::Pose2 now = estimator_.state();
     if (fixed_before_[l]) {
       // Sightings of one rock from nearly one place err alike: fusing them again adds nothing.

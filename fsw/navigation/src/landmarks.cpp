@@ -60,7 +60,8 @@ LandmarkConfig default_landmark_config() {
                         config::kLandmarkSizeMarginM,
                         config::kLandmarkRefixDistanceM,
                         config::kLandmarkRefixTurnRad,
-                        1U};
+                        1U,
+                        config::kLandmarkMinFixRadiusM};
 }
 
 bool landmark_config_valid(const LandmarkConfig& c) {
@@ -71,7 +72,7 @@ bool landmark_config_valid(const LandmarkConfig& c) {
          positive(c.max_size_radii) && c.min_size_radii <= c.max_size_radii &&
          non_negative(c.size_margin_m) && non_negative(c.refix_distance_m) &&
          non_negative(c.refix_turn_rad) && c.min_sightings >= 1U &&
-         c.min_sightings <= config::kMaxClustersPerMap;
+         c.min_sightings <= config::kMaxClustersPerMap && non_negative(c.min_fix_radius_m);
 }
 
 AssociationResult associate_landmarks(const planning::ClusterShape* clusters,

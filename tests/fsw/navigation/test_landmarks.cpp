@@ -50,6 +50,15 @@ TEST(Landmarks, DefaultsAreValidAndBadValuesAreRefused) {
   c = default_landmark_config();
   c.centroid_shift = -0.1;
   CHECK_FALSE(landmark_config_valid(c));
+  c = default_landmark_config();
+  c.min_fix_radius_m = -0.1;
+  CHECK_FALSE(landmark_config_valid(c));
+  c = default_landmark_config();
+  c.max_bearing_rad = 4.0;
+  CHECK_FALSE(landmark_config_valid(c));
+  c = default_landmark_config();
+  c.min_size_radii = 2.5;  // above max_size_radii
+  CHECK_FALSE(landmark_config_valid(c));
 }
 
 TEST(Landmarks, AClusterWhereARockIsExpectedSightsIt) {

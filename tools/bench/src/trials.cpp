@@ -326,11 +326,11 @@ bool run_trial(const TrialSetup& setup, const ProgressFn& progress, TrialResult*
       }
     }
     if (setup.landmark_sightings > 0U) {
-      // The operator's designated rocks, at their true place (as surveyed from above), large
-      // enough to show as obstacle clusters in a range map.
+      // The operator's designated rocks, at their true place (as surveyed from above); the
+      // executive fuses only the large ones, the rest keep their clusters from being taken for
+      // a large one.
       for (const Rock& rock : sim.world().rocks()) {
         if (rock.height_m > sim.world().config().rock_clearance_m &&
-            rock.radius_m >= kLandmarkMinRadiusM &&
             !topology::executive.add_landmark({rock.x_m, rock.y_m, rock.radius_m})) {
           *error = "the executive refused a landmark (list full?)";
           return false;

@@ -65,5 +65,7 @@ constexpr double kLandmarkSizeMarginM = 0.1;
 //! A rock is fused again only once the rover has moved this far or turned this much since.
 constexpr double kLandmarkRefixDistanceM = 0.3;
 constexpr double kLandmarkRefixTurnRad = 0.35;
+//! Designated rocks smaller than this are sighted but not fused.
+constexpr double kLandmarkMinFixRadiusM = 0.2;
 
 }  // namespace rovernav::config

@@ -13,6 +13,10 @@
 // steps), while a failed or rejected registration replaces the reference by the latest map once
 // it is config::kMaxReferenceAgeIterations old (at once, with the flight value 1). The failures
 // are counted and raised as events.
+//
+// Landmarks (go-to-goal, beyond the paper): rocks added with add_landmark() are looked for among
+// the obstacle clusters of each range map (landmarks.hpp) and fused by the filter after the
+// vision update; a fix makes the latest map the vision reference, taken at the fixed pose.
 #include <cstdint>
 
 #include "fsw/camera/cahvor.hpp"

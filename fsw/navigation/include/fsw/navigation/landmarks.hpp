@@ -59,6 +59,9 @@ struct LandmarkConfig {
   double refix_distance_m;      //!< a rock is fused again after this motion (m) ...
   double refix_turn_rad;        //!< ... or this turn, since its last fix
   std::uint32_t min_sightings;  //!< fuse only when this many agreeing sightings are in one map
+  //! Smaller rocks are sighted (so that their clusters are not taken for another rock, and they
+  //! count in the pairwise check) but never fused: their clusters are a few points. >= 0.
+  double min_fix_radius_m;
 };
 
 //! The flight defaults (fsw/config/navigation_config.hpp).

@@ -29,13 +29,11 @@ struct TrialOptions {
   std::uint8_t level_px = 1;
   std::uint32_t iterations = 0;  //!< 0: the scenario's own bound
   bool slip = true;              //!< false: the body follows the wheels exactly
-  //! Goal trials: the designated rocks of at least kLandmarkMinRadiusM are landmarks, fused when
-  //! this many agreeing sightings are in one range map; 0: no landmarks (the paper's setup).
+  //! Goal trials: the designated rocks are landmarks (those of config::kLandmarkMinFixRadiusM or
+  //! more are fused), fused when this many agreeing sightings are in one range map; 0: no
+  //! landmarks (the paper's setup).
   std::uint32_t landmark_sightings = 0;
 };
-
-//! Designated rocks this large (footprint radius) are given to the executive as landmarks.
-constexpr double kLandmarkMinRadiusM = 0.2;
 
 //! One trial, fully specified.
 struct TrialSetup {
