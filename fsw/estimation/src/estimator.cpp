@@ -424,6 +424,35 @@ VisionOutcome Estimator::update_vision(const geometry::Pose2& motion_in_referenc
   return {VisionStatus::kUsed, d2};
 }
 
+LandmarkInnovation landmark_innovation(const Vector3& state, const Matrix3& covariance,
+                                       const LandmarkSighting& sighting) {
+  LandmarkInnovation r{};
+  const double c = std::cos(state(kTheta));
+  const double s = std::sin(state(kTheta));
+  const double dx_m = sighting.landmark_x_m - state(kX);
+  const double dy_m = sighting.landmark_y_m - state(kY);
+  const double hx_m = c * dx_m + s * dy_m;
+  const double hy_m = -s * dx_m + c * dy_m;
+  r.h << -c, -s, hy_m,  //
+      s, -c, -hx_m;
+  r.innovation << sighting.seen_x_m - hx_m, sighting.seen_y_m - hy_m;
+  const double r_m2 = sighting.sigma_m * sighting.sigma_m;
+  Eigen::Matrix2d cov = r.h * covariance * r.h.transpose();
+  cov(0, 0) += r_m2;
+  cov(1, 1) += r_m2;
+  const double off = 0.5 * (cov(0, 1) + cov(1, 0));
+  const double det = cov(0, 0) * cov(1, 1) - off * off;
+  r.valid = det > 0.0 && cov(0, 0) > 0.0 && std::isfinite(det);
+  if (!r.valid) {
+    r.mahalanobis_sq = HUGE_VAL;
+    return r;
+  }
+  r.inverse_cov << cov(1, 1) / det, -off / det,  //
+      -off / det, cov(0, 0) / det;
+  r.mahalanobis_sq = r.innovation.dot(r.inverse_cov * r.innovation);
+  return r;
+}
+
 VisionOutcome Estimator::update_landmark(const LandmarkSighting& sighting) {
   RN_ASSERT(configured_);
   const bool finite = std::isfinite(sighting.landmark_x_m) &&
@@ -436,35 +465,14 @@ VisionOutcome Estimator::update_landmark(const LandmarkSighting& sighting) {
                   static_cast<std::int32_t>(counters_.landmarks_invalid));
     return {VisionStatus::kInvalidInput, 0.0};
   }
-  // h(x) = Rot(theta)^T (L - p): the landmark in the rover frame.
-  const double c = std::cos(x_(kTheta));
-  const double s = std::sin(x_(kTheta));
-  const double dx_m = sighting.landmark_x_m - x_(kX);
-  const double dy_m = sighting.landmark_y_m - x_(kY);
-  const double hx_m = c * dx_m + s * dy_m;
-  const double hy_m = -s * dx_m + c * dy_m;
-  Eigen::Matrix<double, 2, 3> h;  // dh/dx
-  h << -c, -s, hy_m,              //
-      s, -c, -hx_m;
-  const Eigen::Vector2d innovation(sighting.seen_x_m - hx_m, sighting.seen_y_m - hy_m);
-  const double r_m2 = sighting.sigma_m * sighting.sigma_m;
-  const Eigen::Matrix<double, 3, 2> pht = p_ * h.transpose();
-  Eigen::Matrix2d cov = h * pht;
-  cov(0, 0) += r_m2;
-  cov(1, 1) += r_m2;
-  cov(0, 1) = cov(1, 0) = 0.5 * (cov(0, 1) + cov(1, 0));
-  // The 2x2 inverse written out (no LU kernels in flight code).
-  const double det = cov(0, 0) * cov(1, 1) - cov(0, 1) * cov(1, 0);
-  if (!(det > 0.0) || !(cov(0, 0) > 0.0) || !std::isfinite(det)) {
+  const LandmarkInnovation in = landmark_innovation(x_, p_, sighting);
+  if (!in.valid) {
     ++counters_.landmarks_invalid;
     events::raise(kEventBadVisionInput, platform::Severity::kWarning,
                   static_cast<std::int32_t>(counters_.landmarks_invalid));
     return {VisionStatus::kInvalidInput, 0.0};
   }
-  Eigen::Matrix2d inverse;
-  inverse << cov(1, 1) / det, -cov(0, 1) / det,  //
-      -cov(1, 0) / det, cov(0, 0) / det;
-  const double d2 = innovation.dot(inverse * innovation);
+  const double d2 = in.mahalanobis_sq;
   if (d2 > sighting.gate_chi2) {
     ++counters_.landmarks_rejected;
     const double milli = d2 * 1000.0;
@@ -472,12 +480,13 @@ VisionOutcome Estimator::update_landmark(const LandmarkSighting& sighting) {
     events::raise(kEventLandmarkRejected, platform::Severity::kInfo, arg0, 0);
     return {VisionStatus::kRejected, d2};
   }
-  const Eigen::Matrix<double, 3, 2> gain = pht * inverse;
-  x_ += gain * innovation;
+  const Eigen::Matrix<double, 3, 2> gain = p_ * in.h.transpose() * in.inverse_cov;
+  x_ += gain * in.innovation;
   x_(kTheta) = wrap_angle_rad(x_(kTheta));
   // Joseph form; the updated error is (I - K H) e + K v, so the cross-covariance with the
   // reference's error becomes (I - K H) C.
-  const Matrix3 keep = Matrix3::Identity() - gain * h;
+  const Matrix3 keep = Matrix3::Identity() - gain * in.h;
+  const double r_m2 = sighting.sigma_m * sighting.sigma_m;
   p_ = symmetric_part(keep * p_ * keep.transpose() + r_m2 * gain * gain.transpose());
   if (config_.update_form == UpdateForm::kReferenceCorrelated) {
     c_ref_ = keep * c_ref_;

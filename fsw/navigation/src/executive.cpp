@@ -403,17 +403,10 @@ motion::StepKind Executive::choose_goal_step() {
 
 void Executive::fuse_landmarks() {
   const LandmarkConfig& lc = config_.landmarks;
-  planning::ClusterShape clusters[config::kMaxClustersPerMap] = {};
-  const std::size_t count = extractor_.found() < config::kMaxClustersPerMap
-                                ? extractor_.found()
-                                : std::size_t{config::kMaxClustersPerMap};
-  for (std::size_t i = 0; i < count; ++i) {
-    clusters[i] = extractor_.found_shape(i);
-  }
   LandmarkAssociation sightings[config::kMaxClustersPerMap] = {};
-  const AssociationResult association =
-      associate_landmarks(clusters, count, landmarks_, landmark_count_, estimator_.state(),
-                          estimator_.covariance(), lc, sightings);
+  const AssociationResult association = associate_landmarks(
+      extractor_.found_shapes(), extractor_.found(), landmarks_, landmark_count_,
+      estimator_.state(), estimator_.covariance(), lc, sightings);
   stats_.landmark_inconsistent += association.inconsistent;
   if (association.sightings < lc.min_sightings) {
     return;

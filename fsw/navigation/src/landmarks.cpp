@@ -15,29 +15,6 @@ bool non_negative(double v) {
   return std::isfinite(v) && v >= 0.0;
 }
 
-// The squared Mahalanobis distance of a sighting `seen` (rover frame) from where the filter at
-// `pose` with `p` expects a rock (`expected`, rover frame), with the sighting's own sigma: the
-// innovation of Estimator::update_landmark. Infinite when the covariance is not usable.
-double sighting_distance_sq(const geometry::Pose2& pose, const estimation::Matrix3& p,
-                            const geometry::Pose2& expected, double seen_x_m, double seen_y_m,
-                            double sigma_m) {
-  const double c = std::cos(pose.theta_rad);
-  const double s = std::sin(pose.theta_rad);
-  Eigen::Matrix<double, 2, 3> h;
-  h << -c, -s, expected.y_m,  //
-      s, -c, -expected.x_m;
-  Eigen::Matrix2d cov = h * p * h.transpose();
-  cov(0, 0) += sigma_m * sigma_m;
-  cov(1, 1) += sigma_m * sigma_m;
-  const double det = cov(0, 0) * cov(1, 1) - cov(0, 1) * cov(1, 0);
-  if (!(det > 0.0) || !std::isfinite(det)) {
-    return HUGE_VAL;
-  }
-  const double ex = seen_x_m - expected.x_m;
-  const double ey = seen_y_m - expected.y_m;
-  return (cov(1, 1) * ex * ex - (cov(0, 1) + cov(1, 0)) * ex * ey + cov(0, 0) * ey * ey) / det;
-}
-
 }  // namespace
 
 double sighting_sigma_m(const LandmarkConfig& config, double range_m) {
@@ -108,7 +85,10 @@ AssociationResult associate_landmarks(const planning::ClusterShape* clusters,
       *x_m = grow * k.x_m;
       *y_m = grow * k.y_m;
       *d_m = std::hypot(*x_m - expected.x_m, *y_m - expected.y_m);
-      *d2 = sighting_distance_sq(pose, covariance, expected, *x_m, *y_m, sigma_m);
+      *d2 = estimation::landmark_innovation(
+                estimation::Vector3(pose.x_m, pose.y_m, pose.theta_rad), covariance,
+                estimation::LandmarkSighting{rock.x_m, rock.y_m, *x_m, *y_m, sigma_m, 1.0})
+                .mahalanobis_sq;
       return *d2 <= config.gate_chi2 && *d_m <= config.match_m;  // in the gate
     };
     std::size_t best = m;

@@ -42,11 +42,6 @@ const Obstacle& ObstacleExtractor::found_at(std::size_t i) const {
   return found_[i];
 }
 
-const ClusterShape& ObstacleExtractor::found_shape(std::size_t i) const {
-  RN_ASSERT(i < found_count_);
-  return shapes_[i];
-}
-
 bool ObstacleExtractor::cell_of(const Eigen::Vector3f& p, std::size_t* cell) const {
   const double fx =
       (static_cast<double>(p.x()) - config::kObstacleGridMinXM) / config::kObstacleGridCellM;

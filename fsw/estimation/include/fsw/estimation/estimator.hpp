@@ -181,6 +181,20 @@ struct LandmarkSighting {
   double gate_chi2;  //!< Mahalanobis distance squared threshold (2 dof), > 0
 };
 
+//! A sighting's innovation against a state and covariance: the measurement h(x) = Rot(theta)^T
+//! (L - p), its Jacobian, the innovation covariance's inverse (H P H^T + sigma^2 I, written out:
+//! no LU kernels in flight code) and the squared Mahalanobis distance. valid is false when that
+//! covariance is not positive definite.
+struct LandmarkInnovation {
+  bool valid;
+  Eigen::Matrix<double, 2, 3> h;
+  Eigen::Matrix<double, 2, 1> innovation;
+  Eigen::Matrix<double, 2, 2> inverse_cov;
+  double mahalanobis_sq;
+};
+LandmarkInnovation landmark_innovation(const Vector3& state, const Matrix3& covariance,
+                                       const LandmarkSighting& sighting);
+
 //! The extended Kalman filter of section 3 with dead reckoning beside it.
 //! Wheel rotations that are not finite or exceed config::kEstimationMaxWheelRotationPerCallRad
 //! are ignored, counted and raised (kEventBadWheelInput); so are non-finite vision motions

@@ -7,12 +7,14 @@
 // adding up.
 //
 // Association, per range map:
-//   1. A cluster within LandmarkConfig::max_range_m sights the designated rock nearest to where
-//      the filter expects it, when that rock lies within match_m, its size fits the cluster (the
-//      cluster's semi-major axis between half and twice the rock's radius plus 0.1 m) and no
-//      other rock lies within ambiguity_m farther. Clusters off to the side (max_bearing_rad),
-//      which the cameras' view may cut, are not used. The cluster's centroid lies on the rock's
-//      near face, so the sighting is moved centroid_shift radii away from the rover.
+//   1. A cluster within LandmarkConfig::max_range_m and max_bearing_rad of the heading (off to
+//      the side the cameras' view may cut it) sights the designated rock nearest to where the
+//      filter expects it in the filter's own gate (estimation::landmark_innovation, gate_chi2,
+//      never farther than match_m), when the rock's size fits the cluster (semi-major axis
+//      between min_size_radii and max_size_radii radii plus size_margin_m) and no other rock is
+//      in the gate or within ambiguity_m farther. The search thus widens as the filter grows
+//      unsure. The cluster's centroid lies on the rock's near face, so the sighting is moved
+//      centroid_shift radii away from the rover.
 //   2. A rock claimed by two clusters is sighted by neither.
 //   3. The distance between two sightings does not depend on the filter's error, so sightings
 //      must agree pairwise with their rocks' distance (pair_tolerance_m): the one that disagrees

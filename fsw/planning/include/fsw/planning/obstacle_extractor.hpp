@@ -62,7 +62,7 @@ class ObstacleExtractor {
   bool configure(const ExtractorConfig& config);
 
   //! Finds the obstacles of one range map seen from `rover` (world pose) and merges them into
-  //! `obstacles` (nullptr: only finds them, for found_at() and found_shape()). Reads at most
+  //! `obstacles` (nullptr: only finds them, for found_at() and found_shapes()). Reads at most
   //! config::kRangeMapCapacityPoints points (event when truncated).
   template <class RangeMap>
   ExtractResult extract(const RangeMap& map, const geometry::Pose2& rover, ObstacleMap* obstacles);
@@ -71,8 +71,8 @@ class ObstacleExtractor {
   std::size_t found() const { return found_count_; }
   //! Ellipse i of the last extract() (i < found()).
   const Obstacle& found_at(std::size_t i) const;
-  //! Cluster i of the last extract() in the rover frame, before inflation (i < found()).
-  const ClusterShape& found_shape(std::size_t i) const;
+  //! The clusters of the last extract() in the rover frame, before inflation (found() of them).
+  const ClusterShape* found_shapes() const { return shapes_.data(); }
 
  private:
   struct Cluster {
