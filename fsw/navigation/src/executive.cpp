@@ -408,6 +408,7 @@ void Executive::fuse_landmarks() {
       extractor_.found_shapes(), extractor_.found(), landmarks_, landmark_count_,
       estimator_.state(), estimator_.covariance(), lc, sightings);
   stats_.landmark_inconsistent += association.inconsistent;
+  stats_.landmark_lone_far += association.lone_far;
   if (association.sightings < lc.min_sightings) {
     return;
   }

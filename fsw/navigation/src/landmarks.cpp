@@ -38,7 +38,9 @@ LandmarkConfig default_landmark_config() {
                         config::kLandmarkRefixDistanceM,
                         config::kLandmarkRefixTurnRad,
                         1U,
-                        config::kLandmarkMinFixRadiusM};
+                        config::kLandmarkMinFixRadiusM,
+                        config::kLandmarkLoneMatchM,
+                        config::kLandmarkLoneMatchRad};
 }
 
 bool landmark_config_valid(const LandmarkConfig& c) {
@@ -49,7 +51,8 @@ bool landmark_config_valid(const LandmarkConfig& c) {
          positive(c.max_size_radii) && c.min_size_radii <= c.max_size_radii &&
          non_negative(c.size_margin_m) && non_negative(c.refix_distance_m) &&
          non_negative(c.refix_turn_rad) && c.min_sightings >= 1U &&
-         c.min_sightings <= config::kMaxClustersPerMap && non_negative(c.min_fix_radius_m);
+         c.min_sightings <= config::kMaxClustersPerMap && non_negative(c.min_fix_radius_m) &&
+         positive(c.lone_match_m) && non_negative(c.lone_match_rad);
 }
 
 AssociationResult associate_landmarks(const planning::ClusterShape* clusters,
@@ -130,7 +133,7 @@ AssociationResult associate_landmarks(const planning::ClusterShape* clusters,
     if (ambiguous) {
       continue;
     }
-    found[count] = LandmarkAssociation{best, best_x_m, best_y_m, sigma_m};
+    found[count] = LandmarkAssociation{best, best_x_m, best_y_m, sigma_m, best_m};
     keep[count] = true;
     ++count;
   }
@@ -181,10 +184,21 @@ AssociationResult associate_landmarks(const planning::ClusterShape* clusters,
       }
     }
   }
+  std::size_t kept = 0;
   for (std::size_t a = 0; a < count; ++a) {
-    if (keep[a]) {
-      out[result.sightings++] = found[a];
+    kept += keep[a] ? 1U : 0U;
+  }
+  for (std::size_t a = 0; a < count; ++a) {
+    if (!keep[a]) {
+      continue;
     }
+    // 4. A lone sighting only near where the filter expects it.
+    const double range_m = std::hypot(found[a].seen_x_m, found[a].seen_y_m);
+    if (kept == 1U && found[a].offset_m > config.lone_match_m + config.lone_match_rad * range_m) {
+      ++result.lone_far;
+      continue;
+    }
+    out[result.sightings++] = found[a];
   }
   return result;
 }

@@ -54,6 +54,12 @@ TEST(Landmarks, DefaultsAreValidAndBadValuesAreRefused) {
   c.min_fix_radius_m = -0.1;
   CHECK_FALSE(landmark_config_valid(c));
   c = default_landmark_config();
+  c.lone_match_m = 0.0;
+  CHECK_FALSE(landmark_config_valid(c));
+  c = default_landmark_config();
+  c.lone_match_rad = -0.1;
+  CHECK_FALSE(landmark_config_valid(c));
+  c = default_landmark_config();
   c.max_bearing_rad = 4.0;
   CHECK_FALSE(landmark_config_valid(c));
   c = default_landmark_config();
@@ -180,6 +186,33 @@ TEST(Landmarks, TheSearchWidensWithTheFiltersUncertainty) {
   LONGS_EQUAL(
       0, associate_landmarks(&cluster, 1, rocks, 1, believed, covariance(0.02, 0.15), tight, out)
              .sightings);
+}
+
+TEST(Landmarks, ALoneSightingFarFromWhereExpectedNeedsASecondThatAgrees) {
+  // GIVEN a filter that believes itself 0.5 m north of the truth and knows it is unsure (0.35 m),
+  // and two rocks 1.5 m ahead of the true rover, 1.8 m apart
+  const Landmark rocks[] = {{1.5, -0.9, 0.3}, {1.5, 0.9, 0.3}};
+  const geometry::Pose2 believed{0.0, 0.5, 0.0};
+  const estimation::Matrix3 unsure = covariance(0.35, 0.05);
+  const planning::ClusterShape clusters[] = {cluster_of(rocks[0], kOrigin),
+                                             cluster_of(rocks[1], kOrigin)};
+  LandmarkAssociation out[config::kMaxClustersPerMap];
+  const LandmarkConfig config = default_landmark_config();
+  // WHEN it sees one rock  THEN the sighting is 0.5 m from where expected, more than 0.3 m plus
+  // 0.1 m per metre of its 1.75 m range: it is in the gate, but alone it does not stand
+  AssociationResult r = associate_landmarks(clusters, 1, rocks, 2, believed, unsure, config, out);
+  LONGS_EQUAL(1, r.candidates);
+  LONGS_EQUAL(1, r.lone_far);
+  LONGS_EQUAL(0, r.sightings);
+  // WHEN it sees both  THEN their spacing fits the rocks', and both are sightings
+  r = associate_landmarks(clusters, 2, rocks, 2, believed, unsure, config, out);
+  LONGS_EQUAL(0, r.lone_far);
+  LONGS_EQUAL(2, r.sightings);
+  DOUBLES_EQUAL(0.5, out[0].offset_m, 1e-6);
+  // AND a lone sighting near where expected stands: the same rock from a filter 0.2 m off
+  r = associate_landmarks(clusters, 1, rocks, 2, geometry::Pose2{0.0, 0.2, 0.0}, unsure, config,
+                          out);
+  LONGS_EQUAL(1, r.sightings);
 }
 
 TEST(Landmarks, AnUncertainFilterFindsTwoRocksInItsGateAmbiguous) {

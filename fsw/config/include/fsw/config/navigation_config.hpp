@@ -67,5 +67,13 @@ constexpr double kLandmarkRefixDistanceM = 0.3;
 constexpr double kLandmarkRefixTurnRad = 0.35;
 //! Designated rocks smaller than this are sighted but not fused.
 constexpr double kLandmarkMinFixRadiusM = 0.2;
+//! A map's only sighting stands within kLandmarkLoneMatchM plus kLandmarkLoneMatchRad per metre
+//! of range of where the filter expects the rock. A filter that overrates its own error (sigma
+//! 0.33 m, true error 0.07 m) opens its gate wide enough to take a cluster 0.6-0.8 m from a rock
+//! for it; in the three such fixes of obstructed seeds 21-40 (`--landmarks 1`, an instrumented
+//! build) the lone sighting lay 0.69-0.86 m from where the rock was expected, and the filter
+//! ended 0.5-0.8 m off, sure of itself. Sightings that were right lay within 0.1-0.48 m.
+constexpr double kLandmarkLoneMatchM = 0.3;
+constexpr double kLandmarkLoneMatchRad = 0.1;
 
 }  // namespace rovernav::config

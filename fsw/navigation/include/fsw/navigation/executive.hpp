@@ -120,6 +120,7 @@ struct ExecutiveStats {
   std::uint32_t landmark_fixes;         //!< sightings fused
   std::uint32_t landmark_rejected;      //!< sightings the filter's gate refused
   std::uint32_t landmark_inconsistent;  //!< sightings whose distances to others did not fit
+  std::uint32_t landmark_lone_far;      //!< lone sightings too far from where expected
 };
 
 //! The points of a range map nearer than a range, read through the nanoflann-style adaptor

@@ -20,6 +20,9 @@
 //      must agree pairwise with their rocks' distance (pair_tolerance_m): the one that disagrees
 //      with the most others is dropped, until all that are left agree. This catches a wrong
 //      association even when the estimate has drifted far enough for the gate to pass it.
+//   4. A lone sighting has nothing to agree with, and a filter that thinks itself unsure opens
+//      its gate wide enough to take some other cluster near the rover for a rock: it stands only
+//      within lone_match_m plus lone_match_rad per metre of range of where the filter expects it.
 #include <cstddef>
 #include <cstdint>
 
@@ -64,6 +67,10 @@ struct LandmarkConfig {
   //! Smaller rocks are sighted (so that their clusters are not taken for another rock, and they
   //! count in the pairwise check) but never fused: their clusters are a few points. >= 0.
   double min_fix_radius_m;
+  //! A map's only sighting stands within lone_match_m (m, > 0) plus lone_match_rad (>= 0) per
+  //! metre of its range of where the filter expects the rock.
+  double lone_match_m;
+  double lone_match_rad;
 };
 
 //! The flight defaults (fsw/config/navigation_config.hpp).
@@ -77,7 +84,8 @@ struct LandmarkAssociation {
   std::size_t landmark;  //!< index into the landmark list
   double seen_x_m;
   double seen_y_m;
-  double sigma_m;  //!< the sighting's sigma per axis at its range
+  double sigma_m;   //!< the sighting's sigma per axis at its range
+  double offset_m;  //!< how far from where the filter expects the rock
 };
 
 //! The sigma per axis of a sighting at `range_m` (LandmarkConfig::sigma_m, sigma_range_m).
@@ -89,6 +97,7 @@ struct AssociationResult {
   std::uint32_t candidates;    //!< clusters that matched a rock (step 1)
   std::uint32_t duplicated;    //!< dropped because two clusters claimed one rock (step 2)
   std::uint32_t inconsistent;  //!< dropped by the pairwise check (step 3)
+  std::uint32_t lone_far;      //!< a lone sighting dropped for its offset (step 4)
 };
 
 //! Associates the clusters of one range map (rover frame) with the landmarks as seen from the
