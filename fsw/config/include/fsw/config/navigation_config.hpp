@@ -69,10 +69,11 @@ constexpr double kLandmarkRefixTurnRad = 0.35;
 constexpr double kLandmarkMinFixRadiusM = 0.2;
 //! A map's only sighting stands within kLandmarkLoneMatchM plus kLandmarkLoneMatchRad per metre
 //! of range of where the filter expects the rock. A filter that overrates its own error (sigma
-//! 0.33 m, true error 0.07 m) opens its gate wide enough to take a cluster 0.6-0.8 m from a rock
-//! for it; in the three such fixes of obstructed seeds 21-40 (`--landmarks 1`, an instrumented
-//! build) the lone sighting lay 0.69-0.86 m from where the rock was expected, and the filter
-//! ended 0.5-0.8 m off, sure of itself. Sightings that were right lay within 0.1-0.48 m.
+//! 0.33 m, true error 0.07 m) opens its gate wide enough to take another cluster near the rover
+//! for a rock; in the three such fixes of obstructed seeds 21-40 (`--landmarks 1`, an
+//! instrumented build) the lone sighting lay 0.69-0.86 m from where the rock was expected, and
+//! the filter went 0.45-0.76 m off, sure of itself (tools/bench/README.md, "Landmarks").
+//! Sightings that were right lay within 0.10-0.48 m.
 constexpr double kLandmarkLoneMatchM = 0.3;
 constexpr double kLandmarkLoneMatchRad = 0.1;
 

@@ -31,8 +31,9 @@ struct TrialOptions {
   bool slip = true;              //!< false: the body follows the wheels exactly
   //! Goal trials: the designated rocks are landmarks (those of config::kLandmarkMinFixRadiusM or
   //! more are fused), fused when this many agreeing sightings are in one range map; 0: no
-  //! landmarks (the paper's setup).
-  std::uint32_t landmark_sightings = 0;
+  //! landmarks (the paper's setup). On the bench's 60 goal trials of seeds 1-10 and 21-40 they
+  //! cut the filter's error and reach more goals (tools/bench/README.md, "Measured").
+  std::uint32_t landmark_sightings = 1;
 };
 
 //! One trial, fully specified.
