@@ -267,6 +267,28 @@ bool circle_covered(const ObstacleEllipse& circle, const std::vector<ObstacleEll
 
 }  // namespace
 
+TEST(BenchTrialOutput, ARowOfRocksIsHeldByAnEllipseOfItsLength) {
+  // GIVEN a row of five circles of 0.5 m, 0.3 m apart along Y, 2.2 m long end to end
+  std::vector<ObstacleEllipse> row;
+  for (int i = 0; i < 5; ++i) {
+    row.push_back(ObstacleEllipse{4.0, 1.4 + 0.3 * i, 0.5, 0.5, 0.0});
+  }
+  // WHEN it is bounded by an ellipse along Y 5 cm longer than the row
+  const ObstacleEllipse e = ellipse_of_length(row, 4.0, 2.0, 1.5707963267948966, 1.15);
+  // THEN every circle is inside, and the ellipse is wider than a circle, as it must be to hold
+  // the end ones: the ellipse of semi-axes (1.1, 0.5) would leave them out
+  CHECK(circle_covered(row[0], {e}));
+  CHECK(circle_covered(row[2], {e}));
+  CHECK(circle_covered(row[4], {e}));
+  CHECK_FALSE(circle_covered(row[4], {ObstacleEllipse{4.0, 2.0, 1.1, 0.5, 1.5707963267948966}}));
+  CHECK(e.b_m > 0.5);
+  // and no wider than it must be: 2 % narrower leaves an end circle out
+  CHECK_FALSE(
+      circle_covered(row[0], {ObstacleEllipse{e.x_m, e.y_m, e.a_m, 0.98 * e.b_m, e.tilt_rad}}));
+  // AND no ellipse of the row's own length holds it
+  CHECK(std::isinf(ellipse_of_length(row, 4.0, 2.0, 1.5707963267948966, 1.1).b_m));
+}
+
 TEST(BenchTrialOutput, CrowdedRocksAreBoundedByOneEllipse) {
   // GIVEN two circles 5 cm apart edge to edge, a third 3 cm from the second, and one far away
   const std::vector<ObstacleEllipse> circles{{2.0, 2.0, 0.4, 0.4, 0.0},

@@ -338,6 +338,33 @@ ObstacleEllipse bounding_ellipse(const std::vector<ObstacleEllipse>& circles,
 
 }  // namespace
 
+ObstacleEllipse ellipse_of_length(const std::vector<ObstacleEllipse>& circles, double x_m,
+                                  double y_m, double tilt_rad, double a_m) {
+  constexpr int kSamples = 720;
+  const double cn = std::cos(tilt_rad);
+  const double sn = std::sin(tilt_rad);
+  // A point (u, v) in the ellipse's axes is inside when (u / a)^2 + (v / b)^2 <= 1, so b must be
+  // at least |v| / sqrt(1 - (u / a)^2) for every point of every outline; a circumscribed polygon
+  // of each circle (vertices at r / cos(pi / N)) holds the circle.
+  double b_m = 0.0;
+  for (const ObstacleEllipse& c : circles) {
+    const double r_m = c.a_m / std::cos(geometry::kPi / kSamples);
+    for (int k = 0; k < kSamples; ++k) {
+      const double t = 2.0 * geometry::kPi * k / kSamples;
+      const double dx = c.x_m + r_m * std::cos(t) - x_m;
+      const double dy = c.y_m + r_m * std::sin(t) - y_m;
+      const double u = cn * dx + sn * dy;
+      const double v = -sn * dx + cn * dy;
+      const double room = 1.0 - (u * u) / (a_m * a_m);
+      if (!(room > 0.0)) {
+        return ObstacleEllipse{x_m, y_m, a_m, HUGE_VAL, tilt_rad};  // past the tips: no b holds it
+      }
+      b_m = std::max(b_m, std::fabs(v) / std::sqrt(room));
+    }
+  }
+  return ObstacleEllipse{x_m, y_m, a_m, b_m, tilt_rad};
+}
+
 std::vector<ObstacleEllipse> merge_crowded(const std::vector<ObstacleEllipse>& circles,
                                            double gap_m, const std::vector<FreePoint>& free) {
   // Groups: connected components of "closer than gap_m edge to edge".

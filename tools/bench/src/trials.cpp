@@ -121,10 +121,19 @@ TrialSetup make_trial(Scenario scenario, const TrialOptions& options) {
       for (int i = 0; i < 7; ++i) {
         t.sim.world.placed_rocks.push_back(Rock{4.5, 1.35 + 0.3 * i, 0.2, 0.16});
       }
-      // The operator bounds the row with one ellipse, grown by the radius the rover sweeps
-      // turning in place (the planner steers the rover's centre).
+      // The operator bounds the row with one ellipse that holds every rock grown by the radius the
+      // rover sweeps turning in place (the planner steers the rover's centre), 5 cm longer than
+      // the row so grown. The ellipse of semi-axes (0.9 + r + grow, r + grow) this replaced left
+      // the grown outlines of all but the middle rock out, by up to 0.15 m, and a rover that kept
+      // outside it could touch them: each of the 12 obstructed trials of seeds 1-10 and 21-40
+      // (with landmarks) that touched a rock touched one of the row, most of them an end rock.
       const double grow_m = swept_radius_m(t.sim.rover);
-      t.obstacles.push_back(ObstacleEllipse{4.5, 2.25, 0.9 + 0.2 + grow_m, 0.2 + grow_m, kHalfPi});
+      std::vector<ObstacleEllipse> row;
+      for (const Rock& rock : t.sim.world.placed_rocks) {
+        row.push_back(ObstacleEllipse{rock.x_m, rock.y_m, rock.radius_m + grow_m,
+                                      rock.radius_m + grow_m, 0.0});
+      }
+      t.obstacles.push_back(ellipse_of_length(row, 4.5, 2.25, kHalfPi, 0.9 + 0.2 + grow_m + 0.05));
       break;
     }
   }

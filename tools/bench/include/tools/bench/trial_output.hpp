@@ -94,6 +94,14 @@ std::vector<ObstacleEllipse> rock_obstacles(const World& world, double inflate_m
 //! True when (x_m, y_m) lies in the ellipse or on its outline.
 bool ellipse_contains(const ObstacleEllipse& e, double x_m, double y_m);
 
+//! The narrowest ellipse with centre (x_m, y_m), tilt and semi-major axis a_m that holds every
+//! circle (its semi-minor axis may exceed a_m). A row of circles is a stadium: an ellipse as long
+//! as the row must be fatter than the circles in its middle to hold the ones at its ends. When a
+//! circle's outline reaches a_m or more from the centre along the tilt, no ellipse of that length
+//! holds it and b_m is HUGE_VAL.
+ObstacleEllipse ellipse_of_length(const std::vector<ObstacleEllipse>& circles, double x_m,
+                                  double y_m, double tilt_rad, double a_m);
+
 //! A point an obstacle must leave free (the start, the goal).
 struct FreePoint {
   double x_m;
