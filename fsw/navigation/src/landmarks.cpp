@@ -78,41 +78,34 @@ AssociationResult associate_landmarks(const planning::ClusterShape* clusters,
       continue;
     }
     const double sigma_m = sighting_sigma_m(config, range_m);
-    // The cluster as a sighting of rock l: where it puts the rock, and how far that is from
-    // where the filter expects it (metres, and squared Mahalanobis).
-    const auto score = [&](std::size_t l, double* x_m, double* y_m, double* d_m, double* d2) {
+    // The cluster as a sighting of each rock: where it puts the rock, how far that is from where
+    // the filter expects it (metres, and squared Mahalanobis), and whether that is in the gate.
+    bool in_gate[config::kMaxLandmarks] = {};
+    double offset_m[config::kMaxLandmarks] = {};
+    std::size_t best = m;
+    double best_d2 = HUGE_VAL;
+    double best_x_m = 0.0;
+    double best_y_m = 0.0;
+    for (std::size_t l = 0; l < m; ++l) {
       const Landmark& rock = landmarks[l];
       const double grow = 1.0 + config.centroid_shift * rock.radius_m / range_m;
       const geometry::Pose2 expected =
           geometry::relative_pose(pose, geometry::Pose2{rock.x_m, rock.y_m, 0.0});
-      *x_m = grow * k.x_m;
-      *y_m = grow * k.y_m;
-      *d_m = std::hypot(*x_m - expected.x_m, *y_m - expected.y_m);
-      *d2 = estimation::landmark_innovation(
-                estimation::Vector3(pose.x_m, pose.y_m, pose.theta_rad), covariance,
-                estimation::LandmarkSighting{rock.x_m, rock.y_m, *x_m, *y_m, sigma_m, 1.0})
-                .mahalanobis_sq;
-      return *d2 <= config.gate_chi2 && *d_m <= config.match_m;  // in the gate
-    };
-    std::size_t best = m;
-    double best_d2 = HUGE_VAL;
-    double best_m = HUGE_VAL;
-    double best_x_m = 0.0;
-    double best_y_m = 0.0;
-    for (std::size_t l = 0; l < m; ++l) {
-      double x_m = 0.0;
-      double y_m = 0.0;
-      double d_m = 0.0;
-      double d2 = 0.0;
-      const bool in_gate = score(l, &x_m, &y_m, &d_m, &d2);
+      const double x_m = grow * k.x_m;
+      const double y_m = grow * k.y_m;
+      offset_m[l] = std::hypot(x_m - expected.x_m, y_m - expected.y_m);
+      const double d2 =
+          estimation::landmark_innovation(
+              estimation::Vector3(pose.x_m, pose.y_m, pose.theta_rad), covariance,
+              estimation::LandmarkSighting{rock.x_m, rock.y_m, x_m, y_m, sigma_m, 1.0})
+              .mahalanobis_sq;
+      in_gate[l] = d2 <= config.gate_chi2 && offset_m[l] <= config.match_m;
       // A cluster much smaller or larger than the rock is some other thing, or part of one.
-      const double r_m = landmarks[l].radius_m;
-      const bool fits = k.a_m >= config.min_size_radii * r_m &&
-                        k.a_m <= config.max_size_radii * r_m + config.size_margin_m;
-      if (fits && in_gate && d2 < best_d2) {
+      const bool fits = k.a_m >= config.min_size_radii * rock.radius_m &&
+                        k.a_m <= config.max_size_radii * rock.radius_m + config.size_margin_m;
+      if (fits && in_gate[l] && d2 < best_d2) {
         best = l;
         best_d2 = d2;
-        best_m = d_m;
         best_x_m = x_m;
         best_y_m = y_m;
       }
@@ -122,18 +115,14 @@ AssociationResult associate_landmarks(const planning::ClusterShape* clusters,
     }
     // Ambiguous when any other rock is in the gate too, or nearly as near.
     bool ambiguous = false;
-    for (std::size_t l = 0; l < m && !ambiguous; ++l) {
-      double x_m = 0.0;
-      double y_m = 0.0;
-      double d_m = 0.0;
-      double d2 = 0.0;
-      ambiguous =
-          l != best && (score(l, &x_m, &y_m, &d_m, &d2) || d_m < best_m + config.ambiguity_m);
+    for (std::size_t l = 0; l < m; ++l) {
+      ambiguous = ambiguous ||
+                  (l != best && (in_gate[l] || offset_m[l] < offset_m[best] + config.ambiguity_m));
     }
     if (ambiguous) {
       continue;
     }
-    found[count] = LandmarkAssociation{best, best_x_m, best_y_m, sigma_m, best_m};
+    found[count] = LandmarkAssociation{best, best_x_m, best_y_m, sigma_m, offset_m[best]};
     keep[count] = true;
     ++count;
   }
