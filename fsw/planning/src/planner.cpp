@@ -24,7 +24,8 @@ PlannerConfig default_planner_config() {
       config::kGoalRadiusM,      config::kFlowMarginM,         config::kStepClearanceM,
       config::kForwardStepM,     config::kHeadingToleranceRad, config::kStagnationRatio,
       config::kStagnationNudgeM, config::kGuardSearchStepRad,  config::kGuardSearchSteps,
-      config::kGuardReleaseM,    config::kGuardReturnSteps,    config::kGuardReturnDistanceM};
+      config::kGuardReleaseM,    config::kGuardReturnSteps,    config::kGuardReturnDistanceM,
+      config::kFinalApproachM};
 }
 
 bool Planner::configure(const PlannerConfig& config) {
@@ -38,11 +39,11 @@ bool Planner::configure(const PlannerConfig& config) {
       config.guard_steps <= config::kGuardSearchSteps &&
       config.guard_step_rad * static_cast<double>(config.guard_steps) <= geometry::kPi + 1e-9 &&
       non_negative(config.release_m) && config.return_steps <= config.guard_steps &&
-      non_negative(config.return_m);
+      non_negative(config.return_m) && non_negative(config.final_approach_m);
   if (configured_) {
     config_ = config;
   }
-  stats_ = PlannerStats{0, 0, 0, 0, 0};
+  stats_ = PlannerStats{0, 0, 0, 0, 0, 0};
   reset_guard();
   return configured_;
 }
@@ -158,11 +159,32 @@ bool Planner::cone_clear(double x_m, double y_m, double heading_rad) const {
          step_clear(x_m, y_m, heading_rad + config_.heading_tolerance_rad);
 }
 
+bool Planner::goal_segment_clear(double x_m, double y_m) const {
+  if (step_leaves_workspace(x_m, y_m, goal_x_m_, goal_y_m_)) {
+    return false;
+  }
+  for (std::size_t i = 0; i < obstacles_.size(); ++i) {
+    if (step_blocked(inflated(obstacles_.at(i), config_.flow_margin_m), config_.clearance_m, x_m,
+                     y_m, goal_x_m_, goal_y_m_)) {
+      return false;
+    }
+  }
+  return true;
+}
+
 PlanResult Planner::plan(const geometry::Pose2& pose) {
   RN_ASSERT(configured_);
   ++stats_.plans;
-  PlanResult r{
-      PlanStatus::kNoGoal, pose.theta_rad, pose.theta_rad, 0.0, 0.0, false, false, false, false};
+  PlanResult r{PlanStatus::kNoGoal,
+               pose.theta_rad,
+               pose.theta_rad,
+               0.0,
+               0.0,
+               false,
+               false,
+               false,
+               false,
+               false};
   r.forward_clear = step_clear(pose.x_m, pose.y_m, pose.theta_rad);
   if (!has_goal_) {
     return r;
@@ -211,6 +233,20 @@ PlanResult Planner::plan(const geometry::Pose2& pose) {
   r.streamline_rad = std::atan2(v.v, v.u);
   r.heading_rad = r.streamline_rad;
   r.status = PlanStatus::kSteer;
+
+  // Final approach: a near goal in clear line is driven to straight. Near the goal eq. (23) swings
+  // the free stream by a large angle per step sideways, and an obstacle just behind the rover can
+  // then hold it beside the goal in a limit cycle of the flow. The guard stands down (its best
+  // hit point, the leave rule's memory, is kept).
+  if (r.goal_distance_m <= config_.final_approach_m && cone_clear(pose.x_m, pose.y_m, alpha_rad) &&
+      goal_segment_clear(pose.x_m, pose.y_m)) {
+    r.final_approach = true;
+    r.heading_rad = alpha_rad;
+    ++stats_.final_approaches;
+    guard_engaged_ = false;
+    guard_has_heading_ = false;
+    return r;
+  }
 
   if (guard_engaged_ && r.goal_distance_m < guard_release_distance_m_) {
     guard_engaged_ = false;

@@ -237,6 +237,59 @@ TEST(Planner, TheGuardFollowsAPocketWallOutOfThePocket) {
   CHECK(steps <= 200);
 }
 
+TEST(Planner, ANearGoalInClearLineIsDrivenToStraight) {
+  // GIVEN the designated field of the bench's obstructed trial, seed 5 (its
+  // obstructed_obstacles.csv): the rock row's ellipse, a second ellipse and a cylinder; the rover
+  // 0.42 m short of the goal, the second ellipse about 0.96 m behind it, nearly on the line
+  const Obstacle field[] = {make_ellipse(4.5, 2.25, 1.540512, 0.813765, 90.0 * kDeg),
+                            make_ellipse(6.62109, 2.18091, 1.081467, 0.7811, -84.656455 * kDeg),
+                            make_cylinder(2.650267, 3.090177, 0.585236)};
+  const geometry::Pose2 start{7.58, 2.32, 0.0};
+  for (bool final_approach : {false, true}) {
+    PlannerConfig c = default_planner_config();
+    c.final_approach_m = final_approach ? config::kFinalApproachM : 0.0;
+    CHECK(planner.configure(c));
+    CHECK(planner.set_goal(8.0, 2.3));
+    planner.obstacles().clear();
+    for (const Obstacle& o : field) {
+      CHECK(planner.obstacles().add_commanded(o, start) == MapStatus::kAdded);
+    }
+    // WHEN an ideal rover plans and steps for 100 steps
+    bool entered = false;
+    const int steps = drive_to_goal(planner, start, field, 3, 100, &entered);
+    CHECK_FALSE(entered);
+    if (final_approach) {
+      // THEN with the final approach it drives straight there: a turn and two steps forward
+      LONGS_EQUAL(3, steps);
+      CHECK(planner.stats().final_approaches >= 1U);
+    } else {
+      // THEN the paper's flow alone holds it beside the goal (eq. (23) swings the free stream by
+      // 0.45 rad per 0.2 m sideways there, and the obstacle's cross-flow turns the streamline
+      // 68-83 degrees off the goal, never enough for the guard)
+      CHECK(steps > 100);
+      LONGS_EQUAL(0, static_cast<long>(planner.stats().final_approaches));
+    }
+  }
+}
+
+TEST(Planner, ANearGoalBehindAnObstacleIsLeftToTheFlow) {
+  // GIVEN a goal 0.8 m ahead with a cylinder on the straight line to it, nearer than one step
+  CHECK(planner.set_goal(0.8, 0.0));
+  CHECK(planner.obstacles().add_commanded(make_cylinder(0.3, 0.0, 0.1), {0, 0, 0}) ==
+        MapStatus::kAdded);
+  // WHEN the rover plans from where it stands
+  const PlanResult r = planner.plan({0.0, 0.0, 0.0});
+  // THEN there is no final approach (the segment enters the obstacle) and the heading is not the
+  // goal direction
+  CHECK_FALSE(r.final_approach);
+  CHECK(std::fabs(r.heading_rad) > config::kHeadingToleranceRad);
+  // AND in clear line at the same distance it heads straight at the goal
+  planner.obstacles().clear();
+  const PlanResult clear = planner.plan({0.0, 0.0, 0.5});
+  CHECK(clear.final_approach);
+  DOUBLES_EQUAL(0.0, clear.heading_rad, 1e-12);
+}
+
 TEST(Planner, TheWorkspaceBoundsEveryForwardStep) {
   // GIVEN a workspace whose lower edge is y = 0 and a cylinder on the straight line to the goal,
   // nearer to that edge than the other way round it
@@ -302,6 +355,9 @@ TEST(Planner, RejectsBadConfigurationsAndGoals) {
   CHECK_FALSE(other.configure(c));
   c = default_planner_config();
   c.clearance_m = -0.1;
+  CHECK_FALSE(other.configure(c));
+  c = default_planner_config();
+  c.final_approach_m = NAN;
   CHECK_FALSE(other.configure(c));
   CHECK_FALSE(planner.set_goal(NAN, 0.0));
   LONGS_EQUAL(1, static_cast<long>(events::log().count_of(kEventGoalRejected)));

@@ -76,14 +76,12 @@ TEST(GoalTrialFields, IdealLocalisationReachesTheGoalsOfSeedsOneToForty) {
       "\ngoal trial fields: %d of %d reached, mean %.1f steps, %d entered an obstacle, %d "
       "touched a wall\n",
       reached, fields, reached > 0 ? static_cast<double>(steps) / reached : 0.0, entered, left_pit);
-  // THEN every goal but two is reached within the trial's iterations, and no step enters an
-  // obstacle or touches a wall. The exceptions: unobstructed seed 9 needs 219 steps (it first
-  // follows an ellipse north into the wall, changes sides there and goes round the south); on
-  // obstructed seed 5, since the row's ellipse holds every grown rock, the rover comes to rest
-  // 0.42 m from the goal behind an obstacle and shuttles there, 0.2 m north and south, turning in
-  // place between (a limit cycle near the flow's rear stagnation point, fsw/planning/README.md;
-  // the row's earlier, too tight ellipse led it elsewhere and it arrived in 141 steps).
-  CHECK(reached >= fields - 2);
+  // THEN every goal is reached within the trial's iterations, and no step enters an obstacle or
+  // touches a wall. Before the final approach (a near goal in clear line is driven to straight)
+  // two were not: unobstructed seed 9 needed 219 steps, and on obstructed seed 5 the rover came to
+  // rest 0.42 m from the goal behind an obstacle and shuttled there in a limit cycle of the flow
+  // (fsw/planning/README.md).
+  LONGS_EQUAL(fields, reached);
   LONGS_EQUAL(0, entered);
   LONGS_EQUAL(0, left_pit);
 }

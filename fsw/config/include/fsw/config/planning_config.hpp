@@ -34,6 +34,11 @@ constexpr double kGuardReleaseM = 0.30;
 //! between the walls of a concave pocket and the rover goes back and forth inside it.
 constexpr std::size_t kGuardReturnSteps = 6;
 constexpr double kGuardReturnDistanceM = 0.10;
+//! Final approach: a goal nearer than this whose straight segment is clear of every obstacle (as
+//! the guard sees them) is driven to straight. Eq. (23) points the free stream from the rover to
+//! the goal, so near the goal it swings by a large angle per step sideways, and with an obstacle
+//! close behind the rover its cross-flow can hold the rover in a limit cycle beside the goal.
+constexpr double kFinalApproachM = 1.0;
 
 // --- Obstacles from the range map ------------------------------------------------------------
 constexpr double kObstacleHeightM = 0.08;    //!< points higher above the ground fit are obstacles

@@ -16,6 +16,7 @@
 // the goal only as the rover moves on, so it follows the wall of a concave pocket out of it. An
 // optional workspace (a pit's walls) bounds the steps the same way obstacles do. Stagnation points
 // (|velocity| ~ 0) are resolved by evaluating the flow a little to the left of the goal direction.
+// Near the goal, when the straight segment to it is clear, the rover drives straight at it.
 #include <array>
 #include <cstddef>
 #include <cstdint>
@@ -43,6 +44,8 @@ struct PlannerConfig {
   //! per return_m moved (<= guard_steps): the boundary follower's memory.
   std::size_t return_steps;
   double return_m;
+  //! A goal nearer than this whose straight segment is clear is driven to straight (0: never).
+  double final_approach_m;
 };
 
 //! The rectangle the rover centre must stay in (world frame), e.g. a pit's walls less the radius
@@ -76,6 +79,7 @@ struct PlanResult {
   bool nudged;             //!< the rover was at a stagnation point
   bool guarded;            //!< the guard turned the heading away from the streamline
   bool goal_in_obstacle;   //!< the goal lies inside an obstacle grown by margin + clearance
+  bool final_approach;     //!< the goal is near and its segment clear: heading straight at it
 };
 
 //! Counters for telemetry.
@@ -85,6 +89,7 @@ struct PlannerStats {
   std::uint32_t guarded;
   std::uint32_t guard_engagements;  //!< times the guard chose a new side
   std::uint32_t no_safe_heading;
+  std::uint32_t final_approaches;  //!< iterations that headed straight at a near goal
 };
 
 class Planner {
@@ -130,6 +135,8 @@ class Planner {
  private:
   void build_terms(double alpha_rad) const;
   bool cone_clear(double x_m, double y_m, double heading_rad) const;
+  //! True when the straight segment from (x, y) to the goal is safe (the final approach).
+  bool goal_segment_clear(double x_m, double y_m) const;
   void search_sides(const geometry::Pose2& pose, double heading_rad, std::size_t* left_k,
                     std::size_t* right_k) const;
   bool first_clear(const geometry::Pose2& pose, double from_rad, int side, std::size_t first_k,
@@ -159,7 +166,7 @@ class Planner {
   std::size_t guard_k_ = 0;                // last guarded heading: goal direction + side * k steps
   double guard_from_x_m_ = 0.0;            // where the heading last turned back toward the goal
   double guard_from_y_m_ = 0.0;
-  PlannerStats stats_{0, 0, 0, 0, 0};
+  PlannerStats stats_{0, 0, 0, 0, 0, 0};
 };
 
 }  // namespace rovernav::planning
