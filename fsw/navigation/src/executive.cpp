@@ -409,6 +409,7 @@ void Executive::fuse_landmarks() {
       estimator_.state(), estimator_.covariance(), lc, sightings);
   stats_.landmark_inconsistent += association.inconsistent;
   stats_.landmark_lone_far += association.lone_far;
+  stats_.landmark_lone_unseen += association.lone_unseen;
   if (association.sightings < lc.min_sightings) {
     return;
   }

@@ -40,7 +40,8 @@ LandmarkConfig default_landmark_config() {
                         1U,
                         config::kLandmarkMinFixRadiusM,
                         config::kLandmarkLoneMatchM,
-                        config::kLandmarkLoneMatchRad};
+                        config::kLandmarkLoneMatchRad,
+                        config::kLandmarkLoneViewRad};
 }
 
 bool landmark_config_valid(const LandmarkConfig& c) {
@@ -52,7 +53,8 @@ bool landmark_config_valid(const LandmarkConfig& c) {
          non_negative(c.size_margin_m) && non_negative(c.refix_distance_m) &&
          non_negative(c.refix_turn_rad) && c.min_sightings >= 1U &&
          c.min_sightings <= config::kMaxClustersPerMap && non_negative(c.min_fix_radius_m) &&
-         positive(c.lone_match_m) && non_negative(c.lone_match_rad);
+         positive(c.lone_match_m) && non_negative(c.lone_match_rad) && positive(c.lone_view_rad) &&
+         c.lone_view_rad <= geometry::kPi;
 }
 
 AssociationResult associate_landmarks(const planning::ClusterShape* clusters,
@@ -82,6 +84,7 @@ AssociationResult associate_landmarks(const planning::ClusterShape* clusters,
     // the filter expects it (metres, and squared Mahalanobis), and whether that is in the gate.
     bool in_gate[config::kMaxLandmarks] = {};
     double offset_m[config::kMaxLandmarks] = {};
+    double bearing_rad[config::kMaxLandmarks] = {};
     std::size_t best = m;
     double best_d2 = HUGE_VAL;
     double best_x_m = 0.0;
@@ -94,6 +97,7 @@ AssociationResult associate_landmarks(const planning::ClusterShape* clusters,
       const double x_m = grow * k.x_m;
       const double y_m = grow * k.y_m;
       offset_m[l] = std::hypot(x_m - expected.x_m, y_m - expected.y_m);
+      bearing_rad[l] = std::atan2(expected.y_m, expected.x_m);
       const double d2 =
           estimation::landmark_innovation(
               estimation::Vector3(pose.x_m, pose.y_m, pose.theta_rad), covariance,
@@ -122,7 +126,8 @@ AssociationResult associate_landmarks(const planning::ClusterShape* clusters,
     if (ambiguous) {
       continue;
     }
-    found[count] = LandmarkAssociation{best, best_x_m, best_y_m, sigma_m, offset_m[best]};
+    found[count] =
+        LandmarkAssociation{best, best_x_m, best_y_m, sigma_m, offset_m[best], bearing_rad[best]};
     keep[count] = true;
     ++count;
   }
@@ -181,10 +186,14 @@ AssociationResult associate_landmarks(const planning::ClusterShape* clusters,
     if (!keep[a]) {
       continue;
     }
-    // 4. A lone sighting only near where the filter expects it.
+    // 4. A lone sighting only near where the filter expects it, and of a rock it expects in view.
     const double range_m = std::hypot(found[a].seen_x_m, found[a].seen_y_m);
     if (kept == 1U && found[a].offset_m > config.lone_match_m + config.lone_match_rad * range_m) {
       ++result.lone_far;
+      continue;
+    }
+    if (kept == 1U && std::fabs(found[a].expected_bearing_rad) > config.lone_view_rad) {
+      ++result.lone_unseen;
       continue;
     }
     out[result.sightings++] = found[a];

@@ -57,6 +57,12 @@ TEST(Landmarks, DefaultsAreValidAndBadValuesAreRefused) {
   c.lone_match_m = 0.0;
   CHECK_FALSE(landmark_config_valid(c));
   c = default_landmark_config();
+  c.lone_view_rad = 0.0;
+  CHECK_FALSE(landmark_config_valid(c));
+  c = default_landmark_config();
+  c.lone_view_rad = 4.0;
+  CHECK_FALSE(landmark_config_valid(c));
+  c = default_landmark_config();
   c.lone_match_rad = -0.1;
   CHECK_FALSE(landmark_config_valid(c));
   c = default_landmark_config();
@@ -213,6 +219,31 @@ TEST(Landmarks, ALoneSightingFarFromWhereExpectedNeedsASecondThatAgrees) {
   r = associate_landmarks(clusters, 1, rocks, 2, geometry::Pose2{0.0, 0.2, 0.0}, unsure, config,
                           out);
   LONGS_EQUAL(1, r.sightings);
+}
+
+TEST(Landmarks, ALoneSightingOfARockExpectedOutOfViewDoesNotStand) {
+  // GIVEN (obstructed seed 5, iteration 101) an unsure filter that expects a 0.33 m rock 70
+  // degrees to the right of its heading, behind the edge of the cameras' view, and a cluster of
+  // the rock's size 46 degrees to the right, 0.37 m from where it expects the rock (something
+  // else: the true rover had the rock behind it)
+  const Landmark rocks[] = {{0.30, -0.84, 0.33}};
+  const planning::ClusterShape cluster = cluster_of(Landmark{0.56, -0.58, 0.33}, kOrigin);
+  const estimation::Matrix3 unsure = covariance(0.3, 0.15);
+  LandmarkAssociation out[config::kMaxClustersPerMap];
+  LandmarkConfig config = default_landmark_config();
+  // WHEN it is the map's only sighting
+  AssociationResult r = associate_landmarks(&cluster, 1, rocks, 1, kOrigin, unsure, config, out);
+  // THEN it is near enough to where expected, but the rock is not expected in view: no sighting
+  LONGS_EQUAL(1, r.candidates);
+  LONGS_EQUAL(0, r.lone_far);
+  LONGS_EQUAL(1, r.lone_unseen);
+  LONGS_EQUAL(0, r.sightings);
+  // AND it is the view rule that drops it: with the view opened to the whole circle it stands
+  config.lone_view_rad = geometry::kPi;
+  r = associate_landmarks(&cluster, 1, rocks, 1, kOrigin, unsure, config, out);
+  LONGS_EQUAL(0, r.lone_unseen);
+  LONGS_EQUAL(1, r.sightings);
+  DOUBLES_EQUAL(std::atan2(-0.84, 0.30), out[0].expected_bearing_rad, 1e-9);
 }
 
 TEST(Landmarks, AnUncertainFilterFindsTwoRocksInItsGateAmbiguous) {

@@ -76,5 +76,10 @@ constexpr double kLandmarkMinFixRadiusM = 0.2;
 //! Sightings that were right lay within 0.10-0.48 m.
 constexpr double kLandmarkLoneMatchM = 0.3;
 constexpr double kLandmarkLoneMatchRad = 0.1;
+//! ... and only when the filter expects the rock within this of its heading: the cameras' view
+//! (60 degrees either side). The bad lone fixes of obstructed seeds 5, 21 and 34 (an instrumented
+//! build) were of rocks the filter expected 71-85 degrees off its heading, behind the view's
+//! edge; the right lone fixes seen, 29-49 degrees.
+constexpr double kLandmarkLoneViewRad = 1.0471975511965976;
 
 }  // namespace rovernav::config

@@ -121,6 +121,7 @@ struct ExecutiveStats {
   std::uint32_t landmark_rejected;      //!< sightings the filter's gate refused
   std::uint32_t landmark_inconsistent;  //!< sightings whose distances to others did not fit
   std::uint32_t landmark_lone_far;      //!< lone sightings too far from where expected
+  std::uint32_t landmark_lone_unseen;   //!< lone sightings of a rock expected outside the view
 };
 
 //! The points of a range map nearer than a range, read through the nanoflann-style adaptor

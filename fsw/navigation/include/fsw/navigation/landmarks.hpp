@@ -22,7 +22,9 @@
 //      association even when the estimate has drifted far enough for the gate to pass it.
 //   4. A lone sighting has nothing to agree with, and a filter that thinks itself unsure opens
 //      its gate wide enough to take some other cluster near the rover for a rock: it stands only
-//      within lone_match_m plus lone_match_rad per metre of range of where the filter expects it.
+//      within lone_match_m plus lone_match_rad per metre of range of where the filter expects it,
+//      and only when the filter expects the rock inside the cameras' view (lone_view_rad of the
+//      heading): a rock it places outside the view, yet near, is the wrong one to see there.
 #include <cstddef>
 #include <cstdint>
 
@@ -71,6 +73,8 @@ struct LandmarkConfig {
   //! metre of its range of where the filter expects the rock.
   double lone_match_m;
   double lone_match_rad;
+  //! ... and only when the filter expects the rock within this of its heading (rad, in (0, pi]).
+  double lone_view_rad;
 };
 
 //! The flight defaults (fsw/config/navigation_config.hpp).
@@ -84,8 +88,9 @@ struct LandmarkAssociation {
   std::size_t landmark;  //!< index into the landmark list
   double seen_x_m;
   double seen_y_m;
-  double sigma_m;   //!< the sighting's sigma per axis at its range
-  double offset_m;  //!< how far from where the filter expects the rock
+  double sigma_m;               //!< the sighting's sigma per axis at its range
+  double offset_m;              //!< how far from where the filter expects the rock
+  double expected_bearing_rad;  //!< where the filter expects the rock, off its heading
 };
 
 //! The sigma per axis of a sighting at `range_m` (LandmarkConfig::sigma_m, sigma_range_m).
@@ -98,6 +103,7 @@ struct AssociationResult {
   std::uint32_t duplicated;    //!< dropped because two clusters claimed one rock (step 2)
   std::uint32_t inconsistent;  //!< dropped by the pairwise check (step 3)
   std::uint32_t lone_far;      //!< a lone sighting dropped for its offset (step 4)
+  std::uint32_t lone_unseen;   //!< a lone sighting of a rock expected outside the view (step 4)
 };
 
 //! Associates the clusters of one range map (rover frame) with the landmarks as seen from the
