@@ -424,6 +424,28 @@ VisionOutcome Estimator::update_vision(const geometry::Pose2& motion_in_referenc
   return {VisionStatus::kUsed, d2};
 }
 
+namespace {
+
+// Completes an innovation whose h, innovation are set: S = H P H^T + diag(r0, r1), its inverse
+// written out (no LU kernels in flight code) and the squared Mahalanobis distance.
+void finish_innovation(const Matrix3& covariance, double r0, double r1, LandmarkInnovation* r) {
+  Eigen::Matrix2d cov = r->h * covariance * r->h.transpose();
+  cov(0, 0) += r0;
+  cov(1, 1) += r1;
+  const double off = 0.5 * (cov(0, 1) + cov(1, 0));
+  const double det = cov(0, 0) * cov(1, 1) - off * off;
+  r->valid = det > 0.0 && cov(0, 0) > 0.0 && std::isfinite(det);
+  if (!r->valid) {
+    r->mahalanobis_sq = HUGE_VAL;
+    return;
+  }
+  r->inverse_cov << cov(1, 1) / det, -off / det,  //
+      -off / det, cov(0, 0) / det;
+  r->mahalanobis_sq = r->innovation.dot(r->inverse_cov * r->innovation);
+}
+
+}  // namespace
+
 LandmarkInnovation landmark_innovation(const Vector3& state, const Matrix3& covariance,
                                        const LandmarkSighting& sighting) {
   LandmarkInnovation r{};
@@ -437,20 +459,57 @@ LandmarkInnovation landmark_innovation(const Vector3& state, const Matrix3& cova
       s, -c, -hx_m;
   r.innovation << sighting.seen_x_m - hx_m, sighting.seen_y_m - hy_m;
   const double r_m2 = sighting.sigma_m * sighting.sigma_m;
-  Eigen::Matrix2d cov = r.h * covariance * r.h.transpose();
-  cov(0, 0) += r_m2;
-  cov(1, 1) += r_m2;
-  const double off = 0.5 * (cov(0, 1) + cov(1, 0));
-  const double det = cov(0, 0) * cov(1, 1) - off * off;
-  r.valid = det > 0.0 && cov(0, 0) > 0.0 && std::isfinite(det);
-  if (!r.valid) {
-    r.mahalanobis_sq = HUGE_VAL;
-    return r;
-  }
-  r.inverse_cov << cov(1, 1) / det, -off / det,  //
-      -off / det, cov(0, 0) / det;
-  r.mahalanobis_sq = r.innovation.dot(r.inverse_cov * r.innovation);
+  finish_innovation(covariance, r_m2, r_m2, &r);
   return r;
+}
+
+LandmarkInnovation line_innovation(const Vector3& state, const Matrix3& covariance,
+                                   const LineSighting& sighting) {
+  LandmarkInnovation r{};
+  const double c = std::cos(sighting.normal_rad);
+  const double s = std::sin(sighting.normal_rad);
+  const double h_distance_m = sighting.distance_m - (c * state(kX) + s * state(kY));
+  const double h_normal_rad = wrap_angle_rad(sighting.normal_rad - state(kTheta));
+  r.h << -c, -s, 0.0,  //
+      0.0, 0.0, -1.0;
+  r.innovation << sighting.seen_distance_m - h_distance_m,
+      wrap_angle_rad(sighting.seen_normal_rad - h_normal_rad);
+  finish_innovation(covariance, sighting.sigma_m * sighting.sigma_m,
+                    sighting.sigma_rad * sighting.sigma_rad, &r);
+  return r;
+}
+
+VisionOutcome Estimator::fuse_innovation(const LandmarkInnovation& in, double r0, double r1,
+                                         double gate_chi2) {
+  if (!in.valid) {
+    ++counters_.landmarks_invalid;
+    events::raise(kEventBadVisionInput, platform::Severity::kWarning,
+                  static_cast<std::int32_t>(counters_.landmarks_invalid));
+    return {VisionStatus::kInvalidInput, 0.0};
+  }
+  const double d2 = in.mahalanobis_sq;
+  if (d2 > gate_chi2) {
+    ++counters_.landmarks_rejected;
+    const double milli = d2 * 1000.0;
+    const std::int32_t arg0 = milli >= 2.0e9 ? 2'000'000'000 : static_cast<std::int32_t>(milli);
+    events::raise(kEventLandmarkRejected, platform::Severity::kInfo, arg0, 0);
+    return {VisionStatus::kRejected, d2};
+  }
+  const Eigen::Matrix<double, 3, 2> gain = p_ * in.h.transpose() * in.inverse_cov;
+  x_ += gain * in.innovation;
+  x_(kTheta) = wrap_angle_rad(x_(kTheta));
+  // Joseph form; the updated error is (I - K H) e + K v, so the cross-covariance with the
+  // reference's error becomes (I - K H) C.
+  const Matrix3 keep = Matrix3::Identity() - gain * in.h;
+  Eigen::Matrix2d r = Eigen::Matrix2d::Zero();
+  r(0, 0) = r0;
+  r(1, 1) = r1;
+  p_ = symmetric_part(keep * p_ * keep.transpose() + gain * r * gain.transpose());
+  if (config_.update_form == UpdateForm::kReferenceCorrelated) {
+    c_ref_ = keep * c_ref_;
+  }
+  ++counters_.landmarks_used;
+  return {VisionStatus::kUsed, d2};
 }
 
 VisionOutcome Estimator::update_landmark(const LandmarkSighting& sighting) {
@@ -465,34 +524,25 @@ VisionOutcome Estimator::update_landmark(const LandmarkSighting& sighting) {
                   static_cast<std::int32_t>(counters_.landmarks_invalid));
     return {VisionStatus::kInvalidInput, 0.0};
   }
-  const LandmarkInnovation in = landmark_innovation(x_, p_, sighting);
-  if (!in.valid) {
+  const double r_m2 = sighting.sigma_m * sighting.sigma_m;
+  return fuse_innovation(landmark_innovation(x_, p_, sighting), r_m2, r_m2, sighting.gate_chi2);
+}
+
+VisionOutcome Estimator::update_line(const LineSighting& sighting) {
+  RN_ASSERT(configured_);
+  const bool finite = std::isfinite(sighting.normal_rad) && std::isfinite(sighting.distance_m) &&
+                      std::isfinite(sighting.seen_normal_rad) &&
+                      std::isfinite(sighting.seen_distance_m) && std::isfinite(sighting.sigma_m) &&
+                      std::isfinite(sighting.sigma_rad) && std::isfinite(sighting.gate_chi2);
+  if (!finite || !(sighting.sigma_m > 0.0) || !(sighting.sigma_rad > 0.0) ||
+      !(sighting.gate_chi2 > 0.0)) {
     ++counters_.landmarks_invalid;
     events::raise(kEventBadVisionInput, platform::Severity::kWarning,
                   static_cast<std::int32_t>(counters_.landmarks_invalid));
     return {VisionStatus::kInvalidInput, 0.0};
   }
-  const double d2 = in.mahalanobis_sq;
-  if (d2 > sighting.gate_chi2) {
-    ++counters_.landmarks_rejected;
-    const double milli = d2 * 1000.0;
-    const std::int32_t arg0 = milli >= 2.0e9 ? 2'000'000'000 : static_cast<std::int32_t>(milli);
-    events::raise(kEventLandmarkRejected, platform::Severity::kInfo, arg0, 0);
-    return {VisionStatus::kRejected, d2};
-  }
-  const Eigen::Matrix<double, 3, 2> gain = p_ * in.h.transpose() * in.inverse_cov;
-  x_ += gain * in.innovation;
-  x_(kTheta) = wrap_angle_rad(x_(kTheta));
-  // Joseph form; the updated error is (I - K H) e + K v, so the cross-covariance with the
-  // reference's error becomes (I - K H) C.
-  const Matrix3 keep = Matrix3::Identity() - gain * in.h;
-  const double r_m2 = sighting.sigma_m * sighting.sigma_m;
-  p_ = symmetric_part(keep * p_ * keep.transpose() + r_m2 * gain * gain.transpose());
-  if (config_.update_form == UpdateForm::kReferenceCorrelated) {
-    c_ref_ = keep * c_ref_;
-  }
-  ++counters_.landmarks_used;
-  return {VisionStatus::kUsed, d2};
+  return fuse_innovation(line_innovation(x_, p_, sighting), sighting.sigma_m * sighting.sigma_m,
+                         sighting.sigma_rad * sighting.sigma_rad, sighting.gate_chi2);
 }
 
 }  // namespace rovernav::estimation

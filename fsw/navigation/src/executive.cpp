@@ -170,6 +170,7 @@ bool Executive::configure(const ExecutiveConfig& config) {
   record_ = IterationRecord{};
   stats_ = ExecutiveStats{};
   landmark_count_ = 0;
+  line_count_ = 0;
   stage_ = (config.mode == Mode::kIdle) ? Stage::kFinished : Stage::kAcquire;
   configured_ = true;
   return true;
@@ -216,6 +217,17 @@ bool Executive::add_landmark(const Landmark& landmark) {
   landmarks_[landmark_count_] = landmark;
   fixed_before_[landmark_count_] = false;
   ++landmark_count_;
+  return true;
+}
+
+bool Executive::add_line_landmark(const LineLandmark& line) {
+  RN_ASSERT(configured_);
+  if (line_count_ >= config::kMaxLineLandmarks || !line_landmark_valid(line)) {
+    return false;
+  }
+  lines_[line_count_] = line;
+  line_fixed_before_[line_count_] = false;
+  ++line_count_;
   return true;
 }
 
@@ -401,53 +413,83 @@ motion::StepKind Executive::choose_goal_step() {
   return motion::StepKind::kNone;
 }
 
+bool Executive::refix_due(bool fixed_before, const geometry::Pose2& last_fix) const {
+  if (!fixed_before) {
+    return true;
+  }
+  // Sightings of one landmark from nearly one place err alike: fusing them again adds nothing.
+  const geometry::Pose2 now = estimator_.state();
+  const double moved_m = std::hypot(now.x_m - last_fix.x_m, now.y_m - last_fix.y_m);
+  const double turned_rad = std::fabs(geometry::wrap_angle_rad(now.theta_rad - last_fix.theta_rad));
+  return moved_m >= config_.landmarks.refix_distance_m ||
+         turned_rad >= config_.landmarks.refix_turn_rad;
+}
+
 void Executive::fuse_landmarks() {
   const LandmarkConfig& lc = config_.landmarks;
-  LandmarkAssociation sightings[config::kMaxClustersPerMap] = {};
-  const AssociationResult association = associate_landmarks(
-      extractor_.found_shapes(), extractor_.found(), landmarks_, landmark_count_,
-      estimator_.state(), estimator_.covariance(), lc, sightings);
-  stats_.landmark_inconsistent += association.inconsistent;
-  stats_.landmark_lone_far += association.lone_far;
-  stats_.landmark_lone_unseen += association.lone_unseen;
-  if (association.sightings < lc.min_sightings) {
-    return;
-  }
   std::uint32_t fused = 0;
-  for (std::size_t a = 0; a < association.sightings; ++a) {
-    const std::size_t l = sightings[a].landmark;
-    if (landmarks_[l].radius_m < lc.min_fix_radius_m) {
-      continue;
-    }
-    const geometry::Pose2 now = estimator_.state();
-    if (fixed_before_[l]) {
-      // Sightings of one rock from nearly one place err alike: fusing them again adds nothing.
-      const double moved_m =
-          std::hypot(now.x_m - last_fix_pose_[l].x_m, now.y_m - last_fix_pose_[l].y_m);
-      const double turned_rad =
-          std::fabs(geometry::wrap_angle_rad(now.theta_rad - last_fix_pose_[l].theta_rad));
-      if (moved_m < lc.refix_distance_m && turned_rad < lc.refix_turn_rad) {
+  if (landmark_count_ > 0U) {
+    LandmarkAssociation sightings[config::kMaxClustersPerMap] = {};
+    const AssociationResult association = associate_landmarks(
+        extractor_.found_shapes(), extractor_.found(), landmarks_, landmark_count_,
+        estimator_.state(), estimator_.covariance(), lc, sightings);
+    stats_.landmark_inconsistent += association.inconsistent;
+    stats_.landmark_lone_far += association.lone_far;
+    stats_.landmark_lone_unseen += association.lone_unseen;
+    for (std::size_t a = 0; association.sightings >= lc.min_sightings && a < association.sightings;
+         ++a) {
+      const std::size_t l = sightings[a].landmark;
+      if (landmarks_[l].radius_m < lc.min_fix_radius_m ||
+          !refix_due(fixed_before_[l], last_fix_pose_[l])) {
         continue;
       }
-    }
-    const Landmark& rock = landmarks_[l];
-    const estimation::VisionOutcome outcome = estimator_.update_landmark(
-        estimation::LandmarkSighting{rock.x_m, rock.y_m, sightings[a].seen_x_m,
-                                     sightings[a].seen_y_m, sightings[a].sigma_m, lc.gate_chi2});
-    if (outcome.status == estimation::VisionStatus::kUsed) {
-      ++fused;
-      fixed_before_[l] = true;
-      last_fix_pose_[l] = estimator_.state();
-    } else if (outcome.status == estimation::VisionStatus::kRejected) {
-      ++stats_.landmark_rejected;
+      const Landmark& rock = landmarks_[l];
+      const estimation::VisionOutcome outcome = estimator_.update_landmark(
+          estimation::LandmarkSighting{rock.x_m, rock.y_m, sightings[a].seen_x_m,
+                                       sightings[a].seen_y_m, sightings[a].sigma_m, lc.gate_chi2});
+      if (outcome.status == estimation::VisionStatus::kUsed) {
+        ++fused;
+        stats_.landmark_fixes += 1U;
+        fixed_before_[l] = true;
+        last_fix_pose_[l] = estimator_.state();
+      } else if (outcome.status == estimation::VisionStatus::kRejected) {
+        ++stats_.landmark_rejected;
+      }
     }
   }
+  fused += fuse_lines();
   if (fused > 0U) {
     record_.landmark_fixes = static_cast<std::uint8_t>(fused);
-    stats_.landmark_fixes += fused;
     // The next registration measures the motion from the fixed pose, on this map.
     take_reference();
   }
+}
+
+std::uint32_t Executive::fuse_lines() {
+  if (line_count_ == 0U) {
+    return 0U;
+  }
+  LineAssociation sightings[config::kMaxLineLandmarks] = {};
+  const LineAssociationResult association =
+      associate_lines(extractor_.found_shapes(), extractor_.found(), lines_, line_count_,
+                      estimator_.state(), estimator_.covariance(), config_.landmarks, sightings);
+  std::uint32_t fused = 0;
+  for (std::size_t a = 0; a < association.sightings; ++a) {
+    const std::size_t l = sightings[a].line;
+    if (!refix_due(line_fixed_before_[l], last_line_fix_pose_[l])) {
+      continue;
+    }
+    const estimation::VisionOutcome outcome = estimator_.update_line(sightings[a].sighting);
+    if (outcome.status == estimation::VisionStatus::kUsed) {
+      ++fused;
+      ++stats_.line_fixes;
+      line_fixed_before_[l] = true;
+      last_line_fix_pose_[l] = estimator_.state();
+    } else if (outcome.status == estimation::VisionStatus::kRejected) {
+      ++stats_.line_rejected;
+    }
+  }
+  return fused;
 }
 
 void Executive::plan_and_move() {
@@ -456,9 +498,10 @@ void Executive::plan_and_move() {
   const rangemap::RangeMap& map = maps_[latest_];
   motion::StepKind step = motion::StepKind::kNone;
   if (config_.mode == Mode::kGoToGoal) {
-    if (have_map_ && (config_.map_obstacles || landmark_count_ > 0U)) {
+    const bool landmarks = landmark_count_ > 0U || line_count_ > 0U;
+    if (have_map_ && (config_.map_obstacles || landmarks)) {
       (void)extractor_.extract(map, pose, config_.map_obstacles ? &planner_.obstacles() : nullptr);
-      if (landmark_count_ > 0U) {
+      if (landmarks) {
         fuse_landmarks();
       }
     }

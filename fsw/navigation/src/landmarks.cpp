@@ -41,7 +41,17 @@ LandmarkConfig default_landmark_config() {
                         config::kLandmarkMinFixRadiusM,
                         config::kLandmarkLoneMatchM,
                         config::kLandmarkLoneMatchRad,
-                        config::kLandmarkLoneViewRad};
+                        config::kLandmarkLoneViewRad,
+                        config::kLineMinSemiAxisM,
+                        config::kLineMinAspect,
+                        config::kLineEndMarginM,
+                        config::kLineSigmaRad};
+}
+
+bool line_landmark_valid(const LineLandmark& l) {
+  return std::isfinite(l.x0_m) && std::isfinite(l.y0_m) && std::isfinite(l.x1_m) &&
+         std::isfinite(l.y1_m) && positive(l.radius_m) &&
+         std::hypot(l.x1_m - l.x0_m, l.y1_m - l.y0_m) > 0.0;
 }
 
 bool landmark_config_valid(const LandmarkConfig& c) {
@@ -54,7 +64,9 @@ bool landmark_config_valid(const LandmarkConfig& c) {
          non_negative(c.refix_turn_rad) && c.min_sightings >= 1U &&
          c.min_sightings <= config::kMaxClustersPerMap && non_negative(c.min_fix_radius_m) &&
          positive(c.lone_match_m) && non_negative(c.lone_match_rad) && positive(c.lone_view_rad) &&
-         c.lone_view_rad <= geometry::kPi;
+         c.lone_view_rad <= geometry::kPi && positive(c.line_min_semi_axis_m) &&
+         std::isfinite(c.line_min_aspect) && c.line_min_aspect >= 1.0 &&
+         non_negative(c.line_end_margin_m) && positive(c.line_sigma_rad);
 }
 
 AssociationResult associate_landmarks(const planning::ClusterShape* clusters,
@@ -197,6 +209,108 @@ AssociationResult associate_landmarks(const planning::ClusterShape* clusters,
       continue;
     }
     out[result.sightings++] = found[a];
+  }
+  return result;
+}
+
+LineAssociationResult associate_lines(const planning::ClusterShape* clusters,
+                                      std::size_t cluster_count, const LineLandmark* lines,
+                                      std::size_t line_count, const geometry::Pose2& pose,
+                                      const estimation::Matrix3& covariance,
+                                      const LandmarkConfig& config, LineAssociation* out) {
+  RN_ASSERT(out != nullptr);
+  LineAssociationResult result{};
+  const std::size_t n =
+      cluster_count < config::kMaxClustersPerMap ? cluster_count : config::kMaxClustersPerMap;
+  const std::size_t m =
+      line_count < config::kMaxLineLandmarks ? line_count : std::size_t{config::kMaxLineLandmarks};
+  const estimation::Vector3 state(pose.x_m, pose.y_m, pose.theta_rad);
+  const double c_th = std::cos(pose.theta_rad);
+  const double s_th = std::sin(pose.theta_rad);
+  LineAssociation best_of_line[config::kMaxLineLandmarks] = {};
+  double best_length_m[config::kMaxLineLandmarks] = {};
+  for (std::size_t i = 0; i < n; ++i) {
+    const planning::ClusterShape& k = clusters[i];
+    const double range_m = std::hypot(k.x_m, k.y_m);
+    if (!(range_m > 0.0) || range_m > config.max_range_m || k.a_m < config.line_min_semi_axis_m ||
+        k.a_m < config.line_min_aspect * k.b_m) {
+      continue;
+    }
+    // The line seen: through the centroid along the major axis; its normal points away from the
+    // rover, and the row's centre line lies centroid_shift radii beyond the near face.
+    double seen_normal_rad = k.tilt_rad + 0.5 * geometry::kPi;
+    double seen_m = k.x_m * std::cos(seen_normal_rad) + k.y_m * std::sin(seen_normal_rad);
+    if (seen_m < 0.0) {
+      seen_normal_rad = geometry::wrap_angle_rad(seen_normal_rad + geometry::kPi);
+      seen_m = -seen_m;
+    }
+    // The centroid in the world, as the filter places it.
+    const double wx_m = pose.x_m + c_th * k.x_m - s_th * k.y_m;
+    const double wy_m = pose.y_m + s_th * k.x_m + c_th * k.y_m;
+    std::size_t matched = m;
+    std::uint32_t in_gate = 0;
+    LineAssociation found{};
+    double best_d2 = HUGE_VAL;
+    for (std::size_t l = 0; l < m; ++l) {
+      const LineLandmark& row = lines[l];
+      const double length_m = std::hypot(row.x1_m - row.x0_m, row.y1_m - row.y0_m);
+      const double ux = (row.x1_m - row.x0_m) / length_m;
+      const double uy = (row.y1_m - row.y0_m) / length_m;
+      // A cluster longer than the row is something else (a wall, a ridge).
+      if (k.a_m > 0.5 * length_m + row.radius_m + config.size_margin_m) {
+        continue;
+      }
+      const double along_m = (wx_m - row.x0_m) * ux + (wy_m - row.y0_m) * uy;
+      if (along_m < -config.line_end_margin_m || along_m > length_m + config.line_end_margin_m) {
+        continue;
+      }
+      // The world normal on the filter's side: pointing from the rover to the row.
+      double normal_rad = std::atan2(ux, -uy);  // u turned left; the side is chosen next
+      double distance_m = std::cos(normal_rad) * row.x0_m + std::sin(normal_rad) * row.y0_m;
+      double expected_m =
+          distance_m - (std::cos(normal_rad) * pose.x_m + std::sin(normal_rad) * pose.y_m);
+      if (expected_m < 0.0) {
+        normal_rad = geometry::wrap_angle_rad(normal_rad + geometry::kPi);
+        distance_m = -distance_m;
+        expected_m = -expected_m;
+      }
+      const estimation::LineSighting sighting{normal_rad,
+                                              distance_m,
+                                              seen_normal_rad,
+                                              seen_m + config.centroid_shift * row.radius_m,
+                                              sighting_sigma_m(config, range_m),
+                                              config.line_sigma_rad,
+                                              config.gate_chi2};
+      const double offset_m = std::fabs(sighting.seen_distance_m - expected_m);
+      const double d2 = estimation::line_innovation(state, covariance, sighting).mahalanobis_sq;
+      if (!(d2 <= config.gate_chi2) || offset_m > config.match_m ||
+          offset_m > config.lone_match_m + config.lone_match_rad * range_m) {
+        continue;
+      }
+      ++in_gate;
+      if (d2 < best_d2) {
+        best_d2 = d2;
+        matched = l;
+        found = LineAssociation{l, sighting, offset_m};
+      }
+    }
+    if (matched == m) {
+      continue;
+    }
+    ++result.candidates;
+    if (in_gate > 1U) {
+      ++result.ambiguous;
+      continue;
+    }
+    if (k.a_m > best_length_m[matched]) {
+      best_length_m[matched] = k.a_m;
+      best_of_line[matched] = found;
+    }
+  }
+  for (std::size_t l = 0; l < m; ++l) {
+    if (best_length_m[l] > 0.0) {
+      out[result.sightings++] = best_of_line[l];
+    }
   }
   return result;
 }

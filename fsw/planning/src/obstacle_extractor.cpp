@@ -134,7 +134,7 @@ void ObstacleExtractor::emit(std::size_t count, const geometry::Pose2& rover,
         geometry::compose_pose(rover, geometry::Pose2{k.mx, k.my, k.tilt_rad});
     const Obstacle ellipse = make_ellipse(centre.x_m, centre.y_m, a_m + config_.inflate_m,
                                           b_m + config_.inflate_m, centre.theta_rad);
-    shapes_[found_count_] = ClusterShape{k.mx, k.my, a_m, b_m, k.points};
+    shapes_[found_count_] = ClusterShape{k.mx, k.my, a_m, b_m, k.points, k.tilt_rad};
     found_[found_count_++] = ellipse;
     if (obstacles == nullptr) {
       continue;

@@ -28,13 +28,125 @@ planning::ClusterShape cluster_of(const Landmark& rock, const geometry::Pose2& t
       geometry::relative_pose(truth, geometry::Pose2{rock.x_m, rock.y_m, 0.0});
   const double range_m = std::hypot(p.x_m, p.y_m);
   const double pull = (range_m - config::kLandmarkCentroidShift * rock.radius_m) / range_m;
-  return planning::ClusterShape{pull * p.x_m, pull * p.y_m, rock.radius_m, 0.8 * rock.radius_m,
-                                100U};
+  return planning::ClusterShape{pull * p.x_m,        pull * p.y_m, rock.radius_m,
+                                0.8 * rock.radius_m, 100U,         0.0};
+}
+
+// The designated row of the bench's obstructed trial: seven 0.2 m rocks along X = 4.5 m.
+const LineLandmark kRow{4.5, 1.35, 4.5, 3.15, 0.2};
+
+// The cluster a rover at `truth` sees of a north-south row at X = row_x_m whose visible part is
+// centred at Y = centre_y_m: its centroid on the near face (pulled toward the rover by the
+// configured shift), the major axis along the row.
+planning::ClusterShape row_cluster(double row_x_m, double centre_y_m, double a_m,
+                                   const geometry::Pose2& truth) {
+  const double near_x_m =
+      row_x_m + (truth.x_m < row_x_m ? -1.0 : 1.0) * config::kLandmarkCentroidShift * kRow.radius_m;
+  const geometry::Pose2 p =
+      geometry::relative_pose(truth, geometry::Pose2{near_x_m, centre_y_m, 0.0});
+  double tilt_rad = geometry::wrap_angle_rad(0.5 * geometry::kPi - truth.theta_rad);
+  if (tilt_rad > 0.5 * geometry::kPi) {
+    tilt_rad -= geometry::kPi;
+  } else if (tilt_rad <= -0.5 * geometry::kPi) {
+    tilt_rad += geometry::kPi;
+  }
+  return planning::ClusterShape{p.x_m, p.y_m, a_m, 0.15, 500U, tilt_rad};
 }
 
 }  // namespace
 
 TEST_GROUP(Landmarks){};
+
+TEST(Landmarks, ARowSeenAsOneClusterGivesItsDirectionAndDistance) {
+  // GIVEN a rover 1.5 m west of the row, heading 0.2 rad north of east, whose filter is 0.1 m
+  // and 0.05 rad off and knows it is unsure; it sees the row's middle 1.8 m as one cluster
+  const geometry::Pose2 truth{3.0, 2.0, 0.2};
+  const geometry::Pose2 believed{2.9, 2.1, 0.25};
+  const planning::ClusterShape cluster = row_cluster(4.5, 2.25, 0.9, truth);
+  LineAssociation out[config::kMaxLineLandmarks];
+  // WHEN it is associated
+  const LineAssociationResult r = associate_lines(
+      &cluster, 1, &kRow, 1, believed, covariance(0.2, 0.1), default_landmark_config(), out);
+  // THEN it is a sighting of the row: the normal points east (world) and lies 0.2 rad right of
+  // the heading, and the row's centre line is 1.5 m away
+  LONGS_EQUAL(1, r.sightings);
+  LONGS_EQUAL(0, out[0].line);
+  DOUBLES_EQUAL(0.0, out[0].sighting.normal_rad, 1e-12);
+  DOUBLES_EQUAL(4.5, out[0].sighting.distance_m, 1e-12);
+  DOUBLES_EQUAL(-0.2, out[0].sighting.seen_normal_rad, 1e-9);
+  DOUBLES_EQUAL(1.5, out[0].sighting.seen_distance_m, 1e-9);
+  DOUBLES_EQUAL(0.1, out[0].offset_m, 1e-9);  // the filter is 0.1 m west of the truth
+  // AND from the east side, heading west, the normal and distance are taken on that side
+  const geometry::Pose2 east{6.0, 2.0, geometry::kPi};
+  const planning::ClusterShape back = row_cluster(4.5, 2.25, 0.9, east);
+  LONGS_EQUAL(1, associate_lines(&back, 1, &kRow, 1, east, covariance(0.05, 0.02),
+                                 default_landmark_config(), out)
+                     .sightings);
+  DOUBLES_EQUAL(geometry::kPi, std::fabs(out[0].sighting.normal_rad), 1e-12);
+  DOUBLES_EQUAL(-4.5, out[0].sighting.distance_m, 1e-12);
+  DOUBLES_EQUAL(1.5, out[0].sighting.seen_distance_m, 1e-9);
+  DOUBLES_EQUAL(0.0, geometry::wrap_angle_rad(out[0].sighting.seen_normal_rad), 1e-9);
+}
+
+TEST(Landmarks, OnlyARowShapedClusterOnTheRowSightsIt) {
+  const geometry::Pose2 truth{3.0, 2.0, 0.0};
+  const estimation::Matrix3 unsure = covariance(0.2, 0.1);
+  const LandmarkConfig config = default_landmark_config();
+  LineAssociation out[config::kMaxLineLandmarks];
+  // GIVEN clusters on the row's line: longer than the row (a wall), a blob (aspect 2), a short
+  // one (semi-major 0.3 m), and a row-shaped one 1.6 m beyond the row's north end
+  planning::ClusterShape wall = row_cluster(4.5, 2.25, 3.0, truth);
+  planning::ClusterShape blob = row_cluster(4.5, 2.25, 0.6, truth);
+  blob.b_m = 0.3;
+  const planning::ClusterShape short_one = row_cluster(4.5, 2.25, 0.3, truth);
+  const planning::ClusterShape beyond = row_cluster(4.5, 3.15 + 1.6, 0.9, truth);
+  // THEN none of them sights it, and the row itself does
+  for (const planning::ClusterShape& k : {wall, blob, short_one, beyond}) {
+    LONGS_EQUAL(0, associate_lines(&k, 1, &kRow, 1, truth, unsure, config, out).sightings);
+  }
+  const planning::ClusterShape row = row_cluster(4.5, 3.0, 0.6, truth);
+  LONGS_EQUAL(1, associate_lines(&row, 1, &kRow, 1, truth, unsure, config, out).sightings);
+  // AND of two clusters on the row the longer one is the sighting
+  const planning::ClusterShape two[] = {row_cluster(4.5, 1.6, 0.5, truth),
+                                        row_cluster(4.5, 2.6, 0.7, truth)};
+  LONGS_EQUAL(1, associate_lines(two, 2, &kRow, 1, truth, unsure, config, out).sightings);
+  LONGS_EQUAL(2, associate_lines(two, 2, &kRow, 1, truth, unsure, config, out).candidates);
+}
+
+TEST(Landmarks, ARowFarFromWhereExpectedIsNoSighting) {
+  // GIVEN a rover 1.5 m west of the row whose filter places it 0.6 m farther west, unsure
+  // enough (0.35 m) for its gate to pass that
+  const geometry::Pose2 truth{3.0, 2.0, 0.0};
+  const planning::ClusterShape cluster = row_cluster(4.5, 2.25, 0.9, truth);
+  const estimation::Matrix3 unsure = covariance(0.35, 0.1);
+  LineAssociation out[config::kMaxLineLandmarks];
+  const LandmarkConfig config = default_landmark_config();
+  // THEN 0.6 m is more than 0.3 m plus 0.1 m per metre of range: no sighting (as for a lone rock)
+  LONGS_EQUAL(
+      0, associate_lines(&cluster, 1, &kRow, 1, geometry::Pose2{2.4, 2.0, 0.0}, unsure, config, out)
+             .sightings);
+  // AND 0.3 m off it is one
+  LONGS_EQUAL(
+      1, associate_lines(&cluster, 1, &kRow, 1, geometry::Pose2{2.7, 2.0, 0.0}, unsure, config, out)
+             .sightings);
+  // AND a sure filter's gate refuses even that
+  LONGS_EQUAL(0, associate_lines(&cluster, 1, &kRow, 1, geometry::Pose2{2.7, 2.0, 0.0},
+                                 covariance(0.02, 0.01), config, out)
+                     .sightings);
+}
+
+TEST(Landmarks, BadRowsAreRefused) {
+  CHECK(line_landmark_valid(kRow));
+  CHECK_FALSE(line_landmark_valid(LineLandmark{4.5, 1.0, 4.5, 1.0, 0.2}));
+  CHECK_FALSE(line_landmark_valid(LineLandmark{4.5, 1.0, 4.5, 3.0, 0.0}));
+  CHECK_FALSE(line_landmark_valid(LineLandmark{NAN, 1.0, 4.5, 3.0, 0.2}));
+  LandmarkConfig c = default_landmark_config();
+  c.line_min_aspect = 0.5;
+  CHECK_FALSE(landmark_config_valid(c));
+  c = default_landmark_config();
+  c.line_sigma_rad = 0.0;
+  CHECK_FALSE(landmark_config_valid(c));
+}
 
 TEST(Landmarks, DefaultsAreValidAndBadValuesAreRefused) {
   LandmarkConfig c = default_landmark_config();

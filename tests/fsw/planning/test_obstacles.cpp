@@ -197,6 +197,10 @@ TEST(ObstacleExtractor, RocksBecomeInflatedEllipsesInTheWorldFrame) {
   DOUBLES_EQUAL(3.1, far.y_m, 0.05);
   DOUBLES_EQUAL(0.0, std::sin(far.tilt_rad), 0.05);
   CHECK(far.a_m > far.b_m + 0.2);
+  // AND its cluster's shape in the rover frame has the major axis across the heading (rover y)
+  const std::size_t far_i = (extractor.found_at(0).a_m > extractor.found_at(1).a_m) ? 0U : 1U;
+  DOUBLES_EQUAL(1.0, std::fabs(std::sin(extractor.found_shapes()[far_i].tilt_rad)), 0.01);
+  DOUBLES_EQUAL(far.a_m - config::kRoverHalfWidthM, extractor.found_shapes()[far_i].a_m, 1e-9);
 }
 
 TEST(ObstacleExtractor, TheSameRockSeenTwiceIsOneObstacle) {

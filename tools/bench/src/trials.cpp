@@ -121,6 +121,9 @@ TrialSetup make_trial(Scenario scenario, const TrialOptions& options) {
       for (int i = 0; i < 7; ++i) {
         t.sim.world.placed_rocks.push_back(Rock{4.5, 1.35 + 0.3 * i, 0.2, 0.16});
       }
+      // The row is one cluster in a range map (its rocks are closer than the rover's width), which
+      // fits no rock: the operator designates it as a line landmark too.
+      t.rows.push_back(navigation::LineLandmark{4.5, 1.35, 4.5, 1.35 + 0.3 * 6, 0.2});
       // The operator bounds the row with one ellipse that holds every rock grown by the radius the
       // rover sweeps turning in place (the planner steers the rover's centre), 5 cm longer than
       // the row so grown. The ellipse of semi-axes (0.9 + r + grow, r + grow) this replaced left
@@ -342,6 +345,12 @@ bool run_trial(const TrialSetup& setup, const ProgressFn& progress, TrialResult*
         if (rock.height_m > sim.world().config().rock_clearance_m &&
             !topology::executive.add_landmark({rock.x_m, rock.y_m, rock.radius_m})) {
           *error = "the executive refused a landmark (list full?)";
+          return false;
+        }
+      }
+      for (const navigation::LineLandmark& row : setup.rows) {
+        if (!topology::executive.add_line_landmark(row)) {
+          *error = "the executive refused a row of rocks as a line landmark (list full?)";
           return false;
         }
       }

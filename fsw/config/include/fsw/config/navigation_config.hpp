@@ -33,7 +33,8 @@ constexpr double kMaxRegistrationMuM = 1.0;
 
 // Landmarks (beyond the paper): rocks whose world position and radius the operator designated
 // are sighted as obstacle clusters of the range map and fused as positions in the rover frame.
-constexpr std::size_t kMaxLandmarks = 64;  //!< designated rocks the executive holds
+constexpr std::size_t kMaxLandmarks = 64;     //!< designated rocks the executive holds
+constexpr std::size_t kMaxLineLandmarks = 4;  //!< designated rows of rocks the executive holds
 //! A cluster's centroid lies on the rock's near face: the sighting is moved this many radii
 //! farther from the rover.
 constexpr double kLandmarkCentroidShift = 0.4;
@@ -81,5 +82,16 @@ constexpr double kLandmarkLoneMatchRad = 0.1;
 //! build) were of rocks the filter expected 71-85 degrees off its heading, behind the view's
 //! edge; the right lone fixes seen, 29-49 degrees.
 constexpr double kLandmarkLoneViewRad = 1.0471975511965976;
+// Rows (line landmarks): rocks closer than the rover's width make one cluster, which fits no
+// rock; its principal axis and near face give the row's direction and distance instead.
+//! A cluster is a sighting of a row when its semi-major axis is at least this (m) ...
+constexpr double kLineMinSemiAxisM = 0.5;
+//! ... and this many times its semi-minor axis (a line, not a blob) ...
+constexpr double kLineMinAspect = 3.0;
+//! ... and its centroid, placed with the filter's pose, lies on the row or within this of its
+//! ends (m).
+constexpr double kLineEndMarginM = 0.5;
+//! Sigma of the row's direction seen from a cluster's principal axis (rad).
+constexpr double kLineSigmaRad = 0.05;
 
 }  // namespace rovernav::config

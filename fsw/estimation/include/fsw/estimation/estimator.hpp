@@ -195,6 +195,26 @@ struct LandmarkInnovation {
 LandmarkInnovation landmark_innovation(const Vector3& state, const Matrix3& covariance,
                                        const LandmarkSighting& sighting);
 
+//! One sighting of a straight landmark whose world line is known (e.g. a row of rocks the
+//! operator designated): the line as the rover saw it, by its normal (the direction from the
+//! rover to its nearest point) and its distance. A line measures the heading and the distance
+//! across it, nothing along it.
+struct LineSighting {
+  double normal_rad;       //!< world frame: the normal's direction, pointing away from the rover
+  double distance_m;       //!< world frame: n . p, the same for every point p of the line
+  double seen_normal_rad;  //!< rover frame: the normal's direction off the heading
+  double seen_distance_m;  //!< rover frame: the distance from the rover to the line
+  double sigma_m;          //!< standard deviation of the distance, > 0
+  double sigma_rad;        //!< standard deviation of the normal's direction, > 0
+  double gate_chi2;        //!< Mahalanobis distance squared threshold (2 dof), > 0
+};
+
+//! A line sighting's innovation: the measurement h(x) = [d - n . p, wrap(normal - theta)], its
+//! Jacobian [[-n^T, 0], [0, 0, -1]], the innovation covariance's inverse (H P H^T + diag(sigma_m^2,
+//! sigma_rad^2)) and the squared Mahalanobis distance; valid as for a landmark.
+LandmarkInnovation line_innovation(const Vector3& state, const Matrix3& covariance,
+                                   const LineSighting& sighting);
+
 //! The extended Kalman filter of section 3 with dead reckoning beside it.
 //! Wheel rotations that are not finite or exceed config::kEstimationMaxWheelRotationPerCallRad
 //! are ignored, counted and raised (kEventBadWheelInput); so are non-finite vision motions
@@ -224,6 +244,10 @@ class Estimator {
   //! fails its gate; kInvalidInput when it is not finite or sigma or the gate is not positive.
   VisionOutcome update_landmark(const LandmarkSighting& sighting);
 
+  //! Fuses a line sighting (beyond the paper) the same way: it corrects the heading and the
+  //! position across the line, not along it. Counted with the landmarks.
+  VisionOutcome update_line(const LineSighting& sighting);
+
   //! Makes the current state and covariance the vision reference without an update.
   void set_vision_reference();
 
@@ -247,6 +271,9 @@ class Estimator {
  private:
   static geometry::Pose2 to_pose(const Vector3& v) { return {v(kX), v(kY), v(kTheta)}; }
   void take_reference();
+  //! The 2-D EKF update in Joseph form of a landmark or line innovation with noise diag(r0, r1).
+  VisionOutcome fuse_innovation(const LandmarkInnovation& in, double r0, double r1,
+                                double gate_chi2);
 
   FilterConfig config_{};
   bool configured_ = false;

@@ -16,7 +16,8 @@
 //
 // Landmarks (go-to-goal, beyond the paper): rocks added with add_landmark() are looked for among
 // the obstacle clusters of each range map (landmarks.hpp) and fused by the filter after the
-// vision update; a fix makes the latest map the vision reference, taken at the fixed pose.
+// vision update; a fix makes the latest map the vision reference, taken at the fixed pose. Rows of
+// rocks added with add_line_landmark() are looked for among the same clusters and fused as lines.
 #include <cstdint>
 
 #include "fsw/camera/cahvor.hpp"
@@ -102,7 +103,7 @@ struct IterationRecord {
   double icp_mu_m;
   std::uint32_t icp_matches;    //!< pairs of the registration's last iteration
   double vision_noise_scale;    //!< the scale on R given to the filter (1 when none was fused)
-  std::uint8_t landmark_fixes;  //!< designated rocks fused this iteration
+  std::uint8_t landmark_fixes;  //!< designated rocks and rows fused this iteration
   motion::StepKind step;        //!< the step chosen after this record (kNone at the end)
   std::uint64_t stage_ns[4];    //!< range map, registration, filter, planning
 };
@@ -122,6 +123,8 @@ struct ExecutiveStats {
   std::uint32_t landmark_inconsistent;  //!< sightings whose distances to others did not fit
   std::uint32_t landmark_lone_far;      //!< lone sightings too far from where expected
   std::uint32_t landmark_lone_unseen;   //!< lone sightings of a rock expected outside the view
+  std::uint32_t line_fixes;             //!< row sightings fused
+  std::uint32_t line_rejected;          //!< row sightings the filter's gate refused
 };
 
 //! The points of a range map nearer than a range, read through the nanoflann-style adaptor
@@ -197,6 +200,9 @@ class Executive final : public sched::BackgroundJob {
   //! Adds a designated rock as a landmark (go-to-goal); false when it is invalid or the list
   //! (config::kMaxLandmarks) is full. Call after configure().
   bool add_landmark(const Landmark& landmark);
+  //! Adds a designated row of rocks as a line landmark (go-to-goal); false when it is invalid or
+  //! the list (config::kMaxLineLandmarks) is full. Call after configure().
+  bool add_line_landmark(const LineLandmark& line);
   //! Bounds the go-to-goal steps to a workspace (e.g. a pit's walls less the radius the footprint
   //! sweeps turning in place); false when the rectangle is not valid. Call after configure().
   bool set_workspace(const planning::Workspace& workspace);
@@ -240,6 +246,8 @@ class Executive final : public sched::BackgroundJob {
   void keep_or_renew_reference();
   motion::StepKind choose_goal_step();
   void fuse_landmarks();
+  std::uint32_t fuse_lines();
+  bool refix_due(bool fixed_before, const geometry::Pose2& last_fix) const;
   void end_mission();
 
   ExecutiveConfig config_{};
@@ -259,6 +267,10 @@ class Executive final : public sched::BackgroundJob {
   geometry::Pose2 last_fix_pose_[config::kMaxLandmarks] = {};
   bool fixed_before_[config::kMaxLandmarks] = {};
   std::size_t landmark_count_ = 0;
+  LineLandmark lines_[config::kMaxLineLandmarks] = {};
+  geometry::Pose2 last_line_fix_pose_[config::kMaxLineLandmarks] = {};
+  bool line_fixed_before_[config::kMaxLineLandmarks] = {};
+  std::size_t line_count_ = 0;
 
   std::uint8_t left_image_[hal::kFrameBytes] = {};
   std::uint8_t right_image_[hal::kFrameBytes] = {};

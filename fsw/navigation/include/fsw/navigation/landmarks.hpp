@@ -75,7 +75,28 @@ struct LandmarkConfig {
   double lone_match_rad;
   //! ... and only when the filter expects the rock within this of its heading (rad, in (0, pi]).
   double lone_view_rad;
+  //! A cluster sights a row when its semi-major axis is at least line_min_semi_axis_m (m, > 0)
+  //! and line_min_aspect (>= 1) times its semi-minor axis, no longer than the row's half length
+  //! plus a rock radius plus size_margin_m, and its centroid, placed with the filter's pose, lies
+  //! on the row or within line_end_margin_m (m, >= 0) of an end.
+  double line_min_semi_axis_m;
+  double line_min_aspect;
+  double line_end_margin_m;
+  double line_sigma_rad;  //!< sigma of the row's direction seen (rad, > 0)
 };
+
+//! A row of rocks the operator designated: the centre line of the row, from (x0, y0) to (x1, y1)
+//! (world frame), and the rocks' radius.
+struct LineLandmark {
+  double x0_m;
+  double y0_m;
+  double x1_m;
+  double y1_m;
+  double radius_m;  //!< > 0
+};
+
+//! True when a row is finite, of positive length and radius.
+bool line_landmark_valid(const LineLandmark& line);
 
 //! The flight defaults (fsw/config/navigation_config.hpp).
 LandmarkConfig default_landmark_config();
@@ -105,6 +126,32 @@ struct AssociationResult {
   std::uint32_t lone_far;      //!< a lone sighting dropped for its offset (step 4)
   std::uint32_t lone_unseen;   //!< a lone sighting of a rock expected outside the view (step 4)
 };
+
+//! One sighting of a row: which row, and the line measurement for the filter (its world normal
+//! and distance taken on the filter's side of the row).
+struct LineAssociation {
+  std::size_t line;  //!< index into the row list
+  estimation::LineSighting sighting;
+  double offset_m;  //!< how far the row is seen from where the filter expects it (across it)
+};
+
+//! What one row association did.
+struct LineAssociationResult {
+  std::size_t sightings;     //!< associations written (at most one per row)
+  std::uint32_t candidates;  //!< clusters that matched a row
+  std::uint32_t ambiguous;   //!< clusters that matched two rows
+};
+
+//! Associates the elongated clusters of one range map with the designated rows, as seen from the
+//! filter's `pose` with its `covariance`: a cluster sights a row when its shape and place fit
+//! (LandmarkConfig::line_*), the line measurement is in the filter's gate and, like a lone rock,
+//! within lone_match_m plus lone_match_rad per metre of range of where expected; of several
+//! clusters on one row the longest is kept. Writes at most config::kMaxLineLandmarks into `out`.
+LineAssociationResult associate_lines(const planning::ClusterShape* clusters,
+                                      std::size_t cluster_count, const LineLandmark* lines,
+                                      std::size_t line_count, const geometry::Pose2& pose,
+                                      const estimation::Matrix3& covariance,
+                                      const LandmarkConfig& config, LineAssociation* out);
 
 //! Associates the clusters of one range map (rover frame) with the landmarks as seen from the
 //! filter's `pose` with its `covariance`; writes at most config::kMaxClustersPerMap associations

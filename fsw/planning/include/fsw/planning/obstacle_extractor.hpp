@@ -39,6 +39,7 @@ struct ClusterShape {
   double a_m;  //!< semi-axes of the bounding ellipse, a_m >= b_m
   double b_m;
   std::uint32_t points;
+  double tilt_rad;  //!< direction of the a_m axis off the rover's heading, (-pi/2, pi/2]
 };
 
 //! What one extraction did.

@@ -53,6 +53,8 @@ struct TrialSetup {
   planning::Workspace workspace;
   estimation::FilterConfig filter;   //!< the operator's tuning (initial pose = start)
   std::uint32_t landmark_sightings;  //!< TrialOptions::landmark_sightings
+  //! Rows of rocks the operator designates as line landmarks (fused with landmark_sightings > 0).
+  std::vector<navigation::LineLandmark> rows;
 };
 
 //! The setup of a scenario for the options.
