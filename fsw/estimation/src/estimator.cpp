@@ -463,19 +463,23 @@ LandmarkInnovation landmark_innovation(const Vector3& state, const Matrix3& cova
   return r;
 }
 
-LandmarkInnovation line_innovation(const Vector3& state, const Matrix3& covariance,
-                                   const LineSighting& sighting) {
-  LandmarkInnovation r{};
-  const double c = std::cos(sighting.normal_rad);
-  const double s = std::sin(sighting.normal_rad);
-  const double h_distance_m = sighting.distance_m - (c * state(kX) + s * state(kY));
-  const double h_normal_rad = wrap_angle_rad(sighting.normal_rad - state(kTheta));
-  r.h << -c, -s, 0.0,  //
-      0.0, 0.0, -1.0;
-  r.innovation << sighting.seen_distance_m - h_distance_m,
-      wrap_angle_rad(sighting.seen_normal_rad - h_normal_rad);
-  finish_innovation(covariance, sighting.sigma_m * sighting.sigma_m,
-                    sighting.sigma_rad * sighting.sigma_rad, &r);
+LineInnovation line_innovation(const Vector3& state, const Matrix3& covariance,
+                               const LineSighting& sighting) {
+  LineInnovation r{};
+  const double nx = std::cos(sighting.normal_rad);
+  const double ny = std::sin(sighting.normal_rad);
+  const double c = std::cos(state(kTheta));
+  const double s = std::sin(state(kTheta));
+  // The seen point in the world, and its derivative by the heading.
+  const double wx_m = state(kX) + c * sighting.seen_x_m - s * sighting.seen_y_m;
+  const double wy_m = state(kY) + s * sighting.seen_x_m + c * sighting.seen_y_m;
+  const double dwx_m = -s * sighting.seen_x_m - c * sighting.seen_y_m;
+  const double dwy_m = c * sighting.seen_x_m - s * sighting.seen_y_m;
+  r.h << nx, ny, nx * dwx_m + ny * dwy_m;
+  r.innovation_m = sighting.distance_m - (nx * wx_m + ny * wy_m);
+  r.variance_m2 = (r.h * covariance * r.h.transpose())(0, 0) + sighting.sigma_m * sighting.sigma_m;
+  r.valid = r.variance_m2 > 0.0 && std::isfinite(r.variance_m2);
+  r.mahalanobis_sq = r.valid ? r.innovation_m * r.innovation_m / r.variance_m2 : HUGE_VAL;
   return r;
 }
 
@@ -531,18 +535,34 @@ VisionOutcome Estimator::update_landmark(const LandmarkSighting& sighting) {
 VisionOutcome Estimator::update_line(const LineSighting& sighting) {
   RN_ASSERT(configured_);
   const bool finite = std::isfinite(sighting.normal_rad) && std::isfinite(sighting.distance_m) &&
-                      std::isfinite(sighting.seen_normal_rad) &&
-                      std::isfinite(sighting.seen_distance_m) && std::isfinite(sighting.sigma_m) &&
-                      std::isfinite(sighting.sigma_rad) && std::isfinite(sighting.gate_chi2);
-  if (!finite || !(sighting.sigma_m > 0.0) || !(sighting.sigma_rad > 0.0) ||
-      !(sighting.gate_chi2 > 0.0)) {
+                      std::isfinite(sighting.seen_x_m) && std::isfinite(sighting.seen_y_m) &&
+                      std::isfinite(sighting.sigma_m) && std::isfinite(sighting.gate_chi2);
+  const LineInnovation in = line_innovation(x_, p_, sighting);
+  if (!finite || !(sighting.sigma_m > 0.0) || !(sighting.gate_chi2 > 0.0) || !in.valid) {
     ++counters_.landmarks_invalid;
     events::raise(kEventBadVisionInput, platform::Severity::kWarning,
                   static_cast<std::int32_t>(counters_.landmarks_invalid));
     return {VisionStatus::kInvalidInput, 0.0};
   }
-  return fuse_innovation(line_innovation(x_, p_, sighting), sighting.sigma_m * sighting.sigma_m,
-                         sighting.sigma_rad * sighting.sigma_rad, sighting.gate_chi2);
+  const double d2 = in.mahalanobis_sq;
+  if (d2 > sighting.gate_chi2) {
+    ++counters_.landmarks_rejected;
+    const double milli = d2 * 1000.0;
+    const std::int32_t arg0 = milli >= 2.0e9 ? 2'000'000'000 : static_cast<std::int32_t>(milli);
+    events::raise(kEventLandmarkRejected, platform::Severity::kInfo, arg0, 1);
+    return {VisionStatus::kRejected, d2};
+  }
+  const Vector3 gain = p_ * in.h.transpose() / in.variance_m2;
+  x_ += gain * in.innovation_m;
+  x_(kTheta) = wrap_angle_rad(x_(kTheta));
+  const Matrix3 keep = Matrix3::Identity() - gain * in.h;
+  p_ = symmetric_part(keep * p_ * keep.transpose() +
+                      (sighting.sigma_m * sighting.sigma_m) * gain * gain.transpose());
+  if (config_.update_form == UpdateForm::kReferenceCorrelated) {
+    c_ref_ = keep * c_ref_;
+  }
+  ++counters_.landmarks_used;
+  return {VisionStatus::kUsed, d2};
 }
 
 }  // namespace rovernav::estimation

@@ -45,7 +45,8 @@ LandmarkConfig default_landmark_config() {
                         config::kLineMinSemiAxisM,
                         config::kLineMinAspect,
                         config::kLineEndMarginM,
-                        config::kLineSigmaRad};
+                        config::kLineMaxSkewRad,
+                        config::kLineGateChi2};
 }
 
 bool line_landmark_valid(const LineLandmark& l) {
@@ -66,7 +67,8 @@ bool landmark_config_valid(const LandmarkConfig& c) {
          positive(c.lone_match_m) && non_negative(c.lone_match_rad) && positive(c.lone_view_rad) &&
          c.lone_view_rad <= geometry::kPi && positive(c.line_min_semi_axis_m) &&
          std::isfinite(c.line_min_aspect) && c.line_min_aspect >= 1.0 &&
-         non_negative(c.line_end_margin_m) && positive(c.line_sigma_rad);
+         non_negative(c.line_end_margin_m) && positive(c.line_max_skew_rad) &&
+         positive(c.line_gate_chi2);
 }
 
 AssociationResult associate_landmarks(const planning::ClusterShape* clusters,
@@ -232,17 +234,11 @@ LineAssociationResult associate_lines(const planning::ClusterShape* clusters,
   for (std::size_t i = 0; i < n; ++i) {
     const planning::ClusterShape& k = clusters[i];
     const double range_m = std::hypot(k.x_m, k.y_m);
-    if (!(range_m > 0.0) || range_m > config.max_range_m || k.a_m < config.line_min_semi_axis_m ||
-        k.a_m < config.line_min_aspect * k.b_m) {
+    // As for rocks, a cluster off to the side may be cut by the view's edge.
+    if (!(range_m > 0.0) || range_m > config.max_range_m ||
+        std::fabs(std::atan2(k.y_m, k.x_m)) > config.max_bearing_rad ||
+        k.a_m < config.line_min_semi_axis_m || k.a_m < config.line_min_aspect * k.b_m) {
       continue;
-    }
-    // The line seen: through the centroid along the major axis; its normal points away from the
-    // rover, and the row's centre line lies centroid_shift radii beyond the near face.
-    double seen_normal_rad = k.tilt_rad + 0.5 * geometry::kPi;
-    double seen_m = k.x_m * std::cos(seen_normal_rad) + k.y_m * std::sin(seen_normal_rad);
-    if (seen_m < 0.0) {
-      seen_normal_rad = geometry::wrap_angle_rad(seen_normal_rad + geometry::kPi);
-      seen_m = -seen_m;
     }
     // The centroid in the world, as the filter places it.
     const double wx_m = pose.x_m + c_th * k.x_m - s_th * k.y_m;
@@ -256,40 +252,41 @@ LineAssociationResult associate_lines(const planning::ClusterShape* clusters,
       const double length_m = std::hypot(row.x1_m - row.x0_m, row.y1_m - row.y0_m);
       const double ux = (row.x1_m - row.x0_m) / length_m;
       const double uy = (row.y1_m - row.y0_m) / length_m;
-      // A cluster longer than the row is something else (a wall, a ridge).
-      if (k.a_m > 0.5 * length_m + row.radius_m + config.size_margin_m) {
+      // A cluster longer than the row is something else (a wall, a ridge), and so is one across it.
+      const double skew_rad = std::fabs(std::sin(k.tilt_rad + pose.theta_rad - std::atan2(uy, ux)));
+      if (k.a_m > 0.5 * length_m + row.radius_m + config.size_margin_m ||
+          skew_rad > std::sin(config.line_max_skew_rad)) {
         continue;
       }
       const double along_m = (wx_m - row.x0_m) * ux + (wy_m - row.y0_m) * uy;
       if (along_m < -config.line_end_margin_m || along_m > length_m + config.line_end_margin_m) {
         continue;
       }
-      // The world normal on the filter's side: pointing from the rover to the row.
-      double normal_rad = std::atan2(ux, -uy);  // u turned left; the side is chosen next
-      double distance_m = std::cos(normal_rad) * row.x0_m + std::sin(normal_rad) * row.y0_m;
-      double expected_m =
-          distance_m - (std::cos(normal_rad) * pose.x_m + std::sin(normal_rad) * pose.y_m);
-      if (expected_m < 0.0) {
-        normal_rad = geometry::wrap_angle_rad(normal_rad + geometry::kPi);
-        distance_m = -distance_m;
-        expected_m = -expected_m;
+      // The normal on the filter's side, pointing from the rover to the row; the near face is
+      // centroid_shift radii nearer than the row's centre line.
+      double nx = -uy;
+      double ny = ux;
+      if (nx * (row.x0_m - pose.x_m) + ny * (row.y0_m - pose.y_m) < 0.0) {
+        nx = -nx;
+        ny = -ny;
       }
-      const estimation::LineSighting sighting{normal_rad,
-                                              distance_m,
-                                              seen_normal_rad,
-                                              seen_m + config.centroid_shift * row.radius_m,
+      const double shift_m = config.centroid_shift * row.radius_m;
+      const estimation::LineSighting sighting{std::atan2(ny, nx),
+                                              nx * row.x0_m + ny * row.y0_m,
+                                              k.x_m + shift_m * (c_th * nx + s_th * ny),
+                                              k.y_m + shift_m * (-s_th * nx + c_th * ny),
                                               sighting_sigma_m(config, range_m),
-                                              config.line_sigma_rad,
-                                              config.gate_chi2};
-      const double offset_m = std::fabs(sighting.seen_distance_m - expected_m);
-      const double d2 = estimation::line_innovation(state, covariance, sighting).mahalanobis_sq;
-      if (!(d2 <= config.gate_chi2) || offset_m > config.match_m ||
+                                              config.line_gate_chi2};
+      const estimation::LineInnovation in =
+          estimation::line_innovation(state, covariance, sighting);
+      const double offset_m = std::fabs(in.innovation_m);
+      if (!(in.mahalanobis_sq <= config.line_gate_chi2) || offset_m > config.match_m ||
           offset_m > config.lone_match_m + config.lone_match_rad * range_m) {
         continue;
       }
       ++in_gate;
-      if (d2 < best_d2) {
-        best_d2 = d2;
+      if (in.mahalanobis_sq < best_d2) {
+        best_d2 = in.mahalanobis_sq;
         matched = l;
         found = LineAssociation{l, sighting, offset_m};
       }

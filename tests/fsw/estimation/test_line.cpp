@@ -1,4 +1,5 @@
-// Line sightings (a designated row of rocks): what a line measures and what it cannot.
+// Line sightings (a designated row of rocks): a point seen on a known line fixes the position
+// across it, and with points seen at different offsets along it, the heading.
 #include <Eigen/LU>
 #include <cmath>
 
@@ -14,13 +15,18 @@ using namespace rovernav::estimation;
 
 namespace {
 
-// The line x = line_x_m (a row along Y) as seen from a rover at `truth` west of it, written out
-// independently: the normal points east (world angle 0), the distance is line_x_m - x, and the
-// normal's direction off the heading is -theta.
-LineSighting row_seen_from(const geometry::Pose2& truth, double line_x_m, double sigma_m,
-                           double sigma_rad) {
-  return LineSighting{0.0,       line_x_m, -truth.theta_rad, line_x_m - truth.x_m, sigma_m,
-                      sigma_rad, 13.8};
+// The point (line_x_m, y_m) of the north-south line X = line_x_m, seen from `truth`: written out
+// independently of the estimator. The line's normal points east (world angle 0).
+LineSighting row_point_seen_from(const geometry::Pose2& truth, double line_x_m, double y_m,
+                                 double sigma_m) {
+  const double dx = line_x_m - truth.x_m;
+  const double dy = y_m - truth.y_m;
+  return LineSighting{0.0,
+                      line_x_m,
+                      std::cos(truth.theta_rad) * dx + std::sin(truth.theta_rad) * dy,
+                      -std::sin(truth.theta_rad) * dx + std::cos(truth.theta_rad) * dy,
+                      sigma_m,
+                      10.83};
 }
 
 Estimator filter_at(const geometry::Pose2& believed, double sigma_xy_m, double sigma_theta_rad) {
@@ -40,67 +46,77 @@ TEST_GROUP(EstimatorLine){void setup() override{events::log().clear();
 }
 ;
 
-TEST(EstimatorLine, ARowFixesHeadingAndDistanceAcrossItButNotAlongIt) {
-  // GIVEN a rover 1.5 m west of a north-south row, believing itself 0.2 m west and 0.2 m south of
-  // the truth and 0.12 rad to the left of its true heading, with a prior that covers it
-  const geometry::Pose2 truth{3.0, 2.0, 0.3};
-  Estimator e = filter_at(geometry::Pose2{2.8, 1.8, 0.42}, 0.25, 0.15);
-  // WHEN it sees the row to 1 cm and 5 mrad, three times (the filter relinearises)
-  for (int pass = 0; pass < 3; ++pass) {
-    CHECK(e.update_line(row_seen_from(truth, 4.5, 0.01, 0.005)).status == VisionStatus::kUsed);
-  }
-  // THEN its heading and its distance from the row (X) are on the truth ...
-  DOUBLES_EQUAL(truth.theta_rad, e.state().theta_rad, 0.006);
-  DOUBLES_EQUAL(truth.x_m, e.state().x_m, 0.011);
+TEST(EstimatorLine, APointStraightAheadFixesTheDistanceAcrossTheRowOnly) {
+  // GIVEN a rover heading east 1.5 m west of a north-south row, believing itself 0.2 m west and
+  // 0.2 m south of the truth, its heading known
+  const geometry::Pose2 truth{3.0, 2.0, 0.0};
+  Estimator e = filter_at(geometry::Pose2{2.8, 1.8, 0.0}, 0.25, 1e-4);
+  // WHEN it sees the row's point straight ahead to 1 cm
+  CHECK(e.update_line(row_point_seen_from(truth, 4.5, 2.0, 0.01)).status == VisionStatus::kUsed);
+  // THEN X is on the truth and sure; Y (along the row) is as unsure and as wrong as before
+  DOUBLES_EQUAL(truth.x_m, e.state().x_m, 0.005);
   CHECK(e.covariance()(0, 0) < 0.011 * 0.011);
-  CHECK(e.covariance()(2, 2) < 0.006 * 0.006);
-  // ... but the position along it (Y) is as unsure and as wrong as before
   DOUBLES_EQUAL(1.8, e.state().y_m, 1e-9);
   DOUBLES_EQUAL(0.25 * 0.25, e.covariance()(1, 1), 1e-12);
-  LONGS_EQUAL(3, e.counters().landmarks_used);
+  LONGS_EQUAL(1, e.counters().landmarks_used);
 }
 
-TEST(EstimatorLine, TheNormalWrapsAndAFarLineIsGated) {
-  // GIVEN a rover heading west (pi - 0.01) with the row 1 m to its east, believing its heading
-  // is -pi + 0.01 (the same direction but for 0.02 rad, across the wrap)
-  const geometry::Pose2 truth{3.5, 2.0, geometry::kPi - 0.01};
-  Estimator e = filter_at(geometry::Pose2{3.5, 2.0, -geometry::kPi + 0.01}, 0.1, 0.05);
-  // WHEN it sees the row  THEN the innovation is the 0.02 rad, not 2 pi less it
-  const LandmarkInnovation in =
-      line_innovation(e.state_vector(), e.covariance(), row_seen_from(truth, 4.5, 0.01, 0.005));
-  CHECK(in.valid);
-  DOUBLES_EQUAL(0.0, in.innovation(0), 1e-12);
-  DOUBLES_EQUAL(0.02, std::fabs(in.innovation(1)), 1e-9);
-  // AND a line 1 m farther than the filter could believe is refused, the state unchanged
-  LineSighting far = row_seen_from(truth, 4.5, 0.01, 0.005);
-  far.seen_distance_m += 1.0;
-  const VisionOutcome out = e.update_line(far);
-  CHECK(out.status == VisionStatus::kRejected);
-  DOUBLES_EQUAL(3.5, e.state().x_m, 0.0);
+TEST(EstimatorLine, PointsAlongTheRowAlsoFixTheHeading) {
+  // GIVEN the same rover whose filter is 0.2 m west and 0.1 rad left of the truth
+  const geometry::Pose2 truth{3.0, 2.0, 0.0};
+  Estimator e = filter_at(geometry::Pose2{2.8, 2.0, 0.1}, 0.25, 0.15);
+  // WHEN it sees points of the row 0.9 m left and 0.9 m right of straight ahead, a few times
+  for (int pass = 0; pass < 3; ++pass) {
+    CHECK(e.update_line(row_point_seen_from(truth, 4.5, 2.9, 0.01)).status == VisionStatus::kUsed);
+    CHECK(e.update_line(row_point_seen_from(truth, 4.5, 1.1, 0.01)).status == VisionStatus::kUsed);
+  }
+  // THEN heading and X are on the truth: two offsets along the line tell a turn from a shift
+  DOUBLES_EQUAL(truth.theta_rad, e.state().theta_rad, 0.01);
+  DOUBLES_EQUAL(truth.x_m, e.state().x_m, 0.01);
+  CHECK(e.covariance()(2, 2) < 0.012 * 0.012);
+}
+
+TEST(EstimatorLine, AFarLineIsGatedAndBadInputIsRefused) {
+  const geometry::Pose2 truth{3.0, 2.0, 0.0};
+  Estimator e = filter_at(truth, 0.1, 0.05);
+  // GIVEN a point seen 1 m beyond the row  THEN it is refused and nothing changes
+  LineSighting far = row_point_seen_from(truth, 4.5, 2.0, 0.01);
+  far.seen_x_m += 1.0;
+  CHECK(e.update_line(far).status == VisionStatus::kRejected);
+  DOUBLES_EQUAL(3.0, e.state().x_m, 0.0);
   LONGS_EQUAL(1, e.counters().landmarks_rejected);
-}
-
-TEST(EstimatorLine, BadInputIsRefused) {
-  Estimator e = filter_at(geometry::Pose2{1.0, 1.0, 0.0}, 0.1, 0.1);
-  LineSighting bad = row_seen_from(geometry::Pose2{1.0, 1.0, 0.0}, 4.5, 0.01, 0.005);
-  bad.sigma_rad = 0.0;
+  // AND input that is not finite, or a sigma that is not positive, is invalid
+  LineSighting bad = row_point_seen_from(truth, 4.5, 2.0, 0.01);
+  bad.sigma_m = 0.0;
   CHECK(e.update_line(bad).status == VisionStatus::kInvalidInput);
-  bad = row_seen_from(geometry::Pose2{1.0, 1.0, 0.0}, 4.5, 0.01, 0.005);
-  bad.seen_normal_rad = NAN;
+  bad = row_point_seen_from(truth, 4.5, 2.0, 0.01);
+  bad.seen_y_m = NAN;
   CHECK(e.update_line(bad).status == VisionStatus::kInvalidInput);
   LONGS_EQUAL(2, e.counters().landmarks_invalid);
-  DOUBLES_EQUAL(1.0, e.state().x_m, 0.0);
+  DOUBLES_EQUAL(3.0, e.state().x_m, 0.0);
+}
+
+TEST(EstimatorLine, TheJacobianMatchesAFiniteDifference) {
+  const Vector3 x(2.7, 1.9, 0.37);
+  const LineSighting s{0.6, 4.0, 1.4, 0.5, 0.05, 10.83};
+  const LineInnovation in = line_innovation(x, Matrix3::Identity(), s);
+  for (int k = 0; k < 3; ++k) {
+    Vector3 dx = Vector3::Zero();
+    dx(k) = 1e-6;
+    const double dh = -(line_innovation(x + dx, Matrix3::Identity(), s).innovation_m -
+                        line_innovation(x - dx, Matrix3::Identity(), s).innovation_m) /
+                      2e-6;
+    DOUBLES_EQUAL(dh, in.h(0, k), 1e-8);
+  }
 }
 
 TEST(EstimatorLine, UpdatedCovarianceIsConsistent) {
-  // GIVEN 400 rovers whose pose error is drawn from their prior, each seeing two rows (one
-  // north-south, one at 60 degrees, so that together they fix the whole pose) with noise drawn
-  // from the sightings' sigmas
+  // GIVEN 400 rovers whose pose error is drawn from their prior, each seeing three points on two
+  // lines (north-south and at 60 degrees) with noise drawn from the sightings' sigma
   test::Gaussian g(29);
   const double sigma_xy_m = 0.1;
   const double sigma_theta_rad = 0.05;
   const double sigma_m = 0.03;
-  const double sigma_rad = 0.02;
   constexpr int kRuns = 400;
   double nees_sum = 0.0;
   for (int run = 0; run < kRuns; ++run) {
@@ -108,18 +124,24 @@ TEST(EstimatorLine, UpdatedCovarianceIsConsistent) {
     const geometry::Pose2 believed{truth.x_m + sigma_xy_m * g(), truth.y_m + sigma_xy_m * g(),
                                    truth.theta_rad + sigma_theta_rad * g()};
     Estimator e = filter_at(believed, sigma_xy_m, sigma_theta_rad);
-    for (const double normal_rad : {0.0, geometry::kPi / 3.0}) {
-      // The line n . p = n . truth + 1.5: 1.5 m from the rover along its normal.
+    const double c = std::cos(truth.theta_rad);
+    const double s = std::sin(truth.theta_rad);
+    const double seen[3][3] = {{0.0, 1.5, 0.8}, {0.0, 1.5, -0.8}, {geometry::kPi / 3.0, 1.2, 0.3}};
+    for (const auto& q : seen) {
+      const double normal_rad = q[0];
+      // The point q[1], q[2] in the rover frame; the line through it with the given normal.
+      const double wx = truth.x_m + c * q[1] - s * q[2];
+      const double wy = truth.y_m + s * q[1] + c * q[2];
       const double n_x = std::cos(normal_rad);
       const double n_y = std::sin(normal_rad);
-      LineSighting s{normal_rad,
-                     n_x * truth.x_m + n_y * truth.y_m + 1.5,
-                     geometry::wrap_angle_rad(normal_rad - truth.theta_rad) + sigma_rad * g(),
-                     1.5 + sigma_m * g(),
-                     sigma_m,
-                     sigma_rad,
-                     1e9};
-      CHECK(e.update_line(s).status == VisionStatus::kUsed);
+      // Noise across the line, moved into the rover frame.
+      const double across_m = sigma_m * g();
+      const double rx = c * n_x + s * n_y;
+      const double ry = -s * n_x + c * n_y;
+      LineSighting sighting{
+          normal_rad, n_x * wx + n_y * wy, q[1] + across_m * rx, q[2] + across_m * ry, sigma_m,
+          1e9};
+      CHECK(e.update_line(sighting).status == VisionStatus::kUsed);
     }
     // WHEN the normalised estimation error squared is taken
     const Vector3 err(e.state().x_m - truth.x_m, e.state().y_m - truth.y_m,

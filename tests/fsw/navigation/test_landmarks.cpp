@@ -57,7 +57,7 @@ planning::ClusterShape row_cluster(double row_x_m, double centre_y_m, double a_m
 
 TEST_GROUP(Landmarks){};
 
-TEST(Landmarks, ARowSeenAsOneClusterGivesItsDirectionAndDistance) {
+TEST(Landmarks, ARowSeenAsOneClusterGivesAPointOnIt) {
   // GIVEN a rover 1.5 m west of the row, heading 0.2 rad north of east, whose filter is 0.1 m
   // and 0.05 rad off and knows it is unsure; it sees the row's middle 1.8 m as one cluster
   const geometry::Pose2 truth{3.0, 2.0, 0.2};
@@ -67,16 +67,20 @@ TEST(Landmarks, ARowSeenAsOneClusterGivesItsDirectionAndDistance) {
   // WHEN it is associated
   const LineAssociationResult r = associate_lines(
       &cluster, 1, &kRow, 1, believed, covariance(0.2, 0.1), default_landmark_config(), out);
-  // THEN it is a sighting of the row: the normal points east (world) and lies 0.2 rad right of
-  // the heading, and the row's centre line is 1.5 m away
+  // THEN it is a sighting of the row: the normal points east (world), and the point seen, moved
+  // from the near face to the centre line, lies on the row when placed with the true pose
   LONGS_EQUAL(1, r.sightings);
   LONGS_EQUAL(0, out[0].line);
   DOUBLES_EQUAL(0.0, out[0].sighting.normal_rad, 1e-12);
   DOUBLES_EQUAL(4.5, out[0].sighting.distance_m, 1e-12);
-  DOUBLES_EQUAL(-0.2, out[0].sighting.seen_normal_rad, 1e-9);
-  DOUBLES_EQUAL(1.5, out[0].sighting.seen_distance_m, 1e-9);
-  DOUBLES_EQUAL(0.1, out[0].offset_m, 1e-9);  // the filter is 0.1 m west of the truth
-  // AND from the east side, heading west, the normal and distance are taken on that side
+  const geometry::Pose2 seen = geometry::compose_pose(
+      truth, geometry::Pose2{out[0].sighting.seen_x_m, out[0].sighting.seen_y_m, 0.0});
+  DOUBLES_EQUAL(4.5, seen.x_m, 1e-3);
+  DOUBLES_EQUAL(2.25, seen.y_m, 0.01);
+  // AND it is about 0.1 m from the row as the filter expects it (the filter is 0.1 m west, and
+  // its 0.05 rad heading error moves a point 0.25 m along the row 1 cm more)
+  DOUBLES_EQUAL(0.1, out[0].offset_m, 0.02);
+  // AND from the east side, heading west, the normal is taken on that side
   const geometry::Pose2 east{6.0, 2.0, geometry::kPi};
   const planning::ClusterShape back = row_cluster(4.5, 2.25, 0.9, east);
   LONGS_EQUAL(1, associate_lines(&back, 1, &kRow, 1, east, covariance(0.05, 0.02),
@@ -84,8 +88,7 @@ TEST(Landmarks, ARowSeenAsOneClusterGivesItsDirectionAndDistance) {
                      .sightings);
   DOUBLES_EQUAL(geometry::kPi, std::fabs(out[0].sighting.normal_rad), 1e-12);
   DOUBLES_EQUAL(-4.5, out[0].sighting.distance_m, 1e-12);
-  DOUBLES_EQUAL(1.5, out[0].sighting.seen_distance_m, 1e-9);
-  DOUBLES_EQUAL(0.0, geometry::wrap_angle_rad(out[0].sighting.seen_normal_rad), 1e-9);
+  DOUBLES_EQUAL(0.0, out[0].offset_m, 1e-9);
 }
 
 TEST(Landmarks, OnlyARowShapedClusterOnTheRowSightsIt) {
@@ -100,8 +103,16 @@ TEST(Landmarks, OnlyARowShapedClusterOnTheRowSightsIt) {
   blob.b_m = 0.3;
   const planning::ClusterShape short_one = row_cluster(4.5, 2.25, 0.3, truth);
   const planning::ClusterShape beyond = row_cluster(4.5, 3.15 + 1.6, 0.9, truth);
+  // AND one on the row but across it (its axis 0.5 rad off the row's), and the row seen at the
+  // view's edge (55 degrees off the heading)
+  planning::ClusterShape across = row_cluster(4.5, 2.25, 0.6, truth);
+  across.tilt_rad -= 0.5;
+  const geometry::Pose2 turned{3.0, 2.0, -0.96};
+  const planning::ClusterShape edge = row_cluster(4.5, 2.25, 0.6, turned);
+  CHECK(std::atan2(edge.y_m, edge.x_m) > config::kLandmarkMaxBearingRad);
+  CHECK_EQUAL(0U, associate_lines(&edge, 1, &kRow, 1, turned, unsure, config, out).sightings);
   // THEN none of them sights it, and the row itself does
-  for (const planning::ClusterShape& k : {wall, blob, short_one, beyond}) {
+  for (const planning::ClusterShape& k : {wall, blob, short_one, beyond, across}) {
     LONGS_EQUAL(0, associate_lines(&k, 1, &kRow, 1, truth, unsure, config, out).sightings);
   }
   const planning::ClusterShape row = row_cluster(4.5, 3.0, 0.6, truth);
@@ -144,7 +155,10 @@ TEST(Landmarks, BadRowsAreRefused) {
   c.line_min_aspect = 0.5;
   CHECK_FALSE(landmark_config_valid(c));
   c = default_landmark_config();
-  c.line_sigma_rad = 0.0;
+  c.line_max_skew_rad = 0.0;
+  CHECK_FALSE(landmark_config_valid(c));
+  c = default_landmark_config();
+  c.line_gate_chi2 = -1.0;
   CHECK_FALSE(landmark_config_valid(c));
 }
 

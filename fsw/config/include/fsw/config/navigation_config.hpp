@@ -91,7 +91,11 @@ constexpr double kLineMinAspect = 3.0;
 //! ... and its centroid, placed with the filter's pose, lies on the row or within this of its
 //! ends (m).
 constexpr double kLineEndMarginM = 0.5;
-//! Sigma of the row's direction seen from a cluster's principal axis (rad).
-constexpr double kLineSigmaRad = 0.05;
+//! ... and its major axis lies within this of the row's direction, as the filter expects it
+//! (rad). A cluster's axis gives the row's direction poorly (0.11 rad rms, up to 0.30: seeds 1-3
+//! of the obstructed trial, 18 sightings against the true pose, an instrumented build), so the
+//! sighting fused is a point on the row, not its direction.
+constexpr double kLineMaxSkewRad = 0.4;
+constexpr double kLineGateChi2 = 10.83;  //!< chi-square, 1 dof, 99.9 %
 
 }  // namespace rovernav::config

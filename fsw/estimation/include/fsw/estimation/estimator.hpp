@@ -74,7 +74,7 @@ enum EventId : std::uint16_t {
       events::kEstimationBase + 1,                    //!< arg0 d^2 x 1000, arg1 rejections in a row
   kEventBadWheelInput = events::kEstimationBase + 2,  //!< arg0 bad wheel inputs so far
   kEventBadVisionInput = events::kEstimationBase + 3,    //!< arg0 bad vision inputs so far
-  kEventLandmarkRejected = events::kEstimationBase + 4,  //!< arg0 d^2 x 1000
+  kEventLandmarkRejected = events::kEstimationBase + 4,  //!< arg0 d^2 x 1000, arg1 0 rock, 1 row
 };
 
 //! How R is given.
@@ -196,24 +196,31 @@ LandmarkInnovation landmark_innovation(const Vector3& state, const Matrix3& cova
                                        const LandmarkSighting& sighting);
 
 //! One sighting of a straight landmark whose world line is known (e.g. a row of rocks the
-//! operator designated): the line as the rover saw it, by its normal (the direction from the
-//! rover to its nearest point) and its distance. A line measures the heading and the distance
-//! across it, nothing along it.
+//! operator designated): a point the rover saw on it, in the rover frame now. The measurement is
+//! that the point lies on the line: n . (p + Rot(theta) s) = d, one number, which fixes the
+//! position across the line and, through the point's offset along it, the heading a little; the
+//! direction of the seen points is not used (a row's cluster gives it poorly: 0.11 rad rms).
 struct LineSighting {
-  double normal_rad;       //!< world frame: the normal's direction, pointing away from the rover
-  double distance_m;       //!< world frame: n . p, the same for every point p of the line
-  double seen_normal_rad;  //!< rover frame: the normal's direction off the heading
-  double seen_distance_m;  //!< rover frame: the distance from the rover to the line
-  double sigma_m;          //!< standard deviation of the distance, > 0
-  double sigma_rad;        //!< standard deviation of the normal's direction, > 0
-  double gate_chi2;        //!< Mahalanobis distance squared threshold (2 dof), > 0
+  double normal_rad;  //!< world frame: the line's normal direction
+  double distance_m;  //!< world frame: n . q, the same for every point q of the line
+  double seen_x_m;    //!< rover frame (x forward, y left): a point seen on the line
+  double seen_y_m;
+  double sigma_m;    //!< standard deviation of the point across the line, > 0
+  double gate_chi2;  //!< Mahalanobis distance squared threshold (1 dof), > 0
 };
 
-//! A line sighting's innovation: the measurement h(x) = [d - n . p, wrap(normal - theta)], its
-//! Jacobian [[-n^T, 0], [0, 0, -1]], the innovation covariance's inverse (H P H^T + diag(sigma_m^2,
-//! sigma_rad^2)) and the squared Mahalanobis distance; valid as for a landmark.
-LandmarkInnovation line_innovation(const Vector3& state, const Matrix3& covariance,
-                                   const LineSighting& sighting);
+//! A line sighting's innovation against a state and covariance: d - n . (p + Rot(theta) s), the
+//! measurement's Jacobian [n^T, n . dRot/dtheta s], the innovation variance H P H^T + sigma^2
+//! and the squared Mahalanobis distance; valid is false when the variance is not positive.
+struct LineInnovation {
+  bool valid;
+  Eigen::Matrix<double, 1, 3> h;
+  double innovation_m;
+  double variance_m2;
+  double mahalanobis_sq;
+};
+LineInnovation line_innovation(const Vector3& state, const Matrix3& covariance,
+                               const LineSighting& sighting);
 
 //! The extended Kalman filter of section 3 with dead reckoning beside it.
 //! Wheel rotations that are not finite or exceed config::kEstimationMaxWheelRotationPerCallRad
@@ -244,8 +251,9 @@ class Estimator {
   //! fails its gate; kInvalidInput when it is not finite or sigma or the gate is not positive.
   VisionOutcome update_landmark(const LandmarkSighting& sighting);
 
-  //! Fuses a line sighting (beyond the paper) the same way: it corrects the heading and the
-  //! position across the line, not along it. Counted with the landmarks.
+  //! Fuses a line sighting (beyond the paper): a 1-D EKF update in Joseph form, with the vision
+  //! reference's cross-covariance carried as for a landmark. It corrects the position across the
+  //! line, never along it. Counted with the landmarks; kRejected and kInvalidInput as there.
   VisionOutcome update_line(const LineSighting& sighting);
 
   //! Makes the current state and covariance the vision reference without an update.

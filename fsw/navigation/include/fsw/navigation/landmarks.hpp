@@ -77,12 +77,14 @@ struct LandmarkConfig {
   double lone_view_rad;
   //! A cluster sights a row when its semi-major axis is at least line_min_semi_axis_m (m, > 0)
   //! and line_min_aspect (>= 1) times its semi-minor axis, no longer than the row's half length
-  //! plus a rock radius plus size_margin_m, and its centroid, placed with the filter's pose, lies
-  //! on the row or within line_end_margin_m (m, >= 0) of an end.
+  //! plus a rock radius plus size_margin_m, its major axis within line_max_skew_rad (rad, > 0) of
+  //! the row's direction as expected, and its centroid, placed with the filter's pose, lies on
+  //! the row or within line_end_margin_m (m, >= 0) of an end.
   double line_min_semi_axis_m;
   double line_min_aspect;
   double line_end_margin_m;
-  double line_sigma_rad;  //!< sigma of the row's direction seen (rad, > 0)
+  double line_max_skew_rad;
+  double line_gate_chi2;  //!< the filter's gate for a row's point (1 dof), > 0
 };
 
 //! A row of rocks the operator designated: the centre line of the row, from (x0, y0) to (x1, y1)
@@ -127,12 +129,12 @@ struct AssociationResult {
   std::uint32_t lone_unseen;   //!< a lone sighting of a rock expected outside the view (step 4)
 };
 
-//! One sighting of a row: which row, and the line measurement for the filter (its world normal
-//! and distance taken on the filter's side of the row).
+//! One sighting of a row: which row, and the point on it for the filter (the cluster's centroid
+//! moved centroid_shift radii across the row, away from the rover).
 struct LineAssociation {
   std::size_t line;  //!< index into the row list
   estimation::LineSighting sighting;
-  double offset_m;  //!< how far the row is seen from where the filter expects it (across it)
+  double offset_m;  //!< how far the point is from the row as the filter expects it (across it)
 };
 
 //! What one row association did.
@@ -143,10 +145,11 @@ struct LineAssociationResult {
 };
 
 //! Associates the elongated clusters of one range map with the designated rows, as seen from the
-//! filter's `pose` with its `covariance`: a cluster sights a row when its shape and place fit
-//! (LandmarkConfig::line_*), the line measurement is in the filter's gate and, like a lone rock,
-//! within lone_match_m plus lone_match_rad per metre of range of where expected; of several
-//! clusters on one row the longest is kept. Writes at most config::kMaxLineLandmarks into `out`.
+//! filter's `pose` with its `covariance`: a cluster within max_range_m and max_bearing_rad sights
+//! a row when its shape and place fit (LandmarkConfig::line_*), its point is in the filter's gate
+//! and, like a lone rock, within lone_match_m plus lone_match_rad per metre of range of the row as
+//! expected; of several clusters on one row the longest is kept. Writes at most
+//! config::kMaxLineLandmarks into `out`.
 LineAssociationResult associate_lines(const planning::ClusterShape* clusters,
                                       std::size_t cluster_count, const LineLandmark* lines,
                                       std::size_t line_count, const geometry::Pose2& pose,
