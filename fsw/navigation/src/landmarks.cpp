@@ -15,6 +15,13 @@ bool non_negative(double v) {
   return std::isfinite(v) && v >= 0.0;
 }
 
+// A cluster near enough, and not so far off the heading that the view's edge may cut it.
+bool in_view(const planning::ClusterShape& k, const LandmarkConfig& config) {
+  const double range_m = std::hypot(k.x_m, k.y_m);
+  return range_m > 0.0 && range_m <= config.max_range_m &&
+         std::fabs(std::atan2(k.y_m, k.x_m)) <= config.max_bearing_rad;
+}
+
 }  // namespace
 
 double sighting_sigma_m(const LandmarkConfig& config, double range_m) {
@@ -89,8 +96,7 @@ AssociationResult associate_landmarks(const planning::ClusterShape* clusters,
   for (std::size_t i = 0; i < n; ++i) {
     const planning::ClusterShape& k = clusters[i];
     const double range_m = std::hypot(k.x_m, k.y_m);
-    if (!(range_m > 0.0) || range_m > config.max_range_m ||
-        std::fabs(std::atan2(k.y_m, k.x_m)) > config.max_bearing_rad) {
+    if (!in_view(k, config)) {
       continue;
     }
     const double sigma_m = sighting_sigma_m(config, range_m);
@@ -234,10 +240,8 @@ LineAssociationResult associate_lines(const planning::ClusterShape* clusters,
   for (std::size_t i = 0; i < n; ++i) {
     const planning::ClusterShape& k = clusters[i];
     const double range_m = std::hypot(k.x_m, k.y_m);
-    // As for rocks, a cluster off to the side may be cut by the view's edge.
-    if (!(range_m > 0.0) || range_m > config.max_range_m ||
-        std::fabs(std::atan2(k.y_m, k.x_m)) > config.max_bearing_rad ||
-        k.a_m < config.line_min_semi_axis_m || k.a_m < config.line_min_aspect * k.b_m) {
+    if (!in_view(k, config) || k.a_m < config.line_min_semi_axis_m ||
+        k.a_m < config.line_min_aspect * k.b_m) {
       continue;
     }
     // The centroid in the world, as the filter places it.

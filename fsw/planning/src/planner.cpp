@@ -117,16 +117,19 @@ Velocity Planner::velocity_at(double x_m, double y_m, double alpha_rad) const {
 
 bool Planner::step_clear(double x_m, double y_m, double heading_rad) const {
   RN_ASSERT(configured_);
-  const double x1_m = x_m + config_.step_m * std::cos(heading_rad);
-  const double y1_m = y_m + config_.step_m * std::sin(heading_rad);
-  if (step_leaves_workspace(x_m, y_m, x1_m, y1_m)) {
+  return segment_clear(x_m, y_m, x_m + config_.step_m * std::cos(heading_rad),
+                       y_m + config_.step_m * std::sin(heading_rad));
+}
+
+bool Planner::segment_clear(double x0_m, double y0_m, double x1_m, double y1_m) const {
+  if (step_leaves_workspace(x0_m, y0_m, x1_m, y1_m)) {
     return false;
   }
   // The guard works on the obstacles as the flow sees them (grown by the flow margin): inside
   // that margin the flow of a grown obstacle means nothing, so the rover must never get there.
   for (std::size_t i = 0; i < obstacles_.size(); ++i) {
-    if (step_blocked(inflated(obstacles_.at(i), config_.flow_margin_m), config_.clearance_m, x_m,
-                     y_m, x1_m, y1_m)) {
+    if (step_blocked(inflated(obstacles_.at(i), config_.flow_margin_m), config_.clearance_m, x0_m,
+                     y0_m, x1_m, y1_m)) {
       return false;
     }
   }
@@ -157,19 +160,6 @@ bool Planner::cone_clear(double x_m, double y_m, double heading_rad) const {
   return step_clear(x_m, y_m, heading_rad) &&
          step_clear(x_m, y_m, heading_rad - config_.heading_tolerance_rad) &&
          step_clear(x_m, y_m, heading_rad + config_.heading_tolerance_rad);
-}
-
-bool Planner::goal_segment_clear(double x_m, double y_m) const {
-  if (step_leaves_workspace(x_m, y_m, goal_x_m_, goal_y_m_)) {
-    return false;
-  }
-  for (std::size_t i = 0; i < obstacles_.size(); ++i) {
-    if (step_blocked(inflated(obstacles_.at(i), config_.flow_margin_m), config_.clearance_m, x_m,
-                     y_m, goal_x_m_, goal_y_m_)) {
-      return false;
-    }
-  }
-  return true;
 }
 
 PlanResult Planner::plan(const geometry::Pose2& pose) {
@@ -239,7 +229,7 @@ PlanResult Planner::plan(const geometry::Pose2& pose) {
   // then hold it beside the goal in a limit cycle of the flow. The guard stands down (its best
   // hit point, the leave rule's memory, is kept).
   if (r.goal_distance_m <= config_.final_approach_m && cone_clear(pose.x_m, pose.y_m, alpha_rad) &&
-      goal_segment_clear(pose.x_m, pose.y_m)) {
+      segment_clear(pose.x_m, pose.y_m, goal_x_m_, goal_y_m_)) {
     r.final_approach = true;
     r.heading_rad = alpha_rad;
     ++stats_.final_approaches;

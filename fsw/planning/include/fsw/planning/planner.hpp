@@ -135,8 +135,8 @@ class Planner {
  private:
   void build_terms(double alpha_rad) const;
   bool cone_clear(double x_m, double y_m, double heading_rad) const;
-  //! True when the straight segment from (x, y) to the goal is safe (the final approach).
-  bool goal_segment_clear(double x_m, double y_m) const;
+  //! True when the straight move (x0, y0) -> (x1, y1) is safe: a step, or the final approach.
+  bool segment_clear(double x0_m, double y0_m, double x1_m, double y1_m) const;
   void search_sides(const geometry::Pose2& pose, double heading_rad, std::size_t* left_k,
                     std::size_t* right_k) const;
   bool first_clear(const geometry::Pose2& pose, double from_rad, int side, std::size_t first_k,
