@@ -107,3 +107,20 @@ TEST(Executive, LandmarksAreValidatedBoundedAndForgottenByTheNextMission) {
   bad.landmarks.min_sightings = 0;
   CHECK_FALSE(g_executive.configure(bad));
 }
+
+TEST(Executive, RowsOfRocksAreValidatedAndBounded) {
+  // GIVEN a go-to-goal mission
+  CHECK(g_executive.configure(mission(navigation::Mode::kGoToGoal)));
+  // THEN a row of no length, without a positive radius, or not finite is refused
+  CHECK_FALSE(g_executive.add_line_landmark({4.5, 1.0, 4.5, 1.0, 0.2}));
+  CHECK_FALSE(g_executive.add_line_landmark({4.5, 1.0, 4.5, 3.0, -0.2}));
+  CHECK_FALSE(g_executive.add_line_landmark({4.5, 1.0, HUGE_VAL, 3.0, 0.2}));
+  // AND the list holds config::kMaxLineLandmarks rows, no more
+  for (std::size_t i = 0; i < config::kMaxLineLandmarks; ++i) {
+    CHECK(g_executive.add_line_landmark({1.0 + static_cast<double>(i), 1.0, 1.0, 3.0, 0.2}));
+  }
+  CHECK_FALSE(g_executive.add_line_landmark({8.0, 1.0, 8.0, 3.0, 0.2}));
+  // AND the next mission starts with none
+  CHECK(g_executive.configure(mission(navigation::Mode::kGoToGoal)));
+  CHECK(g_executive.add_line_landmark({8.0, 1.0, 8.0, 3.0, 0.2}));
+}

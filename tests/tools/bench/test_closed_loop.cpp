@@ -103,3 +103,31 @@ TEST(BenchClosedLoop, AGoalTrialFixesItsPoseOnTheDesignatedRocks) {
              error.c_str());
   LONGS_EQUAL(0, without.stats.landmark_fixes);
 }
+
+TEST(BenchClosedLoop, TheObstructedTrialFixesItsPoseOnTheRow) {
+  // GIVEN the obstructed goal trial of seed 1 at Level 1 (its row is one cluster from about 2.3 m
+  // away), the row designated as a line landmark, and the same trial without it
+  TrialOptions options;
+  options.seed = 1;
+  options.iterations = 12;  // the row is first fused at iteration 11
+  options.level_px = 1;
+  options.landmark_sightings = 1;
+  const TrialSetup setup = make_trial(Scenario::kObstructed, options);
+  TrialSetup no_rows = setup;
+  no_rows.rows.clear();
+  TrialResult with;
+  TrialResult without;
+  std::string error;
+  CHECK_TEXT(run_trial(setup, nullptr, &with, &error), error.c_str());
+  CHECK_TEXT(run_trial(no_rows, nullptr, &without, &error), error.c_str());
+  // THEN the row is fused, and it takes the filter's error across the row (X) down
+  CHECK(with.stats.line_fixes >= 1U);
+  LONGS_EQUAL(0, without.stats.line_fixes);
+  const TrialRecord& before = with.records[with.records.size() - 2];
+  const TrialRecord& after = with.records.back();
+  CHECK(after.landmark_fixes > 0);
+  CHECK(std::fabs(after.filter.x_m - after.truth.x_m) <
+        std::fabs(before.filter.x_m - before.truth.x_m) - 0.01);
+  CHECK(std::fabs(after.filter.x_m - after.truth.x_m) <
+        std::fabs(without.records.back().filter.x_m - without.records.back().truth.x_m) - 0.01);
+}
