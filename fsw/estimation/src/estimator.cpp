@@ -483,32 +483,31 @@ LineInnovation line_innovation(const Vector3& state, const Matrix3& covariance,
   return r;
 }
 
-VisionOutcome Estimator::fuse_innovation(const LandmarkInnovation& in, double r0, double r1,
-                                         double gate_chi2) {
-  if (!in.valid) {
-    ++counters_.landmarks_invalid;
-    events::raise(kEventBadVisionInput, platform::Severity::kWarning,
-                  static_cast<std::int32_t>(counters_.landmarks_invalid));
-    return {VisionStatus::kInvalidInput, 0.0};
-  }
-  const double d2 = in.mahalanobis_sq;
+VisionOutcome Estimator::refuse_sighting() {
+  ++counters_.landmarks_invalid;
+  events::raise(kEventBadVisionInput, platform::Severity::kWarning,
+                static_cast<std::int32_t>(counters_.landmarks_invalid));
+  return {VisionStatus::kInvalidInput, 0.0};
+}
+
+template <int N>
+VisionOutcome Estimator::fuse_sighting(const Eigen::Matrix<double, 3, N>& gain,
+                                       const Eigen::Matrix<double, N, 3>& h,
+                                       const Eigen::Matrix<double, N, 1>& innovation, double r_m2,
+                                       double d2, double gate_chi2, std::int32_t kind) {
   if (d2 > gate_chi2) {
     ++counters_.landmarks_rejected;
     const double milli = d2 * 1000.0;
     const std::int32_t arg0 = milli >= 2.0e9 ? 2'000'000'000 : static_cast<std::int32_t>(milli);
-    events::raise(kEventLandmarkRejected, platform::Severity::kInfo, arg0, 0);
+    events::raise(kEventLandmarkRejected, platform::Severity::kInfo, arg0, kind);
     return {VisionStatus::kRejected, d2};
   }
-  const Eigen::Matrix<double, 3, 2> gain = p_ * in.h.transpose() * in.inverse_cov;
-  x_ += gain * in.innovation;
+  x_ += gain * innovation;
   x_(kTheta) = wrap_angle_rad(x_(kTheta));
   // Joseph form; the updated error is (I - K H) e + K v, so the cross-covariance with the
   // reference's error becomes (I - K H) C.
-  const Matrix3 keep = Matrix3::Identity() - gain * in.h;
-  Eigen::Matrix2d r = Eigen::Matrix2d::Zero();
-  r(0, 0) = r0;
-  r(1, 1) = r1;
-  p_ = symmetric_part(keep * p_ * keep.transpose() + gain * r * gain.transpose());
+  const Matrix3 keep = Matrix3::Identity() - gain * h;
+  p_ = symmetric_part(keep * p_ * keep.transpose() + r_m2 * gain * gain.transpose());
   if (config_.update_form == UpdateForm::kReferenceCorrelated) {
     c_ref_ = keep * c_ref_;
   }
@@ -523,13 +522,15 @@ VisionOutcome Estimator::update_landmark(const LandmarkSighting& sighting) {
                       std::isfinite(sighting.seen_y_m) && std::isfinite(sighting.sigma_m) &&
                       std::isfinite(sighting.gate_chi2);
   if (!finite || !(sighting.sigma_m > 0.0) || !(sighting.gate_chi2 > 0.0)) {
-    ++counters_.landmarks_invalid;
-    events::raise(kEventBadVisionInput, platform::Severity::kWarning,
-                  static_cast<std::int32_t>(counters_.landmarks_invalid));
-    return {VisionStatus::kInvalidInput, 0.0};
+    return refuse_sighting();
   }
-  const double r_m2 = sighting.sigma_m * sighting.sigma_m;
-  return fuse_innovation(landmark_innovation(x_, p_, sighting), r_m2, r_m2, sighting.gate_chi2);
+  const LandmarkInnovation in = landmark_innovation(x_, p_, sighting);
+  if (!in.valid) {
+    return refuse_sighting();
+  }
+  const Eigen::Matrix<double, 3, 2> gain = p_ * in.h.transpose() * in.inverse_cov;
+  return fuse_sighting<2>(gain, in.h, in.innovation, sighting.sigma_m * sighting.sigma_m,
+                          in.mahalanobis_sq, sighting.gate_chi2, 0);
 }
 
 VisionOutcome Estimator::update_line(const LineSighting& sighting) {
@@ -539,30 +540,12 @@ VisionOutcome Estimator::update_line(const LineSighting& sighting) {
                       std::isfinite(sighting.sigma_m) && std::isfinite(sighting.gate_chi2);
   const LineInnovation in = line_innovation(x_, p_, sighting);
   if (!finite || !(sighting.sigma_m > 0.0) || !(sighting.gate_chi2 > 0.0) || !in.valid) {
-    ++counters_.landmarks_invalid;
-    events::raise(kEventBadVisionInput, platform::Severity::kWarning,
-                  static_cast<std::int32_t>(counters_.landmarks_invalid));
-    return {VisionStatus::kInvalidInput, 0.0};
-  }
-  const double d2 = in.mahalanobis_sq;
-  if (d2 > sighting.gate_chi2) {
-    ++counters_.landmarks_rejected;
-    const double milli = d2 * 1000.0;
-    const std::int32_t arg0 = milli >= 2.0e9 ? 2'000'000'000 : static_cast<std::int32_t>(milli);
-    events::raise(kEventLandmarkRejected, platform::Severity::kInfo, arg0, 1);
-    return {VisionStatus::kRejected, d2};
+    return refuse_sighting();
   }
   const Vector3 gain = p_ * in.h.transpose() / in.variance_m2;
-  x_ += gain * in.innovation_m;
-  x_(kTheta) = wrap_angle_rad(x_(kTheta));
-  const Matrix3 keep = Matrix3::Identity() - gain * in.h;
-  p_ = symmetric_part(keep * p_ * keep.transpose() +
-                      (sighting.sigma_m * sighting.sigma_m) * gain * gain.transpose());
-  if (config_.update_form == UpdateForm::kReferenceCorrelated) {
-    c_ref_ = keep * c_ref_;
-  }
-  ++counters_.landmarks_used;
-  return {VisionStatus::kUsed, d2};
+  return fuse_sighting<1>(gain, in.h, Eigen::Matrix<double, 1, 1>(in.innovation_m),
+                          sighting.sigma_m * sighting.sigma_m, in.mahalanobis_sq,
+                          sighting.gate_chi2, 1);
 }
 
 }  // namespace rovernav::estimation

@@ -279,9 +279,15 @@ class Estimator {
  private:
   static geometry::Pose2 to_pose(const Vector3& v) { return {v(kX), v(kY), v(kTheta)}; }
   void take_reference();
-  //! The 2-D EKF update in Joseph form of a landmark or line innovation with noise diag(r0, r1).
-  VisionOutcome fuse_innovation(const LandmarkInnovation& in, double r0, double r1,
-                                double gate_chi2);
+  //! Counts and raises a landmark or line sighting that cannot be used.
+  VisionOutcome refuse_sighting();
+  //! The EKF update in Joseph form of an N-D landmark or line sighting with noise r_m2 I, once
+  //! the innovation's squared Mahalanobis distance d2 has passed (or failed) its gate.
+  template <int N>
+  VisionOutcome fuse_sighting(const Eigen::Matrix<double, 3, N>& gain,
+                              const Eigen::Matrix<double, N, 3>& h,
+                              const Eigen::Matrix<double, N, 1>& innovation, double r_m2, double d2,
+                              double gate_chi2, std::int32_t kind);
 
   FilterConfig config_{};
   bool configured_ = false;
