@@ -58,7 +58,7 @@ LandmarkConfig default_landmark_config() {
 
 bool line_landmark_valid(const LineLandmark& l) {
   return std::isfinite(l.x0_m) && std::isfinite(l.y0_m) && std::isfinite(l.x1_m) &&
-         std::isfinite(l.y1_m) && positive(l.radius_m) &&
+         std::isfinite(l.y1_m) && non_negative(l.radius_m) &&
          std::hypot(l.x1_m - l.x0_m, l.y1_m - l.y0_m) > 0.0;
 }
 

@@ -111,7 +111,7 @@ TEST(Executive, LandmarksAreValidatedBoundedAndForgottenByTheNextMission) {
 TEST(Executive, RowsOfRocksAreValidatedAndBounded) {
   // GIVEN a go-to-goal mission
   CHECK(g_executive.configure(mission(navigation::Mode::kGoToGoal)));
-  // THEN a row of no length, without a positive radius, or not finite is refused
+  // THEN a row of no length, of negative radius, or not finite is refused
   CHECK_FALSE(g_executive.add_line_landmark({4.5, 1.0, 4.5, 1.0, 0.2}));
   CHECK_FALSE(g_executive.add_line_landmark({4.5, 1.0, 4.5, 3.0, -0.2}));
   CHECK_FALSE(g_executive.add_line_landmark({4.5, 1.0, HUGE_VAL, 3.0, 0.2}));

@@ -149,7 +149,8 @@ TEST(Landmarks, ARowFarFromWhereExpectedIsNoSighting) {
 TEST(Landmarks, BadRowsAreRefused) {
   CHECK(line_landmark_valid(kRow));
   CHECK_FALSE(line_landmark_valid(LineLandmark{4.5, 1.0, 4.5, 1.0, 0.2}));
-  CHECK_FALSE(line_landmark_valid(LineLandmark{4.5, 1.0, 4.5, 3.0, 0.0}));
+  CHECK(line_landmark_valid(LineLandmark{9.1, 0.0, 9.1, 4.5, 0.0}));  // a wall's face
+  CHECK_FALSE(line_landmark_valid(LineLandmark{4.5, 1.0, 4.5, 3.0, -0.01}));
   CHECK_FALSE(line_landmark_valid(LineLandmark{NAN, 1.0, 4.5, 3.0, 0.2}));
   LandmarkConfig c = default_landmark_config();
   c.line_min_aspect = 0.5;

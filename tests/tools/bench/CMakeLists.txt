@@ -8,6 +8,9 @@ rovernav_add_unit_test(bench_sim_devices SOURCES test_sim_devices.cpp LIBS host_
 if(TARGET fsw_rangemap)
   rovernav_add_unit_test(bench_rangemap_flat SOURCES test_rangemap_flat.cpp
                          LIBS bench_sim fsw_rangemap)
+  # A pit wall as a line landmark: the flight range map, extractor and association on a render.
+  rovernav_add_unit_test(bench_wall_sighting SOURCES test_wall_sighting.cpp
+                         LIBS bench_sim fsw_rangemap fsw_navigation)
 endif()
 # The closed-loop regression: a few iterations of the reactive trial, flight code in the loop.
 rovernav_add_unit_test(bench_closed_loop SOURCES test_closed_loop.cpp LIBS bench_trials

@@ -106,13 +106,16 @@ TEST(BenchClosedLoop, AGoalTrialFixesItsPoseOnTheDesignatedRocks) {
 
 TEST(BenchClosedLoop, TheObstructedTrialFixesItsPoseOnTheRow) {
   // GIVEN the obstructed goal trial of seed 1 at Level 1 (its row is one cluster from about 2.3 m
-  // away), the row designated as a line landmark, and the same trial without it
+  // away), the row designated as a line landmark, and the same trial without it; neither has the
+  // walls as line landmarks, so that every line fix is the row's (BenchWallSighting tests walls)
   TrialOptions options;
   options.seed = 1;
   options.iterations = 12;  // the row is first fused at iteration 11
   options.level_px = 1;
   options.landmark_sightings = 1;
-  const TrialSetup setup = make_trial(Scenario::kObstructed, options);
+  TrialSetup setup = make_trial(Scenario::kObstructed, options);
+  CHECK(setup.walls.size() == 4U);
+  setup.walls.clear();
   TrialSetup no_rows = setup;
   no_rows.rows.clear();
   TrialResult with;

@@ -33,8 +33,9 @@ constexpr double kMaxRegistrationMuM = 1.0;
 
 // Landmarks (beyond the paper): rocks whose world position and radius the operator designated
 // are sighted as obstacle clusters of the range map and fused as positions in the rover frame.
-constexpr std::size_t kMaxLandmarks = 64;     //!< designated rocks the executive holds
-constexpr std::size_t kMaxLineLandmarks = 4;  //!< designated rows of rocks the executive holds
+constexpr std::size_t kMaxLandmarks = 64;  //!< designated rocks the executive holds
+//! Line landmarks the executive holds: designated rows of rocks and wall faces (a pit has four).
+constexpr std::size_t kMaxLineLandmarks = 8;
 //! A cluster's centroid lies on the rock's near face: the sighting is moved this many radii
 //! farther from the rover.
 constexpr double kLandmarkCentroidShift = 0.4;

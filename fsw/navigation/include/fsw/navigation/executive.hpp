@@ -17,7 +17,8 @@
 // Landmarks (go-to-goal, beyond the paper): rocks added with add_landmark() are looked for among
 // the obstacle clusters of each range map (landmarks.hpp) and fused by the filter after the
 // vision update; a fix makes the latest map the vision reference, taken at the fixed pose. Rows of
-// rocks added with add_line_landmark() are looked for among the same clusters and fused as lines.
+// rocks and wall faces added with add_line_landmark() are looked for among the same clusters and
+// fused as lines.
 #include <cstdint>
 
 #include "fsw/camera/cahvor.hpp"
@@ -123,8 +124,8 @@ struct ExecutiveStats {
   std::uint32_t landmark_inconsistent;  //!< sightings whose distances to others did not fit
   std::uint32_t landmark_lone_far;      //!< lone sightings too far from where expected
   std::uint32_t landmark_lone_unseen;   //!< lone sightings of a rock expected outside the view
-  std::uint32_t line_fixes;             //!< row sightings fused
-  std::uint32_t line_rejected;          //!< row sightings the filter's gate refused
+  std::uint32_t line_fixes;             //!< line (row, wall) sightings fused
+  std::uint32_t line_rejected;          //!< line sightings the filter's gate refused
 };
 
 //! The points of a range map nearer than a range, read through the nanoflann-style adaptor
@@ -200,8 +201,8 @@ class Executive final : public sched::BackgroundJob {
   //! Adds a designated rock as a landmark (go-to-goal); false when it is invalid or the list
   //! (config::kMaxLandmarks) is full. Call after configure().
   bool add_landmark(const Landmark& landmark);
-  //! Adds a designated row of rocks as a line landmark (go-to-goal); false when it is invalid or
-  //! the list (config::kMaxLineLandmarks) is full. Call after configure().
+  //! Adds a designated row of rocks or wall face as a line landmark (go-to-goal); false when it is
+  //! invalid or the list (config::kMaxLineLandmarks) is full. Call after configure().
   bool add_line_landmark(const LineLandmark& line);
   //! Bounds the go-to-goal steps to a workspace (e.g. a pit's walls less the radius the footprint
   //! sweeps turning in place); false when the rectangle is not valid. Call after configure().

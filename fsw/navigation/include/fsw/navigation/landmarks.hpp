@@ -87,17 +87,18 @@ struct LandmarkConfig {
   double line_gate_chi2;  //!< the filter's gate for a row's point (1 dof), > 0
 };
 
-//! A row of rocks the operator designated: the centre line of the row, from (x0, y0) to (x1, y1)
-//! (world frame), and the rocks' radius.
+//! A line the operator designated, from (x0, y0) to (x1, y1) (world frame): the centre line of a
+//! row of rocks with the rocks' radius, or the face of a wall with radius 0 (the range map sees
+//! the face itself).
 struct LineLandmark {
   double x0_m;
   double y0_m;
   double x1_m;
   double y1_m;
-  double radius_m;  //!< > 0
+  double radius_m;  //!< >= 0
 };
 
-//! True when a row is finite, of positive length and radius.
+//! True when a line is finite, of positive length and of radius >= 0.
 bool line_landmark_valid(const LineLandmark& line);
 
 //! The flight defaults (fsw/config/navigation_config.hpp).
@@ -129,26 +130,27 @@ struct AssociationResult {
   std::uint32_t lone_unseen;   //!< a lone sighting of a rock expected outside the view (step 4)
 };
 
-//! One sighting of a row: which row, and the point on it for the filter (the cluster's centroid
-//! moved centroid_shift radii across the row, away from the rover).
+//! One sighting of a line (a row or a wall): which line, and the point on it for the filter (the
+//! cluster's centroid moved centroid_shift radii across the line, away from the rover).
 struct LineAssociation {
-  std::size_t line;  //!< index into the row list
+  std::size_t line;  //!< index into the line list
   estimation::LineSighting sighting;
   double offset_m;  //!< how far the point is from the row as the filter expects it (across it)
 };
 
-//! What one row association did.
+//! What one line association did.
 struct LineAssociationResult {
-  std::size_t sightings;     //!< associations written (at most one per row)
-  std::uint32_t candidates;  //!< clusters that matched a row
-  std::uint32_t ambiguous;   //!< clusters that matched two rows
+  std::size_t sightings;     //!< associations written (at most one per line)
+  std::uint32_t candidates;  //!< clusters that matched a line
+  std::uint32_t ambiguous;   //!< clusters that matched two lines
 };
 
-//! Associates the elongated clusters of one range map with the designated rows, as seen from the
-//! filter's `pose` with its `covariance`: a cluster within max_range_m and max_bearing_rad sights
-//! a row when its shape and place fit (LandmarkConfig::line_*), its point is in the filter's gate
-//! and, like a lone rock, within lone_match_m plus lone_match_rad per metre of range of the row as
-//! expected; of several clusters on one row the longest is kept. Writes at most
+//! Associates the elongated clusters of one range map with the designated lines (rows of rocks,
+//! wall faces), as seen from the filter's `pose` with its `covariance`: a cluster within
+//! max_range_m and max_bearing_rad sights a line when its shape and place fit
+//! (LandmarkConfig::line_*), its point is in the filter's gate and, like a lone rock, within
+//! lone_match_m plus lone_match_rad per metre of range of the line as expected; of several
+//! clusters on one line the longest is kept. Writes at most
 //! config::kMaxLineLandmarks into `out`.
 LineAssociationResult associate_lines(const planning::ClusterShape* clusters,
                                       std::size_t cluster_count, const LineLandmark* lines,

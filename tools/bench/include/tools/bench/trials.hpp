@@ -55,6 +55,8 @@ struct TrialSetup {
   std::uint32_t landmark_sightings;  //!< TrialOptions::landmark_sightings
   //! Rows of rocks the operator designates as line landmarks (fused with landmark_sightings > 0).
   std::vector<navigation::LineLandmark> rows;
+  //! The pit's wall faces as line landmarks (goal trials; fused with landmark_sightings > 0).
+  std::vector<navigation::LineLandmark> walls;
 };
 
 //! The setup of a scenario for the options.
