@@ -497,14 +497,15 @@ void Executive::plan_and_move() {
   const geometry::Pose2 pose = estimator_.state();
   const rangemap::RangeMap& map = maps_[latest_];
   motion::StepKind step = motion::StepKind::kNone;
-  if (config_.mode == Mode::kGoToGoal) {
-    const bool landmarks = landmark_count_ > 0U || line_count_ > 0U;
-    if (have_map_ && (config_.map_obstacles || landmarks)) {
-      (void)extractor_.extract(map, pose, config_.map_obstacles ? &planner_.obstacles() : nullptr);
-      if (landmarks) {
-        fuse_landmarks();
-      }
+  const bool landmarks = landmark_count_ > 0U || line_count_ > 0U;
+  const bool map_obstacles = config_.mode == Mode::kGoToGoal && config_.map_obstacles;
+  if (have_map_ && (map_obstacles || landmarks)) {
+    (void)extractor_.extract(map, pose, map_obstacles ? &planner_.obstacles() : nullptr);
+    if (landmarks) {
+      fuse_landmarks();
     }
+  }
+  if (config_.mode == Mode::kGoToGoal) {
     step = choose_goal_step();
   } else if (config_.mode == Mode::kReactive) {
     if (have_map_) {

@@ -14,7 +14,7 @@ if(TARGET fsw_rangemap)
 endif()
 # The closed-loop regression: a few iterations of the reactive trial, flight code in the loop.
 rovernav_add_unit_test(bench_closed_loop SOURCES test_closed_loop.cpp LIBS bench_trials
-                       TIMEOUT 600 LABELS bench)
+                       TIMEOUT 900 LABELS bench)
 # bench-registration's command line and a two-stop run.
 add_test(NAME tools_bench_registration_cli
          COMMAND ${CMAKE_COMMAND} -DEXE=$<TARGET_FILE:bench-registration>

@@ -1,5 +1,6 @@
 // The bench's short closed-loop regression: the flight software (host-sim topology) drives the
-// simulated rover for a few iterations of a reactive roam.
+// simulated rover for a few iterations of a reactive roam (and of the goal trials, for their
+// landmarks).
 #include "tools/bench/trials.hpp"
 
 #include <CppUTest/TestHarness.h>
@@ -50,6 +51,45 @@ TEST(BenchClosedLoop, TheRoverMovesTheFilterBeatsDeadReckoningNothingCollides) {
   CHECK(result.row.final_filter_m < result.row.final_dr_m);
   // AND no rock was touched
   LONGS_EQUAL(0, result.row.collisions);
+}
+
+TEST(BenchClosedLoop, TheRoamFixesItsPoseOnAWall) {
+  // GIVEN the reactive roam of seed 22 at Level 1 with the pit's walls as line landmarks (the
+  // default; it sights the south wall at iteration 3, after a registration at iteration 2 left
+  // its heading 0.1 rad off), and the same roam without landmarks
+  TrialOptions options;
+  options.seed = 22;
+  options.iterations = 4;
+  options.level_px = 1;
+  const TrialSetup setup = make_trial(Scenario::kReactive, options);
+  CHECK(setup.walls.size() == 4U);
+  CHECK(setup.rows.empty());
+  options.landmark_sightings = 0;
+  TrialResult with;
+  TrialResult without;
+  std::string error;
+  CHECK_TEXT(run_trial(setup, nullptr, &with, &error), error.c_str());
+  CHECK_TEXT(run_trial(make_trial(Scenario::kReactive, options), nullptr, &without, &error),
+             error.c_str());
+  // THEN a wall is fused, every fix a line's (the roam has no designated rocks), none without
+  CHECK(with.stats.line_fixes >= 1U);
+  LONGS_EQUAL(0, with.stats.landmark_fixes);
+  LONGS_EQUAL(0, without.stats.line_fixes);
+  // AND at each fix the heading is nearer the truth than without it (measured 0.086 against
+  // 0.091 rad) and the position no farther (5 mm: both are within 3 mm of the truth there)
+  LONGS_EQUAL(without.records.size(), with.records.size());
+  int fixes = 0;
+  for (std::size_t i = 0; i < with.records.size(); ++i) {
+    const TrialRecord& r = with.records[i];
+    if (r.landmark_fixes > 0) {
+      const TrialRecord& o = without.records[i];
+      fixes += r.landmark_fixes;
+      CHECK(std::fabs(rovernav::geometry::wrap_angle_rad(r.filter.theta_rad - r.truth.theta_rad)) <
+            std::fabs(rovernav::geometry::wrap_angle_rad(o.filter.theta_rad - o.truth.theta_rad)));
+      CHECK(position_error_m(r.filter, r.truth) < position_error_m(o.filter, o.truth) + 0.005);
+    }
+  }
+  LONGS_EQUAL(with.stats.line_fixes, fixes);
 }
 
 TEST(BenchClosedLoop, TheSameSeedGivesTheSameRun) {

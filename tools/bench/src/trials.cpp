@@ -178,16 +178,16 @@ TrialSetup make_trial(Scenario scenario, const TrialOptions& options) {
   const double swept_m = swept_radius_m(t.sim.rover);
   t.workspace = planning::Workspace{swept_m, swept_m, t.sim.world.size_x_m - swept_m,
                                     t.sim.world.size_y_m - swept_m};
+  // The pit's walls are surveyed: their faces are line landmarks of radius 0 in every trial. A
+  // wall in view is one long cluster, which fixes the pose across it; near a goal at the pit's
+  // far end, or where a roam turns back from a wall, it is most of what the range map sees.
+  const double sx = t.sim.world.size_x_m;
+  const double sy = t.sim.world.size_y_m;
+  t.walls = {{0.0, 0.0, sx, 0.0, 0.0},
+             {sx, 0.0, sx, sy, 0.0},
+             {sx, sy, 0.0, sy, 0.0},
+             {0.0, sy, 0.0, 0.0, 0.0}};
   if (t.mode == navigation::Mode::kGoToGoal) {
-    // The pit's walls are surveyed too: their faces are line landmarks of radius 0. A wall in
-    // view is one long cluster, which fixes the pose across it; near the goal, at the pit's far
-    // end, it is most of what the range map sees.
-    const double sx = t.sim.world.size_x_m;
-    const double sy = t.sim.world.size_y_m;
-    t.walls = {{0.0, 0.0, sx, 0.0, 0.0},
-               {sx, 0.0, sx, sy, 0.0},
-               {sx, sy, 0.0, sy, 0.0},
-               {0.0, sy, 0.0, 0.0, 0.0}};
     // The trial is defined by a goal the rover can reach: a draw of the random rocks whose
     // designated obstacles leave no corridor to it inside the pit is drawn again.
     for (std::uint32_t draw = 0; draw < kMaxRockDraws; ++draw) {
@@ -363,11 +363,13 @@ bool run_trial(const TrialSetup& setup, const ProgressFn& progress, TrialResult*
           return false;
         }
       }
-      for (const navigation::LineLandmark& wall : setup.walls) {
-        if (!topology::executive.add_line_landmark(wall)) {
-          *error = "the executive refused a wall as a line landmark (list full?)";
-          return false;
-        }
+    }
+  }
+  if (setup.landmark_sightings > 0U) {
+    for (const navigation::LineLandmark& wall : setup.walls) {
+      if (!topology::executive.add_line_landmark(wall)) {
+        *error = "the executive refused a wall as a line landmark (list full?)";
+        return false;
       }
     }
   }

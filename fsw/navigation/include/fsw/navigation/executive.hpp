@@ -14,11 +14,11 @@
 // it is config::kMaxReferenceAgeIterations old (at once, with the flight value 1). The failures
 // are counted and raised as events.
 //
-// Landmarks (go-to-goal, beyond the paper): rocks added with add_landmark() are looked for among
-// the obstacle clusters of each range map (landmarks.hpp) and fused by the filter after the
-// vision update; a fix makes the latest map the vision reference, taken at the fixed pose. Rows of
-// rocks and wall faces added with add_line_landmark() are looked for among the same clusters and
-// fused as lines.
+// Landmarks (go-to-goal and reactive roam, beyond the paper): rocks added with add_landmark() are
+// looked for among the obstacle clusters of each range map (landmarks.hpp) and fused by the filter
+// after the vision update; a fix makes the latest map the vision reference, taken at the fixed
+// pose. Rows of rocks and wall faces added with add_line_landmark() are looked for among the same
+// clusters and fused as lines.
 #include <cstdint>
 
 #include "fsw/camera/cahvor.hpp"
@@ -198,11 +198,11 @@ class Executive final : public sched::BackgroundJob {
 
   //! Adds a user-designated obstacle (world frame); false when it is invalid or the list is full.
   bool add_obstacle(const planning::Obstacle& obstacle);
-  //! Adds a designated rock as a landmark (go-to-goal); false when it is invalid or the list
+  //! Adds a designated rock as a landmark; false when it is invalid or the list
   //! (config::kMaxLandmarks) is full. Call after configure().
   bool add_landmark(const Landmark& landmark);
-  //! Adds a designated row of rocks or wall face as a line landmark (go-to-goal); false when it is
-  //! invalid or the list (config::kMaxLineLandmarks) is full. Call after configure().
+  //! Adds a designated row of rocks or wall face as a line landmark; false when it is invalid or
+  //! the list (config::kMaxLineLandmarks) is full. Call after configure().
   bool add_line_landmark(const LineLandmark& line);
   //! Bounds the go-to-goal steps to a workspace (e.g. a pit's walls less the radius the footprint
   //! sweeps turning in place); false when the rectangle is not valid. Call after configure().

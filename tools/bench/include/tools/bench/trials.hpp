@@ -55,7 +55,7 @@ struct TrialSetup {
   std::uint32_t landmark_sightings;  //!< TrialOptions::landmark_sightings
   //! Rows of rocks the operator designates as line landmarks (fused with landmark_sightings > 0).
   std::vector<navigation::LineLandmark> rows;
-  //! The pit's wall faces as line landmarks (goal trials; fused with landmark_sightings > 0).
+  //! The pit's wall faces as line landmarks (every trial; fused with landmark_sightings > 0).
   std::vector<navigation::LineLandmark> walls;
 };
 
