@@ -3,9 +3,7 @@
 #include <memory>
 #include <vector>
 
-#include "fsw/imaging/image.hpp"
-#include "fsw/rangemap/camera_rig.hpp"
-#include "fsw/rangemap/generator.hpp"
+#include "flight_range_map.hpp"
 #include "fsw/rangemap/range_map.hpp"
 #include "tools/bench/simulator.hpp"
 
@@ -36,20 +34,11 @@ TEST(BenchRangeMapOnFlatPlane, FlightRangeMapPointsLieOnTheGround) {
   c.world.sand_texture_contrast = 0.25;
   c.rover.start = geometry::Pose2{3.0, 2.25, 0.0};
   bench::Simulator sim(c, kRig);
-  std::vector<std::uint8_t> left(hal::kFrameBytes);
-  std::vector<std::uint8_t> right(hal::kFrameBytes);
-  sim.render_pair(left.data(), right.data());
   // WHEN the FLIGHT range-map code runs on it with the simulator's own camera models
-  rangemap::CameraRig rig;
-  CHECK_TRUE(rig.configure(
-      rangemap::default_camera_rig_config(sim.rig().left_model(), sim.rig().right_model())));
   rangemap::GeneratorConfig gc =
       rangemap::default_generator_config(hal::kFrameWidthPx, hal::kFrameHeightPx);
   gc.refine_all = false;
-  CHECK_TRUE(generator.configure(gc));
-  const imaging::GreyView lv{left.data(), hal::kFrameWidthPx, hal::kFrameHeightPx};
-  const imaging::GreyView rv{right.data(), hal::kFrameWidthPx, hal::kFrameHeightPx};
-  CHECK(generator.generate(lv, rv, rig, &rig, &range_map) == rangemap::GenerateStatus::kOk);
+  CHECK_TRUE(bench_test::flight_range_map(sim, gc, &generator, &range_map));
   // THEN there are points, and they lie on the plane z = 0 of the rover frame. Tolerance: a
   // point at range r has a depth error of about r^2 / (f B) per pixel of disparity error
   // (f = 73.9 px, B = 0.1 m: 0.14 m per pixel at 1 m); the renderer puts texture where the

@@ -3,15 +3,11 @@
 // the wall the rover faces, and the filter's update on it takes out its error across the wall.
 #include <cmath>
 #include <memory>
-#include <vector>
 
+#include "flight_range_map.hpp"
 #include "fsw/estimation/estimator.hpp"
-#include "fsw/imaging/image.hpp"
 #include "fsw/navigation/landmarks.hpp"
 #include "fsw/planning/obstacle_extractor.hpp"
-#include "fsw/rangemap/camera_rig.hpp"
-#include "fsw/rangemap/generator.hpp"
-#include "fsw/rangemap/range_map.hpp"
 #include "tools/bench/simulator.hpp"
 
 // CppUTest last: its leak detector redefines operator new for what follows.
@@ -35,19 +31,10 @@ void see_from(const geometry::Pose2& truth, const geometry::Pose2& believed) {
   c.world.random_rock_count = 0;  // the wall alone
   c.rover.start = truth;
   bench::Simulator sim(c, kRig);
-  std::vector<std::uint8_t> left(hal::kFrameBytes);
-  std::vector<std::uint8_t> right(hal::kFrameBytes);
-  sim.render_pair(left.data(), right.data());
-  rangemap::CameraRig rig;
-  CHECK_TRUE(rig.configure(
-      rangemap::default_camera_rig_config(sim.rig().left_model(), sim.rig().right_model())));
   rangemap::GeneratorConfig gc =
       rangemap::default_generator_config(hal::kFrameWidthPx, hal::kFrameHeightPx);
   gc.final_step_px = 1;
-  CHECK_TRUE(generator.configure(gc));
-  const imaging::GreyView lv{left.data(), hal::kFrameWidthPx, hal::kFrameHeightPx};
-  const imaging::GreyView rv{right.data(), hal::kFrameWidthPx, hal::kFrameHeightPx};
-  CHECK(generator.generate(lv, rv, rig, &rig, &range_map) == rangemap::GenerateStatus::kOk);
+  CHECK_TRUE(bench_test::flight_range_map(sim, gc, &generator, &range_map));
   CHECK_TRUE(extractor.configure(planning::default_extractor_config()));
   (void)extractor.extract(range_map, believed, nullptr);
 }
