@@ -75,16 +75,16 @@ struct LandmarkConfig {
   double lone_match_rad;
   //! ... and only when the filter expects the rock within this of its heading (rad, in (0, pi]).
   double lone_view_rad;
-  //! A cluster sights a row when its semi-major axis is at least line_min_semi_axis_m (m, > 0)
-  //! and line_min_aspect (>= 1) times its semi-minor axis, no longer than the row's half length
-  //! plus a rock radius plus size_margin_m, its major axis within line_max_skew_rad (rad, > 0) of
-  //! the row's direction as expected, and its centroid, placed with the filter's pose, lies on
-  //! the row or within line_end_margin_m (m, >= 0) of an end.
+  //! A cluster sights a line (row, wall) when its semi-major axis is at least
+  //! line_min_semi_axis_m (m, > 0) and line_min_aspect (>= 1) times its semi-minor axis, no
+  //! longer than the line's half length plus its radius plus size_margin_m, its major axis within
+  //! line_max_skew_rad (rad, > 0) of the line's direction as expected, and its centroid, placed
+  //! with the filter's pose, lies on the line or within line_end_margin_m (m, >= 0) of an end.
   double line_min_semi_axis_m;
   double line_min_aspect;
   double line_end_margin_m;
   double line_max_skew_rad;
-  double line_gate_chi2;  //!< the filter's gate for a row's point (1 dof), > 0
+  double line_gate_chi2;  //!< the filter's gate for a line's point (1 dof), > 0
 };
 
 //! A line the operator designated, from (x0, y0) to (x1, y1) (world frame): the centre line of a
@@ -135,7 +135,7 @@ struct AssociationResult {
 struct LineAssociation {
   std::size_t line;  //!< index into the line list
   estimation::LineSighting sighting;
-  double offset_m;  //!< how far the point is from the row as the filter expects it (across it)
+  double offset_m;  //!< how far the point is from the line as the filter expects it (across it)
 };
 
 //! What one line association did.
