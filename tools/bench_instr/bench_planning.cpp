@@ -105,6 +105,26 @@ int main() {
   std::printf("closed loop: %d planning steps (divide the section by this), %s\n", planned,
               r.status == planning::PlanStatus::kGoalReached ? "goal reached" : "goal not reached");
 
+  // The route: the same 32 obstacles in a workspace the size of the bench's (the 9.1 x 4.5 m pit
+  // less the radius the rover sweeps turning, 8.32 x 3.72 m: 167 x 75 cells of 5 cm), the goal
+  // out of clear line. The first plan builds the route's grid, berth and wavefront; the next,
+  // with the same map and goal, keeps them and only walks the route.
+  planner.set_workspace({-0.669, -1.86, 7.65, 1.859});
+  planner.clear_goal();
+  planner.set_goal(7.2, 0.6);
+  const geometry::Pose2 west{-0.5, 0.6, 0.0};
+  {
+    bench::InstrSection section("plan: route built (32 obstacles, pit workspace)");
+    r = planner.plan(west);
+  }
+  std::printf("route: routed %d, aim (%.2f, %.2f), %zu x %zu cells\n", r.routed ? 1 : 0, r.aim_x_m,
+              r.aim_y_m, planner.route().cells_x(), planner.route().cells_y());
+  {
+    bench::InstrSection section("plan: route kept (same map and goal)");
+    r = planner.plan(west);
+  }
+  std::printf("route kept: routed %d\n", r.routed ? 1 : 0);
+
   const Cloud map = full_range_map();
   static planning::ObstacleExtractor extractor;
   static reactive::ReactiveAvoider avoider;

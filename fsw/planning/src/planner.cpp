@@ -25,7 +25,7 @@ PlannerConfig default_planner_config() {
       config::kForwardStepM,     config::kHeadingToleranceRad, config::kStagnationRatio,
       config::kStagnationNudgeM, config::kGuardSearchStepRad,  config::kGuardSearchSteps,
       config::kGuardReleaseM,    config::kGuardReturnSteps,    config::kGuardReturnDistanceM,
-      config::kFinalApproachM};
+      config::kFinalApproachM,   config::kRouteCorridorM,      true};
 }
 
 bool Planner::configure(const PlannerConfig& config) {
@@ -39,11 +39,12 @@ bool Planner::configure(const PlannerConfig& config) {
       config.guard_steps <= config::kGuardSearchSteps &&
       config.guard_step_rad * static_cast<double>(config.guard_steps) <= geometry::kPi + 1e-9 &&
       non_negative(config.release_m) && config.return_steps <= config.guard_steps &&
-      non_negative(config.return_m) && non_negative(config.final_approach_m);
+      non_negative(config.return_m) && non_negative(config.final_approach_m) &&
+      non_negative(config.route_corridor_m);
   if (configured_) {
     config_ = config;
   }
-  stats_ = PlannerStats{0, 0, 0, 0, 0, 0};
+  stats_ = PlannerStats{0, 0, 0, 0, 0, 0, 0, 0};
   reset_guard();
   return configured_;
 }
@@ -102,17 +103,38 @@ void Planner::reset_guard() {
   guard_k_ = 0;
 }
 
-void Planner::build_terms(double alpha_rad) const {
+std::size_t Planner::build_terms(double alpha_rad, const geometry::Pose2* rover) const {
+  // With a rover, an obstacle wholly behind it along the free stream (its farthest point ahead is
+  // behind the line through the rover across the stream) is left out of the flow: all it adds
+  // there is its lee, where the flow is slow and converges on its axis, and the guard still keeps
+  // every step out of it.
+  const double ex = std::cos(alpha_rad);
+  const double ey = std::sin(alpha_rad);
+  std::size_t n = 0;
   for (std::size_t i = 0; i < obstacles_.size(); ++i) {
-    terms_[i] = make_term(inflated(obstacles_.at(i), config_.flow_margin_m), 1.0, alpha_rad);
+    const Obstacle o = inflated(obstacles_.at(i), config_.flow_margin_m);
+    if (rover != nullptr) {
+      const double c = std::cos(o.tilt_rad);
+      const double s = std::sin(o.tilt_rad);
+      const double major = c * ex + s * ey;
+      const double minor = -s * ex + c * ey;
+      const double farthest_m =
+          o.x_m * ex + o.y_m * ey +
+          std::sqrt(o.a_m * o.a_m * major * major + o.b_m * o.b_m * minor * minor);
+      if (farthest_m < rover->x_m * ex + rover->y_m * ey) {
+        continue;
+      }
+    }
+    terms_[n] = make_term(o, 1.0, alpha_rad);
+    ++n;
   }
+  return n;
 }
 
 Velocity Planner::velocity_at(double x_m, double y_m, double alpha_rad) const {
   RN_ASSERT(configured_);
-  build_terms(alpha_rad);
-  return velocity_of(
-      flow_dwdz(terms_.data(), obstacles_.size(), Complex(x_m, y_m), 1.0, alpha_rad));
+  const std::size_t n = build_terms(alpha_rad, nullptr);
+  return velocity_of(flow_dwdz(terms_.data(), n, Complex(x_m, y_m), 1.0, alpha_rad));
 }
 
 bool Planner::step_clear(double x_m, double y_m, double heading_rad) const {
@@ -174,7 +196,10 @@ PlanResult Planner::plan(const geometry::Pose2& pose) {
                false,
                false,
                false,
-               false};
+               false,
+               false,
+               0.0,
+               0.0};
   r.forward_clear = step_clear(pose.x_m, pose.y_m, pose.theta_rad);
   if (!has_goal_) {
     return r;
@@ -194,11 +219,27 @@ PlanResult Planner::plan(const geometry::Pose2& pose) {
     return r;
   }
 
-  // eq. (23): the free stream points from the rover's current estimated position to the goal.
-  const double alpha_rad = std::atan2(dy_m, dx_m);
-  build_terms(alpha_rad);
+  // eq. (23): the free stream points from the rover's current estimated position to the goal. The
+  // flow sees neither the walls nor the gaps superposed obstacles leave too narrow to pass, and
+  // can lead into the pockets they close: when the goal is out of clear line and the workspace is
+  // known, the free stream points at the route's farthest point in clear line instead.
+  r.aim_x_m = goal_x_m_;
+  r.aim_y_m = goal_y_m_;
+  if (has_workspace_ && config_.route_corridor_m > 0.0 &&
+      !segment_clear(pose.x_m, pose.y_m, goal_x_m_, goal_y_m_)) {
+    const double grow_m =
+        config_.flow_margin_m + config_.clearance_m + 0.5 * config_.route_corridor_m;
+    if (!route_.build(workspace_, config_.clearance_m, obstacles_, grow_m, goal_x_m_, goal_y_m_)) {
+      ++stats_.route_failures;
+    } else {
+      r.routed = route_aim(pose, &r.aim_x_m, &r.aim_y_m);
+      ++(r.routed ? stats_.routed : stats_.route_failures);
+    }
+  }
+  const double alpha_rad = std::atan2(r.aim_y_m - pose.y_m, r.aim_x_m - pose.x_m);
+  const std::size_t terms = build_terms(alpha_rad, config_.drop_obstacles_behind ? &pose : nullptr);
   const Complex z(pose.x_m, pose.y_m);
-  Complex dwdz = flow_dwdz(terms_.data(), obstacles_.size(), z, 1.0, alpha_rad);
+  Complex dwdz = flow_dwdz(terms_.data(), terms, z, 1.0, alpha_rad);
   r.speed_ratio = std::abs(dwdz);
   // A stagnation point is where the flow has no direction (|V| ~ 0); for a rover that moves in
   // steps it is also any point whose streamline reverses within one step (the step would jump
@@ -207,14 +248,14 @@ PlanResult Planner::plan(const geometry::Pose2& pose) {
   bool stagnant = r.speed_ratio < config_.stagnation_ratio;
   if (!stagnant) {
     const Complex ahead = z + config_.step_m * std::conj(dwdz) / r.speed_ratio;
-    const Complex dwdz_ahead = flow_dwdz(terms_.data(), obstacles_.size(), ahead, 1.0, alpha_rad);
+    const Complex dwdz_ahead = flow_dwdz(terms_.data(), terms, ahead, 1.0, alpha_rad);
     stagnant = (std::conj(dwdz) * dwdz_ahead).real() < 0.0;
   }
   if (stagnant) {
     r.nudged = true;
     ++stats_.nudges;
     const Complex left = std::polar(config_.nudge_m, alpha_rad + 0.5 * geometry::kPi);
-    dwdz = flow_dwdz(terms_.data(), obstacles_.size(), z + left, 1.0, alpha_rad);
+    dwdz = flow_dwdz(terms_.data(), terms, z + left, 1.0, alpha_rad);
     if (std::abs(dwdz) < config_.stagnation_ratio) {
       dwdz = std::conj(std::polar(1.0, alpha_rad + 0.5 * geometry::kPi));
     }
@@ -238,6 +279,9 @@ PlanResult Planner::plan(const geometry::Pose2& pose) {
     return r;
   }
 
+  if (r.routed) {
+    return steer_routed(pose, alpha_rad, r);
+  }
   if (guard_engaged_ && r.goal_distance_m < guard_release_distance_m_) {
     guard_engaged_ = false;
   }
@@ -308,19 +352,74 @@ PlanResult Planner::plan(const geometry::Pose2& pose) {
   std::size_t k = 0;
   if (!first_clear(pose, alpha_rad, guard_side_, first_k, full_circle - 1U, &k) &&
       !(first_k > 0U && first_clear(pose, alpha_rad, guard_side_, 0U, first_k - 1U, &k))) {
-    // Boxed in (only when the map changed under the rover): turn in place and look again.
-    ++stats_.no_safe_heading;
-    events::raise(kEventNoSafeHeading, platform::Severity::kWarning,
-                  static_cast<std::int32_t>(std::lround(pose.x_m * 1000.0)),
-                  static_cast<std::int32_t>(std::lround(pose.y_m * 1000.0)));
-    r.status = PlanStatus::kNoSafeHeading;
-    r.heading_rad = geometry::wrap_angle_rad(pose.theta_rad + guard_side_ * 0.5 * geometry::kPi);
-    return r;
+    return boxed_in(pose, guard_side_, r);
   }
   guard_k_ = k;
   guard_has_heading_ = true;
   r.heading_rad = geometry::wrap_angle_rad(alpha_rad + guard_side_ * static_cast<double>(k) *
                                                            config_.guard_step_rad);
+  return r;
+}
+
+bool Planner::route_aim(const geometry::Pose2& pose, double* x_m, double* y_m) const {
+  // Down the route from the rover to the last cell before the first one out of clear line (a
+  // route never has more cells than the grid).
+  std::int32_t cell = route_.entry(pose.x_m, pose.y_m);
+  bool found = false;
+  const std::size_t cells = route_.cells_x() * route_.cells_y();
+  for (std::size_t i = 0; i < cells && cell >= 0; ++i) {
+    const double cx_m = route_.x_m(cell);
+    const double cy_m = route_.y_m(cell);
+    if (!segment_clear(pose.x_m, pose.y_m, cx_m, cy_m)) {
+      break;
+    }
+    *x_m = cx_m;
+    *y_m = cy_m;
+    found = true;
+    cell = route_.next(cell);
+  }
+  return found;
+}
+
+PlanResult Planner::steer_routed(const geometry::Pose2& pose, double alpha_rad, PlanResult r) {
+  // The route has chosen the way round, walls included, and its aim is in clear line: the guard's
+  // side, memory and leave rule are for a flow that may lead into a pocket, and stand down. Where
+  // the streamline is blocked or leads away from the aim, the heading is the safe one nearest the
+  // aim's direction (a tie goes left).
+  guard_engaged_ = false;
+  guard_has_heading_ = false;
+  const bool blocked = !cone_clear(pose.x_m, pose.y_m, r.streamline_rad);
+  const bool backward = std::cos(r.streamline_rad - alpha_rad) < 0.0;
+  if (!blocked && !backward) {
+    return r;  // the paper's planner, aimed at the route
+  }
+  r.guarded = true;
+  ++stats_.guarded;
+  if (cone_clear(pose.x_m, pose.y_m, alpha_rad)) {
+    r.heading_rad = alpha_rad;
+    return r;
+  }
+  std::size_t left_k = 0;
+  std::size_t right_k = 0;
+  search_sides(pose, alpha_rad, &left_k, &right_k);
+  if (left_k == 0U && right_k == 0U) {
+    return boxed_in(pose, 1, r);
+  }
+  const bool left = left_k != 0U && (right_k == 0U || left_k <= right_k);
+  r.heading_rad = geometry::wrap_angle_rad(
+      alpha_rad + (left ? static_cast<double>(left_k) : -static_cast<double>(right_k)) *
+                      config_.guard_step_rad);
+  return r;
+}
+
+PlanResult Planner::boxed_in(const geometry::Pose2& pose, int side, PlanResult r) {
+  // Boxed in (only when the map changed under the rover): turn in place and look again.
+  ++stats_.no_safe_heading;
+  events::raise(kEventNoSafeHeading, platform::Severity::kWarning,
+                static_cast<std::int32_t>(std::lround(pose.x_m * 1000.0)),
+                static_cast<std::int32_t>(std::lround(pose.y_m * 1000.0)));
+  r.status = PlanStatus::kNoSafeHeading;
+  r.heading_rad = geometry::wrap_angle_rad(pose.theta_rad + side * 0.5 * geometry::kPi);
   return r;
 }
 

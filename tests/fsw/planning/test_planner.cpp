@@ -126,10 +126,38 @@ TEST(Planner, FlowLeadingAwayFromTheGoalEngagesTheGuard) {
         MapStatus::kAdded);
   const Velocity raw = planner.velocity_at(1.05, 0.05, 0.0);
   CHECK(raw.u < 0.0);  // the approximation's failure the guard looks for
+  // WHEN the planner keeps the cylinder behind the rover in the flow
+  PlannerConfig c = default_planner_config();
+  c.drop_obstacles_behind = false;
+  CHECK(planner.configure(c));
+  CHECK(planner.set_goal(6.0, 0.0));
   const PlanResult r = planner.plan({1.05, 0.05, 0.0});
   // THEN the planner does not follow it
   CHECK(r.guarded);
   CHECK(std::cos(r.heading_rad) > std::cos(r.streamline_rad));
+  // AND with the cylinder behind the rover left out (the default) the flow no longer points back
+  CHECK(planner.configure(default_planner_config()));
+  CHECK(planner.set_goal(6.0, 0.0));
+  const PlanResult dropped = planner.plan({1.05, 0.05, 0.0});
+  CHECK(std::cos(dropped.streamline_rad) > 0.0);
+}
+
+TEST(Planner, AnObstacleWhollyBehindTheRoverLeavesTheFlow) {
+  // GIVEN a goal straight ahead and a cylinder (grown by the margin: 0.55 m) whose farthest point
+  // ahead is 0.05 m behind the rover, off the line to the goal
+  CHECK(planner.set_goal(5.0, 0.0));
+  CHECK(planner.obstacles().add_commanded(make_cylinder(-0.6, 0.3, 0.5), {-3, 0, 0}) ==
+        MapStatus::kAdded);
+  // THEN the flow is the free stream: the streamline is the goal direction
+  DOUBLES_EQUAL(0.0, planner.plan({0.0, 0.0, 0.0}).streamline_rad, 1e-12);
+  // AND with the rover 0.1 m farther back (the cylinder reaches 0.05 m ahead of it) it is not
+  CHECK(std::fabs(planner.plan({-0.1, 0.0, 0.0}).streamline_rad) > 1e-3);
+  // AND with the rule off, the cylinder behind bends the flow too
+  PlannerConfig c = default_planner_config();
+  c.drop_obstacles_behind = false;
+  CHECK(planner.configure(c));
+  CHECK(planner.set_goal(5.0, 0.0));
+  CHECK(std::fabs(planner.plan({0.0, 0.0, 0.0}).streamline_rad) > 1e-3);
 }
 
 TEST(Planner, TheGuardHoldsItsSideUntilTheGoalIsClearlyNearer) {
@@ -248,6 +276,7 @@ TEST(Planner, ANearGoalInClearLineIsDrivenToStraight) {
   for (bool final_approach : {false, true}) {
     PlannerConfig c = default_planner_config();
     c.final_approach_m = final_approach ? config::kFinalApproachM : 0.0;
+    c.drop_obstacles_behind = false;  // the flow with every obstacle, as the paper builds it
     CHECK(planner.configure(c));
     CHECK(planner.set_goal(8.0, 2.3));
     planner.obstacles().clear();
@@ -270,6 +299,16 @@ TEST(Planner, ANearGoalInClearLineIsDrivenToStraight) {
       LONGS_EQUAL(0, static_cast<long>(planner.stats().final_approaches));
     }
   }
+  // AND without the final approach but with the ellipse behind the rover left out of the flow
+  // (the default), the flow itself takes it there in the same three steps
+  PlannerConfig c = default_planner_config();
+  c.final_approach_m = 0.0;
+  CHECK(planner.configure(c));
+  CHECK(planner.set_goal(8.0, 2.3));
+  bool entered = false;
+  const int steps = drive_to_goal(planner, start, field, 3, 100, &entered);
+  CHECK_FALSE(entered);
+  CHECK(steps <= 5);
 }
 
 TEST(Planner, ANearGoalBehindAnObstacleIsLeftToTheFlow) {
@@ -292,7 +331,10 @@ TEST(Planner, ANearGoalBehindAnObstacleIsLeftToTheFlow) {
 
 TEST(Planner, TheWorkspaceBoundsEveryForwardStep) {
   // GIVEN a workspace whose lower edge is y = 0 and a cylinder on the straight line to the goal,
-  // nearer to that edge than the other way round it
+  // nearer to that edge than the other way round it; no route (this is the guard's own rule)
+  PlannerConfig c = default_planner_config();
+  c.route_corridor_m = 0.0;
+  CHECK(planner.configure(c));
   const Workspace pit{0.0, 0.0, 6.0, 3.0};
   CHECK(planner.set_workspace(pit));
   CHECK(planner.has_workspace());
@@ -334,6 +376,129 @@ TEST(Planner, TheWorkspaceBoundsEveryForwardStep) {
   CHECK(left);
 }
 
+namespace {
+
+// The designated field of the bench's obstructed trial, seed 26 (its obstructed_obstacles.csv):
+// the rock row's ellipse and five cylinders, one of which closes the way between the row's lower
+// end and the pit's south wall into a pocket. The pit's workspace, start and goal.
+const Obstacle kSeed26[] = {make_ellipse(4.5, 2.25, 1.540512, 0.813765, 90.0 * kDeg),
+                            make_cylinder(5.874316, 0.826282, 0.689889),
+                            make_cylinder(0.638492, 0.626748, 0.630332),
+                            make_cylinder(6.861467, 3.616808, 0.708628),
+                            make_cylinder(8.492686, 3.231991, 0.622887),
+                            make_cylinder(0.713183, 3.549234, 0.624195)};
+const Workspace kPitWorkspace{0.3905, 0.3905, 8.7095, 4.1095};
+
+struct Drive {
+  int steps = 0;
+  bool entered = false;
+  double lowest_y_past_row_m = 1e9;  // below the row's lower end (X 4.5 - 5.5 m)
+};
+
+Drive drive_seed_26(Planner& planner, double route_corridor_m) {
+  PlannerConfig c = default_planner_config();
+  c.route_corridor_m = route_corridor_m;
+  CHECK(planner.configure(c));
+  CHECK(planner.set_workspace(kPitWorkspace));
+  CHECK(planner.set_goal(8.0, 2.3));
+  planner.obstacles().clear();
+  geometry::Pose2 pose{1.0, 2.0, 0.0};
+  for (const Obstacle& o : kSeed26) {
+    CHECK(planner.obstacles().add_commanded(o, pose) == MapStatus::kAdded);
+  }
+  Drive d;
+  for (; d.steps <= 300; ++d.steps) {
+    const PlanResult r = planner.plan(pose);
+    if (r.status == PlanStatus::kGoalReached) {
+      break;
+    }
+    const geometry::Pose2 next =
+        ideal_step(pose, motion::choose_step(pose.theta_rad, r.heading_rad, r.forward_clear));
+    for (const Obstacle& o : kSeed26) {
+      d.entered =
+          d.entered || segment_min_radius_sq(o, pose.x_m, pose.y_m, next.x_m, next.y_m) < 1.0;
+    }
+    pose = next;
+    if (pose.x_m > 4.5 && pose.x_m < 5.5) {
+      d.lowest_y_past_row_m = std::fmin(d.lowest_y_past_row_m, pose.y_m);
+    }
+  }
+  return d;
+}
+
+}  // namespace
+
+TEST(Planner, TheRouteTakesTheFlowRoundTheOpenEndOfTheRow) {
+  // GIVEN the bench's obstructed seed 26, where the flow from the start goes round the row's lower
+  // end into the pocket between a cylinder and the south wall
+  // WHEN an ideal rover drives it without the route, and with it
+  const Drive flow_only = drive_seed_26(planner, 0.0);
+  LONGS_EQUAL(0, static_cast<long>(planner.stats().routed));
+  const Drive routed = drive_seed_26(planner, config::kRouteCorridorM);
+  CHECK(planner.stats().routed > 0U);
+  LONGS_EQUAL(0, static_cast<long>(planner.stats().route_failures));
+  // THEN without it the rover goes into the pocket below the row (to y = 0.57 m) and, the guard
+  // bringing it back out, needs 157 steps; with it the flow aims round the row's upper end
+  // (the way the route knows is open) and the rover arrives in 76, never below the row
+  CHECK_FALSE(flow_only.entered);
+  CHECK_FALSE(routed.entered);
+  CHECK(flow_only.lowest_y_past_row_m < 0.8);
+  CHECK(flow_only.steps > 140);
+  CHECK(routed.lowest_y_past_row_m > 3.0);
+  CHECK(routed.steps <= 90);
+}
+
+TEST(Planner, InClearLineTheFlowAimsAtTheGoal) {
+  // GIVEN the pit's workspace and a rock beside the straight line to the goal
+  CHECK(planner.set_workspace(kPitWorkspace));
+  CHECK(planner.set_goal(6.0, 2.0));
+  CHECK(planner.obstacles().add_commanded(make_cylinder(3.0, 3.0, 0.5), {1.0, 2.0, 0.0}) ==
+        MapStatus::kAdded);
+  // WHEN the rover plans with the goal in clear line
+  const PlanResult clear = planner.plan({1.0, 2.0, 0.0});
+  // THEN the free stream points at the goal: the paper's planner
+  CHECK_FALSE(clear.routed);
+  DOUBLES_EQUAL(6.0, clear.aim_x_m, 0.0);
+  DOUBLES_EQUAL(2.0, clear.aim_y_m, 0.0);
+  // WHEN a rock stands on the line
+  CHECK(planner.obstacles().add_commanded(make_cylinder(3.5, 2.0, 0.5), {1.0, 2.0, 0.0}) ==
+        MapStatus::kAdded);
+  const PlanResult blocked = planner.plan({1.0, 2.0, 0.0});
+  // THEN it points at the point of the route where the straight line from the rover last clears
+  // the rock: beside it (3.71, 1.36), not beyond it
+  CHECK(blocked.routed);
+  CHECK(blocked.aim_x_m > 1.0 && blocked.aim_x_m < 3.5 + 0.62);
+  CHECK(std::fabs(blocked.aim_y_m - 2.0) > 0.5);
+  CHECK(planner.step_clear(1.0, 2.0, std::atan2(blocked.aim_y_m - 2.0, blocked.aim_x_m - 1.0)));
+  LONGS_EQUAL(1, static_cast<long>(planner.stats().routed));
+  // AND without a workspace there is no route
+  planner.clear_workspace();
+  CHECK_FALSE(planner.plan({1.0, 2.0, 0.0}).routed);
+}
+
+TEST(Planner, AGoalCutOffFromTheRoverLeavesTheFlowAimedAtTheGoal) {
+  // GIVEN an ellipse across the whole pit between the rover and the goal
+  CHECK(planner.set_workspace(kPitWorkspace));
+  CHECK(planner.set_goal(6.0, 2.0));
+  CHECK(planner.obstacles().add_commanded(make_ellipse(4.0, 2.25, 3.0, 0.3, 90.0 * kDeg),
+                                          {1.0, 2.0, 0.0}) == MapStatus::kAdded);
+  // WHEN the rover plans
+  const PlanResult r = planner.plan({1.0, 2.0, 0.0});
+  // THEN there is no route and the flow aims at the goal, as without the route
+  CHECK_FALSE(r.routed);
+  LONGS_EQUAL(1, static_cast<long>(planner.stats().route_failures));
+  DOUBLES_EQUAL(6.0, r.aim_x_m, 0.0);
+  PlannerConfig c = default_planner_config();
+  c.route_corridor_m = 0.0;
+  Planner flow_only;
+  CHECK(flow_only.configure(c));
+  CHECK(flow_only.set_workspace(kPitWorkspace));
+  CHECK(flow_only.set_goal(6.0, 2.0));
+  CHECK(flow_only.obstacles().add_commanded(make_ellipse(4.0, 2.25, 3.0, 0.3, 90.0 * kDeg),
+                                            {1.0, 2.0, 0.0}) == MapStatus::kAdded);
+  DOUBLES_EQUAL(flow_only.plan({1.0, 2.0, 0.0}).heading_rad, r.heading_rad, 0.0);
+}
+
 TEST(Planner, RejectsBadWorkspaces) {
   CHECK_FALSE(planner.set_workspace({0.0, 0.0, 0.0, 1.0}));
   CHECK_FALSE(planner.set_workspace({0.0, 2.0, 1.0, 1.0}));
@@ -358,6 +523,9 @@ TEST(Planner, RejectsBadConfigurationsAndGoals) {
   CHECK_FALSE(other.configure(c));
   c = default_planner_config();
   c.final_approach_m = NAN;
+  CHECK_FALSE(other.configure(c));
+  c = default_planner_config();
+  c.route_corridor_m = -0.1;
   CHECK_FALSE(other.configure(c));
   CHECK_FALSE(planner.set_goal(NAN, 0.0));
   LONGS_EQUAL(1, static_cast<long>(events::log().count_of(kEventGoalRejected)));

@@ -37,6 +37,7 @@ TEST(ClosedLoopCampaign, ThousandSeededPitFields) {
   unsigned long guarded = 0;
   unsigned long nudged = 0;
   unsigned long final_approach = 0;
+  unsigned long routed = 0;
   for (int seed = first_seed; seed < first_seed + kFields; ++seed) {
     // GIVEN the field of this seed
     const Field f = generate_field(static_cast<std::uint64_t>(seed));
@@ -50,6 +51,7 @@ TEST(ClosedLoopCampaign, ThousandSeededPitFields) {
     guarded += r.stats.guarded;
     nudged += r.stats.nudges;
     final_approach += r.stats.final_approaches;
+    routed += r.stats.routed;
     entered += (r.entered_obstacle >= 0) ? 1 : 0;
     bool out = false;
     for (const PathRow& row : r.rows) {
@@ -69,10 +71,10 @@ TEST(ClosedLoopCampaign, ThousandSeededPitFields) {
       "\nclosed loop, %d fields from seed %d: reached %d (%.1f %%), entered an obstacle %d, mean "
       "path / "
       "straight line %.4f, mean steps %.1f, crossed the pit wall line %d; guarded plans %.2f %%, "
-      "nudged %.2f %%, final approach %.2f %%\n",
+      "nudged %.2f %%, final approach %.2f %%, aimed along the route %.2f %%\n",
       kFields, first_seed, reached, 100.0 * reached / kFields, entered, ratio_sum / reached,
       static_cast<double>(steps) / reached, left_pit, 100.0 * guarded / plans,
-      100.0 * nudged / plans, 100.0 * final_approach / plans);
+      100.0 * nudged / plans, 100.0 * final_approach / plans, 100.0 * routed / plans);
   // THEN at least 99 % reach the goal, no step ever enters an obstacle or leaves the pit
   LONGS_EQUAL(0, entered);
   LONGS_EQUAL(0, left_pit);

@@ -45,14 +45,17 @@ const char* const kUsage =
     "  --workspace XMIN,YMIN,XMAX,YMAX\n"
     "                    keep the rover centre inside this rectangle (metres; e.g. a pit's walls\n"
     "                    less the radius the footprint sweeps turning in place); the start and\n"
-    "                    the goal must be inside it\n"
+    "                    the goal must be inside it. With a workspace the planner also keeps a\n"
+    "                    route (a wavefront over a 5 cm grid of it): when the goal is out of\n"
+    "                    clear line the flow aims at the route's farthest point in clear line\n"
     "  --max-steps N     steps (turns and drives) before giving up (default 1000)\n"
     "  --out FILE        write the path there (default: standard output) as CSV with the header\n"
     "                    step,x_m,y_m,theta_rad,action: row 0 is the start (action start), row k\n"
     "                    the pose after step k and its action (turn_left, turn_right, forward);\n"
     "                    the last row is where the rover stopped\n"
     "  --plot FILE       also draw streamlines, obstacles and path as a PNG (needs gnuplot with\n"
-    "                    the pngcairo terminal; Debian package gnuplot-nox)\n"
+    "                    the pngcairo terminal; Debian package gnuplot-nox); with a workspace,\n"
+    "                    also the route from the start and the point the flow aims at there\n"
     "  --help            this text\n"
     "\n"
     "The summary goes to standard output, or to standard error when the path does.\n"
@@ -233,6 +236,15 @@ int main(int argc, char** argv) {
                result.path_length_m, result.straight_line_m,
                result.straight_line_m > 0.0 ? result.path_length_m / result.straight_line_m : 0.0,
                result.final_distance_m);
+  std::fprintf(summary,
+               "planner: %u plans; guarded %u, nudged %u, final approach %u, aimed along the route "
+               "%u, no route %u\n",
+               static_cast<unsigned>(result.stats.plans),
+               static_cast<unsigned>(result.stats.guarded),
+               static_cast<unsigned>(result.stats.nudges),
+               static_cast<unsigned>(result.stats.final_approaches),
+               static_cast<unsigned>(result.stats.routed),
+               static_cast<unsigned>(result.stats.route_failures));
 
   if (!plot_path.empty()) {
     const planning::PlannerConfig planner = planning::default_planner_config();

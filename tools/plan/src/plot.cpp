@@ -174,7 +174,29 @@ bool write_plot(const PlotInput& input, const std::string& png_path, std::string
       return false;
     }
   }
-  const double alpha_rad = std::atan2(input.goal_y_m - start.y_m, input.goal_x_m - start.x_m);
+  // The flow at the start as the planner builds it: with a workspace and the goal out of clear
+  // line it aims at a point of the route, which the plot draws from the start to the goal.
+  std::ostringstream route;
+  planner.clear_workspace();
+  if (input.bounded && !planner.set_workspace(input.workspace)) {
+    *error = "plot: the planner rejected the workspace";
+    return false;
+  }
+  if (!planner.set_goal(input.goal_x_m, input.goal_y_m)) {
+    *error = "plot: the planner rejected the goal";
+    return false;
+  }
+  const planning::PlanResult first = planner.plan(start);
+  if (first.routed) {
+    const planning::RouteGrid& grid = planner.route();
+    std::int32_t cell = grid.entry(start.x_m, start.y_m);
+    const std::size_t cells = grid.cells_x() * grid.cells_y();
+    for (std::size_t i = 0; i < cells && cell >= 0; ++i) {
+      route << grid.x_m(cell) << ' ' << grid.y_m(cell) << '\n';
+      cell = grid.next(cell);
+    }
+  }
+  const double alpha_rad = std::atan2(first.aim_y_m - start.y_m, first.aim_x_m - start.x_m);
 
   char dir_template[] = "/tmp/rovernav-plot-XXXXXX";
   if (mkdtemp(dir_template) == nullptr) {
@@ -182,9 +204,9 @@ bool write_plot(const PlotInput& input, const std::string& png_path, std::string
     return false;
   }
   const std::string dir = dir_template;
-  const std::vector<std::string> files = {"streamlines.dat", "obstacles.dat", "path.dat",
-                                          "start.dat",       "goal.dat",      "plot.gp",
-                                          "plot.png",        "gnuplot.log"};
+  const std::vector<std::string> files = {
+      "streamlines.dat", "obstacles.dat", "path.dat", "start.dat", "goal.dat",
+      "route.dat",       "aim.dat",       "plot.gp",  "plot.png",  "gnuplot.log"};
   std::ostringstream obstacles;
   for (const planning::Obstacle& o : input.obstacles) {
     obstacles << outline(o);
@@ -198,6 +220,8 @@ bool write_plot(const PlotInput& input, const std::string& png_path, std::string
              << 0.3 * std::sin(start.theta_rad) << '\n';
   std::ostringstream goal;
   goal << input.goal_x_m << ' ' << input.goal_y_m << ' ' << input.goal_radius_m << '\n';
+  std::ostringstream aim;
+  aim << first.aim_x_m << ' ' << first.aim_y_m << '\n';
   std::ostringstream gp;
   gp << "set terminal pngcairo size 1400,800 enhanced font 'Sans,11'\n"
      << "set output " << quoted(dir + "/plot.png") << "\n"
@@ -220,8 +244,15 @@ bool write_plot(const PlotInput& input, const std::string& png_path, std::string
      << "  " << quoted(dir + "/goal.dat")
      << " with circles lc rgb '#8e44ad' fs transparent solid 0.15 title 'goal radius', \\\n"
      << "  " << quoted(dir + "/path.dat")
-     << " with linespoints lc rgb '#c0392b' lw 2 pt 7 ps 0.35 title 'rover path', \\\n"
-     << "  " << quoted(dir + "/start.dat")
+     << " with linespoints lc rgb '#c0392b' lw 2 pt 7 ps 0.35 title 'rover path', \\\n";
+  if (first.routed) {
+    gp << "  " << quoted(dir + "/route.dat")
+       << " with lines dt 3 lw 2 lc rgb '#2471a3' title 'route (wavefront, at the start)', \\\n"
+       << "  " << quoted(dir + "/aim.dat")
+       << " with points pt 6 ps 2 lw 2 lc rgb '#2471a3' title 'flow aimed here at the start', "
+          "\\\n";
+  }
+  gp << "  " << quoted(dir + "/start.dat")
      << " with vectors head filled lc rgb '#1e8449' lw 3 title 'start pose', \\\n"
      << "  " << quoted(dir + "/goal.dat")
      << " using 1:2 with points pt 3 ps 2.5 lw 2 lc rgb '#8e44ad' title 'goal'"
@@ -235,6 +266,8 @@ bool write_plot(const PlotInput& input, const std::string& png_path, std::string
       write_file(dir + "/path.dat", path.str(), error) &&
       write_file(dir + "/start.dat", start_data.str(), error) &&
       write_file(dir + "/goal.dat", goal.str(), error) &&
+      write_file(dir + "/route.dat", route.str(), error) &&
+      write_file(dir + "/aim.dat", aim.str(), error) &&
       write_file(dir + "/plot.gp", gp.str(), error);
   if (!wrote) {
     remove_dir(dir, files);

@@ -40,6 +40,21 @@ constexpr double kGuardReturnDistanceM = 0.10;
 //! close behind the rover its cross-flow can hold the rover in a limit cycle beside the goal.
 constexpr double kFinalApproachM = 1.0;
 
+// --- Route (a wavefront over the workspace, route_grid.hpp) ---------------------------------
+//! When the goal is out of clear line the flow aims at the route's farthest point in clear line.
+//! The route keeps out of ways narrower than this, measured after the margin and the clearance:
+//! half of it is added to every obstacle on the grid (0 turns the route off).
+constexpr double kRouteCorridorM = 0.10;
+//! A route move into a cell nearer than this to a grown obstacle or the workspace's edge costs up
+//! to twice as much (linearly, twice at the edge): the route keeps a berth where there is room.
+constexpr double kRouteBerthM = 0.40;
+constexpr double kRouteCellM = 0.05;  //!< grid cell side (the bench's pit: 167 x 75 cells)
+//! Cells in the grid; a workspace that needs more gets coarser cells.
+constexpr std::size_t kRouteMaxCells = 16'384;
+static_assert(kRouteMaxCells < 0xFFFF, "route cells are indexed by uint16");
+//! The route starts from (and ends at) the free cell nearest the rover (the goal), if this near.
+constexpr double kRouteEntryRadiusM = 0.30;
+
 // --- Obstacles from the range map ------------------------------------------------------------
 constexpr double kObstacleHeightM = 0.08;    //!< points higher above the ground fit are obstacles
 constexpr double kGroundFitRangeM = 3.0;     //!< ground fit uses points nearer than this

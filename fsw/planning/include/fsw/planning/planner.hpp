@@ -26,6 +26,8 @@
 #include "fsw/geometry/pose2.hpp"
 #include "fsw/planning/obstacle_map.hpp"
 #include "fsw/planning/potential_flow.hpp"
+#include "fsw/planning/route_grid.hpp"
+#include "fsw/planning/workspace.hpp"
 
 namespace rovernav::planning {
 
@@ -46,15 +48,13 @@ struct PlannerConfig {
   double return_m;
   //! A goal nearer than this whose straight segment is clear is driven to straight (0: never).
   double final_approach_m;
-};
-
-//! The rectangle the rover centre must stay in (world frame), e.g. a pit's walls less the radius
-//! the footprint sweeps turning in place. The flow does not see it; the guard does.
-struct Workspace {
-  double x_min_m;
-  double y_min_m;
-  double x_max_m;
-  double y_max_m;
+  //! With a workspace and the goal out of clear line, the flow aims at the farthest point in
+  //! clear line of the route (route_grid.hpp), which keeps out of ways narrower than this (0: the
+  //! flow always aims at the goal).
+  double route_corridor_m;
+  //! Leave obstacles wholly behind the rover (along the free stream) out of the flow: their lee
+  //! is slow and converges on their axis, and holds the rover there in a limit cycle.
+  bool drop_obstacles_behind;
 };
 
 //! The defaults from fsw/config.
@@ -80,6 +80,9 @@ struct PlanResult {
   bool guarded;            //!< the guard turned the heading away from the streamline
   bool goal_in_obstacle;   //!< the goal lies inside an obstacle grown by margin + clearance
   bool final_approach;     //!< the goal is near and its segment clear: heading straight at it
+  bool routed;             //!< the flow aimed at a point of the route, not at the goal
+  double aim_x_m;          //!< where the free stream pointed (eq. (23)): the goal or the route
+  double aim_y_m;
 };
 
 //! Counters for telemetry.
@@ -90,6 +93,8 @@ struct PlannerStats {
   std::uint32_t guard_engagements;  //!< times the guard chose a new side
   std::uint32_t no_safe_heading;
   std::uint32_t final_approaches;  //!< iterations that headed straight at a near goal
+  std::uint32_t routed;            //!< iterations whose flow aimed at a point of the route
+  std::uint32_t route_failures;    //!< the goal was out of clear line and no route reached it
 };
 
 class Planner {
@@ -119,6 +124,8 @@ class Planner {
   ObstacleMap& obstacles() { return obstacles_; }
   //! The obstacle list the flow is built from.
   const ObstacleMap& obstacles() const { return obstacles_; }
+  //! The route of the last iteration that needed one (valid() false when none was found).
+  const RouteGrid& route() const { return route_; }
 
   //! One planning iteration from the rover's current estimated pose.
   PlanResult plan(const geometry::Pose2& pose);
@@ -133,7 +140,9 @@ class Planner {
   const PlannerConfig& config() const { return config_; }
 
  private:
-  void build_terms(double alpha_rad) const;
+  //! The flow's terms (into terms_) and their count; with a rover, without the obstacles wholly
+  //! behind it.
+  std::size_t build_terms(double alpha_rad, const geometry::Pose2* rover) const;
   bool cone_clear(double x_m, double y_m, double heading_rad) const;
   //! True when the straight move (x0, y0) -> (x1, y1) is safe: a step, or the final approach.
   bool segment_clear(double x0_m, double y0_m, double x1_m, double y1_m) const;
@@ -146,6 +155,12 @@ class Planner {
   bool step_leaves_workspace(double x0_m, double y0_m, double x1_m, double y1_m) const;
   //! True when a forward step along any heading of the step choice's cone leaves the workspace.
   bool workspace_blocks(double x_m, double y_m, double heading_rad) const;
+  //! The farthest point of the route in clear line (route_ built).
+  bool route_aim(const geometry::Pose2& pose, double* x_m, double* y_m) const;
+  //! The guard of a routed iteration: the safe heading nearest the route's aim.
+  PlanResult steer_routed(const geometry::Pose2& pose, double alpha_rad, PlanResult r);
+  //! No heading is safe: turn in place toward side (+1 left) and look again.
+  PlanResult boxed_in(const geometry::Pose2& pose, int side, PlanResult r);
   void reset_guard();
 
   PlannerConfig config_{};
@@ -156,6 +171,7 @@ class Planner {
   bool has_workspace_ = false;
   Workspace workspace_{};
   ObstacleMap obstacles_;
+  RouteGrid route_;
   mutable std::array<ObstacleTerm, config::kMaxPlanningObstacles> terms_{};
   bool guard_engaged_ = false;
   int guard_side_ = 0;                     // +1 left (counter-clockwise), -1 right
@@ -166,7 +182,7 @@ class Planner {
   std::size_t guard_k_ = 0;                // last guarded heading: goal direction + side * k steps
   double guard_from_x_m_ = 0.0;            // where the heading last turned back toward the goal
   double guard_from_y_m_ = 0.0;
-  PlannerStats stats_{0, 0, 0, 0, 0, 0};
+  PlannerStats stats_{0, 0, 0, 0, 0, 0, 0, 0};
 };
 
 }  // namespace rovernav::planning
