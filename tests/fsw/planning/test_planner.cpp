@@ -437,9 +437,9 @@ TEST(Planner, TheRouteTakesTheFlowRoundTheOpenEndOfTheRow) {
   const Drive routed = drive_seed_26(planner, config::kRouteCorridorM);
   CHECK(planner.stats().routed > 0U);
   LONGS_EQUAL(0, static_cast<long>(planner.stats().route_failures));
-  // THEN without it the rover goes into the pocket below the row (to y = 0.57 m) and, the guard
-  // bringing it back out, needs 157 steps; with it the flow aims round the row's upper end
-  // (the way the route knows is open) and the rover arrives in 76, never below the row
+  // THEN without it the rover goes into the pocket below the row (to y = 0.54 m) and, the guard
+  // bringing it back out, needs 154 steps; with it the flow aims round the row's upper end
+  // (the way the route knows is open) and the rover arrives in 79, never below the row
   CHECK_FALSE(flow_only.entered);
   CHECK_FALSE(routed.entered);
   CHECK(flow_only.lowest_y_past_row_m < 0.8);

@@ -16,7 +16,11 @@
 // the goal only as the rover moves on, so it follows the wall of a concave pocket out of it. An
 // optional workspace (a pit's walls) bounds the steps the same way obstacles do. Stagnation points
 // (|velocity| ~ 0) are resolved by evaluating the flow a little to the left of the goal direction.
-// Near the goal, when the straight segment to it is clear, the rover drives straight at it.
+// Near the goal, when the straight segment to it is clear, the rover drives straight at it. With a
+// workspace and the goal out of clear line, the free stream points not at the goal but at the
+// farthest point in clear line of a route (route_grid.hpp: a wavefront over the workspace that
+// knows the walls and the gaps too narrow to pass), so the flow goes round the side that leads to
+// the goal. Obstacles wholly behind the rover are left out of the flow (only their lee remained).
 #include <array>
 #include <cstddef>
 #include <cstdint>
