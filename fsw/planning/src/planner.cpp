@@ -131,9 +131,10 @@ std::size_t Planner::build_terms(double alpha_rad, const geometry::Pose2* rover)
   return n;
 }
 
-Velocity Planner::velocity_at(double x_m, double y_m, double alpha_rad) const {
+Velocity Planner::velocity_at(double x_m, double y_m, double alpha_rad,
+                              const geometry::Pose2* rover) const {
   RN_ASSERT(configured_);
-  const std::size_t n = build_terms(alpha_rad, nullptr);
+  const std::size_t n = build_terms(alpha_rad, config_.drop_obstacles_behind ? rover : nullptr);
   return velocity_of(flow_dwdz(terms_.data(), n, Complex(x_m, y_m), 1.0, alpha_rad));
 }
 

@@ -37,9 +37,11 @@ void remove_dir(const std::string& dir, const std::vector<std::string>& files) {
   rmdir(dir.c_str());
 }
 
-// Streamlines of the flow as the planner builds it at the start (free stream toward the goal):
+// Streamlines of the flow as the planner builds it at the start (free stream toward the point it
+// aims at there, without the obstacles wholly behind the start):
 // traced forward with a midpoint rule from seeds on a line across the box, upstream of it.
-std::string trace_streamlines(const planning::Planner& planner, double alpha_rad, const Box& box,
+std::string trace_streamlines(const planning::Planner& planner, const geometry::Pose2& start,
+                              double alpha_rad, const Box& box,
                               const std::vector<planning::Obstacle>& obstacles, double margin_m) {
   std::ostringstream out;
   const double cx = 0.5 * (box.x0 + box.x1);
@@ -73,14 +75,14 @@ std::string trace_streamlines(const planning::Planner& planner, double alpha_rad
       } else if (inside_once) {
         break;  // left the box downstream
       }
-      const planning::Velocity v1 = planner.velocity_at(x, y, alpha_rad);
+      const planning::Velocity v1 = planner.velocity_at(x, y, alpha_rad, &start);
       const double n1 = std::hypot(v1.u, v1.v);
       if (!(n1 > 1e-9)) {
         break;
       }
       const double xm = x + 0.5 * kStreamStepM * v1.u / n1;
       const double ym = y + 0.5 * kStreamStepM * v1.v / n1;
-      const planning::Velocity v2 = planner.velocity_at(xm, ym, alpha_rad);
+      const planning::Velocity v2 = planner.velocity_at(xm, ym, alpha_rad, &start);
       const double n2 = std::hypot(v2.u, v2.v);
       if (!(n2 > 1e-9)) {
         break;
@@ -258,17 +260,17 @@ bool write_plot(const PlotInput& input, const std::string& png_path, std::string
      << " using 1:2 with points pt 3 ps 2.5 lw 2 lc rgb '#8e44ad' title 'goal'"
      << (input.bounded ? ", \\\n  NaN with lines dt 2 lw 2 lc rgb '#333333' title 'workspace'\n"
                        : "\n");
-  const bool wrote =
-      write_file(dir + "/streamlines.dat",
-                 trace_streamlines(planner, alpha_rad, box, input.obstacles, input.flow_margin_m),
-                 error) &&
-      write_file(dir + "/obstacles.dat", obstacles.str(), error) &&
-      write_file(dir + "/path.dat", path.str(), error) &&
-      write_file(dir + "/start.dat", start_data.str(), error) &&
-      write_file(dir + "/goal.dat", goal.str(), error) &&
-      write_file(dir + "/route.dat", route.str(), error) &&
-      write_file(dir + "/aim.dat", aim.str(), error) &&
-      write_file(dir + "/plot.gp", gp.str(), error);
+  const bool wrote = write_file(dir + "/streamlines.dat",
+                                trace_streamlines(planner, start, alpha_rad, box, input.obstacles,
+                                                  input.flow_margin_m),
+                                error) &&
+                     write_file(dir + "/obstacles.dat", obstacles.str(), error) &&
+                     write_file(dir + "/path.dat", path.str(), error) &&
+                     write_file(dir + "/start.dat", start_data.str(), error) &&
+                     write_file(dir + "/goal.dat", goal.str(), error) &&
+                     write_file(dir + "/route.dat", route.str(), error) &&
+                     write_file(dir + "/aim.dat", aim.str(), error) &&
+                     write_file(dir + "/plot.gp", gp.str(), error);
   if (!wrote) {
     remove_dir(dir, files);
     return false;

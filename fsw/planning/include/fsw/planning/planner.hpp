@@ -133,8 +133,10 @@ class Planner {
 
   //! One planning iteration from the rover's current estimated pose.
   PlanResult plan(const geometry::Pose2& pose);
-  //! Flow velocity at (x, y) for a free stream of unit speed toward alpha (plots, tests).
-  Velocity velocity_at(double x_m, double y_m, double alpha_rad) const;
+  //! Flow velocity at (x, y) for a free stream of unit speed toward alpha (plots, tests): with
+  //! every obstacle, or, given the rover, without those wholly behind it as plan() builds it.
+  Velocity velocity_at(double x_m, double y_m, double alpha_rad,
+                       const geometry::Pose2* rover = nullptr) const;
   //! True when a forward step of step_m from (x, y) along heading_rad is safe.
   bool step_clear(double x_m, double y_m, double heading_rad) const;
 
