@@ -202,6 +202,8 @@ PlanResult Planner::plan(const geometry::Pose2& pose) {
                0.0,
                0.0};
   r.forward_clear = step_clear(pose.x_m, pose.y_m, pose.theta_rad);
+  r.aim_x_m = has_goal_ ? goal_x_m_ : pose.x_m;
+  r.aim_y_m = has_goal_ ? goal_y_m_ : pose.y_m;
   if (!has_goal_) {
     return r;
   }
@@ -224,8 +226,6 @@ PlanResult Planner::plan(const geometry::Pose2& pose) {
   // flow sees neither the walls nor the gaps superposed obstacles leave too narrow to pass, and
   // can lead into the pockets they close: when the goal is out of clear line and the workspace is
   // known, the free stream points at the route's farthest point in clear line instead.
-  r.aim_x_m = goal_x_m_;
-  r.aim_y_m = goal_y_m_;
   if (has_workspace_ && config_.route_corridor_m > 0.0 &&
       !segment_clear(pose.x_m, pose.y_m, goal_x_m_, goal_y_m_)) {
     const double grow_m =
@@ -363,6 +363,8 @@ PlanResult Planner::plan(const geometry::Pose2& pose) {
 }
 
 bool Planner::route_aim(const geometry::Pose2& pose, double* x_m, double* y_m) const {
+  const double goal_x_m = *x_m;
+  const double goal_y_m = *y_m;
   // Down the route from the rover to the last cell before the first one out of clear line (a
   // route never has more cells than the grid).
   std::int32_t cell = route_.entry(pose.x_m, pose.y_m);
@@ -378,6 +380,12 @@ bool Planner::route_aim(const geometry::Pose2& pose, double* x_m, double* y_m) c
     *y_m = cy_m;
     found = true;
     cell = route_.next(cell);
+  }
+  // An aim within a step of the rover gives the free stream no reliable direction: the goal then.
+  if (found && std::hypot(*x_m - pose.x_m, *y_m - pose.y_m) < config_.step_m) {
+    *x_m = goal_x_m;
+    *y_m = goal_y_m;
+    found = false;
   }
   return found;
 }

@@ -13,7 +13,7 @@ constexpr std::uint32_t kSideCost = 5U;
 constexpr std::uint32_t kDiagonalCost = 7U;
 constexpr std::uint16_t kNotQueued = 0xFFFFU;
 //! The cell grows by this factor until the workspace fits the grid (bounded: 32 growths take
-//! 5 cm past 1 km).
+//! 5 cm to 63 m).
 constexpr double kCellGrowth = 1.25;
 constexpr int kMaxCellGrowths = 32;
 
@@ -50,14 +50,17 @@ bool RouteGrid::build(const Workspace& w, double clearance_m, const ObstacleMap&
   std::size_t nx = 0;
   std::size_t ny = 0;
   for (int growth = 0; growth <= kMaxCellGrowths; ++growth) {
-    nx = static_cast<std::size_t>(std::floor(width_m / cell_m_)) + 1U;
-    ny = static_cast<std::size_t>(std::floor(height_m / cell_m_)) + 1U;
-    if (nx * ny <= config::kRouteMaxCells) {
+    // Counted in doubles first: an absurd (finite) workspace must not overflow the casts.
+    const double cols = std::floor(width_m / cell_m_) + 1.0;
+    const double rows = std::floor(height_m / cell_m_) + 1.0;
+    if (cols * rows <= static_cast<double>(config::kRouteMaxCells)) {
+      nx = static_cast<std::size_t>(cols);
+      ny = static_cast<std::size_t>(rows);
       break;
     }
     cell_m_ *= kCellGrowth;
   }
-  if (nx * ny > config::kRouteMaxCells) {
+  if (nx == 0U || ny == 0U) {
     return false;
   }
   nx_ = nx;
@@ -79,16 +82,18 @@ bool RouteGrid::build(const Workspace& w, double clearance_m, const ObstacleMap&
     const double s = std::sin(o.tilt_rad);
     const double half_x_m = std::sqrt(o.a_m * o.a_m * c * c + o.b_m * o.b_m * s * s);
     const double half_y_m = std::sqrt(o.a_m * o.a_m * s * s + o.b_m * o.b_m * c * c);
-    const auto first = [this](double v_m, double v0_m) {
-      return static_cast<std::int32_t>(std::fmax(0.0, std::ceil((v_m - v0_m) / cell_m_)));
+    // Clamped to [-1, n] while still doubles: an obstacle far off the grid must not overflow.
+    const auto first = [this](double v_m, double v0_m, std::size_t n) {
+      return static_cast<std::int32_t>(
+          std::fmin(static_cast<double>(n), std::fmax(0.0, std::ceil((v_m - v0_m) / cell_m_))));
     };
     const auto last = [this](double v_m, double v0_m, std::size_t n) {
-      return static_cast<std::int32_t>(
-          std::fmin(static_cast<double>(n) - 1.0, std::floor((v_m - v0_m) / cell_m_)));
+      return static_cast<std::int32_t>(std::fmax(
+          -1.0, std::fmin(static_cast<double>(n) - 1.0, std::floor((v_m - v0_m) / cell_m_))));
     };
-    const std::int32_t ix0 = first(o.x_m - half_x_m, x0_m_);
+    const std::int32_t ix0 = first(o.x_m - half_x_m, x0_m_, nx_);
     const std::int32_t ix1 = last(o.x_m + half_x_m, x0_m_, nx_);
-    const std::int32_t iy0 = first(o.y_m - half_y_m, y0_m_);
+    const std::int32_t iy0 = first(o.y_m - half_y_m, y0_m_, ny_);
     const std::int32_t iy1 = last(o.y_m + half_y_m, y0_m_, ny_);
     for (std::int32_t iy = iy0; iy <= iy1; ++iy) {
       for (std::int32_t ix = ix0; ix <= ix1; ++ix) {
@@ -167,8 +172,8 @@ void RouteGrid::measure_berth() {
 }
 
 std::uint32_t RouteGrid::berth_cost(std::int32_t cell) const {
-  // Up to one side's cost more per move into a cell nearer than the berth: at most twice the
-  // length along a wall, nothing in the open.
+  // Up to 4 (of a side's 5) more per move into a cell nearer than the berth: at most 1.8 times
+  // the length along a wall (an edge cell is 5 units from beyond it), nothing in the open.
   const std::uint32_t d = berth_[static_cast<std::size_t>(cell)];
   return d >= berth_units_ ? 0U : (kSideCost * (berth_units_ - d)) / berth_units_;
 }

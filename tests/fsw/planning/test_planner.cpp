@@ -308,7 +308,7 @@ TEST(Planner, ANearGoalInClearLineIsDrivenToStraight) {
   bool entered = false;
   const int steps = drive_to_goal(planner, start, field, 3, 100, &entered);
   CHECK_FALSE(entered);
-  CHECK(steps <= 5);
+  LONGS_EQUAL(3, steps);
 }
 
 TEST(Planner, ANearGoalBehindAnObstacleIsLeftToTheFlow) {
@@ -490,7 +490,7 @@ TEST(Planner, AGoalCutOffFromTheRoverLeavesTheFlowAimedAtTheGoal) {
   DOUBLES_EQUAL(6.0, r.aim_x_m, 0.0);
   PlannerConfig c = default_planner_config();
   c.route_corridor_m = 0.0;
-  Planner flow_only;
+  static Planner flow_only;  // static, as the flight code holds it (a route grid is ~180 KB)
   CHECK(flow_only.configure(c));
   CHECK(flow_only.set_workspace(kPitWorkspace));
   CHECK(flow_only.set_goal(6.0, 2.0));

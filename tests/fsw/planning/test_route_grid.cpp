@@ -78,7 +78,7 @@ TEST(RouteGrid, OpenGroundGivesTheGridDistance) {
 
 TEST(RouteGrid, TheRouteTakesAGapWideEnoughAndGoesRoundOneThatIsNot) {
   // GIVEN two cylinders on the lower and upper edges at X = 3 whose grown circles leave a gap
-  // of 0.3 m, and a third, at X = 4.5, that closes the lower half of the workspace
+  // of 0.3 m between them, the only way across
   const double r_m = 0.5 * (3.0 - 0.3) - kGrowM;
   add(cylinder(3.0, 0.0, r_m));
   add(cylinder(3.0, 3.0, r_m));
@@ -128,7 +128,8 @@ TEST(RouteGrid, ThePocketBetweenARockAndTheWallIsNotAWay) {
 }
 
 TEST(RouteGrid, WhereThereIsRoomTheRouteKeepsABerth) {
-  // GIVEN an empty workspace, and a rover and a goal both 3 cm from its lower edge
+  // GIVEN an empty workspace, and a rover and a goal both 5 cm from its lower edge (3 cm from the
+  // grid's, the workspace less the clearance)
   CHECK(grid.build(kPit, kClearanceM, map, kGrowM, 5.0, 0.05));
   // THEN the edge's cells are nearer than the berth and cost more: one cell from beyond the edge
   LONGS_EQUAL(5, grid.clearance_units(grid.cell_at(3.0, 0.02)));
@@ -175,21 +176,35 @@ TEST(RouteGrid, AWorkspaceTooBigForTheGridGetsCoarserCells) {
   DOUBLES_EQUAL(16.0, grid.distance_m(grid.entry(2.0, 10.0)), grid.cell_size_m());
 }
 
-TEST(RouteGrid, TheSameInputsKeepTheGridAndAChangedMapRebuildsIt) {
-  add(cylinder(3.0, 1.5, 0.5));
+TEST(RouteGrid, AChangeToAnyObstacleFieldRebuildsTheGrid) {
+  // GIVEN a long thin ellipse across the line from (1, 1.5) to the goal, and its grid
+  const Obstacle across{ObstacleKind::kEllipse, 3.0, 1.5, 0.8, 0.1, 0.5 * 3.141592653589793};
+  add(across);
   CHECK(grid.build(kPit, kClearanceM, map, kGrowM, 5.0, 1.5));
+  CHECK(grid.blocked(grid.cell_at(3.0, 2.2)));
   const double around_m = grid.distance_m(grid.entry(1.0, 1.5));
-  CHECK(grid.blocked(grid.cell_at(3.0, 1.5)));
+  CHECK(around_m > 4.1);
+  // WHEN only its tilt changes (along the line now), and then its kind (a cylinder of radius a)
+  Obstacle along = across;
+  along.tilt_rad = 0.0;
+  map.clear();
+  add(along);
+  CHECK(grid.build(kPit, kClearanceM, map, kGrowM, 5.0, 1.5));
+  // THEN the grid is rebuilt each time: the cells it blocks are the new obstacle's
+  CHECK_FALSE(grid.blocked(grid.cell_at(3.0, 2.2)));
+  CHECK(grid.blocked(grid.cell_at(3.7, 1.5)));
+  Obstacle round = across;
+  round.kind = ObstacleKind::kCylinder;
+  round.b_m = round.a_m;
+  map.clear();
+  add(round);
+  CHECK(grid.build(kPit, kClearanceM, map, kGrowM, 5.0, 1.5));
+  CHECK(grid.blocked(grid.cell_at(3.6, 1.5)));
+  // AND the first field built again gives its route again
+  map.clear();
+  add(across);
   CHECK(grid.build(kPit, kClearanceM, map, kGrowM, 5.0, 1.5));
   DOUBLES_EQUAL(around_m, grid.distance_m(grid.entry(1.0, 1.5)), 1e-12);
-  // WHEN the obstacle moves off the line
-  map.clear();
-  add(cylinder(3.0, 0.4, 0.3));
-  CHECK(grid.build(kPit, kClearanceM, map, kGrowM, 5.0, 1.5));
-  // THEN the grid is rebuilt: the line is free and the route is the straight line
-  CHECK_FALSE(grid.blocked(grid.cell_at(3.0, 1.5)));
-  CHECK(around_m > 4.1);
-  DOUBLES_EQUAL(4.0, grid.distance_m(grid.entry(1.0, 1.5)), 0.05);
 }
 
 TEST(RouteGrid, NoRouteWithoutAWorkspaceOrAFreeCellNearTheGoal) {

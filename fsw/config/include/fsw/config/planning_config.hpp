@@ -45,10 +45,11 @@ constexpr double kFinalApproachM = 1.0;
 //! The route keeps out of ways narrower than this, measured after the margin and the clearance:
 //! half of it is added to every obstacle on the grid (0 turns the route off).
 constexpr double kRouteCorridorM = 0.10;
-//! A route move into a cell nearer than this to a grown obstacle or the workspace's edge costs up
-//! to twice as much (linearly, twice at the edge): the route keeps a berth where there is room.
+//! A route move into a cell nearer than this to a grown obstacle or the workspace's edge costs
+//! more, up to 1.8 times at the edge, fading linearly (in whole cost units: to nothing at about
+//! 0.32 m with 5 cm cells): the route keeps a berth where there is room.
 constexpr double kRouteBerthM = 0.40;
-constexpr double kRouteCellM = 0.05;  //!< grid cell side (the bench's pit: 167 x 75 cells)
+constexpr double kRouteCellM = 0.05;  //!< grid cell side (the bench's pit: 166 x 74 cells)
 //! Cells in the grid; a workspace that needs more gets coarser cells.
 constexpr std::size_t kRouteMaxCells = 16'384;
 static_assert(kRouteMaxCells < 0xFFFF, "route cells are indexed by uint16");

@@ -85,7 +85,8 @@ struct PlanResult {
   bool goal_in_obstacle;   //!< the goal lies inside an obstacle grown by margin + clearance
   bool final_approach;     //!< the goal is near and its segment clear: heading straight at it
   bool routed;             //!< the flow aimed at a point of the route, not at the goal
-  double aim_x_m;          //!< where the free stream pointed (eq. (23)): the goal or the route
+  double aim_x_m;  //!< where the free stream pointed (eq. (23)): the goal or a route point (the
+                   //!< goal, or the pose without one, when there was nothing to plan)
   double aim_y_m;
 };
 
@@ -128,7 +129,8 @@ class Planner {
   ObstacleMap& obstacles() { return obstacles_; }
   //! The obstacle list the flow is built from.
   const ObstacleMap& obstacles() const { return obstacles_; }
-  //! The route of the last iteration that needed one (valid() false when none was found).
+  //! The route of the last iteration that needed one (valid() false when it could not be built;
+  //! a valid route may still not reach the rover: entry() -1).
   const RouteGrid& route() const { return route_; }
 
   //! One planning iteration from the rover's current estimated pose.

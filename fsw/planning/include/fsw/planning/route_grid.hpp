@@ -10,9 +10,9 @@
 // obstacle grown by grow_m (the planner passes its margin, its clearance and half the narrowest
 // way the route may take). A diagonal move needs both cells beside it free, so the route cannot
 // slip between two blocked cells that touch at a corner. Costs are 5 per side and 7 per diagonal
-// (sqrt 2 to 1%), and up to as much again per move into a cell nearer than config::kRouteBerthM to
-// a blocked cell or the grid's edge: where there is room the route keeps a berth, as the flow
-// does, rather than graze obstacles and walls.
+// (sqrt 2 to 1%), and more (up to 4 per move, fading with distance) into a cell nearer than
+// config::kRouteBerthM to a blocked cell or the grid's edge: where there is room the route keeps a
+// berth, as the flow does, rather than graze obstacles and walls.
 #include <array>
 #include <cstddef>
 #include <cstdint>
@@ -47,8 +47,9 @@ class RouteGrid {
   std::int32_t entry(double x_m, double y_m) const;
   //! The next cell down the route from a reached cell (its cheapest neighbour); -1 at the goal.
   std::int32_t next(std::int32_t cell) const;
-  //! Route cost from a reached cell to the goal, metres: the route's length, plus up to as much
-  //! again along stretches nearer than config::kRouteBerthM to a blocked cell or the grid's edge.
+  //! Route cost from a reached cell to the goal, metres: the route's length, plus up to 0.8 times
+  //! as much again along stretches nearer than config::kRouteBerthM to a blocked cell or the
+  //! grid's edge.
   double distance_m(std::int32_t cell) const;
   //! Chamfer distance from a cell to the nearest blocked cell or beyond the grid's edge, in
   //! fifths of a cell (5 per side, 7 per diagonal).
