@@ -113,17 +113,9 @@ std::size_t Planner::build_terms(double alpha_rad, const geometry::Pose2* rover)
   std::size_t n = 0;
   for (std::size_t i = 0; i < obstacles_.size(); ++i) {
     const Obstacle o = inflated(obstacles_.at(i), config_.flow_margin_m);
-    if (rover != nullptr) {
-      const double c = std::cos(o.tilt_rad);
-      const double s = std::sin(o.tilt_rad);
-      const double major = c * ex + s * ey;
-      const double minor = -s * ex + c * ey;
-      const double farthest_m =
-          o.x_m * ex + o.y_m * ey +
-          std::sqrt(o.a_m * o.a_m * major * major + o.b_m * o.b_m * minor * minor);
-      if (farthest_m < rover->x_m * ex + rover->y_m * ey) {
-        continue;
-      }
+    if (rover != nullptr && o.x_m * ex + o.y_m * ey + half_extent_along(o, ex, ey) <
+                                rover->x_m * ex + rover->y_m * ey) {
+      continue;
     }
     terms_[n] = make_term(o, 1.0, alpha_rad);
     ++n;
@@ -363,8 +355,6 @@ PlanResult Planner::plan(const geometry::Pose2& pose) {
 }
 
 bool Planner::route_aim(const geometry::Pose2& pose, double* x_m, double* y_m) const {
-  const double goal_x_m = *x_m;
-  const double goal_y_m = *y_m;
   // Down the route from the rover to the last cell before the first one out of clear line (a
   // route never has more cells than the grid).
   std::int32_t cell = route_.entry(pose.x_m, pose.y_m);
@@ -383,8 +373,8 @@ bool Planner::route_aim(const geometry::Pose2& pose, double* x_m, double* y_m) c
   }
   // An aim within a step of the rover gives the free stream no reliable direction: the goal then.
   if (found && std::hypot(*x_m - pose.x_m, *y_m - pose.y_m) < config_.step_m) {
-    *x_m = goal_x_m;
-    *y_m = goal_y_m;
+    *x_m = goal_x_m_;
+    *y_m = goal_y_m_;
     found = false;
   }
   return found;

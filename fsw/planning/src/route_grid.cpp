@@ -75,22 +75,21 @@ bool RouteGrid::build(const Workspace& w, double clearance_m, const ObstacleMap&
   }
   heap_size_ = 0;
 
-  // Every obstacle blocks the cells of its bounding box whose centres it contains.
+  // Every obstacle blocks the cells of its bounding box whose centres it contains. The box's
+  // first and last cells are clamped to [-1, n] while still doubles: an obstacle far off the grid
+  // must not overflow the casts.
+  const auto first = [this](double v_m, double v0_m, std::size_t n) {
+    return static_cast<std::int32_t>(
+        std::fmin(static_cast<double>(n), std::fmax(0.0, std::ceil((v_m - v0_m) / cell_m_))));
+  };
+  const auto last = [this](double v_m, double v0_m, std::size_t n) {
+    return static_cast<std::int32_t>(std::fmax(
+        -1.0, std::fmin(static_cast<double>(n) - 1.0, std::floor((v_m - v0_m) / cell_m_))));
+  };
   for (std::size_t k = 0; k < obstacles.size(); ++k) {
     const Obstacle o = inflated(obstacles.at(k), grow_m);
-    const double c = std::cos(o.tilt_rad);
-    const double s = std::sin(o.tilt_rad);
-    const double half_x_m = std::sqrt(o.a_m * o.a_m * c * c + o.b_m * o.b_m * s * s);
-    const double half_y_m = std::sqrt(o.a_m * o.a_m * s * s + o.b_m * o.b_m * c * c);
-    // Clamped to [-1, n] while still doubles: an obstacle far off the grid must not overflow.
-    const auto first = [this](double v_m, double v0_m, std::size_t n) {
-      return static_cast<std::int32_t>(
-          std::fmin(static_cast<double>(n), std::fmax(0.0, std::ceil((v_m - v0_m) / cell_m_))));
-    };
-    const auto last = [this](double v_m, double v0_m, std::size_t n) {
-      return static_cast<std::int32_t>(std::fmax(
-          -1.0, std::fmin(static_cast<double>(n) - 1.0, std::floor((v_m - v0_m) / cell_m_))));
-    };
+    const double half_x_m = half_extent_along(o, 1.0, 0.0);
+    const double half_y_m = half_extent_along(o, 0.0, 1.0);
     const std::int32_t ix0 = first(o.x_m - half_x_m, x0_m_, nx_);
     const std::int32_t ix1 = last(o.x_m + half_x_m, x0_m_, nx_);
     const std::int32_t iy0 = first(o.y_m - half_y_m, y0_m_, ny_);

@@ -36,10 +36,8 @@ void boundary_point(const planning::Obstacle& o, double t, double* x_m, double* 
 
 // Half extents of the obstacle's axis-aligned bounding box.
 void half_extents(const planning::Obstacle& o, double* ex, double* ey) {
-  const double c = std::cos(o.tilt_rad);
-  const double s = std::sin(o.tilt_rad);
-  *ex = std::sqrt(o.a_m * o.a_m * c * c + o.b_m * o.b_m * s * s);
-  *ey = std::sqrt(o.a_m * o.a_m * s * s + o.b_m * o.b_m * c * c);
+  *ex = planning::half_extent_along(o, 1.0, 0.0);
+  *ey = planning::half_extent_along(o, 0.0, 1.0);
 }
 
 bool gap_at_least(const planning::Obstacle& a, const planning::Obstacle& b, double gap_m) {

@@ -56,6 +56,16 @@ inline Obstacle make_ellipse(double x_m, double y_m, double a_m, double b_m, dou
   return Obstacle{ObstacleKind::kEllipse, x_m, y_m, a_m, b_m, tilt_rad};
 }
 
+//! How far the obstacle reaches from its centre along the unit direction (ex, ey): half its width
+//! projected on that direction (along (1, 0) and (0, 1), the half extents of its bounding box).
+inline double half_extent_along(const Obstacle& o, double ex, double ey) {
+  const double c = std::cos(o.tilt_rad);
+  const double s = std::sin(o.tilt_rad);
+  const double major = c * ex + s * ey;
+  const double minor = -s * ex + c * ey;
+  return std::sqrt(o.a_m * o.a_m * major * major + o.b_m * o.b_m * minor * minor);
+}
+
 //! The obstacle grown by margin_m on both semi-axes (it contains the true offset curve).
 inline Obstacle inflated(const Obstacle& o, double margin_m) {
   Obstacle g = o;
