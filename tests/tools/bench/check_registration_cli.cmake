@@ -1,7 +1,8 @@
 # Runs bench-registration: -DEXE=<program> -DWORK=<scratch dir>
 execute_process(COMMAND ${EXE} --help RESULT_VARIABLE rc OUTPUT_VARIABLE help)
 if(NOT rc EQUAL 0 OR NOT help MATCHES "--stops N" OR NOT help MATCHES "--csv FILE" OR
-   NOT help MATCHES "--true-ranges WHAT")
+   NOT help MATCHES "--true-ranges WHAT" OR NOT help MATCHES "--guess-yaw-error-rad E" OR
+   NOT help MATCHES "--max-iterations N")
   message(FATAL_ERROR "--help: exit ${rc}, output:\n${help}")
 endif()
 
@@ -41,7 +42,7 @@ endif()
 file(STRINGS ${out} lines)
 list(LENGTH lines n)
 list(GET lines 0 header)
-if(NOT n EQUAL 5 OR NOT header MATCHES "^seed,motion,start,.*,error_dtheta_rad$")
+if(NOT n EQUAL 5 OR NOT header MATCHES "^seed,motion,start,.*,error_dtheta_rad,iterations,converged,resolution_m,max_distance_m$")
   message(FATAL_ERROR "good run: ${n} CSV lines (expected 5), header '${header}'")
 endif()
 execute_process(COMMAND ${EXE} --true-ranges mud RESULT_VARIABLE rc ERROR_VARIABLE err)
@@ -55,5 +56,22 @@ execute_process(COMMAND ${EXE} --seeds 1 --stops 2 --true-ranges all RESULT_VARI
 if(NOT rc EQUAL 0 OR NOT table MATCHES "true ranges all" OR
    NOT table MATCHES "drive +truth +1 +0\\.00[0-9]+ ")
   message(FATAL_ERROR "--true-ranges all: exit ${rc}, output:\n${table}\n${err}")
+endif()
+execute_process(COMMAND ${EXE} --guess-yaw-error-rad 0.7 RESULT_VARIABLE rc ERROR_VARIABLE err)
+if(NOT rc EQUAL 2 OR NOT err MATCHES "--guess-yaw-error-rad wants")
+  message(FATAL_ERROR "bad --guess-yaw-error-rad: exit ${rc}, message: ${err}")
+endif()
+execute_process(COMMAND ${EXE} --max-iterations 0 RESULT_VARIABLE rc ERROR_VARIABLE err)
+if(NOT rc EQUAL 2 OR NOT err MATCHES "--max-iterations wants")
+  message(FATAL_ERROR "bad --max-iterations: exit ${rc}, message: ${err}")
+endif()
+# An unmodelled heading slip of 0.12 rad: the prediction (the "wheels" rows) is that far off on
+# both stops (0.0017 and 0.0045 rad without it), which registration then has to make up.
+execute_process(COMMAND ${EXE} --seeds 1 --stops 2 --guess-yaw-error-rad 0.12 RESULT_VARIABLE rc
+                OUTPUT_VARIABLE table ERROR_VARIABLE err)
+if(NOT rc EQUAL 0 OR NOT table MATCHES "guess yaw error 0\\.120 rad" OR
+   NOT table MATCHES "turn +wheels +1 +[0-9.]+ +[0-9.]+ +0\\.1[0-9]+ " OR
+   NOT table MATCHES "drive +wheels +1 +[0-9.]+ +[0-9.]+ +0\\.1[0-9]+ ")
+  message(FATAL_ERROR "--guess-yaw-error-rad 0.12: exit ${rc}, output:\n${table}\n${err}")
 endif()
 message(STATUS "bench-registration: help, bad arguments and short runs behave")

@@ -30,6 +30,8 @@ void usage(FILE* out) {
       "usage: bench-registration [--seed N] [--seeds N] [--stops N] [--scenario S]\n"
       "                          [--surface points|planes] [--range-m M] [--level L]\n"
       "                          [--turn-steps K] [--true-ranges WHAT] [--csv FILE]\n"
+      "                          [--guess-yaw-error-rad E] [--max-iterations N]\n"
+
       "  --seed N       first world seed (default 1)\n"
       "  --seeds N      number of worlds (default 3)\n"
       "  --stops N      stops per world, half turns, half drives (default 20)\n"
@@ -43,6 +45,10 @@ void usage(FILE* out) {
       "                 hits: sand, other (rocks and walls) or all) by the simulator's true\n"
       "                 point on that ray before registering, to see whose stereo error the\n"
       "                 registration error comes from (default none)\n"
+      "  --guess-yaw-error-rad E  add E to the prediction's heading change, + and - on\n"
+      "                 alternate stops, as an unmodelled slip (a wheel on a rock) would,\n"
+      "                 to measure registration's capture range (default 0)\n"
+      "  --max-iterations N  ICP's iteration bound (default: the executive's)\n"
       "  --csv FILE     also write every successful registration's errors to FILE\n"
       "prints per motion kind the rms registration error (dx, dy in m, dtheta in rad)\n"
       "from the filter's prediction (the command less the trial's mean slip) and from\n"
@@ -163,6 +169,8 @@ int main(int argc, char** argv) {
   double range_m = 0.0;
   int level = 4;
   std::string csv_path;
+  double guess_yaw_error_rad = 0.0;
+  int max_iterations = 0;  // otherwise the executive's
   TrueRanges true_ranges = TrueRanges::kNone;
   for (int i = 1; i < argc; ++i) {
     const std::string a = argv[i];
@@ -232,6 +240,20 @@ int main(int argc, char** argv) {
         std::fprintf(stderr, "bench-registration: --true-ranges wants none, sand, other or all\n");
         return 2;
       }
+    } else if (a == "--guess-yaw-error-rad" && has_value) {
+      char* end = nullptr;
+      guess_yaw_error_rad = std::strtod(argv[++i], &end);
+      if (*end != '\0' || !(std::fabs(guess_yaw_error_rad) <= 0.5)) {
+        std::fprintf(stderr, "bench-registration: --guess-yaw-error-rad wants radians -0.5..0.5\n");
+        return 2;
+      }
+    } else if (a == "--max-iterations" && has_value) {
+      if (!tools::parse_int(argv[++i], 1, static_cast<int>(config::kIcpIterationLimit),
+                            &max_iterations)) {
+        std::fprintf(stderr, "bench-registration: --max-iterations wants a whole number 1..%u\n",
+                     config::kIcpIterationLimit);
+        return 2;
+      }
     } else if (a == "--csv" && has_value) {
       csv_path = argv[++i];
     } else if (!has_value && a.size() > 2 && a[0] == '-' && a != "--help") {
@@ -256,7 +278,8 @@ int main(int argc, char** argv) {
                                            "seed,motion,start,reference_points,"
                                            "current_points,matches,mu_m,true_dx_m,"
                                            "true_dy_m,true_dtheta_rad,error_dx_m,"
-                                           "error_dy_m,error_dtheta_rad\n");
+                                           "error_dy_m,error_dtheta_rad,iterations,"
+                                           "converged,resolution_m,max_distance_m\n");
   std::string io_error;
   if (!csv_path.empty() && !tools::write_file_atomically(csv_path, csv, &io_error)) {
     std::fprintf(stderr, "bench-registration: %s\n", io_error.c_str());
@@ -275,6 +298,9 @@ int main(int argc, char** argv) {
                                            navigation::Mode::kReactive, geometry::Pose2{0, 0, 0});
   if (surface_set) {
     exec.icp.surface = surface;
+  }
+  if (max_iterations > 0) {
+    exec.icp.max_iterations = static_cast<std::uint32_t>(max_iterations);
   }
   exec.level_px = static_cast<std::uint8_t>(level);
   exec.registration_range_m = range_m > 0.0 ? range_m : exec.registration_range_m;
@@ -351,6 +377,9 @@ int main(int argc, char** argv) {
         predicted.theta_rad = setup.filter.veer_rad_per_m * predicted.x_m;
         predicted.y_m = 0.5 * predicted.x_m * predicted.theta_rad;
       }
+      // An unmodelled slip of the prediction's heading, its sign alternating every two stops
+      // (one turn, one drive) so that both kinds see both signs.
+      predicted.theta_rad += ((done / 2) % 2 == 0 ? 1.0 : -1.0) * guess_yaw_error_rad;
       const geometry::Pose2 starts[2] = {predicted, truth};
       for (int k = 0; k < 2; ++k) {
         const registration::Result r = pipeline->reg(*after, *before, starts[k]);
@@ -360,13 +389,14 @@ int main(int argc, char** argv) {
         }
         row[k].add({r.dx_m, r.dy_m, r.dtheta_rad}, truth, side);
         if (!csv_path.empty()) {
-          char line[256];
+          char line[320];
           std::snprintf(line, sizeof(line),
-                        "%d,%s,%s,%zu,%zu,%u,%.4f,%.6f,%.6f,%.6f,%.6f,%.6f,%.6f\n", seed + s,
-                        turn ? "turn" : "drive", k == 0 ? "predicted" : "truth",
+                        "%d,%s,%s,%zu,%zu,%u,%.4f,%.6f,%.6f,%.6f,%.6f,%.6f,%.6f,%u,%s,%.4f,%.4f\n",
+                        seed + s, turn ? "turn" : "drive", k == 0 ? "predicted" : "truth",
                         before->near.size(), after->near.size(), r.matches, r.mu_m, truth.x_m,
                         truth.y_m, truth.theta_rad, r.dx_m - truth.x_m, side * (r.dy_m - truth.y_m),
-                        side * geometry::wrap_angle_rad(r.dtheta_rad - truth.theta_rad));
+                        side * geometry::wrap_angle_rad(r.dtheta_rad - truth.theta_rad),
+                        r.iterations, r.converged ? "yes" : "no", r.resolution_m, r.max_distance_m);
           csv += line;
         }
       }
@@ -384,8 +414,9 @@ int main(int argc, char** argv) {
               seed + seeds - 1,
               exec.icp.surface == registration::Surface::kPoints ? "points" : "planes");
   const char* const truth_names[] = {"none", "sand", "other", "all"};
-  std::printf("range %.2f m, level %d, true ranges %s\n", exec.registration_range_m, level,
-              truth_names[static_cast<int>(true_ranges)]);
+  std::printf("range %.2f m, level %d, true ranges %s, guess yaw error %.3f rad\n",
+              exec.registration_range_m, level, truth_names[static_cast<int>(true_ranges)],
+              guess_yaw_error_rad);
   std::printf("%-6s %-9s %4s  %8s %8s %9s   %8s %8s %9s  %3s\n", "motion", "start", "n", "rms_dx_m",
               "rms_dy_m", "rms_dth_rad", "mean_dx_m", "mean_dy_m", "mean_dth_rad", "failed");
   const char* from[3] = {"predicted", "truth", "wheels"};
