@@ -12,6 +12,10 @@ namespace {
 constexpr std::uint32_t kSideCost = 5U;
 constexpr std::uint32_t kDiagonalCost = 7U;
 constexpr std::uint16_t kNotQueued = 0xFFFFU;
+//! The dearest move: a diagonal into a cell at the berth's full cost (under a side's).
+constexpr std::uint32_t kMaxMoveCost = kDiagonalCost + kSideCost;
+constexpr std::uint32_t kBuckets = RouteGrid::kQueueBuckets;
+static_assert(kBuckets > kMaxMoveCost, "the queue's buckets must span the dearest move");
 //! The cell grows by this factor until the workspace fits the grid (bounded: 32 growths take
 //! 5 cm to 63 m).
 constexpr double kCellGrowth = 1.25;
@@ -71,9 +75,9 @@ bool RouteGrid::build(const Workspace& w, double clearance_m, const ObstacleMap&
   for (std::size_t i = 0; i < cells; ++i) {
     blocked_[i] = 0U;
     cost_[i] = kUnreached;
-    heap_slot_[i] = kNotQueued;
   }
-  heap_size_ = 0;
+  bucket_head_.fill(kNotQueued);
+  queued_ = 0;
 
   // Every obstacle blocks the cells of its bounding box whose centres it contains. The box's
   // first and last cells are clamped to [-1, n] while still doubles: an obstacle far off the grid
@@ -112,17 +116,25 @@ bool RouteGrid::build(const Workspace& w, double clearance_m, const ObstacleMap&
     return false;
   }
   const double seed_cells = std::hypot(goal_x_m - x_m(seed), goal_y_m - y_m(seed)) / cell_m_;
-  relax(seed, static_cast<std::uint32_t>(std::lround(kSideCost * seed_cells)));
-  // Dijkstra: every cell leaves the heap once, at its final cost (costs are positive).
-  for (std::size_t popped = 0; popped < cells && heap_size_ > 0U; ++popped) {
+  bucket_cost_ = static_cast<std::uint32_t>(std::lround(kSideCost * seed_cells));
+  relax(seed, bucket_cost_);
+  // Dijkstra: every cell leaves the queue once, at its final cost (costs are positive).
+  for (std::size_t popped = 0; popped < cells && queued_ > 0U; ++popped) {
     const std::int32_t cell = pop();
     const std::int32_t ix = cell % static_cast<std::int32_t>(nx_);
     const std::int32_t iy = cell / static_cast<std::int32_t>(nx_);
+    // The 3 x 3 neighbourhood's free cells, read once for the eight moves.
+    bool free[3][3];
+    for (std::int32_t dy = -1; dy <= 1; ++dy) {
+      for (std::int32_t dx = -1; dx <= 1; ++dx) {
+        free[dy + 1][dx + 1] = free_cell(ix + dx, iy + dy);
+      }
+    }
     for (const auto& m : kMoves) {
-      if (move_allowed(ix, iy, m[0], m[1])) {
+      const bool diagonal = m[0] != 0 && m[1] != 0;
+      if (free[m[1] + 1][m[0] + 1] && (!diagonal || (free[1][m[0] + 1] && free[m[1] + 1][1]))) {
         const std::int32_t n = cell + m[1] * static_cast<std::int32_t>(nx_) + m[0];
-        const std::uint32_t step = (m[0] != 0 && m[1] != 0) ? kDiagonalCost : kSideCost;
-        relax(n, cost_[cell] + step + berth_cost(n));
+        relax(n, cost_[cell] + (diagonal ? kDiagonalCost : kSideCost) + berth_cost(n));
       }
     }
   }
@@ -301,65 +313,58 @@ bool RouteGrid::blocked(std::int32_t cell) const {
   return blocked_[static_cast<std::size_t>(cell)] != 0U;
 }
 
-// --- The heap: an array-backed binary min-heap on cost_, with each cell's slot for decrease-key.
+// --- The queue (Dial's buckets): a move costs at most kMaxMoveCost, so every queued cell costs
+// between the cheapest queued cost and that plus kMaxMoveCost, and kBuckets circular buckets of
+// doubly linked cells, indexed by cost, order them exactly; a cheaper cost moves a cell between
+// buckets in constant time.
 
 void RouteGrid::relax(std::int32_t cell, std::uint32_t cost) {
   const std::size_t i = static_cast<std::size_t>(cell);
   if (cost >= cost_[i]) {
     return;
   }
-  cost_[i] = cost;
-  if (heap_slot_[i] == kNotQueued) {
-    RN_ASSERT(heap_size_ < nx_ * ny_);
-    place(heap_size_, static_cast<std::uint16_t>(cell));
-    ++heap_size_;
+  // A cell with a cost is still queued: the cell being settled is the cheapest queued, and a
+  // settled cell's cost is never beaten.
+  if (cost_[i] != kUnreached) {
+    unlink(cell);
   }
-  sift_up(heap_slot_[i]);
+  RN_ASSERT(cost >= bucket_cost_ && cost - bucket_cost_ <= kMaxMoveCost);
+  cost_[i] = cost;
+  std::uint16_t& head = bucket_head_[cost % kBuckets];
+  queue_prev_[i] = kNotQueued;
+  queue_next_[i] = head;
+  if (head != kNotQueued) {
+    queue_prev_[head] = static_cast<std::uint16_t>(cell);
+  }
+  head = static_cast<std::uint16_t>(cell);
+  ++queued_;
+}
+
+void RouteGrid::unlink(std::int32_t cell) {
+  const std::size_t i = static_cast<std::size_t>(cell);
+  const std::uint16_t before = queue_prev_[i];
+  const std::uint16_t after = queue_next_[i];
+  if (before == kNotQueued) {
+    bucket_head_[cost_[i] % kBuckets] = after;
+  } else {
+    queue_next_[before] = after;
+  }
+  if (after != kNotQueued) {
+    queue_prev_[after] = before;
+  }
+  --queued_;
 }
 
 std::int32_t RouteGrid::pop() {
-  const std::uint16_t top = heap_[0];
-  heap_slot_[top] = kNotQueued;
-  --heap_size_;
-  if (heap_size_ > 0U) {
-    place(0, heap_[heap_size_]);
-    sift_down(0);
+  // Bounded: a queued cell lies within kMaxMoveCost of bucket_cost_.
+  for (std::uint32_t k = 0; k < kBuckets && bucket_head_[bucket_cost_ % kBuckets] == kNotQueued;
+       ++k) {
+    ++bucket_cost_;
   }
-  return static_cast<std::int32_t>(top);
-}
-
-void RouteGrid::place(std::size_t slot, std::uint16_t cell) {
-  heap_[slot] = cell;
-  heap_slot_[cell] = static_cast<std::uint16_t>(slot);
-}
-
-void RouteGrid::sift_up(std::size_t slot) {
-  const std::uint16_t cell = heap_[slot];
-  while (slot > 0U) {
-    const std::size_t parent = (slot - 1U) / 2U;
-    if (cost_[heap_[parent]] <= cost_[cell]) {
-      break;
-    }
-    place(slot, heap_[parent]);
-    slot = parent;
-  }
-  place(slot, cell);
-}
-
-void RouteGrid::sift_down(std::size_t slot) {
-  const std::uint16_t cell = heap_[slot];
-  while (2U * slot + 1U < heap_size_) {
-    std::size_t child = 2U * slot + 1U;
-    if (child + 1U < heap_size_ && cost_[heap_[child + 1U]] < cost_[heap_[child]]) {
-      ++child;
-    }
-    if (cost_[cell] <= cost_[heap_[child]]) {
-      break;
-    }
-    place(slot, heap_[child]);
-    slot = child;
-  }
-  place(slot, cell);
+  const std::int32_t cell = bucket_head_[bucket_cost_ % kBuckets];
+  RN_ASSERT(cell != kNotQueued && cost_[static_cast<std::size_t>(cell)] == bucket_cost_);
+  unlink(cell);
+  return cell;
 }
 
 }  // namespace rovernav::planning

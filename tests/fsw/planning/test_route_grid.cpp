@@ -219,3 +219,67 @@ TEST(RouteGrid, NoRouteWithoutAWorkspaceOrAFreeCellNearTheGoal) {
   CHECK(grid.build(kPit, kClearanceM, map, kGrowM, 5.0, 2.05));
   CHECK(grid.entry(1.0, 1.5) >= 0);
 }
+
+TEST(RouteGrid, EveryReachedCellCostsItsCheapestWayIn) {
+  // GIVEN a pit with rocks of several sizes, some close enough to leave narrow ways and berths
+  // that overlap, and a goal behind them
+  add(cylinder(2.0, 1.5, 0.30));
+  add(cylinder(2.7, 0.9, 0.20));
+  add(cylinder(2.6, 2.2, 0.25));
+  add(Obstacle{ObstacleKind::kEllipse, 3.8, 1.4, 0.6, 0.2, 0.7});
+  add(cylinder(4.6, 2.5, 0.15));
+  CHECK(grid.build(kPit, kClearanceM, map, kGrowM, 5.2, 1.5));
+  // WHEN every reached cell's cost is set against its neighbours' (the berth's cost of moving
+  // into a cell: up to 5 units within kRouteBerthM of a blocked cell or the edge, fading
+  // linearly, in whole units)
+  const std::int32_t nx = static_cast<std::int32_t>(grid.cells_x());
+  const std::int32_t ny = static_cast<std::int32_t>(grid.cells_y());
+  const std::uint32_t berth_units =
+      static_cast<std::uint32_t>(std::lround(5.0 * config::kRouteBerthM / grid.cell_size_m()));
+  const RouteGrid& g = grid;
+  const auto units = [&g](std::int32_t cell) {
+    return static_cast<std::uint32_t>(std::lround(g.distance_m(cell) * 5.0 / g.cell_size_m()));
+  };
+  const auto free = [&g, nx, ny](std::int32_t ix, std::int32_t iy) {
+    return ix >= 0 && iy >= 0 && ix < nx && iy < ny && !g.blocked(iy * nx + ix);
+  };
+  const std::int32_t seed = grid.cell_at(5.2, 1.5);
+  int reached = 0;
+  int checked_moves = 0;
+  for (std::int32_t iy = 0; iy < ny; ++iy) {
+    for (std::int32_t ix = 0; ix < nx; ++ix) {
+      const std::int32_t cell = iy * nx + ix;
+      if (grid.blocked(cell) || grid.entry(grid.x_m(cell), grid.y_m(cell)) != cell) {
+        continue;
+      }
+      ++reached;
+      const std::uint32_t d = grid.clearance_units(cell);
+      const std::uint32_t berth = d >= berth_units ? 0U : 5U * (berth_units - d) / berth_units;
+      std::uint32_t cheapest = RouteGrid::kUnreached;
+      for (std::int32_t dy = -1; dy <= 1; ++dy) {
+        for (std::int32_t dx = -1; dx <= 1; ++dx) {
+          const bool diagonal = dx != 0 && dy != 0;
+          if ((dx == 0 && dy == 0) || !free(ix + dx, iy + dy) ||
+              (diagonal && !(free(ix + dx, iy) && free(ix, iy + dy)))) {
+            continue;
+          }
+          const std::int32_t from = cell + dy * nx + dx;
+          if (grid.entry(grid.x_m(from), grid.y_m(from)) != from) {
+            continue;
+          }
+          const std::uint32_t way = units(from) + (diagonal ? 7U : 5U) + berth;
+          cheapest = way < cheapest ? way : cheapest;
+          ++checked_moves;
+        }
+      }
+      // THEN none is dearer than a way in from a neighbour, and each but the first is as cheap as
+      // one (Dijkstra's optimality: a queue that gave cells out of order would break it)
+      CHECK(units(cell) <= cheapest);
+      if (cell != seed) {
+        LONGS_EQUAL(cheapest, units(cell));
+      }
+    }
+  }
+  CHECK(reached > 5000);
+  CHECK(checked_moves > 8 * 4000);
+}

@@ -1,10 +1,10 @@
 #pragma once
-// The route: a wavefront (Dijkstra's algorithm) over a grid of the workspace, run outward from the
-// goal, that knows which way round the obstacles and the workspace's walls the goal is nearest.
-// The potential flow does not see the walls, and superposed obstacles leave gaps in it that the
-// rover cannot pass: on its own the flow leads into the pocket between a rock and a wall and the
-// guard has to bring the rover back out. The planner aims the flow at a point of this route
-// instead of at a goal it cannot see (planner.hpp).
+// The route: a wavefront (Dijkstra's algorithm, with Dial's bucket queue) over a grid of the
+// workspace, run outward from the goal, that knows which way round the obstacles and the
+// workspace's walls the goal is nearest. The potential flow does not see the walls, and superposed
+// obstacles leave gaps in it that the rover cannot pass: on its own the flow leads into the pocket
+// between a rock and a wall and the guard has to bring the rover back out. The planner aims the
+// flow at a point of this route instead of at a goal it cannot see (planner.hpp).
 //
 // A cell is free when its centre is inside the workspace less the clearance and outside every
 // obstacle grown by grow_m (the planner passes its margin, its clearance and half the narrowest
@@ -27,6 +27,8 @@ class RouteGrid {
  public:
   //! Cost of a cell the wavefront did not reach.
   static constexpr std::uint32_t kUnreached = 0xFFFF'FFFFU;
+  //! Buckets of the wavefront's queue, one per cost modulo this: more than the dearest move.
+  static constexpr std::uint32_t kQueueBuckets = 16U;
 
   RouteGrid() = default;
 
@@ -77,11 +79,12 @@ class RouteGrid {
   //! True when the move from (ix, iy) by (dx, dy) ends in a free cell and, diagonally, both cells
   //! beside it are free.
   bool move_allowed(std::int32_t ix, std::int32_t iy, std::int32_t dx, std::int32_t dy) const;
+  //! Gives a cell a cheaper cost and queues it (in its cost's bucket).
   void relax(std::int32_t cell, std::uint32_t cost);
+  //! Takes a queued cell out of its bucket.
+  void unlink(std::int32_t cell);
+  //! Takes out and returns a cheapest queued cell; the queue is not empty.
   std::int32_t pop();
-  void sift_up(std::size_t slot);
-  void sift_down(std::size_t slot);
-  void place(std::size_t slot, std::uint16_t cell);
 
   bool valid_ = false;
   // The last build's inputs.
@@ -98,13 +101,15 @@ class RouteGrid {
   double cell_m_ = config::kRouteCellM;
   std::size_t nx_ = 0;
   std::size_t ny_ = 0;
-  std::size_t heap_size_ = 0;
+  std::size_t queued_ = 0;
+  std::uint32_t bucket_cost_ = 0;  // the cost of the cheapest queued cells (or below it)
+  std::array<std::uint16_t, kQueueBuckets> bucket_head_{};  // first cell of each bucket
   std::array<std::uint8_t, config::kRouteMaxCells> blocked_{};
   std::uint32_t berth_units_ = 0;
   std::array<std::uint16_t, config::kRouteMaxCells> berth_{};  // clearance_units() of each cell
   std::array<std::uint32_t, config::kRouteMaxCells> cost_{};
-  std::array<std::uint16_t, config::kRouteMaxCells> heap_{};       // cells, cheapest first
-  std::array<std::uint16_t, config::kRouteMaxCells> heap_slot_{};  // where each cell is in heap_
+  std::array<std::uint16_t, config::kRouteMaxCells> queue_next_{};  // the next cell in its bucket
+  std::array<std::uint16_t, config::kRouteMaxCells> queue_prev_{};  // the one before it
 };
 
 }  // namespace rovernav::planning
