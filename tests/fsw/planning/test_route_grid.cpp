@@ -230,7 +230,7 @@ TEST(RouteGrid, EveryReachedCellCostsItsCheapestWayIn) {
   add(cylinder(4.6, 2.5, 0.15));
   CHECK(grid.build(kPit, kClearanceM, map, kGrowM, 5.2, 1.5));
   // WHEN every reached cell's cost is set against its neighbours' (the berth's cost of moving
-  // into a cell: up to 5 units within kRouteBerthM of a blocked cell or the edge, fading
+  // into a cell: up to 4 units within kRouteBerthM of a blocked cell or the edge, fading
   // linearly, in whole units)
   const std::int32_t nx = static_cast<std::int32_t>(grid.cells_x());
   const std::int32_t ny = static_cast<std::int32_t>(grid.cells_y());
@@ -244,12 +244,17 @@ TEST(RouteGrid, EveryReachedCellCostsItsCheapestWayIn) {
     return ix >= 0 && iy >= 0 && ix < nx && iy < ny && !g.blocked(iy * nx + ix);
   };
   const std::int32_t seed = grid.cell_at(5.2, 1.5);
+  int free_cells = 0;
   int reached = 0;
   int checked_moves = 0;
   for (std::int32_t iy = 0; iy < ny; ++iy) {
     for (std::int32_t ix = 0; ix < nx; ++ix) {
       const std::int32_t cell = iy * nx + ix;
-      if (grid.blocked(cell) || grid.entry(grid.x_m(cell), grid.y_m(cell)) != cell) {
+      if (grid.blocked(cell)) {
+        continue;
+      }
+      ++free_cells;
+      if (grid.entry(grid.x_m(cell), grid.y_m(cell)) != cell) {
         continue;
       }
       ++reached;
@@ -280,6 +285,8 @@ TEST(RouteGrid, EveryReachedCellCostsItsCheapestWayIn) {
       }
     }
   }
-  CHECK(reached > 5000);
+  // AND the wavefront reached every free cell (the field leaves none cut off)
+  CHECK(free_cells > 5000);
+  LONGS_EQUAL(free_cells, reached);
   CHECK(checked_moves > 8 * 4000);
 }

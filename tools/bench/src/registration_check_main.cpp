@@ -31,7 +31,6 @@ void usage(FILE* out) {
       "                          [--surface points|planes] [--range-m M] [--level L]\n"
       "                          [--turn-steps K] [--true-ranges WHAT] [--csv FILE]\n"
       "                          [--guess-yaw-error-rad E] [--max-iterations N]\n"
-
       "  --seed N       first world seed (default 1)\n"
       "  --seeds N      number of worlds (default 3)\n"
       "  --stops N      stops per world, half turns, half drives (default 20)\n"
@@ -45,11 +44,13 @@ void usage(FILE* out) {
       "                 hits: sand, other (rocks and walls) or all) by the simulator's true\n"
       "                 point on that ray before registering, to see whose stereo error the\n"
       "                 registration error comes from (default none)\n"
-      "  --guess-yaw-error-rad E  add E to the prediction's heading change, + and - on\n"
-      "                 alternate stops, as an unmodelled slip (a wheel on a rock) would,\n"
-      "                 to measure registration's capture range (default 0)\n"
-      "  --max-iterations N  ICP's iteration bound (default: the executive's)\n"
-      "  --csv FILE     also write every successful registration's errors to FILE\n"
+      "  --guess-yaw-error-rad E  add E (-0.5..0.5) to the prediction's heading change,\n"
+      "                 + and - on alternate pairs of stops (a turn and a drive), as an\n"
+      "                 unmodelled slip (a wheel on a rock) would, to measure\n"
+      "                 registration's capture range (default 0)\n"
+      "  --max-iterations N  ICP's iteration bound, 1..200 (default: the executive's)\n"
+      "  --csv FILE     also write every successful registration's errors, iterations,\n"
+      "                 convergence, D and last D_max to FILE\n"
       "prints per motion kind the rms registration error (dx, dy in m, dtheta in rad)\n"
       "from the filter's prediction (the command less the trial's mean slip) and from\n"
       "the true motion, and the prediction's own error (wheels);\n"
@@ -242,8 +243,9 @@ int main(int argc, char** argv) {
       }
     } else if (a == "--guess-yaw-error-rad" && has_value) {
       char* end = nullptr;
-      guess_yaw_error_rad = std::strtod(argv[++i], &end);
-      if (*end != '\0' || !(std::fabs(guess_yaw_error_rad) <= 0.5)) {
+      const char* text = argv[++i];
+      guess_yaw_error_rad = std::strtod(text, &end);
+      if (end == text || *end != '\0' || !(std::fabs(guess_yaw_error_rad) <= 0.5)) {
         std::fprintf(stderr, "bench-registration: --guess-yaw-error-rad wants radians -0.5..0.5\n");
         return 2;
       }
