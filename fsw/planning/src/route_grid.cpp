@@ -121,19 +121,11 @@ bool RouteGrid::build(const Workspace& w, double clearance_m, const ObstacleMap&
   // Dijkstra: every cell leaves the queue once, at its final cost (costs are positive).
   for (std::size_t popped = 0; popped < cells && queued_ > 0U; ++popped) {
     const std::int32_t cell = pop();
-    const std::int32_t ix = cell % static_cast<std::int32_t>(nx_);
-    const std::int32_t iy = cell / static_cast<std::int32_t>(nx_);
-    // The 3 x 3 neighbourhood's free cells, read once for the eight moves.
-    bool free[3][3];
-    for (std::int32_t dy = -1; dy <= 1; ++dy) {
-      for (std::int32_t dx = -1; dx <= 1; ++dx) {
-        free[dy + 1][dx + 1] = free_cell(ix + dx, iy + dy);
-      }
-    }
-    for (const auto& m : kMoves) {
-      const bool diagonal = m[0] != 0 && m[1] != 0;
-      if (free[m[1] + 1][m[0] + 1] && (!diagonal || (free[1][m[0] + 1] && free[m[1] + 1][1]))) {
-        const std::int32_t n = cell + m[1] * static_cast<std::int32_t>(nx_) + m[0];
+    const std::uint32_t moves = allowed_moves(cell);
+    for (std::size_t k = 0; k < 8U; ++k) {
+      if ((moves >> k) & 1U) {
+        const bool diagonal = kMoves[k][0] != 0 && kMoves[k][1] != 0;
+        const std::int32_t n = cell + kMoves[k][1] * static_cast<std::int32_t>(nx_) + kMoves[k][0];
         relax(n, cost_[cell] + (diagonal ? kDiagonalCost : kSideCost) + berth_cost(n));
       }
     }
@@ -218,12 +210,25 @@ bool RouteGrid::free_cell(std::int32_t ix, std::int32_t iy) const {
          blocked_[static_cast<std::size_t>(iy) * nx_ + static_cast<std::size_t>(ix)] == 0U;
 }
 
-bool RouteGrid::move_allowed(std::int32_t ix, std::int32_t iy, std::int32_t dx,
-                             std::int32_t dy) const {
-  if (!free_cell(ix + dx, iy + dy)) {
-    return false;
+std::uint32_t RouteGrid::allowed_moves(std::int32_t cell) const {
+  const std::int32_t ix = cell % static_cast<std::int32_t>(nx_);
+  const std::int32_t iy = cell / static_cast<std::int32_t>(nx_);
+  // The 3 x 3 neighbourhood's free cells, read once for the eight moves.
+  bool free[3][3];
+  for (std::int32_t dy = -1; dy <= 1; ++dy) {
+    for (std::int32_t dx = -1; dx <= 1; ++dx) {
+      free[dy + 1][dx + 1] = free_cell(ix + dx, iy + dy);
+    }
   }
-  return dx == 0 || dy == 0 || (free_cell(ix + dx, iy) && free_cell(ix, iy + dy));
+  std::uint32_t moves = 0U;
+  for (std::size_t k = 0; k < 8U; ++k) {
+    const std::int32_t dx = kMoves[k][0];
+    const std::int32_t dy = kMoves[k][1];
+    if (free[dy + 1][dx + 1] && (dx == 0 || dy == 0 || (free[1][dx + 1] && free[dy + 1][1]))) {
+      moves |= 1U << k;
+    }
+  }
+  return moves;
 }
 
 std::int32_t RouteGrid::cell_at(double x_m, double y_m) const {
@@ -278,13 +283,12 @@ std::int32_t RouteGrid::entry(double x_m, double y_m) const {
 
 std::int32_t RouteGrid::next(std::int32_t cell) const {
   RN_ASSERT(valid_ && cell >= 0 && static_cast<std::size_t>(cell) < nx_ * ny_);
-  const std::int32_t ix = cell % static_cast<std::int32_t>(nx_);
-  const std::int32_t iy = cell / static_cast<std::int32_t>(nx_);
   std::int32_t best = -1;
   std::uint32_t best_cost = cost_[static_cast<std::size_t>(cell)];
-  for (const auto& m : kMoves) {
-    if (move_allowed(ix, iy, m[0], m[1])) {
-      const std::int32_t n = cell + m[1] * static_cast<std::int32_t>(nx_) + m[0];
+  const std::uint32_t moves = allowed_moves(cell);
+  for (std::size_t k = 0; k < 8U; ++k) {
+    if ((moves >> k) & 1U) {
+      const std::int32_t n = cell + kMoves[k][1] * static_cast<std::int32_t>(nx_) + kMoves[k][0];
       if (cost_[static_cast<std::size_t>(n)] < best_cost) {
         best = n;
         best_cost = cost_[static_cast<std::size_t>(n)];

@@ -76,9 +76,9 @@ class RouteGrid {
   void measure_berth();
   std::uint32_t berth_cost(std::int32_t cell) const;
   bool free_cell(std::int32_t ix, std::int32_t iy) const;
-  //! True when the move from (ix, iy) by (dx, dy) ends in a free cell and, diagonally, both cells
-  //! beside it are free.
-  bool move_allowed(std::int32_t ix, std::int32_t iy, std::int32_t dx, std::int32_t dy) const;
+  //! The moves (bit k: the k-th of the eight) from a cell that end in a free cell and, diagonally,
+  //! have both cells beside them free.
+  std::uint32_t allowed_moves(std::int32_t cell) const;
   //! Gives a cell a cheaper cost and queues it (in its cost's bucket).
   void relax(std::int32_t cell, std::uint32_t cost);
   //! Takes a queued cell out of its bucket.
