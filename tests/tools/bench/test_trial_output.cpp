@@ -129,6 +129,11 @@ TEST(BenchTrialOutput, MotionErrorsCountOnlyTheRegistrationsTheFilterUsed) {
   LONGS_EQUAL(1, m.kind_steps[1]);
   DOUBLES_EQUAL(0.01, m.vision_dtheta_mean_rad[1], 1e-12);
   LONGS_EQUAL(0, m.kind_steps[2]);
+  // AND both used ones fall in the first capture bin: the wheels' heading was exact
+  LONGS_EQUAL(2, m.miss_steps[0]);
+  DOUBLES_EQUAL(0.01, m.miss_vision_dtheta_rms_rad[0], 1e-12);
+  LONGS_EQUAL(0, m.miss_steps[1]);
+  LONGS_EQUAL(0, m.miss_steps[2]);
   // and the CSV holds the header and one line per trial
   Scratch dir;
   std::string error;
@@ -138,12 +143,40 @@ TEST(BenchTrialOutput, MotionErrorsCountOnlyTheRegistrationsTheFilterUsed) {
       "trial,steps,vision_dx_rms_m,vision_dy_rms_m,vision_dtheta_rms_rad,wheel_dx_rms_m,"
       "wheel_dy_rms_m,wheel_dtheta_rms_rad,forward_steps,forward_vision_dtheta_mean_rad,"
       "turn_left_steps,turn_left_vision_dtheta_mean_rad,turn_right_steps,"
-      "turn_right_vision_dtheta_mean_rad\nreactive,2,0.03536,0.00000,0.01000,0.06000,",
+      "turn_right_vision_dtheta_mean_rad,miss_below_0.04_rad_steps,"
+      "miss_below_0.04_rad_vision_dtheta_rms_rad,miss_0.04_to_0.08_rad_steps,"
+      "miss_0.04_to_0.08_rad_vision_dtheta_rms_rad,miss_from_0.08_rad_steps,"
+      "miss_from_0.08_rad_vision_dtheta_rms_rad\nreactive,2,0.03536,0.00000,0.01000,0.06000,",
       text.c_str());
-  STRCMP_CONTAINS(",1,0.010000,1,0.010000,0,\n", text.c_str());
+  STRCMP_CONTAINS(",1,0.010000,1,0.010000,0,,2,0.01000,0,,0,\n", text.c_str());
   CHECK_FALSE(write_motion_error_csv(dir.file("bad.csv"), {{"a,b", m}}, &error));
   STRCMP_CONTAINS("a,b", error.c_str());
   LONGS_EQUAL(1, dir.entries());
+}
+
+TEST(BenchTrialOutput, MotionErrorsBinTheRegistrationsByHowFarTheWheelsMissedTheTurn) {
+  // GIVEN four used registrations whose wheels missed the true heading change by 0.01, 0.039,
+  // 0.05 and -0.09 rad, and whose registrations erred by 0.002, 0.004, 0.03 and 0.06 rad
+  std::vector<TrialRecord> records = sample_records(4);
+  const double wheel_miss_rad[4] = {0.01, 0.039, 0.05, -0.09};
+  const double vision_error_rad[4] = {0.002, 0.004, 0.03, 0.06};
+  const geometry::Pose2 truth{0.14, 0.0, 0.2};
+  for (int i = 1; i <= 4; ++i) {
+    records[i].motion_measured = true;
+    records[i].vision = "used";
+    records[i].true_motion = truth;
+    records[i].wheel_motion = {0.14, 0.0, 0.2 + wheel_miss_rad[i - 1]};
+    records[i].vision_motion = {0.14, 0.0, 0.2 + vision_error_rad[i - 1]};
+  }
+  // WHEN they are summarised  THEN two fall under 0.04 rad, one at 0.04-0.08, one from 0.08
+  const MotionErrorStats m = summarize_motion_errors(records);
+  LONGS_EQUAL(2, m.miss_steps[0]);
+  DOUBLES_EQUAL(std::sqrt((0.002 * 0.002 + 0.004 * 0.004) / 2.0), m.miss_vision_dtheta_rms_rad[0],
+                1e-12);
+  LONGS_EQUAL(1, m.miss_steps[1]);
+  DOUBLES_EQUAL(0.03, m.miss_vision_dtheta_rms_rad[1], 1e-12);
+  LONGS_EQUAL(1, m.miss_steps[2]);
+  DOUBLES_EQUAL(0.06, m.miss_vision_dtheta_rms_rad[2], 1e-12);
 }
 
 TEST(BenchTrialOutput, BadFieldsAndBadPathsFailClearlyWithoutPartialFiles) {

@@ -52,8 +52,10 @@ constexpr const char* kUsage =
     "that replays the planner alone is printed); table.csv; and\n"
     "motion_errors.csv (per trial, rms error of the registrations the filter used against the\n"
     "truth, and of the wheels' prediction over the same steps; the registrations' mean\n"
-    "heading error after forward steps, left and right turns). Prints the table beside the\n"
-    "paper's Table 1. Exit status: 0 done, 1 a trial could not run or write, 2 usage.\n";
+    "heading error after forward steps, left and right turns; their heading rms where the\n"
+    "wheels missed the true turn by under 0.04, 0.04-0.08 and from 0.08 rad). Prints the\n"
+    "table beside the paper's Table 1. Exit status: 0 done, 1 a trial could not run or\n"
+    "write, 2 usage.\n";
 
 bool parse_uint(const char* text, unsigned long long max, unsigned long long* value) {
   if (text == nullptr || *text == '\0') {
@@ -230,6 +232,14 @@ bool run_seed(const Options& o, std::uint64_t seed, const std::string& dir,
         m.first.c_str(), m.second.steps, m.second.vision_dx_rms_m, m.second.vision_dy_rms_m,
         m.second.vision_dtheta_rms_rad, m.second.wheel_dx_rms_m, m.second.wheel_dy_rms_m,
         m.second.wheel_dtheta_rms_rad);
+    const MotionErrorStats& s = m.second;
+    std::printf(
+        "%-13s vision heading rms where the wheels missed the turn by under %.2f rad: "
+        "%.4f rad (%d), %.2f-%.2f: %.4f (%d), from %.2f: %.4f (%d)\n",
+        m.first.c_str(), MotionErrorStats::kMissEdgesRad[0], s.miss_vision_dtheta_rms_rad[0],
+        s.miss_steps[0], MotionErrorStats::kMissEdgesRad[0], MotionErrorStats::kMissEdgesRad[1],
+        s.miss_vision_dtheta_rms_rad[1], s.miss_steps[1], MotionErrorStats::kMissEdgesRad[1],
+        s.miss_vision_dtheta_rms_rad[2], s.miss_steps[2]);
   }
   rows->insert(rows->end(), seed_rows.begin(), seed_rows.end());
   return true;

@@ -29,7 +29,10 @@ const char* const kMotionErrorCsvHeader =
     "trial,steps,vision_dx_rms_m,vision_dy_rms_m,vision_dtheta_rms_rad,wheel_dx_rms_m,"
     "wheel_dy_rms_m,wheel_dtheta_rms_rad,forward_steps,forward_vision_dtheta_mean_rad,"
     "turn_left_steps,turn_left_vision_dtheta_mean_rad,turn_right_steps,"
-    "turn_right_vision_dtheta_mean_rad";
+    "turn_right_vision_dtheta_mean_rad,miss_below_0.04_rad_steps,"
+    "miss_below_0.04_rad_vision_dtheta_rms_rad,miss_0.04_to_0.08_rad_steps,"
+    "miss_0.04_to_0.08_rad_vision_dtheta_rms_rad,miss_from_0.08_rad_steps,"
+    "miss_from_0.08_rad_vision_dtheta_rms_rad";
 const char* const kTableCsvHeader =
     "trial,iterations,distance_m,filter_max_m,filter_mean_m,dr_max_m,dr_mean_m,final_filter_m,"
     "final_dr_m,goal_reached,collisions";
@@ -191,6 +194,12 @@ MotionErrorStats summarize_motion_errors(const std::vector<TrialRecord>& records
       sums[k] += e[k] * e[k];
     }
     ++s.steps;
+    const double miss_rad = std::fabs(e[5]);
+    const int bin = miss_rad < MotionErrorStats::kMissEdgesRad[0]   ? 0
+                    : miss_rad < MotionErrorStats::kMissEdgesRad[1] ? 1
+                                                                    : 2;
+    ++s.miss_steps[bin];
+    s.miss_vision_dtheta_rms_rad[bin] += e[2] * e[2];
     // The record before chose the step that made this motion.
     for (int k = 0; i > 0 && k < MotionErrorStats::kStepKinds; ++k) {
       if (records[i - 1].step == motion::step_name(kinds[k])) {
@@ -202,6 +211,12 @@ MotionErrorStats summarize_motion_errors(const std::vector<TrialRecord>& records
   for (int k = 0; k < MotionErrorStats::kStepKinds; ++k) {
     if (s.kind_steps[k] > 0) {
       s.vision_dtheta_mean_rad[k] /= static_cast<double>(s.kind_steps[k]);
+    }
+  }
+  for (int k = 0; k < MotionErrorStats::kMissBins; ++k) {
+    if (s.miss_steps[k] > 0) {
+      s.miss_vision_dtheta_rms_rad[k] =
+          std::sqrt(s.miss_vision_dtheta_rms_rad[k] / static_cast<double>(s.miss_steps[k]));
     }
   }
   if (s.steps > 0) {
@@ -251,6 +266,15 @@ bool write_motion_error_csv(const std::string& path,
     for (int k = 0; k < MotionErrorStats::kStepKinds; ++k) {
       if (m.kind_steps[k] > 0) {
         std::snprintf(line, sizeof(line), ",%d,%.6f", m.kind_steps[k], m.vision_dtheta_mean_rad[k]);
+      } else {
+        std::snprintf(line, sizeof(line), ",0,");
+      }
+      text += line;
+    }
+    for (int k = 0; k < MotionErrorStats::kMissBins; ++k) {
+      if (m.miss_steps[k] > 0) {
+        std::snprintf(line, sizeof(line), ",%d,%.5f", m.miss_steps[k],
+                      m.miss_vision_dtheta_rms_rad[k]);
       } else {
         std::snprintf(line, sizeof(line), ",0,");
       }
