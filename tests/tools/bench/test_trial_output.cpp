@@ -263,6 +263,20 @@ TEST(BenchTrialOutput, PlotsArePngFilesMadeByGnuplot) {
   STRCMP_CONTAINS("/nonexistent-dir/e.png", error.c_str());
   CHECK_FALSE(plot_errors(dir.file("empty.png"), {}, "x", &error));
   STRCMP_CONTAINS("no records", error.c_str());
+  // The capture plot needs a measured motion; with one used and one rejected it is drawn.
+  CHECK_FALSE(plot_capture(dir.file("capture.png"), records, "x", &error));
+  STRCMP_CONTAINS("measured no motion", error.c_str());
+  auto measured = records;
+  for (int i : {3, 4}) {
+    measured[i].motion_measured = true;
+    measured[i].vision = i == 3 ? "used" : "rejected";
+    measured[i].true_motion = {0.14, 0.0, 0.05};
+    measured[i].wheel_motion = {0.14, 0.0, 0.01};
+    measured[i].vision_motion = {0.14, 0.0, 0.03};
+  }
+  CHECK_TRUE(plot_capture(dir.file("capture.png"), measured, "capture", &error));
+  CHECK_TRUE(is_png(dir.file("capture.png"), 5000));
+  LONGS_EQUAL(3, dir.entries());
 }
 
 TEST(BenchTrialOutput, RockObstaclesAreTheTallRocksInflated) {

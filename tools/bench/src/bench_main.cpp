@@ -47,7 +47,8 @@ constexpr const char* kUsage =
     "Writes per trial <trial>.csv (truth, filter, dead reckoning, covariance, step, vision per\n"
     "iteration; the motion since the vision reference that registration measured, the\n"
     "wheels said less the filter's mean slip, and the rover made; registration's pairs and the\n"
-    "scale on R), <trial>_trajectory.png and <trial>_error.png; for goal trials\n"
+    "scale on R), <trial>_trajectory.png, <trial>_error.png and <trial>_capture.png\n"
+    "(registration's heading error against the prediction's); for goal trials\n"
     "<trial>_obstacles.csv, the designated obstacles as rovernav-plan reads them (the command\n"
     "that replays the planner alone is printed); table.csv; and\n"
     "motion_errors.csv (per trial, rms error of the registrations the filter used against the\n"
@@ -191,6 +192,11 @@ bool run_seed(const Options& o, std::uint64_t seed, const std::string& dir,
     if (!write_trial_csv(base + ".csv", result.records, error) ||
         !plot_trajectories(base + "_trajectory.png", result.records, plot, error) ||
         !plot_errors(base + "_error.png", result.records, plot.title, error)) {
+      return false;
+    }
+    const bool measured = std::any_of(result.records.begin(), result.records.end(),
+                                      [](const TrialRecord& r) { return r.motion_measured; });
+    if (measured && !plot_capture(base + "_capture.png", result.records, plot.title, error)) {
       return false;
     }
     if (plot.has_goal) {

@@ -574,6 +574,62 @@ bool plot_errors(const std::string& png_path, const std::vector<TrialRecord>& re
   return run_gnuplot(dir, gp.str(), png_tmp, png_path, error);
 }
 
+bool plot_capture(const std::string& png_path, const std::vector<TrialRecord>& records,
+                  const std::string& title, std::string* error) {
+  std::ostringstream used;
+  std::ostringstream other;
+  used.precision(6);
+  other.precision(6);
+  double extent_rad = 0.02;
+  for (const TrialRecord& r : records) {
+    if (!r.motion_measured) {
+      continue;
+    }
+    const double miss_rad =
+        geometry::wrap_angle_rad(r.wheel_motion.theta_rad - r.true_motion.theta_rad);
+    const double error_rad =
+        geometry::wrap_angle_rad(r.vision_motion.theta_rad - r.true_motion.theta_rad);
+    (r.vision == "used" ? used : other) << miss_rad << ' ' << error_rad << '\n';
+    extent_rad = std::max(extent_rad, std::max(std::fabs(miss_rad), std::fabs(error_rad)));
+  }
+  if (used.str().empty() && other.str().empty()) {
+    *error = "capture plot '" + png_path + "': registration measured no motion";
+    return false;
+  }
+  ScratchDir dir;
+  if (!dir.ok()) {
+    *error = "capture plot '" + png_path + "': cannot create a scratch folder";
+    return false;
+  }
+  if (!write_atomically(dir.file("used.dat"), used.str(), error) ||
+      !write_atomically(dir.file("other.dat"), other.str(), error)) {
+    return false;
+  }
+  const std::string png_tmp = png_path + ".tmp.png";
+  const double e = std::min(1.1 * extent_rad, geometry::kPi);
+  std::ostringstream gp;
+  gp << "set terminal pngcairo size 800,760 enhanced font 'DejaVu Sans,12'\n"
+     << "set output " << gp_string(png_tmp) << "\n"
+     << "set title " << gp_string(title + ": registration's capture range") << " noenhanced\n"
+     << "set xlabel 'prediction (wheels less mean slip) minus true heading change (rad)'\n"
+     << "set ylabel 'registration minus true heading change (rad)'\n"
+     << "set grid lc rgb '#dddddd'\nset size ratio -1\nset key left top box opaque\n"
+     << "set xrange [" << -e << ":" << e << "]\nset yrange [" << -e << ":" << e << "]\n"
+     << "plot 0 with lines lw 1 lc rgb '#208020' title 'perfect registration', \\\n"
+     << "     x with lines lw 1 dt 2 lc rgb '#d02020' title 'follows the prediction'";
+  if (!used.str().empty()) {
+    gp << ", \\\n     " << gp_string(dir.file("used.dat"))
+       << " using 1:2 with points pt 7 ps 0.8 lc rgb '#1f5fd0' title 'used by the filter'";
+  }
+  if (!other.str().empty()) {
+    gp << ", \\\n     " << gp_string(dir.file("other.dat"))
+       << " using 1:2 with points pt 6 ps 1.0 lc rgb '#808080' title 'not used (gate, "
+          "implausible)'";
+  }
+  gp << "\n";
+  return run_gnuplot(dir, gp.str(), png_tmp, png_path, error);
+}
+
 TableRow summarize_trial(const std::string& trial, const std::vector<TrialRecord>& records,
                          const std::string& goal_reached, int collisions) {
   TableRow row{trial, 0, 0.0, 0.0, 0.0, 0.0, 0.0, 0.0, 0.0, goal_reached, collisions};

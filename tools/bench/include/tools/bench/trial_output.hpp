@@ -145,6 +145,13 @@ bool plot_trajectories(const std::string& png_path, const std::vector<TrialRecor
 bool plot_errors(const std::string& png_path, const std::vector<TrialRecord>& records,
                  const std::string& title, std::string* error);
 
+//! Registration's capture range, as PNG: for every motion registration measured, its heading
+//! error against how far the prediction (ICP's guess) missed the true heading change, with the
+//! lines of a perfect registration (0) and of one that follows the guess (the diagonal); the
+//! registrations the filter used apart from the rest. False when none measured a motion.
+bool plot_capture(const std::string& png_path, const std::vector<TrialRecord>& records,
+                  const std::string& title, std::string* error);
+
 //! One row of table.csv.
 struct TableRow {
   std::string trial;  //!< reactive, unobstructed, obstructed (or any name)
