@@ -154,29 +154,33 @@ TEST(BenchTrialOutput, MotionErrorsCountOnlyTheRegistrationsTheFilterUsed) {
   LONGS_EQUAL(1, dir.entries());
 }
 
-TEST(BenchTrialOutput, MotionErrorsBinTheRegistrationsByHowFarTheWheelsMissedTheTurn) {
-  // GIVEN four used registrations whose wheels missed the true heading change by 0.01, 0.039,
-  // 0.05 and -0.09 rad, and whose registrations erred by 0.002, 0.004, 0.03 and 0.06 rad
-  std::vector<TrialRecord> records = sample_records(4);
-  const double wheel_miss_rad[4] = {0.01, 0.039, 0.05, -0.09};
-  const double vision_error_rad[4] = {0.002, 0.004, 0.03, 0.06};
-  const geometry::Pose2 truth{0.14, 0.0, 0.2};
-  for (int i = 1; i <= 4; ++i) {
+TEST(BenchTrialOutput, MotionErrorsBinTheRegistrationsByHowFarThePredictionMissedTheTurn) {
+  // GIVEN seven used registrations of a true heading change 0 (one of +3.13 rad), whose
+  // predictions missed it by 0.01, 0.0399, a wrapped 0.0232 (-3.13 against +3.13), exactly
+  // 0.04, -0.07, exactly 0.08 and -0.09 rad, and whose registrations erred by the values below
+  std::vector<TrialRecord> records = sample_records(7);
+  const double true_rad[7] = {0.0, 0.0, 3.13, 0.0, 0.0, 0.0, 0.0};
+  const double prediction_rad[7] = {0.01, 0.0399, -3.13, 0.04, -0.07, 0.08, -0.09};
+  const double vision_error_rad[7] = {0.002, 0.004, -0.003, 0.01, 0.03, 0.05, -0.07};
+  for (int i = 1; i <= 7; ++i) {
     records[i].motion_measured = true;
     records[i].vision = "used";
-    records[i].true_motion = truth;
-    records[i].wheel_motion = {0.14, 0.0, 0.2 + wheel_miss_rad[i - 1]};
-    records[i].vision_motion = {0.14, 0.0, 0.2 + vision_error_rad[i - 1]};
+    records[i].true_motion = {0.14, 0.0, true_rad[i - 1]};
+    records[i].wheel_motion = {0.14, 0.0, prediction_rad[i - 1]};
+    records[i].vision_motion = {0.14, 0.0, true_rad[i - 1] + vision_error_rad[i - 1]};
   }
-  // WHEN they are summarised  THEN two fall under 0.04 rad, one at 0.04-0.08, one from 0.08
+  // WHEN they are summarised  THEN three fall under 0.04 rad, two at 0.04-0.08 (0.04 itself
+  // included), two from 0.08 (0.08 itself included), each bin with the rms of its errors
   const MotionErrorStats m = summarize_motion_errors(records);
-  LONGS_EQUAL(2, m.miss_steps[0]);
-  DOUBLES_EQUAL(std::sqrt((0.002 * 0.002 + 0.004 * 0.004) / 2.0), m.miss_vision_dtheta_rms_rad[0],
-                1e-12);
-  LONGS_EQUAL(1, m.miss_steps[1]);
-  DOUBLES_EQUAL(0.03, m.miss_vision_dtheta_rms_rad[1], 1e-12);
-  LONGS_EQUAL(1, m.miss_steps[2]);
-  DOUBLES_EQUAL(0.06, m.miss_vision_dtheta_rms_rad[2], 1e-12);
+  LONGS_EQUAL(3, m.miss_steps[0]);
+  DOUBLES_EQUAL(std::sqrt((0.002 * 0.002 + 0.004 * 0.004 + 0.003 * 0.003) / 3.0),
+                m.miss_vision_dtheta_rms_rad[0], 1e-9);
+  LONGS_EQUAL(2, m.miss_steps[1]);
+  DOUBLES_EQUAL(std::sqrt((0.01 * 0.01 + 0.03 * 0.03) / 2.0), m.miss_vision_dtheta_rms_rad[1],
+                1e-9);
+  LONGS_EQUAL(2, m.miss_steps[2]);
+  DOUBLES_EQUAL(std::sqrt((0.05 * 0.05 + 0.07 * 0.07) / 2.0), m.miss_vision_dtheta_rms_rad[2],
+                1e-9);
 }
 
 TEST(BenchTrialOutput, BadFieldsAndBadPathsFailClearlyWithoutPartialFiles) {
@@ -266,6 +270,7 @@ TEST(BenchTrialOutput, PlotsArePngFilesMadeByGnuplot) {
   // The capture plot needs a measured motion; with one used and one rejected it is drawn.
   CHECK_FALSE(plot_capture(dir.file("capture.png"), records, "x", &error));
   STRCMP_CONTAINS("measured no motion", error.c_str());
+  STRCMP_CONTAINS(dir.file("capture.png").c_str(), error.c_str());
   auto measured = records;
   for (int i : {3, 4}) {
     measured[i].motion_measured = true;
@@ -277,6 +282,8 @@ TEST(BenchTrialOutput, PlotsArePngFilesMadeByGnuplot) {
   CHECK_TRUE(plot_capture(dir.file("capture.png"), measured, "capture", &error));
   CHECK_TRUE(is_png(dir.file("capture.png"), 5000));
   LONGS_EQUAL(3, dir.entries());
+  CHECK_FALSE(plot_capture("/nonexistent-dir/c.png", measured, "x", &error));
+  STRCMP_CONTAINS("/nonexistent-dir/c.png", error.c_str());
 }
 
 TEST(BenchTrialOutput, RockObstaclesAreTheTallRocksInflated) {

@@ -47,16 +47,16 @@ constexpr const char* kUsage =
     "Writes per trial <trial>.csv (truth, filter, dead reckoning, covariance, step, vision per\n"
     "iteration; the motion since the vision reference that registration measured, the\n"
     "wheels said less the filter's mean slip, and the rover made; registration's pairs and the\n"
-    "scale on R), <trial>_trajectory.png, <trial>_error.png and <trial>_capture.png\n"
-    "(registration's heading error against the prediction's); for goal trials\n"
-    "<trial>_obstacles.csv, the designated obstacles as rovernav-plan reads them (the command\n"
-    "that replays the planner alone is printed); table.csv; and\n"
+    "scale on R), <trial>_trajectory.png, <trial>_error.png and, when registration\n"
+    "measured a motion, <trial>_capture.png (its heading error against the prediction's);\n"
+    "for goal trials <trial>_obstacles.csv, the designated obstacles as rovernav-plan reads\n"
+    "them (the command that replays the planner alone is printed); table.csv; and\n"
     "motion_errors.csv (per trial, rms error of the registrations the filter used against the\n"
     "truth, and of the wheels' prediction over the same steps; the registrations' mean\n"
-    "heading error after forward steps, left and right turns; their heading rms where the\n"
-    "wheels missed the true turn by under 0.04, 0.04-0.08 and from 0.08 rad). Prints the\n"
-    "table beside the paper's Table 1. Exit status: 0 done, 1 a trial could not run or\n"
-    "write, 2 usage.\n";
+    "heading error after forward steps, left and right turns; their count and heading rms\n"
+    "where the prediction's heading change (wheels less the mean slip) missed the true one\n"
+    "by under 0.04, 0.04-0.08 and from 0.08 rad). Prints the table beside the paper's\n"
+    "Table 1. Exit status: 0 done, 1 a trial could not run or write, 2 usage.\n";
 
 bool parse_uint(const char* text, unsigned long long max, unsigned long long* value) {
   if (text == nullptr || *text == '\0') {
@@ -238,14 +238,27 @@ bool run_seed(const Options& o, std::uint64_t seed, const std::string& dir,
         m.first.c_str(), m.second.steps, m.second.vision_dx_rms_m, m.second.vision_dy_rms_m,
         m.second.vision_dtheta_rms_rad, m.second.wheel_dx_rms_m, m.second.wheel_dy_rms_m,
         m.second.wheel_dtheta_rms_rad);
+    // Registration's capture range: its heading rms by how far the prediction missed.
     const MotionErrorStats& s = m.second;
+    const char* bins[MotionErrorStats::kMissBins] = {"under ", "", "from "};
     std::printf(
-        "%-13s vision heading rms where the wheels missed the turn by under %.2f rad: "
-        "%.4f rad (%d), %.2f-%.2f: %.4f (%d), from %.2f: %.4f (%d)\n",
-        m.first.c_str(), MotionErrorStats::kMissEdgesRad[0], s.miss_vision_dtheta_rms_rad[0],
-        s.miss_steps[0], MotionErrorStats::kMissEdgesRad[0], MotionErrorStats::kMissEdgesRad[1],
-        s.miss_vision_dtheta_rms_rad[1], s.miss_steps[1], MotionErrorStats::kMissEdgesRad[1],
-        s.miss_vision_dtheta_rms_rad[2], s.miss_steps[2]);
+        "%-13s registration's heading rms where the prediction's heading change missed "
+        "by",
+        m.first.c_str());
+    for (int k = 0; k < MotionErrorStats::kMissBins; ++k) {
+      if (k == 1) {
+        std::printf(" %s%.2f-%.2f rad:", bins[k], MotionErrorStats::kMissEdgesRad[0],
+                    MotionErrorStats::kMissEdgesRad[1]);
+      } else {
+        std::printf(" %s%.2f rad:", bins[k], MotionErrorStats::kMissEdgesRad[k == 0 ? 0 : 1]);
+      }
+      if (s.miss_steps[k] > 0) {
+        std::printf(" %.4f (%d steps)%s", s.miss_vision_dtheta_rms_rad[k], s.miss_steps[k],
+                    k + 1 < MotionErrorStats::kMissBins ? "," : "\n");
+      } else {
+        std::printf(" - (0 steps)%s", k + 1 < MotionErrorStats::kMissBins ? "," : "\n");
+      }
+    }
   }
   rows->insert(rows->end(), seed_rows.begin(), seed_rows.end());
   return true;

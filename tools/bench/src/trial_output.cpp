@@ -33,6 +33,9 @@ const char* const kMotionErrorCsvHeader =
     "miss_below_0.04_rad_vision_dtheta_rms_rad,miss_0.04_to_0.08_rad_steps,"
     "miss_0.04_to_0.08_rad_vision_dtheta_rms_rad,miss_from_0.08_rad_steps,"
     "miss_from_0.08_rad_vision_dtheta_rms_rad";
+static_assert(MotionErrorStats::kMissEdgesRad[0] == 0.04 &&
+                  MotionErrorStats::kMissEdgesRad[1] == 0.08,
+              "kMotionErrorCsvHeader and rovernav-bench --help name the capture bins' edges");
 const char* const kTableCsvHeader =
     "trial,iterations,distance_m,filter_max_m,filter_mean_m,dr_max_m,dr_mean_m,final_filter_m,"
     "final_dr_m,goal_reached,collisions";
