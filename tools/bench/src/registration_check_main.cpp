@@ -49,9 +49,9 @@ void usage(FILE* out) {
       "                 unmodelled slip (a wheel on a rock) would, to measure\n"
       "                 registration's capture range (default 0)\n"
       "  --max-iterations N  ICP's iteration bound, 1..200 (default: the executive's)\n"
-      "  --csv FILE     also write every successful registration's true motion, the\n"
-      "                 prediction's heading change, the errors, iterations, convergence,\n"
-      "                 D and last D_max to FILE\n"
+      "  --csv FILE     also write every successful registration's true motion (with\n"
+      "                 the change of pitch and roll), the prediction's heading change,\n"
+      "                 the errors, iterations, convergence, D and last D_max to FILE\n"
       "prints per motion kind the rms registration error (dx, dy in m, dtheta in rad)\n"
       "from the filter's prediction (the command less the trial's mean slip) and from\n"
       "the true motion, and the prediction's own error (wheels);\n"
@@ -281,7 +281,7 @@ int main(int argc, char** argv) {
                                            "seed,motion,start,reference_points,"
                                            "current_points,matches,mu_m,true_dx_m,"
                                            "true_dy_m,true_dtheta_rad,predicted_dtheta_rad,"
-                                           "error_dx_m,"
+                                           "true_dpitch_rad,true_droll_rad,error_dx_m,"
                                            "error_dy_m,error_dtheta_rad,iterations,"
                                            "converged,resolution_m,max_distance_m\n");
   std::string io_error;
@@ -371,6 +371,8 @@ int main(int argc, char** argv) {
       }
       const geometry::Pose2 truth =
           geometry::relative_pose(sim_a.rover().true_pose2(), sim_b.rover().true_pose2());
+      const bench::Pose3& tilt_a = sim_a.rover().true_pose();
+      const bench::Pose3& tilt_b = sim_b.rover().true_pose();
       Errors* row = errors[turn ? 0 : 1];
       // The filter's prediction, ICP's first guess: the command less the trial's mean slip.
       geometry::Pose2 predicted = command;
@@ -396,10 +398,12 @@ int main(int argc, char** argv) {
           char line[320];
           std::snprintf(
               line, sizeof(line),
-              "%d,%s,%s,%zu,%zu,%u,%.4f,%.6f,%.6f,%.6f,%.6f,%.6f,%.6f,%.6f,%u,%s,%.4f,%.4f\n",
+              "%d,%s,%s,%zu,%zu,%u,%.4f,%.6f,%.6f,%.6f,%.6f,%.6f,%.6f,%.6f,%.6f,%.6f,%u,%s,%.4f,"
+              "%.4f\n",
               seed + s, turn ? "turn" : "drive", k == 0 ? "predicted" : "truth",
               before->near.size(), after->near.size(), r.matches, r.mu_m, truth.x_m, truth.y_m,
-              truth.theta_rad, predicted.theta_rad, r.dx_m - truth.x_m, side * (r.dy_m - truth.y_m),
+              truth.theta_rad, predicted.theta_rad, tilt_b.pitch_rad - tilt_a.pitch_rad,
+              tilt_b.roll_rad - tilt_a.roll_rad, r.dx_m - truth.x_m, side * (r.dy_m - truth.y_m),
               side * geometry::wrap_angle_rad(r.dtheta_rad - truth.theta_rad), r.iterations,
               r.converged ? "yes" : "no", r.resolution_m, r.max_distance_m);
           csv += line;
