@@ -69,6 +69,21 @@ execute_process(COMMAND ${EXE} --guess-yaw-error-rad "" RESULT_VARIABLE rc ERROR
 if(NOT rc EQUAL 2 OR NOT err MATCHES "--guess-yaw-error-rad wants")
   message(FATAL_ERROR "empty --guess-yaw-error-rad: exit ${rc}, message: ${err}")
 endif()
+# Stops on low rocks: every second pose has a wheel on a rock 3-8 cm high, so pitch or roll change.
+execute_process(COMMAND ${EXE} --seeds 1 --stops 2 --stops-on-low-rocks --csv ${out}
+                RESULT_VARIABLE rc OUTPUT_VARIABLE table ERROR_VARIABLE err)
+if(NOT rc EQUAL 0 OR NOT table MATCHES "stops on low rocks" OR NOT table MATCHES "drive +truth +1 ")
+  message(FATAL_ERROR "--stops-on-low-rocks: exit ${rc}, output:\n${table}\n${err}")
+endif()
+# The drive onto the rock tilts the rover by 0.02 rad or more (stops anywhere: under 0.005 here).
+file(STRINGS ${out} lines)
+list(GET lines 3 row)
+string(REPLACE "," ";" fields "${row}")
+list(GET fields 11 dpitch)
+list(GET fields 12 droll)
+if(NOT dpitch MATCHES "^-?0\\.(0[2-9]|[1-9])" AND NOT droll MATCHES "^-?0\\.(0[2-9]|[1-9])")
+  message(FATAL_ERROR "--stops-on-low-rocks: the drive changed pitch and roll by under 0.02 rad: '${row}'")
+endif()
 execute_process(COMMAND ${EXE} --max-iterations 0 RESULT_VARIABLE rc ERROR_VARIABLE err)
 if(NOT rc EQUAL 2 OR NOT err MATCHES "--max-iterations wants")
   message(FATAL_ERROR "bad --max-iterations: exit ${rc}, message: ${err}")

@@ -31,6 +31,7 @@ void usage(FILE* out) {
       "                          [--surface points|planes] [--range-m M] [--level L]\n"
       "                          [--turn-steps K] [--true-ranges WHAT] [--csv FILE]\n"
       "                          [--guess-yaw-error-rad E] [--max-iterations N]\n"
+      "                          [--stops-on-low-rocks]\n"
       "  --seed N       first world seed (default 1)\n"
       "  --seeds N      number of worlds (default 3)\n"
       "  --stops N      stops per world, half turns, half drives (default 20)\n"
@@ -39,7 +40,7 @@ void usage(FILE* out) {
       "  --scenario S   whose pit: reactive, unobstructed or obstructed (reactive)\n"
       "  --surface P    registration pairing: points or planes (the executive's)\n"
       "  --range-m M    register points within M of the rover (default: the executive's)\n"
-      "  --level L      range-map level: 16, 8, 4 (default), 2 or 1 (rovernav-bench uses 2)\n"
+      "  --level L      range-map level: 16, 8, 4 (default), 2 or 1 (rovernav-bench uses 1)\n"
       "  --true-ranges WHAT  replace the range-map points on WHAT (what the left pixel's ray\n"
       "                 hits: sand, other (rocks and walls) or all) by the simulator's true\n"
       "                 point on that ray before registering, to see whose stereo error the\n"
@@ -49,6 +50,9 @@ void usage(FILE* out) {
       "                 unmodelled slip (a wheel on a rock) would, to measure\n"
       "                 registration's capture range (default 0)\n"
       "  --max-iterations N  ICP's iteration bound, 1..200 (default: the executive's)\n"
+      "  --stops-on-low-rocks  put a wheel of each stop's second pose on a rock 3-8 cm high\n"
+      "                 (lower than those the rover must avoid), so that the two poses differ\n"
+      "                 in pitch and roll as on a rock in the loop (default: stops anywhere)\n"
       "  --csv FILE     also write every successful registration's true motion (with\n"
       "                 the change of pitch and roll), the prediction's heading change,\n"
       "                 the errors, iterations, convergence, D and last D_max to FILE\n"
@@ -173,6 +177,7 @@ int main(int argc, char** argv) {
   std::string csv_path;
   double guess_yaw_error_rad = 0.0;
   int max_iterations = 0;  // otherwise the executive's
+  bool stops_on_low_rocks = false;
   TrueRanges true_ranges = TrueRanges::kNone;
   for (int i = 1; i < argc; ++i) {
     const std::string a = argv[i];
@@ -180,6 +185,8 @@ int main(int argc, char** argv) {
     if (a == "--help" || a == "-h") {
       usage(stdout);
       return 0;
+    } else if (a == "--stops-on-low-rocks") {
+      stops_on_low_rocks = true;
     } else if (a == "--seed" && has_value) {
       if (!tools::parse_int(argv[++i], 0, 1000000, &seed)) {
         std::fprintf(stderr, "bench-registration: --seed wants a whole number 0..1000000\n");
@@ -273,6 +280,7 @@ int main(int argc, char** argv) {
   // Turns lose 30-70 % (mean 50 %), drives 10-50 % (mean 30 %), the bench slip model's means.
   constexpr double kTurnRad = 10.0 * geometry::kPi / 180.0;
   constexpr double kDriveM = 0.20;
+  constexpr double kLowRockMinM = 0.03;  // --stops-on-low-rocks: lower rocks hardly tilt the rover
   Errors errors[2][3];  // [turn, drive][from the prediction, from the truth, the prediction]
   // Every registration's errors, written in one piece at the end (and tried at the start, so a
   // bad path fails before the run).
@@ -319,6 +327,21 @@ int main(int argc, char** argv) {
     std::mt19937_64 rng(options.seed * 7919U + 17U);
     std::uniform_real_distribution<double> unit(0.0, 1.0);
     bench::SimConfig sim_config = setup.sim;
+    // The rocks a wheel can stand on: lower than the rover's clearance, high enough to tilt it.
+    std::vector<bench::Rock> low_rocks;
+    if (stops_on_low_rocks) {
+      const bench::Simulator probe(sim_config, rig);
+      for (const bench::Rock& rock : probe.world().rocks()) {
+        if (rock.height_m >= kLowRockMinM && rock.height_m <= sim_config.world.rock_clearance_m) {
+          low_rocks.push_back(rock);
+        }
+      }
+      if (low_rocks.empty()) {
+        std::fprintf(stderr, "bench-registration: seed %d has no rock 3-8 cm high, skipped\n",
+                     seed + s);
+        continue;
+      }
+    }
     int done = 0;
     for (int attempt = 0; done < stops && attempt < 50 * stops; ++attempt) {
       const bool turn = (done % 2) == 0;
@@ -345,8 +368,28 @@ int main(int argc, char** argv) {
         motion.theta_rad = 0.02 * (unit(rng) - 0.5);
         motion.y_m = 0.5 * motion.x_m * motion.theta_rad;
       }
-      const geometry::Pose2 b = geometry::compose_pose(a, motion);
-      sim_config.rover.start = a;
+      geometry::Pose2 b = geometry::compose_pose(a, motion);
+      geometry::Pose2 start = a;
+      if (stops_on_low_rocks) {
+        // b puts one of its four corner wheels on the rock's top; a is b before the motion.
+        const bench::Rock& rock =
+            low_rocks[static_cast<std::size_t>(unit(rng) * static_cast<double>(low_rocks.size())) %
+                      low_rocks.size()];
+        const double wheel_x_m =
+            (unit(rng) < 0.5 ? -1.0 : 1.0) * sim_config.rover.half_wheel_span_m;
+        const double wheel_y_m =
+            (unit(rng) < 0.5 ? -1.0 : 1.0) * sim_config.rover.half_wheel_base_m;
+        const double c = std::cos(a.theta_rad);
+        const double sn = std::sin(a.theta_rad);
+        b = geometry::Pose2{rock.x_m - (c * wheel_x_m - sn * wheel_y_m),
+                            rock.y_m - (sn * wheel_x_m + c * wheel_y_m), a.theta_rad};
+        start = geometry::compose_pose(b, geometry::relative_pose(motion, geometry::Pose2{}));
+        if (start.x_m < 0.8 || start.x_m > w - 0.8 || start.y_m < 0.8 || start.y_m > h - 0.8 ||
+            b.x_m < 0.8 || b.x_m > w - 0.8 || b.y_m < 0.8 || b.y_m > h - 0.8) {
+          continue;
+        }
+      }
+      sim_config.rover.start = start;
       bench::Simulator sim_a(sim_config, rig);
       sim_config.rover.start = b;
       bench::Simulator sim_b(sim_config, rig);
@@ -423,9 +466,9 @@ int main(int argc, char** argv) {
               seed + seeds - 1,
               exec.icp.surface == registration::Surface::kPoints ? "points" : "planes");
   const char* const truth_names[] = {"none", "sand", "other", "all"};
-  std::printf("range %.2f m, level %d, true ranges %s, guess yaw error %.3f rad\n",
+  std::printf("range %.2f m, level %d, true ranges %s, guess yaw error %.3f rad%s\n",
               exec.registration_range_m, level, truth_names[static_cast<int>(true_ranges)],
-              guess_yaw_error_rad);
+              guess_yaw_error_rad, stops_on_low_rocks ? ", stops on low rocks" : "");
   std::printf("%-6s %-9s %4s  %8s %8s %9s   %8s %8s %9s  %3s\n", "motion", "start", "n", "rms_dx_m",
               "rms_dy_m", "rms_dth_rad", "mean_dx_m", "mean_dy_m", "mean_dth_rad", "failed");
   const char* from[3] = {"predicted", "truth", "wheels"};
