@@ -240,25 +240,20 @@ bool run_seed(const Options& o, std::uint64_t seed, const std::string& dir,
         m.second.wheel_dtheta_rms_rad);
     // Registration's capture range: its heading rms by how far the prediction missed.
     const MotionErrorStats& s = m.second;
-    const char* bins[MotionErrorStats::kMissBins] = {"under ", "", "from "};
-    std::printf(
-        "%-13s registration's heading rms where the prediction's heading change missed "
-        "by",
-        m.first.c_str());
+    char rms[MotionErrorStats::kMissBins][16];
     for (int k = 0; k < MotionErrorStats::kMissBins; ++k) {
-      if (k == 1) {
-        std::printf(" %s%.2f-%.2f rad:", bins[k], MotionErrorStats::kMissEdgesRad[0],
-                    MotionErrorStats::kMissEdgesRad[1]);
-      } else {
-        std::printf(" %s%.2f rad:", bins[k], MotionErrorStats::kMissEdgesRad[k == 0 ? 0 : 1]);
-      }
       if (s.miss_steps[k] > 0) {
-        std::printf(" %.4f (%d steps)%s", s.miss_vision_dtheta_rms_rad[k], s.miss_steps[k],
-                    k + 1 < MotionErrorStats::kMissBins ? "," : "\n");
+        std::snprintf(rms[k], sizeof(rms[k]), "%.4f", s.miss_vision_dtheta_rms_rad[k]);
       } else {
-        std::printf(" - (0 steps)%s", k + 1 < MotionErrorStats::kMissBins ? "," : "\n");
+        std::snprintf(rms[k], sizeof(rms[k]), "-");
       }
     }
+    const double* edge = MotionErrorStats::kMissEdgesRad;
+    std::printf(
+        "%-13s registration's heading rms where the prediction's heading change missed by under "
+        "%.2f rad: %s (%d steps), %.2f-%.2f rad: %s (%d steps), from %.2f rad: %s (%d steps)\n",
+        m.first.c_str(), edge[0], rms[0], s.miss_steps[0], edge[0], edge[1], rms[1],
+        s.miss_steps[1], edge[1], rms[2], s.miss_steps[2]);
   }
   rows->insert(rows->end(), seed_rows.begin(), seed_rows.end());
   return true;

@@ -55,9 +55,10 @@ struct MotionErrorStats {
   //! Per step kind: used registrations after it, and their mean heading error (rad, CCW).
   int kind_steps[kStepKinds] = {0, 0, 0};
   double vision_dtheta_mean_rad[kStepKinds] = {0.0, 0.0, 0.0};
-  //! Registration's capture range in the loop: the used registrations by how far the wheels'
-  //! heading change (ICP's guess) missed the true one, below kMissEdgesRad[0], between the
-  //! edges, and from kMissEdgesRad[1] up; their count and heading rms error (rad).
+  //! Registration's capture range in the loop: the used registrations by how far the
+  //! prediction's heading change (wheels less the mean slip, ICP's guess) missed the true one,
+  //! below kMissEdgesRad[0], between the edges, and from kMissEdgesRad[1] up; their count and
+  //! heading rms error (rad).
   static constexpr int kMissBins = 3;
   static constexpr double kMissEdgesRad[2] = {0.04, 0.08};
   int miss_steps[kMissBins] = {0, 0, 0};
