@@ -1,5 +1,6 @@
 // Instructions of range-map registration (paper section 2.2) at 1,000 and 12,000 points: the k-d
-// tree build alone, the target preparation (tree, data resolution, tangent planes) and the ICP.
+// tree build alone, the target preparation (tree, data resolution, tangent planes), the ICP, and
+// its worst case, a run that never converges and takes all of its iterations.
 // Two synthetic range maps of one rocky terrain (tests/fsw/registration/synthetic_terrain.hpp),
 // the rover having driven 20 cm and turned 10 degrees, registered from half of that motion.
 #include <cmath>
@@ -24,6 +25,7 @@ struct Size {
   const char* build_name;
   const char* target_name;
   const char* icp_name;
+  const char* bound_name;
 };
 
 }  // namespace
@@ -31,9 +33,9 @@ struct Size {
 int main() {
   const Size sizes[] = {
       {25, 40, "registration: k-d tree build, 1000 pts", "registration: set_target, 1000 pts",
-       "registration: ICP, 1000 pts"},
+       "registration: ICP, 1000 pts", "registration: ICP to its bound, 1000 pts"},
       {100, 120, "registration: k-d tree build, 12000 pts", "registration: set_target, 12000 pts",
-       "registration: ICP, 12000 pts"},
+       "registration: ICP, 12000 pts", "registration: ICP to its bound, 12000 pts"},
   };
   const test::Terrain terrain(42, 400);
   const test::RoverPose previous{0.3, -0.2, 0.4};
@@ -72,14 +74,28 @@ int main() {
       bench::InstrSection section(size.icp_name);
       r = icp.register_source(source, target, initial);
     }
-    if (!built || prepared != registration::Status::kOk) {
+    // The worst case: convergence bounds no run can meet, so ICP takes all its iterations.
+    registration::Config never = registration::default_config();
+    never.convergence_translation_m = 1.0e-300;
+    never.convergence_rotation_rad = 1.0e-300;
+    registration::Result bound{};
+    if (!icp.configure(never)) {
+      return 1;
+    }
+    {
+      bench::InstrSection section(size.bound_name);
+      bound = icp.register_source(source, target, initial);
+    }
+    if (!built || prepared != registration::Status::kOk ||
+        !icp.configure(registration::default_config())) {
       return 1;
     }
     std::printf(
-        "%zu points: status %d, %u iterations (%u extrapolated), matched %.2f, error dx %.4f m "
-        "dy %.4f m dtheta %.3f deg\n",
+        "%zu points: status %d, %u iterations (%u extrapolated; to the bound %u), matched %.2f, "
+        "error dx %.4f m dy %.4f m dtheta %.3f deg\n",
         target_points.size(), static_cast<int>(r.status), r.iterations, r.extrapolations,
-        r.matched_fraction, r.dx_m - truth.translation().x(), r.dy_m - truth.translation().y(),
+        bound.iterations, r.matched_fraction, r.dx_m - truth.translation().x(),
+        r.dy_m - truth.translation().y(),
         (r.dtheta_rad - dtheta_rad) * 180.0 / 3.14159265358979323846);
   }
   return 0;
