@@ -74,7 +74,8 @@ int main() {
       bench::InstrSection section(size.icp_name);
       r = icp.register_source(source, target, initial);
     }
-    // The worst case: convergence bounds no run can meet, so ICP takes all its iterations.
+    // The worst case of these maps: convergence bounds no step of the series meets, so ICP takes
+    // all its iterations.
     registration::Config never = registration::default_config();
     never.convergence_translation_m = 1.0e-300;
     never.convergence_rotation_rad = 1.0e-300;
@@ -86,7 +87,9 @@ int main() {
       bench::InstrSection section(size.bound_name);
       bound = icp.register_source(source, target, initial);
     }
+    // (configure() keeps the target; the defaults are restored for the next size)
     if (!built || prepared != registration::Status::kOk ||
+        bound.status != registration::Status::kOk ||
         !icp.configure(registration::default_config())) {
       return 1;
     }
