@@ -87,10 +87,9 @@ int main() {
       bench::InstrSection section(size.bound_name);
       bound = icp.register_source(source, target, initial);
     }
-    // (configure() keeps the target; the defaults are restored for the next size)
-    if (!built || prepared != registration::Status::kOk ||
-        bound.status != registration::Status::kOk ||
-        !icp.configure(registration::default_config())) {
+    // configure() keeps the target; the defaults go back for the next size.
+    if (!icp.configure(registration::default_config()) || !built ||
+        prepared != registration::Status::kOk || bound.status != registration::Status::kOk) {
       return 1;
     }
     std::printf(

@@ -384,8 +384,10 @@ int main(int argc, char** argv) {
         b = geometry::Pose2{rock.x_m - (c * wheel_x_m - sn * wheel_y_m),
                             rock.y_m - (sn * wheel_x_m + c * wheel_y_m), a.theta_rad};
         start = geometry::compose_pose(b, geometry::relative_pose(motion, geometry::Pose2{}));
-        if (start.x_m < 0.8 || start.x_m > w - 0.8 || start.y_m < 0.8 || start.y_m > h - 0.8 ||
-            b.x_m < 0.8 || b.x_m > w - 0.8 || b.y_m < 0.8 || b.y_m > h - 0.8) {
+        const auto in_pit = [w, h](const geometry::Pose2& p) {
+          return p.x_m >= 0.8 && p.x_m <= w - 0.8 && p.y_m >= 0.8 && p.y_m <= h - 0.8;
+        };
+        if (!in_pit(start) || !in_pit(b)) {
           continue;
         }
       }
