@@ -548,4 +548,33 @@ VisionOutcome Estimator::update_line(const LineSighting& sighting) {
                           sighting.gate_chi2, 1);
 }
 
+VisionOutcome Estimator::update_heading(const HeadingSighting& sighting) {
+  RN_ASSERT(configured_);
+  const bool finite = std::isfinite(sighting.heading_rad) && std::isfinite(sighting.sigma_rad) &&
+                      std::isfinite(sighting.gate_chi2);
+  if (!finite || !(sighting.sigma_rad > 0.0) || !(sighting.gate_chi2 > 0.0)) {
+    return refuse_sighting();
+  }
+  const double r_rad2 = sighting.sigma_rad * sighting.sigma_rad;
+  const double variance_rad2 = p_(kTheta, kTheta) + r_rad2;
+  if (!(variance_rad2 > 0.0) || !std::isfinite(variance_rad2)) {
+    return refuse_sighting();
+  }
+  const double innovation_rad = wrap_angle_rad(sighting.heading_rad - x_(kTheta));
+  Eigen::Matrix<double, 1, 3> h = Eigen::Matrix<double, 1, 3>::Zero();
+  h(0, kTheta) = 1.0;
+  const Vector3 gain = p_.col(kTheta) / variance_rad2;
+  return fuse_sighting<1>(gain, h, Eigen::Matrix<double, 1, 1>(innovation_rad), r_rad2,
+                          innovation_rad * innovation_rad / variance_rad2, sighting.gate_chi2, 2);
+}
+
+bool Estimator::inflate(const Vector3& variance) {
+  RN_ASSERT(configured_);
+  if (!variance.allFinite() || (variance.array() < 0.0).any()) {
+    return false;
+  }
+  p_ += variance.asDiagonal();
+  return true;
+}
+
 }  // namespace rovernav::estimation

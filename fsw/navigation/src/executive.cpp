@@ -171,6 +171,7 @@ bool Executive::configure(const ExecutiveConfig& config) {
   stats_ = ExecutiveStats{};
   landmark_count_ = 0;
   line_count_ = 0;
+  lost_track_ = LostWallTrack{};
   stage_ = (config.mode == Mode::kIdle) ? Stage::kFinished : Stage::kAcquire;
   configured_ = true;
   return true;
@@ -474,6 +475,9 @@ std::uint32_t Executive::fuse_lines() {
       associate_lines(extractor_.found_shapes(), extractor_.found(), lines_, line_count_,
                       estimator_.state(), estimator_.covariance(), config_.landmarks, sightings);
   std::uint32_t fused = 0;
+  if (association.sightings == 0U) {
+    fused += relocalise_on_a_wall();
+  }
   for (std::size_t a = 0; a < association.sightings; ++a) {
     const std::size_t l = sightings[a].line;
     if (!refix_due(line_fixed_before_[l], last_line_fix_pose_[l])) {
@@ -490,6 +494,46 @@ std::uint32_t Executive::fuse_lines() {
     }
   }
   return fused;
+}
+
+std::uint32_t Executive::relocalise_on_a_wall() {
+  const LandmarkConfig& lc = config_.landmarks;
+  const LostWall lost =
+      find_lost_wall(extractor_.found_shapes(), extractor_.found(), lines_, line_count_,
+                     estimator_.state(), estimator_.covariance(), lc);
+  if (!lost.found) {
+    return 0U;
+  }
+  ++stats_.lost_wall_maps;
+  const LostWallTrack current{true, iteration_, lost.line, lost.heading.heading_rad,
+                              estimator_.state().theta_rad};
+  const bool confirmed = lost_wall_confirmed(lost_track_, current, lc);
+  lost_track_ = current;
+  if (!confirmed) {
+    return 0U;
+  }
+  lost_track_.seen = false;  // the next map's must agree with a map after the fix
+  // The filter's estimate stands; its confidence goes, so that the wall passes its gates.
+  const double before_rad = estimator_.state().theta_rad;
+  const bool inflated = estimator_.inflate(
+      estimation::Vector3(lc.lost_sigma_m * lc.lost_sigma_m, lc.lost_sigma_m * lc.lost_sigma_m,
+                          lc.lost_sigma_rad * lc.lost_sigma_rad));
+  RN_ASSERT(inflated);  // the configuration was validated
+  (void)estimator_.update_heading(lost.heading);
+  const estimation::VisionOutcome outcome = estimator_.update_line(lost.point);
+  const double turned_mrad =
+      geometry::wrap_angle_rad(estimator_.state().theta_rad - before_rad) * 1000.0;
+  events::raise(kEventRelocalised, platform::Severity::kWarning,
+                static_cast<std::int32_t>(iteration_), static_cast<std::int32_t>(turned_mrad));
+  ++stats_.relocalisations;
+  if (outcome.status != estimation::VisionStatus::kUsed) {
+    ++stats_.line_rejected;
+    return 0U;
+  }
+  ++stats_.line_fixes;
+  line_fixed_before_[lost.line] = true;
+  last_line_fix_pose_[lost.line] = estimator_.state();
+  return 1U;
 }
 
 void Executive::plan_and_move() {

@@ -53,7 +53,16 @@ LandmarkConfig default_landmark_config() {
                         config::kLineMinAspect,
                         config::kLineEndMarginM,
                         config::kLineMaxSkewRad,
-                        config::kLineGateChi2};
+                        config::kLineGateChi2,
+                        config::kLostWallMinSemiAxisM,
+                        config::kLostWallMinAspect,
+                        config::kLostWallMaxSkewRad,
+                        config::kLostWallMaxOffsetM,
+                        config::kLostWallAmbiguityM,
+                        config::kLostSigmaM,
+                        config::kLostSigmaRad,
+                        config::kWallHeadingSigmaRad,
+                        config::kLostWallAgreementRad};
 }
 
 bool line_landmark_valid(const LineLandmark& l) {
@@ -75,7 +84,12 @@ bool landmark_config_valid(const LandmarkConfig& c) {
          c.lone_view_rad <= geometry::kPi && positive(c.line_min_semi_axis_m) &&
          std::isfinite(c.line_min_aspect) && c.line_min_aspect >= 1.0 &&
          non_negative(c.line_end_margin_m) && positive(c.line_max_skew_rad) &&
-         positive(c.line_gate_chi2);
+         positive(c.line_gate_chi2) && positive(c.lost_min_semi_axis_m) &&
+         std::isfinite(c.lost_min_aspect) && c.lost_min_aspect >= 1.0 &&
+         positive(c.lost_max_skew_rad) && c.lost_max_skew_rad < 0.25 * geometry::kPi &&
+         positive(c.lost_max_offset_m) && non_negative(c.lost_ambiguity_m) &&
+         non_negative(c.lost_sigma_m) && non_negative(c.lost_sigma_rad) &&
+         positive(c.wall_heading_sigma_rad) && positive(c.lost_agreement_rad);
 }
 
 AssociationResult associate_landmarks(const planning::ClusterShape* clusters,
@@ -314,6 +328,109 @@ LineAssociationResult associate_lines(const planning::ClusterShape* clusters,
     }
   }
   return result;
+}
+
+LostWall find_lost_wall(const planning::ClusterShape* clusters, std::size_t cluster_count,
+                        const LineLandmark* lines, std::size_t line_count,
+                        const geometry::Pose2& pose, const estimation::Matrix3& covariance,
+                        const LandmarkConfig& config) {
+  LostWall result{};
+  const std::size_t n =
+      cluster_count < config::kMaxClustersPerMap ? cluster_count : config::kMaxClustersPerMap;
+  const std::size_t m =
+      line_count < config::kMaxLineLandmarks ? line_count : std::size_t{config::kMaxLineLandmarks};
+  const estimation::Vector3 state(pose.x_m, pose.y_m, pose.theta_rad);
+  const double c_th = std::cos(pose.theta_rad);
+  const double s_th = std::sin(pose.theta_rad);
+  double longest_m = 0.0;
+  for (std::size_t i = 0; i < n; ++i) {
+    const planning::ClusterShape& k = clusters[i];
+    const double range_m = std::hypot(k.x_m, k.y_m);
+    if (!in_view(k, config) || k.a_m < config.lost_min_semi_axis_m ||
+        k.a_m < config.lost_min_aspect * k.b_m) {
+      continue;
+    }
+    // The centroid in the world as the filter places it, and the walls nearest and next to it
+    // among those the cluster runs along.
+    const double wx_m = pose.x_m + c_th * k.x_m - s_th * k.y_m;
+    const double wy_m = pose.y_m + s_th * k.x_m + c_th * k.y_m;
+    double nearest_m = HUGE_VAL;
+    double next_m = HUGE_VAL;
+    std::size_t wall = m;
+    for (std::size_t l = 0; l < m; ++l) {
+      const LineLandmark& w = lines[l];
+      if (w.radius_m != 0.0) {
+        continue;  // a row of rocks: not a wall
+      }
+      const double length_m = std::hypot(w.x1_m - w.x0_m, w.y1_m - w.y0_m);
+      const double ux = (w.x1_m - w.x0_m) / length_m;
+      const double uy = (w.y1_m - w.y0_m) / length_m;
+      const double skew = std::fabs(std::sin(k.tilt_rad + pose.theta_rad - std::atan2(uy, ux)));
+      if (skew > std::sin(config.lost_max_skew_rad)) {
+        continue;
+      }
+      const double d_m = std::fabs(-uy * (wx_m - w.x0_m) + ux * (wy_m - w.y0_m));
+      if (d_m < nearest_m) {
+        next_m = nearest_m;
+        nearest_m = d_m;
+        wall = l;
+      } else if (d_m < next_m) {
+        next_m = d_m;
+      }
+    }
+    if (wall == m || nearest_m > config.lost_max_offset_m ||
+        next_m < nearest_m + config.lost_ambiguity_m) {
+      continue;
+    }
+    const LineLandmark& w = lines[wall];
+    const double length_m = std::hypot(w.x1_m - w.x0_m, w.y1_m - w.y0_m);
+    const double ux = (w.x1_m - w.x0_m) / length_m;
+    const double uy = (w.y1_m - w.y0_m) / length_m;
+    // The normal on the filter's side, pointing from the rover to the wall (a wall's face is
+    // what the range map sees: no shift).
+    double nx = -uy;
+    double ny = ux;
+    if (nx * (w.x0_m - pose.x_m) + ny * (w.y0_m - pose.y_m) < 0.0) {
+      nx = -nx;
+      ny = -ny;
+    }
+    const estimation::LineSighting point{std::atan2(ny, nx),
+                                         nx * w.x0_m + ny * w.y0_m,
+                                         k.x_m,
+                                         k.y_m,
+                                         sighting_sigma_m(config, range_m),
+                                         config.line_gate_chi2};
+    const estimation::LineInnovation in = estimation::line_innovation(state, covariance, point);
+    const double offset_m = std::fabs(in.innovation_m);
+    if (in.mahalanobis_sq <= config.line_gate_chi2 &&
+        offset_m <= config.lone_match_m + config.lone_match_rad * range_m) {
+      continue;  // the filter expects the wall there: it is not lost
+    }
+    if (k.a_m > longest_m) {
+      longest_m = k.a_m;
+      // The wall's direction less the cluster's, modulo pi nearest the filter's heading.
+      const double heading_rad =
+          pose.theta_rad +
+          std::remainder(std::atan2(uy, ux) - k.tilt_rad - pose.theta_rad, geometry::kPi);
+      result = LostWall{true, wall, point,
+                        estimation::HeadingSighting{heading_rad, config.wall_heading_sigma_rad,
+                                                    config.line_gate_chi2},
+                        offset_m};
+    }
+  }
+  return result;
+}
+
+bool lost_wall_confirmed(const LostWallTrack& previous, const LostWallTrack& current,
+                         const LandmarkConfig& config) {
+  if (!previous.seen || !current.seen || current.iteration != previous.iteration + 1U ||
+      current.line != previous.line) {
+    return false;
+  }
+  const double implied_turn_rad = current.wall_heading_rad - previous.wall_heading_rad;
+  const double filter_turn_rad = current.filter_heading_rad - previous.filter_heading_rad;
+  const double disagreement_rad = geometry::wrap_angle_rad(implied_turn_rad - filter_turn_rad);
+  return std::fabs(disagreement_rad) <= config.lost_agreement_rad;
 }
 
 }  // namespace rovernav::navigation

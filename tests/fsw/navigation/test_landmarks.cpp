@@ -198,6 +198,21 @@ TEST(Landmarks, DefaultsAreValidAndBadValuesAreRefused) {
   c = default_landmark_config();
   c.min_size_radii = 2.5;  // above max_size_radii
   CHECK_FALSE(landmark_config_valid(c));
+  c = default_landmark_config();
+  c.lost_max_skew_rad = 0.8;  // a wall could be taken for one across it
+  CHECK_FALSE(landmark_config_valid(c));
+  c = default_landmark_config();
+  c.lost_min_aspect = 0.5;
+  CHECK_FALSE(landmark_config_valid(c));
+  c = default_landmark_config();
+  c.lost_sigma_m = -1.0;
+  CHECK_FALSE(landmark_config_valid(c));
+  c = default_landmark_config();
+  c.wall_heading_sigma_rad = 0.0;
+  CHECK_FALSE(landmark_config_valid(c));
+  c = default_landmark_config();
+  c.lost_agreement_rad = 0.0;
+  CHECK_FALSE(landmark_config_valid(c));
 }
 
 TEST(Landmarks, AClusterWhereARockIsExpectedSightsIt) {
@@ -403,4 +418,135 @@ TEST(Landmarks, SightingsFartherThanTheSigmaRangeAreTrustedLess) {
   DOUBLES_EQUAL(c.sigma_m, sighting_sigma_m(c, 0.5), 1e-15);
   DOUBLES_EQUAL(c.sigma_m, sighting_sigma_m(c, c.sigma_range_m), 1e-15);
   DOUBLES_EQUAL(4.0 * c.sigma_m, sighting_sigma_m(c, 2.0 * c.sigma_range_m), 1e-15);
+}
+
+namespace {
+
+// The pit's walls as line landmarks (faces, radius 0): south, north, west, east.
+const LineLandmark kWalls[4] = {{0.0, 0.0, 9.1, 0.0, 0.0},
+                                {0.0, 4.5, 9.1, 4.5, 0.0},
+                                {0.0, 0.0, 0.0, 4.5, 0.0},
+                                {9.1, 0.0, 9.1, 4.5, 0.0}};
+
+// The cluster a rover at `truth` sees of the south wall (Y = 0) around X = centre_x_m: its
+// centroid on the face, the major axis along the wall.
+planning::ClusterShape south_wall_cluster(double centre_x_m, double a_m, double b_m,
+                                          const geometry::Pose2& truth) {
+  const geometry::Pose2 p = geometry::relative_pose(truth, geometry::Pose2{centre_x_m, 0.0, 0.0});
+  return planning::ClusterShape{p.x_m, p.y_m, a_m, b_m, 800U, -truth.theta_rad};
+}
+
+// A rover driving along the south wall 0.6 m from it, heading 0.3 rad toward it, whose filter
+// believes itself 0.5 m farther north and 0.4 rad to the left, sure of itself (unobstructed seed
+// 9 at about iteration 35 of the bench). The filter places the wall's point 1.17 m from the
+// south wall and 3.33 m from the north one.
+const geometry::Pose2 kAlongTheWall{5.0, 0.6, -0.3};
+const geometry::Pose2 kLostBelief{5.0, 1.1, 0.1};
+
+}  // namespace
+
+TEST(Landmarks, ALostFilterFindsTheWallItsAssociationRefuses) {
+  const planning::ClusterShape wall = south_wall_cluster(6.6, 1.5, 0.2, kAlongTheWall);
+  const estimation::Matrix3 sure = covariance(0.2, 0.08);
+  const LandmarkConfig c = default_landmark_config();
+  // GIVEN the wall's cluster, which the association does not take for a wall
+  LineAssociation out[config::kMaxLineLandmarks];
+  LONGS_EQUAL(0, associate_lines(&wall, 1, kWalls, 4, kLostBelief, sure, c, out).sightings);
+  // WHEN the lost filter looks for a wall in it
+  const LostWall lost = find_lost_wall(&wall, 1, kWalls, 4, kLostBelief, sure, c);
+  // THEN it is the south wall: its normal points south from the rover, and the point seen lies
+  // on the wall when placed with the true pose
+  CHECK(lost.found);
+  LONGS_EQUAL(0, lost.line);
+  DOUBLES_EQUAL(-0.5 * geometry::kPi, lost.point.normal_rad, 1e-12);
+  DOUBLES_EQUAL(0.0, lost.point.distance_m, 1e-12);
+  const geometry::Pose2 seen = geometry::compose_pose(
+      kAlongTheWall, geometry::Pose2{lost.point.seen_x_m, lost.point.seen_y_m, 0.0});
+  DOUBLES_EQUAL(0.0, seen.y_m, 1e-9);
+  // AND the heading is the true one: the wall's direction less the cluster's tilt
+  DOUBLES_EQUAL(kAlongTheWall.theta_rad, lost.heading.heading_rad, 1e-12);
+  DOUBLES_EQUAL(config::kWallHeadingSigmaRad, lost.heading.sigma_rad, 0.0);
+  // AND the filter places the wall's point far from the wall (its 0.5 m and 0.4 rad)
+  DOUBLES_EQUAL(1.17, lost.offset_m, 0.01);
+  // AND placed 1.5 m from the south wall it is 3.0 m from the north one, less than 2 m farther:
+  // which wall it is cannot be told
+  CHECK_FALSE(find_lost_wall(&wall, 1, kWalls, 4, geometry::Pose2{5.0, 1.43, 0.1}, sure, c).found);
+}
+
+TEST(Landmarks, AFilterThatExpectsTheWallThereIsNotLost) {
+  const planning::ClusterShape wall = south_wall_cluster(6.6, 1.5, 0.2, kAlongTheWall);
+  // GIVEN a filter 5 cm and 0.02 rad off  THEN the wall is where it expects it: no relocalisation
+  const geometry::Pose2 near{5.0, 0.65, -0.28};
+  CHECK_FALSE(
+      find_lost_wall(&wall, 1, kWalls, 4, near, covariance(0.05, 0.02), default_landmark_config())
+          .found);
+}
+
+TEST(Landmarks, OnlyALongStraightClusterAlongOneWallShowsAFilterLost) {
+  const estimation::Matrix3 sure = covariance(0.2, 0.08);
+  const LandmarkConfig c = default_landmark_config();
+  // GIVEN clusters too short, or too wide for their length  THEN no wall
+  const planning::ClusterShape short_one = south_wall_cluster(6.0, 0.8, 0.1, kAlongTheWall);
+  CHECK_FALSE(find_lost_wall(&short_one, 1, kWalls, 4, kLostBelief, sure, c).found);
+  const planning::ClusterShape blob = south_wall_cluster(6.6, 1.5, 0.4, kAlongTheWall);
+  CHECK_FALSE(find_lost_wall(&blob, 1, kWalls, 4, kLostBelief, sure, c).found);
+  // AND a cluster turned 0.8 rad off every wall's direction (as the filter sees it)
+  planning::ClusterShape across = south_wall_cluster(6.6, 1.5, 0.2, kAlongTheWall);
+  across.tilt_rad += 0.8 - 0.4;  // the filter's 0.4 rad error plus 0.4 more
+  CHECK_FALSE(find_lost_wall(&across, 1, kWalls, 4, kLostBelief, sure, c).found);
+  // AND a row of rocks (radius > 0) where the wall is: rows are not walls
+  LineLandmark rows[4] = {kWalls[0], kWalls[1], kWalls[2], kWalls[3]};
+  rows[0].radius_m = 0.2;
+  const planning::ClusterShape wall = south_wall_cluster(6.6, 1.5, 0.2, kAlongTheWall);
+  CHECK_FALSE(find_lost_wall(&wall, 1, rows, 4, kLostBelief, sure, c).found);
+  // AND a second wall parallel to it 1.5 m away: which one it is cannot be told
+  const LineLandmark two[2] = {kWalls[0], {0.0, 1.5, 9.1, 1.5, 0.0}};
+  CHECK_FALSE(find_lost_wall(&wall, 1, two, 2, kLostBelief, sure, c).found);
+  // AND with the walls alone it is found
+  CHECK(find_lost_wall(&wall, 1, kWalls, 4, kLostBelief, sure, c).found);
+}
+
+TEST(Landmarks, TwoMapsInARowConfirmALostWallWhenTheirHeadingsAgree) {
+  const estimation::Matrix3 sure = covariance(0.2, 0.08);
+  const LandmarkConfig c = default_landmark_config();
+  // GIVEN the lost filter's map at iteration 35, and the map after a step of 0.3 m and a turn of
+  // 0.1 rad to the right that the filter predicted exactly: it is still 0.5 m and 0.4 rad off
+  const geometry::Pose2 truth_after =
+      geometry::compose_pose(kAlongTheWall, geometry::Pose2{0.3, 0.0, -0.1});
+  const geometry::Pose2 belief_after =
+      geometry::compose_pose(kLostBelief, geometry::Pose2{0.3, 0.0, -0.1});
+  const planning::ClusterShape before = south_wall_cluster(6.6, 1.5, 0.2, kAlongTheWall);
+  const planning::ClusterShape after = south_wall_cluster(6.8, 1.5, 0.2, truth_after);
+  const LostWall lost_before = find_lost_wall(&before, 1, kWalls, 4, kLostBelief, sure, c);
+  const LostWall lost_after = find_lost_wall(&after, 1, kWalls, 4, belief_after, sure, c);
+  CHECK(lost_before.found);
+  CHECK(lost_after.found);
+  const LostWallTrack previous{true, 35U, lost_before.line, lost_before.heading.heading_rad,
+                               kLostBelief.theta_rad};
+  const LostWallTrack current{true, 36U, lost_after.line, lost_after.heading.heading_rad,
+                              belief_after.theta_rad};
+  // THEN the walls' headings turned as the filter did: the loss is confirmed
+  CHECK(lost_wall_confirmed(previous, current, c));
+  // AND not when the map before is not the one just before, showed no wall or another wall
+  LostWallTrack older = previous;
+  older.iteration = 34U;
+  CHECK_FALSE(lost_wall_confirmed(older, current, c));
+  LostWallTrack none = previous;
+  none.seen = false;
+  CHECK_FALSE(lost_wall_confirmed(none, current, c));
+  CHECK_FALSE(lost_wall_confirmed(LostWallTrack{}, LostWallTrack{}, c));
+  LostWallTrack other = previous;
+  other.line = 1U;
+  CHECK_FALSE(lost_wall_confirmed(other, current, c));
+  // AND not when the filter turned 0.06 rad more than the walls' headings did (a cluster that is
+  // not the wall moves with the rover otherwise than the wall would), but at 0.04 rad it is
+  LostWallTrack turned = current;
+  turned.filter_heading_rad -= 0.06;
+  CHECK_FALSE(lost_wall_confirmed(previous, turned, c));
+  turned.filter_heading_rad = current.filter_heading_rad + 0.04;
+  CHECK(lost_wall_confirmed(previous, turned, c));
+  // AND headings either side of +-pi are compared the short way round
+  const LostWallTrack west_before{true, 10U, 2U, 3.1, 3.0};
+  const LostWallTrack west_after{true, 11U, 2U, -3.1, 3.08};
+  CHECK(lost_wall_confirmed(west_before, west_after, c));
 }

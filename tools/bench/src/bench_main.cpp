@@ -222,6 +222,12 @@ bool run_seed(const Options& o, std::uint64_t seed, const std::string& dir,
                    setup.start.theta_rad, setup.goal_x_m, setup.goal_y_m, w.x_min_m, w.y_min_m,
                    w.x_max_m, w.y_max_m, setup.max_iterations);
     }
+    const rovernav::navigation::ExecutiveStats& st = result.stats;
+    std::fprintf(stderr,
+                 "[%s seed %llu] landmark fixes: %u rock, %u line; relocalisations on a wall: %u "
+                 "(maps that showed the filter lost on one: %u)\n",
+                 setup.name.c_str(), static_cast<unsigned long long>(seed), st.landmark_fixes,
+                 st.line_fixes, st.relocalisations, st.lost_wall_maps);
     seed_rows.push_back(result.row);
     motion_rows.emplace_back(setup.name, summarize_motion_errors(result.records));
   }

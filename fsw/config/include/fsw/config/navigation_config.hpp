@@ -98,5 +98,30 @@ constexpr double kLineEndMarginM = 0.5;
 //! sighting fused is a point on the row, not its direction.
 constexpr double kLineMaxSkewRad = 0.4;
 constexpr double kLineGateChi2 = 10.83;  //!< chi-square, 1 dof, 99.9 %
+// Relocalisation on a wall (navigation::find_lost_wall). In unobstructed seed 9 the south wall
+// was in view as a line cluster on 60 iterations while the filter, 0.24-1.88 m and 0.18-0.50
+// rad off, placed it 0.67-1.78 m from the wall and turned by up to 0.5 rad (tools/bench/README.md,
+// "Measured"); its first cluster 5 times longer than wide was 2.8 m long.
+//! A lost filter's wall: a cluster at least this long (semi-major axis, m) ...
+constexpr double kLostWallMinSemiAxisM = 1.0;
+//! ... and this many times its semi-minor axis (the pit's other clusters are blobs or rows) ...
+constexpr double kLostWallMinAspect = 5.0;
+//! ... within this of a wall's direction as the filter sees it (rad; under pi/4, so a wall is
+//! never taken for one across it) ...
+constexpr double kLostWallMaxSkewRad = 0.7;
+//! ... placed by the filter within this of the wall (m) ...
+constexpr double kLostWallMaxOffsetM = 2.0;
+//! ... with every other wall this much farther (m): the pit is 4.5 m wide.
+constexpr double kLostWallAmbiguityM = 2.0;
+//! The lost filter's standard deviations grow by these (added in squares) before the fix: its
+//! error was up to 1.9 m and 0.5 rad.
+constexpr double kLostSigmaM = 1.0;
+constexpr double kLostSigmaRad = 0.5;
+//! A wall's direction from its cluster's principal axis, as a heading sighting (rad).
+constexpr double kWallHeadingSigmaRad = 0.05;
+//! A lost filter is fixed only when two maps in a row show it lost on the same wall and the
+//! headings their clusters imply differ by the filter's own turn to within this (rad). On one
+//! map alone, 4 of 9 fixes in 14 runs took a right filter 1.2-1.9 m wrong (tools/bench/README.md).
+constexpr double kLostWallAgreementRad = 0.05;
 
 }  // namespace rovernav::config

@@ -73,8 +73,9 @@ enum EventId : std::uint16_t {
   kEventVisionRejected =
       events::kEstimationBase + 1,                    //!< arg0 d^2 x 1000, arg1 rejections in a row
   kEventBadWheelInput = events::kEstimationBase + 2,  //!< arg0 bad wheel inputs so far
-  kEventBadVisionInput = events::kEstimationBase + 3,    //!< arg0 bad vision inputs so far
-  kEventLandmarkRejected = events::kEstimationBase + 4,  //!< arg0 d^2 x 1000, arg1 0 rock, 1 row
+  kEventBadVisionInput = events::kEstimationBase + 3,  //!< arg0 bad vision inputs so far
+  kEventLandmarkRejected =
+      events::kEstimationBase + 4,  //!< arg0 d^2 x 1000, arg1 0 rock, 1 row, 2 heading
 };
 
 //! How R is given.
@@ -222,6 +223,14 @@ struct LineInnovation {
 LineInnovation line_innovation(const Vector3& state, const Matrix3& covariance,
                                const LineSighting& sighting);
 
+//! A world heading the rover saw directly (beyond the paper): e.g. a wall's direction, from the
+//! principal axis of its points.
+struct HeadingSighting {
+  double heading_rad;  //!< world frame, CCW from +X
+  double sigma_rad;    //!< standard deviation, > 0
+  double gate_chi2;    //!< Mahalanobis distance squared threshold (1 dof), > 0
+};
+
 //! The extended Kalman filter of section 3 with dead reckoning beside it.
 //! Wheel rotations that are not finite or exceed config::kEstimationMaxWheelRotationPerCallRad
 //! are ignored, counted and raised (kEventBadWheelInput); so are non-finite vision motions
@@ -255,6 +264,17 @@ class Estimator {
   //! reference's cross-covariance carried as for a landmark. It corrects the position across the
   //! line, never along it. Counted with the landmarks; kRejected and kInvalidInput as there.
   VisionOutcome update_line(const LineSighting& sighting);
+
+  //! Fuses a heading sighting (beyond the paper): a 1-D EKF update of theta in Joseph form, the
+  //! vision reference's cross-covariance carried as for a landmark; the innovation is wrapped to
+  //! (-pi, pi]. Counted with the landmarks; kRejected and kInvalidInput as there.
+  VisionOutcome update_heading(const HeadingSighting& sighting);
+
+  //! The filter declares itself lost (beyond the paper): adds `variance` (m^2, m^2, rad^2) to the
+  //! diagonal of its covariance, so that a landmark far from where it expects one can pass the
+  //! gate; the estimate itself stays. False, and nothing changed, unless every entry is finite
+  //! and >= 0.
+  bool inflate(const Vector3& variance);
 
   //! Makes the current state and covariance the vision reference without an update.
   void set_vision_reference();

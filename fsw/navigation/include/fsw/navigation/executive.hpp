@@ -80,6 +80,9 @@ enum EventId : std::uint16_t {
   kEventGoalReached = events::kNavigationBase + 3,     //!< arg0 iteration, arg1 distance in mm
   kEventMissionEnded = events::kNavigationBase + 4,    //!< arg0 iterations, arg1 goal reached
   kEventStepNotStarted = events::kNavigationBase + 5,  //!< arg0 StepKind, arg1 iteration
+  //! The filter found itself lost and fixed its pose on a wall (find_lost_wall): arg0
+  //! iteration, arg1 the heading's correction in mrad.
+  kEventRelocalised = events::kNavigationBase + 6,
 };
 
 //! Telemetry of one iteration, taken after the filter update while the rover stands still.
@@ -126,6 +129,8 @@ struct ExecutiveStats {
   std::uint32_t landmark_lone_unseen;   //!< lone sightings of a rock expected outside the view
   std::uint32_t line_fixes;             //!< line (row, wall) sightings fused
   std::uint32_t line_rejected;          //!< line sightings the filter's gate refused
+  std::uint32_t lost_wall_maps;         //!< maps that showed the filter lost on a wall
+  std::uint32_t relocalisations;        //!< fixes on a wall two such maps in a row confirmed
 };
 
 //! The points of a range map nearer than a range, read through the nanoflann-style adaptor
@@ -248,6 +253,9 @@ class Executive final : public sched::BackgroundJob {
   motion::StepKind choose_goal_step();
   void fuse_landmarks();
   std::uint32_t fuse_lines();
+  //! When no line was sighted: the fix on a wall the filter has lost (find_lost_wall), once two
+  //! maps in a row agree on it (lost_wall_confirmed); 1 fused.
+  std::uint32_t relocalise_on_a_wall();
   bool refix_due(bool fixed_before, const geometry::Pose2& last_fix) const;
   void end_mission();
 
@@ -272,6 +280,7 @@ class Executive final : public sched::BackgroundJob {
   geometry::Pose2 last_line_fix_pose_[config::kMaxLineLandmarks] = {};
   bool line_fixed_before_[config::kMaxLineLandmarks] = {};
   std::size_t line_count_ = 0;
+  LostWallTrack lost_track_{};  // the last map that showed the filter lost on a wall
 
   std::uint8_t left_image_[hal::kFrameBytes] = {};
   std::uint8_t right_image_[hal::kFrameBytes] = {};
