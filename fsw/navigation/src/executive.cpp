@@ -477,6 +477,8 @@ std::uint32_t Executive::fuse_lines() {
   std::uint32_t fused = 0;
   if (association.sightings == 0U) {
     fused += relocalise_on_a_wall();
+  } else {
+    lost_track_ = LostWallTrack{};  // the filter sees a line where it expects it
   }
   for (std::size_t a = 0; a < association.sightings; ++a) {
     const std::size_t l = sightings[a].line;
@@ -501,15 +503,17 @@ std::uint32_t Executive::relocalise_on_a_wall() {
   const LostWall lost =
       find_lost_wall(extractor_.found_shapes(), extractor_.found(), lines_, line_count_,
                      estimator_.state(), estimator_.covariance(), lc);
+  const LostWallTrack previous = lost_track_;
+  lost_track_ = LostWallTrack{lost.found, iteration_, lost.line, lost.heading.heading_rad,
+                              estimator_.state().theta_rad};
   if (!lost.found) {
     return 0U;
   }
   ++stats_.lost_wall_maps;
-  const LostWallTrack current{true, iteration_, lost.line, lost.heading.heading_rad,
-                              estimator_.state().theta_rad};
-  const bool confirmed = lost_wall_confirmed(lost_track_, current, lc);
-  lost_track_ = current;
-  if (!confirmed) {
+  events::raise(kEventLostWallSeen, platform::Severity::kDebug,
+                static_cast<std::int32_t>(iteration_),
+                static_cast<std::int32_t>(lost.offset_m * 1000.0));
+  if (!lost_wall_confirmed(previous, lost_track_, lc)) {
     return 0U;
   }
   lost_track_.seen = false;  // the next map's must agree with a map after the fix
@@ -518,22 +522,30 @@ std::uint32_t Executive::relocalise_on_a_wall() {
   const bool inflated = estimator_.inflate(
       estimation::Vector3(lc.lost_sigma_m * lc.lost_sigma_m, lc.lost_sigma_m * lc.lost_sigma_m,
                           lc.lost_sigma_rad * lc.lost_sigma_rad));
-  RN_ASSERT(inflated);  // the configuration was validated
-  (void)estimator_.update_heading(lost.heading);
-  const estimation::VisionOutcome outcome = estimator_.update_line(lost.point);
+  RN_ASSERT(inflated);  // the configuration was validated: finite and bounded
+  const estimation::VisionOutcome outcomes[2] = {estimator_.update_heading(lost.heading),
+                                                 estimator_.update_line(lost.point)};
+  std::uint32_t fused = 0;
+  for (const estimation::VisionOutcome& o : outcomes) {
+    if (o.status == estimation::VisionStatus::kUsed) {
+      ++fused;
+    } else if (o.status == estimation::VisionStatus::kRejected) {
+      ++stats_.line_rejected;
+    }
+  }
+  if (fused == 0U) {
+    return 0U;  // both refused (raised by the filter): the inflated covariance says it is lost
+  }
   const double turned_mrad =
       geometry::wrap_angle_rad(estimator_.state().theta_rad - before_rad) * 1000.0;
   events::raise(kEventRelocalised, platform::Severity::kWarning,
                 static_cast<std::int32_t>(iteration_), static_cast<std::int32_t>(turned_mrad));
   ++stats_.relocalisations;
-  if (outcome.status != estimation::VisionStatus::kUsed) {
-    ++stats_.line_rejected;
-    return 0U;
-  }
-  ++stats_.line_fixes;
+  record_.relocalised = true;
+  stats_.line_fixes += fused;
   line_fixed_before_[lost.line] = true;
   last_line_fix_pose_[lost.line] = estimator_.state();
-  return 1U;
+  return fused;
 }
 
 void Executive::plan_and_move() {

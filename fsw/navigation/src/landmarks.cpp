@@ -88,7 +88,8 @@ bool landmark_config_valid(const LandmarkConfig& c) {
          std::isfinite(c.lost_min_aspect) && c.lost_min_aspect >= 1.0 &&
          positive(c.lost_max_skew_rad) && c.lost_max_skew_rad < 0.25 * geometry::kPi &&
          positive(c.lost_max_offset_m) && non_negative(c.lost_ambiguity_m) &&
-         non_negative(c.lost_sigma_m) && non_negative(c.lost_sigma_rad) &&
+         positive(c.lost_sigma_m) && c.lost_sigma_m <= config::kLostSigmaMaxM &&
+         positive(c.lost_sigma_rad) && c.lost_sigma_rad <= geometry::kPi &&
          positive(c.wall_heading_sigma_rad) && positive(c.lost_agreement_rad);
 }
 
@@ -350,8 +351,8 @@ LostWall find_lost_wall(const planning::ClusterShape* clusters, std::size_t clus
         k.a_m < config.lost_min_aspect * k.b_m) {
       continue;
     }
-    // The centroid in the world as the filter places it, and the walls nearest and next to it
-    // among those the cluster runs along.
+    // The centroid in the world as the filter places it, and the lines nearest and next to it
+    // among those the cluster runs along and beside (a row counts as a rival, never as the wall).
     const double wx_m = pose.x_m + c_th * k.x_m - s_th * k.y_m;
     const double wy_m = pose.y_m + s_th * k.x_m + c_th * k.y_m;
     double nearest_m = HUGE_VAL;
@@ -359,17 +360,16 @@ LostWall find_lost_wall(const planning::ClusterShape* clusters, std::size_t clus
     std::size_t wall = m;
     for (std::size_t l = 0; l < m; ++l) {
       const LineLandmark& w = lines[l];
-      if (w.radius_m != 0.0) {
-        continue;  // a row of rocks: not a wall
-      }
       const double length_m = std::hypot(w.x1_m - w.x0_m, w.y1_m - w.y0_m);
       const double ux = (w.x1_m - w.x0_m) / length_m;
       const double uy = (w.y1_m - w.y0_m) / length_m;
       const double skew = std::fabs(std::sin(k.tilt_rad + pose.theta_rad - std::atan2(uy, ux)));
-      if (skew > std::sin(config.lost_max_skew_rad)) {
+      const double along_m = ux * (wx_m - w.x0_m) + uy * (wy_m - w.y0_m);
+      if (skew > std::sin(config.lost_max_skew_rad) || along_m < -config.line_end_margin_m ||
+          along_m > length_m + config.line_end_margin_m) {
         continue;
       }
-      const double d_m = std::fabs(-uy * (wx_m - w.x0_m) + ux * (wy_m - w.y0_m));
+      const double d_m = std::fabs(-uy * (wx_m - w.x0_m) + ux * (wy_m - w.y0_m)) - w.radius_m;
       if (d_m < nearest_m) {
         next_m = nearest_m;
         nearest_m = d_m;
@@ -378,9 +378,9 @@ LostWall find_lost_wall(const planning::ClusterShape* clusters, std::size_t clus
         next_m = d_m;
       }
     }
-    if (wall == m || nearest_m > config.lost_max_offset_m ||
+    if (wall == m || lines[wall].radius_m != 0.0 || nearest_m > config.lost_max_offset_m ||
         next_m < nearest_m + config.lost_ambiguity_m) {
-      continue;
+      continue;  // no wall, a row nearest, or two lines it could be
     }
     const LineLandmark& w = lines[wall];
     const double length_m = std::hypot(w.x1_m - w.x0_m, w.y1_m - w.y0_m);
@@ -404,11 +404,12 @@ LostWall find_lost_wall(const planning::ClusterShape* clusters, std::size_t clus
     const double offset_m = std::fabs(in.innovation_m);
     if (in.mahalanobis_sq <= config.line_gate_chi2 &&
         offset_m <= config.lone_match_m + config.lone_match_rad * range_m) {
-      continue;  // the filter expects the wall there: it is not lost
+      return LostWall{};  // the filter sees a wall where it expects it: it is not lost
     }
     if (k.a_m > longest_m) {
       longest_m = k.a_m;
-      // The wall's direction less the cluster's, modulo pi nearest the filter's heading.
+      // The rover's heading the wall implies: the wall's direction less the cluster's, modulo pi
+      // nearest the filter's heading.
       const double heading_rad =
           pose.theta_rad +
           std::remainder(std::atan2(uy, ux) - k.tilt_rad - pose.theta_rad, geometry::kPi);
@@ -427,7 +428,7 @@ bool lost_wall_confirmed(const LostWallTrack& previous, const LostWallTrack& cur
       current.line != previous.line) {
     return false;
   }
-  const double implied_turn_rad = current.wall_heading_rad - previous.wall_heading_rad;
+  const double implied_turn_rad = current.implied_heading_rad - previous.implied_heading_rad;
   const double filter_turn_rad = current.filter_heading_rad - previous.filter_heading_rad;
   const double disagreement_rad = geometry::wrap_angle_rad(implied_turn_rad - filter_turn_rad);
   return std::fabs(disagreement_rad) <= config.lost_agreement_rad;

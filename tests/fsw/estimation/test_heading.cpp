@@ -47,6 +47,36 @@ TEST(EstimatorHeading, AHeadingSightingMovesThetaByTheScalarKalmanGain) {
   LONGS_EQUAL(1, e.counters().landmarks_used);
 }
 
+TEST(EstimatorHeading, APositionCorrelatedWithTheHeadingMovesWithIt) {
+  // GIVEN a filter unsure of its heading that drove forward, so that its position error is
+  // correlated with its heading error
+  Estimator e = filter_at(geometry::Pose2{1.0, 1.0, 0.4}, 0.05, 0.2);
+  for (int i = 0; i < 5; ++i) {
+    e.propagate(2.0, 2.0);
+  }
+  const Matrix3 p = e.covariance();
+  const Vector3 x(e.state().x_m, e.state().y_m, e.state().theta_rad);
+  CHECK(std::fabs(p(0, 2)) > 1e-3);
+  CHECK(std::fabs(p(1, 2)) > 1e-3);
+  // WHEN it sees the heading 0.2 rad right of its own, with sigma 0.05 rad
+  const HeadingSighting seen{x(2) - 0.2, 0.05, 10.83};
+  CHECK(e.update_heading(seen).status == VisionStatus::kUsed);
+  // THEN the whole state moves by the gain P h^T / (h P h^T + r) times the innovation, and the
+  // covariance shrinks to P - K h P (with the Joseph form's r K K^T, it is the same)
+  const double s = p(2, 2) + 0.05 * 0.05;
+  const Vector3 k = p.col(2) / s;
+  const Vector3 expected = x + k * (-0.2);
+  DOUBLES_EQUAL(expected(0), e.state().x_m, 1e-12);
+  DOUBLES_EQUAL(expected(1), e.state().y_m, 1e-12);
+  DOUBLES_EQUAL(expected(2), e.state().theta_rad, 1e-12);
+  const Matrix3 shrunk = p - k * p.row(2);
+  for (int r = 0; r < 3; ++r) {
+    for (int c = 0; c < 3; ++c) {
+      DOUBLES_EQUAL(shrunk(r, c), e.covariance()(r, c), 1e-12);
+    }
+  }
+}
+
 TEST(EstimatorHeading, TheInnovationIsWrappedAcrossPi) {
   // GIVEN a filter heading 3.1 rad and a sighting of -3.1 rad (0.083 rad further on)
   Estimator e = filter_at(geometry::Pose2{0.0, 0.0, 3.1}, 0.1, 0.2);
@@ -72,8 +102,13 @@ TEST(EstimatorHeading, InflatingLetsALostFilterTakeWhatItsGateRefused) {
   Estimator e = filter_at(geometry::Pose2{1.0, 2.0, 0.5}, 0.1, 0.02);
   const HeadingSighting wall{0.0, 0.05, 10.83};
   CHECK(e.update_heading(wall).status == VisionStatus::kRejected);
-  // WHEN it declares itself lost: 1 m per axis and 0.5 rad more in its standard deviations
+  // AND, having driven, its position correlated with its heading
+  for (int i = 0; i < 5; ++i) {
+    e.propagate(2.0, 2.0);
+  }
+  // WHEN it declares itself lost: 1 m^2 more variance in X and in Y, 0.25 rad^2 in heading
   const Matrix3 before = e.covariance();
+  CHECK(std::fabs(before(0, 2)) > 1e-5);
   CHECK(e.inflate(Vector3(1.0, 1.0, 0.25)));
   // THEN its estimate stays and its covariance grows by exactly that
   DOUBLES_EQUAL(0.5, e.state().theta_rad, 0.0);
@@ -81,6 +116,8 @@ TEST(EstimatorHeading, InflatingLetsALostFilterTakeWhatItsGateRefused) {
   DOUBLES_EQUAL(before(1, 1) + 1.0, e.covariance()(1, 1), 1e-15);
   DOUBLES_EQUAL(before(2, 2) + 0.25, e.covariance()(2, 2), 1e-15);
   DOUBLES_EQUAL(before(0, 1), e.covariance()(0, 1), 0.0);
+  DOUBLES_EQUAL(before(0, 2), e.covariance()(0, 2), 0.0);
+  DOUBLES_EQUAL(before(1, 2), e.covariance()(1, 2), 0.0);
   // AND the same sighting now passes and takes the heading most of the way
   CHECK(e.update_heading(wall).status == VisionStatus::kUsed);
   CHECK(std::fabs(e.state().theta_rad) < 0.01);

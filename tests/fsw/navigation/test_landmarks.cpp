@@ -208,6 +208,24 @@ TEST(Landmarks, DefaultsAreValidAndBadValuesAreRefused) {
   c.lost_sigma_m = -1.0;
   CHECK_FALSE(landmark_config_valid(c));
   c = default_landmark_config();
+  c.lost_sigma_m = config::kLostSigmaMaxM * 1.01;  // its square could overflow the covariance
+  CHECK_FALSE(landmark_config_valid(c));
+  c = default_landmark_config();
+  c.lost_sigma_rad = 0.0;  // a lost filter that does not widen its heading gates the wall out
+  CHECK_FALSE(landmark_config_valid(c));
+  c = default_landmark_config();
+  c.lost_min_semi_axis_m = 0.0;
+  CHECK_FALSE(landmark_config_valid(c));
+  c = default_landmark_config();
+  c.lost_min_aspect = NAN;
+  CHECK_FALSE(landmark_config_valid(c));
+  c = default_landmark_config();
+  c.lost_max_offset_m = 0.0;
+  CHECK_FALSE(landmark_config_valid(c));
+  c = default_landmark_config();
+  c.lost_ambiguity_m = -0.1;
+  CHECK_FALSE(landmark_config_valid(c));
+  c = default_landmark_config();
   c.wall_heading_sigma_rad = 0.0;
   CHECK_FALSE(landmark_config_valid(c));
   c = default_landmark_config();
@@ -502,21 +520,54 @@ TEST(Landmarks, OnlyALongStraightClusterAlongOneWallShowsAFilterLost) {
   // AND a second wall parallel to it 1.5 m away: which one it is cannot be told
   const LineLandmark two[2] = {kWalls[0], {0.0, 1.5, 9.1, 1.5, 0.0}};
   CHECK_FALSE(find_lost_wall(&wall, 1, two, 2, kLostBelief, sure, c).found);
+  // AND a row of rocks beside the wall, which the filter places the cluster nearer: it may be
+  // the row
+  const LineLandmark row_beside[5] = {
+      kWalls[0], kWalls[1], kWalls[2], kWalls[3], {3.0, 1.0, 8.0, 1.0, 0.2}};
+  CHECK_FALSE(find_lost_wall(&wall, 1, row_beside, 5, kLostBelief, sure, c).found);
+  // AND a wall that ends 1 m short of where the filter places the cluster
+  const LineLandmark short_wall[4] = {{0.0, 0.0, 5.6, 0.0, 0.0}, kWalls[1], kWalls[2], kWalls[3]};
+  CHECK_FALSE(find_lost_wall(&wall, 1, short_wall, 4, kLostBelief, sure, c).found);
   // AND with the walls alone it is found
   CHECK(find_lost_wall(&wall, 1, kWalls, 4, kLostBelief, sure, c).found);
+}
+
+TEST(Landmarks, TheLongestLostClusterIsTakenAndAnExpectedWallVetoesThem) {
+  const estimation::Matrix3 sure = covariance(0.2, 0.08);
+  const LandmarkConfig c = default_landmark_config();
+  // GIVEN two clusters of the south wall in one map, 1.2 m and 1.5 m long
+  const planning::ClusterShape two[2] = {south_wall_cluster(6.0, 1.2, 0.2, kAlongTheWall),
+                                         south_wall_cluster(6.6, 1.5, 0.2, kAlongTheWall)};
+  // THEN the lost filter fixes on the longer
+  const LostWall lost = find_lost_wall(two, 2, kWalls, 4, kLostBelief, sure, c);
+  CHECK(lost.found);
+  DOUBLES_EQUAL(two[1].x_m, lost.point.seen_x_m, 0.0);
+  // GIVEN a filter 5 cm and 0.02 rad off that sees the wall where it expects it, and beside it a
+  // long straight cluster turned 0.3 rad and 0.8 m inside the pit (rocks along the wall)
+  const geometry::Pose2 near{5.0, 0.65, -0.28};
+  const estimation::Matrix3 right = covariance(0.05, 0.02);
+  planning::ClusterShape beside = south_wall_cluster(6.6, 1.5, 0.2, kAlongTheWall);
+  const geometry::Pose2 inside = geometry::relative_pose(kAlongTheWall, {6.6, 0.8, 0.0});
+  beside.x_m = inside.x_m;
+  beside.y_m = inside.y_m;
+  beside.tilt_rad += 0.3;
+  // THEN alone it shows the filter lost, but with the wall's cluster in the same map it does not
+  CHECK(find_lost_wall(&beside, 1, kWalls, 4, near, right, c).found);
+  const planning::ClusterShape both[2] = {beside, south_wall_cluster(5.8, 1.0, 0.1, kAlongTheWall)};
+  CHECK_FALSE(find_lost_wall(both, 2, kWalls, 4, near, right, c).found);
 }
 
 TEST(Landmarks, TwoMapsInARowConfirmALostWallWhenTheirHeadingsAgree) {
   const estimation::Matrix3 sure = covariance(0.2, 0.08);
   const LandmarkConfig c = default_landmark_config();
   // GIVEN the lost filter's map at iteration 35, and the map after a step of 0.3 m and a turn of
-  // 0.1 rad to the right that the filter predicted exactly: it is still 0.5 m and 0.4 rad off
+  // 0.1 rad to the right that the filter predicted exactly: it is then 0.62 m and 0.4 rad off
   const geometry::Pose2 truth_after =
       geometry::compose_pose(kAlongTheWall, geometry::Pose2{0.3, 0.0, -0.1});
   const geometry::Pose2 belief_after =
       geometry::compose_pose(kLostBelief, geometry::Pose2{0.3, 0.0, -0.1});
   const planning::ClusterShape before = south_wall_cluster(6.6, 1.5, 0.2, kAlongTheWall);
-  const planning::ClusterShape after = south_wall_cluster(6.8, 1.5, 0.2, truth_after);
+  const planning::ClusterShape after = south_wall_cluster(6.4, 1.5, 0.2, truth_after);
   const LostWall lost_before = find_lost_wall(&before, 1, kWalls, 4, kLostBelief, sure, c);
   const LostWall lost_after = find_lost_wall(&after, 1, kWalls, 4, belief_after, sure, c);
   CHECK(lost_before.found);

@@ -15,6 +15,9 @@ endif()
 # The closed-loop regression: a few iterations of the reactive trial, flight code in the loop.
 rovernav_add_unit_test(bench_closed_loop SOURCES test_closed_loop.cpp LIBS bench_trials
                        TIMEOUT 900 LABELS bench)
+# A lost filter relocalises on a wall in the closed loop (apart, so that it runs beside it).
+rovernav_add_unit_test(bench_relocalisation SOURCES test_relocalisation.cpp LIBS bench_trials
+                       TIMEOUT 900 LABELS bench)
 # bench-registration's command line and a two-stop run.
 add_test(NAME tools_bench_registration_cli
          COMMAND ${CMAKE_COMMAND} -DEXE=$<TARGET_FILE:bench-registration>

@@ -74,6 +74,9 @@ TEST(BenchTrialOutput, TrialCsvHasTheHeaderAndOneLinePerIteration) {
   records[2].motion_measured = true;
   records[2].registration_matches = 812;
   records[2].vision_noise_scale = 0.379;
+  // and a lost filter fixed its heading and position on a wall
+  records[2].landmark_fixes = 2;
+  records[2].relocalised = true;
   CHECK_TRUE(write_trial_csv(dir.file("trial.csv"), records, &error));
   std::istringstream lines(read_text(dir.file("trial.csv")));
   std::string line;
@@ -82,21 +85,21 @@ TEST(BenchTrialOutput, TrialCsvHasTheHeaderAndOneLinePerIteration) {
       "iteration,true_x_m,true_y_m,true_theta_rad,filter_x_m,filter_y_m,filter_theta_rad,dr_x_m,"
       "dr_y_m,dr_theta_rad,p_xx_m2,p_yy_m2,p_tt_rad2,step,vision,vision_dx_m,vision_dy_m,"
       "vision_dtheta_rad,wheel_dx_m,wheel_dy_m,wheel_dtheta_rad,true_dx_m,true_dy_m,"
-      "true_dtheta_rad,registration_matches,vision_noise_scale,landmark_fixes",
+      "true_dtheta_rad,registration_matches,vision_noise_scale,landmark_fixes,relocalised",
       line.c_str());
   int count = 0;
   while (std::getline(lines, line)) {
     ++count;
     if (count == 3) {
       CHECK_TRUE(line.size() > 10);
-      STRCMP_EQUAL(",812,0.379,0", line.substr(line.size() - 12).c_str());
+      STRCMP_EQUAL(",812,0.379,2,1", line.substr(line.size() - 14).c_str());
     }
     if (count == 5) {
       // iteration 4: truth x = 1.8, filter x = 1.83, dr x = 1.88, vision failed
       STRCMP_CONTAINS("4,1.800000,", line.c_str());
       STRCMP_CONTAINS(",1.830000,", line.c_str());
-      // and no motion was measured: eleven empty fields, then no landmark fixes
-      STRCMP_CONTAINS(",0.001,0.002,0.0001,turn_left,failed,,,,,,,,,,,,0", line.c_str());
+      // and no motion was measured: eleven empty fields, then no landmark fixes, no relocalisation
+      STRCMP_CONTAINS(",0.001,0.002,0.0001,turn_left,failed,,,,,,,,,,,,0,0", line.c_str());
     }
   }
   LONGS_EQUAL(6, count);

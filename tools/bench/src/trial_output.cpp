@@ -24,7 +24,7 @@ const char* const kTrialCsvHeader =
     "iteration,true_x_m,true_y_m,true_theta_rad,filter_x_m,filter_y_m,filter_theta_rad,dr_x_m,"
     "dr_y_m,dr_theta_rad,p_xx_m2,p_yy_m2,p_tt_rad2,step,vision,vision_dx_m,vision_dy_m,"
     "vision_dtheta_rad,wheel_dx_m,wheel_dy_m,wheel_dtheta_rad,true_dx_m,true_dy_m,"
-    "true_dtheta_rad,registration_matches,vision_noise_scale,landmark_fixes";
+    "true_dtheta_rad,registration_matches,vision_noise_scale,landmark_fixes,relocalised";
 const char* const kMotionErrorCsvHeader =
     "trial,steps,vision_dx_rms_m,vision_dy_rms_m,vision_dtheta_rms_rad,wheel_dx_rms_m,"
     "wheel_dy_rms_m,wheel_dtheta_rms_rad,forward_steps,forward_vision_dtheta_mean_rad,"
@@ -171,7 +171,7 @@ bool write_trial_csv(const std::string& path, const std::vector<TrialRecord>& re
     } else {
       text += ",,,,,,,,,,,,";
     }
-    text += std::to_string(r.landmark_fixes) + "\n";
+    text += std::to_string(r.landmark_fixes) + (r.relocalised ? ",1\n" : ",0\n");
   }
   return write_atomically(path, text, error);
 }

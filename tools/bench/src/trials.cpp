@@ -49,6 +49,7 @@ TrialRecord to_trial_record(const navigation::IterationRecord& r, const Simulato
     rec.vision_noise_scale = r.vision_noise_scale;
   }
   rec.landmark_fixes = r.landmark_fixes;
+  rec.relocalised = r.relocalised;
   return rec;
 }
 

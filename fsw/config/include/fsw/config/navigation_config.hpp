@@ -117,6 +117,9 @@ constexpr double kLostWallAmbiguityM = 2.0;
 //! error was up to 1.9 m and 0.5 rad.
 constexpr double kLostSigmaM = 1.0;
 constexpr double kLostSigmaRad = 0.5;
+//! The largest lost_sigma_m a configuration may give (m): beyond the pit's 9.1 m nothing is
+//! known less.
+constexpr double kLostSigmaMaxM = 10.0;
 //! A wall's direction from its cluster's principal axis, as a heading sighting (rad).
 constexpr double kWallHeadingSigmaRad = 0.05;
 //! A lost filter is fixed only when two maps in a row show it lost on the same wall and the

@@ -267,7 +267,7 @@ class Estimator {
 
   //! Fuses a heading sighting (beyond the paper): a 1-D EKF update of theta in Joseph form, the
   //! vision reference's cross-covariance carried as for a landmark; the innovation is wrapped to
-  //! (-pi, pi]. Counted with the landmarks; kRejected and kInvalidInput as there.
+  //! [-pi, pi). Counted with the landmarks; kRejected and kInvalidInput as there.
   VisionOutcome update_heading(const HeadingSighting& sighting);
 
   //! The filter declares itself lost (beyond the paper): adds `variance` (m^2, m^2, rad^2) to the

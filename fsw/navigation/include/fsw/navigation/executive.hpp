@@ -80,9 +80,12 @@ enum EventId : std::uint16_t {
   kEventGoalReached = events::kNavigationBase + 3,     //!< arg0 iteration, arg1 distance in mm
   kEventMissionEnded = events::kNavigationBase + 4,    //!< arg0 iterations, arg1 goal reached
   kEventStepNotStarted = events::kNavigationBase + 5,  //!< arg0 StepKind, arg1 iteration
-  //! The filter found itself lost and fixed its pose on a wall (find_lost_wall): arg0
-  //! iteration, arg1 the heading's correction in mrad.
+  //! The filter, found lost on a wall two maps in a row agreed on (lost_wall_confirmed), fixed
+  //! its pose on it: arg0 iteration, arg1 the heading's correction in mrad.
   kEventRelocalised = events::kNavigationBase + 6,
+  //! A map showed the filter lost on a wall (find_lost_wall): arg0 iteration, arg1 how far the
+  //! filter places the cluster from the wall in mm.
+  kEventLostWallSeen = events::kNavigationBase + 7,
 };
 
 //! Telemetry of one iteration, taken after the filter update while the rover stands still.
@@ -107,7 +110,8 @@ struct IterationRecord {
   double icp_mu_m;
   std::uint32_t icp_matches;    //!< pairs of the registration's last iteration
   double vision_noise_scale;    //!< the scale on R given to the filter (1 when none was fused)
-  std::uint8_t landmark_fixes;  //!< designated rocks and rows fused this iteration
+  std::uint8_t landmark_fixes;  //!< designated rocks, rows and walls fused this iteration
+  bool relocalised;             //!< a lost filter fixed its pose on a wall (counted above)
   motion::StepKind step;        //!< the step chosen after this record (kNone at the end)
   std::uint64_t stage_ns[4];    //!< range map, registration, filter, planning
 };
@@ -127,10 +131,11 @@ struct ExecutiveStats {
   std::uint32_t landmark_inconsistent;  //!< sightings whose distances to others did not fit
   std::uint32_t landmark_lone_far;      //!< lone sightings too far from where expected
   std::uint32_t landmark_lone_unseen;   //!< lone sightings of a rock expected outside the view
-  std::uint32_t line_fixes;             //!< line (row, wall) sightings fused
+  std::uint32_t line_fixes;             //!< line (row, wall) sightings fused, headings included
   std::uint32_t line_rejected;          //!< line sightings the filter's gate refused
   std::uint32_t lost_wall_maps;         //!< maps that showed the filter lost on a wall
   std::uint32_t relocalisations;        //!< fixes on a wall two such maps in a row confirmed
+                                        //!< (each 1 or 2 in line_fixes: heading and point)
 };
 
 //! The points of a range map nearer than a range, read through the nanoflann-style adaptor

@@ -88,15 +88,16 @@ struct LandmarkConfig {
   //! Relocalisation on a wall (find_lost_wall): a cluster at least lost_min_semi_axis_m (m, > 0)
   //! long and lost_min_aspect (>= 1) times its semi-minor axis, within lost_max_skew_rad (rad,
   //! in (0, pi/4)) of a wall's direction, placed by the filter within lost_max_offset_m (m, > 0)
-  //! of that wall and with every other wall lost_ambiguity_m (m, >= 0) farther.
+  //! of that wall and with every other line lost_ambiguity_m (m, >= 0) farther.
   double lost_min_semi_axis_m;
   double lost_min_aspect;
   double lost_max_skew_rad;
   double lost_max_offset_m;
   double lost_ambiguity_m;
-  //! The filter, lost, adds lost_sigma_m (m, >= 0) per axis and lost_sigma_rad (rad, >= 0) to
-  //! its standard deviations' squares before the wall is fused; the wall's direction is fused
-  //! as a heading with wall_heading_sigma_rad (rad, > 0).
+  //! The filter, lost, adds lost_sigma_m squared (m, in (0, config::kLostSigmaMaxM]) to its
+  //! variance in X and in Y and lost_sigma_rad squared (rad, in (0, pi]) to its heading's before
+  //! the wall is fused, so that both of the wall's sightings pass the gate; the wall's direction
+  //! is fused as a heading with wall_heading_sigma_rad (rad, > 0) through line_gate_chi2.
   double lost_sigma_m;
   double lost_sigma_rad;
   double wall_heading_sigma_rad;
@@ -180,19 +181,22 @@ struct LostWall {
   bool found;
   std::size_t line;                     //!< index into the line list
   estimation::LineSighting point;       //!< the cluster's centroid as a point on the wall
-  estimation::HeadingSighting heading;  //!< the wall's direction less the cluster's
+  estimation::HeadingSighting heading;  //!< the wall's direction less the cluster's tilt
   double offset_m;                      //!< how far the filter places the centroid from the wall
 };
 
 //! Relocalisation on a wall (beyond the paper): when a registration the prediction misled has
 //! turned the filter's heading by more than it knows (unobstructed seed 9: 0.18-0.50 rad off,
 //! sigma 0.08-0.12 rad), a wall in full view is no sighting for associate_lines (its skew and
-//! offset exceed the bounds, its point the gate). A wall (a line of radius 0) is unambiguous
-//! where a row or a rock is not: a long straight cluster (LandmarkConfig::lost_*) nearer one
-//! wall than any other by lost_ambiguity_m can only be that wall. Returns the longest such
-//! cluster whose point the filter's gate or the lone-match bound refuses (found is false when
-//! there is none, or when the filter expects the wall where it is seen): the heading is the
-//! wall's direction less the cluster's tilt, taken modulo pi nearest the filter's. Looks at
+//! offset exceed the bounds, its point the gate). A candidate is a long straight cluster
+//! (LandmarkConfig::lost_*) beside a wall's span (within line_end_margin_m of its ends) and
+//! running along it, nearer that wall than any other line, wall or row, by lost_ambiguity_m.
+//! Returns the longest candidate whose point the filter's gate or the lone-match bound refuses;
+//! found is false when there is none, and when any candidate's point passes both (the filter sees
+//! a wall where it expects it: it is not lost). The heading is the rover's heading the wall
+//! implies: the wall's direction less the cluster's tilt, taken modulo pi nearest the filter's.
+//! A long straight cluster is not enough to name a wall (rocks beside a wall, another wall seen
+//! aslant): one map alone must not fix the filter (lost_wall_confirmed). Looks at
 //! config::kMaxClustersPerMap clusters and config::kMaxLineLandmarks lines at most.
 LostWall find_lost_wall(const planning::ClusterShape* clusters, std::size_t cluster_count,
                         const LineLandmark* lines, std::size_t line_count,
@@ -201,18 +205,21 @@ LostWall find_lost_wall(const planning::ClusterShape* clusters, std::size_t clus
 
 //! What one map's find_lost_wall showed, kept for the next map's (lost_wall_confirmed).
 struct LostWallTrack {
-  bool seen;                  //!< false: this map showed no lost wall
-  std::uint32_t iteration;    //!< the executive's iteration of the map
-  std::size_t line;           //!< LostWall::line
-  double wall_heading_rad;    //!< LostWall::heading's heading: the heading the wall implies
-  double filter_heading_rad;  //!< the filter's heading when the map was taken
+  bool seen;                   //!< the map showed the filter lost on a wall
+  std::uint32_t iteration;     //!< the executive's iteration of the map
+  std::size_t line;            //!< LostWall::line
+  double implied_heading_rad;  //!< LostWall::heading's heading: the rover's, as the wall implies
+  double filter_heading_rad;   //!< the filter's heading when the map was taken
 };
 
-//! Whether `current` confirms a lost wall (beyond the paper): one map can show a right filter
-//! lost, on a cluster that is not the wall it is matched to. A fix is due only when the map just
-//! before, `previous` (iteration one less), showed the filter lost on the same wall, and the
-//! headings the two clusters imply differ by the filter's own turn between the maps to within
-//! config.lost_agreement_rad (the difference of differences wrapped to (-pi, pi]).
+//! Whether `current` confirms a lost wall (beyond the paper). One map showed a right filter lost
+//! 4 times in 14 runs, on clusters that were not the wall they were matched to: rocks beside a
+//! wall or another wall seen aslant, whose principal axes swing from one map to the next. A fix
+//! is due only when the map just before, `previous` (iteration one less), showed the filter lost
+//! on the same wall, and the headings the two clusters imply differ by the filter's own turn
+//! between the maps to within config.lost_agreement_rad (the difference of differences wrapped
+//! to [-pi, pi)). This asks that the cluster's direction be stable; it cannot tell a wall from
+//! another straight object that stays put (find_lost_wall's ambiguity bound is for that).
 bool lost_wall_confirmed(const LostWallTrack& previous, const LostWallTrack& current,
                          const LandmarkConfig& config);
 

@@ -36,7 +36,8 @@ struct TrialRecord {
   geometry::Pose2 true_motion{0.0, 0.0, 0.0};    //!< what the rover did (ground truth)
   std::uint32_t registration_matches = 0;        //!< registration's pairs
   double vision_noise_scale = 1.0;               //!< the filter's scale on R (1 if not fused)
-  int landmark_fixes = 0;  //!< designated rocks the filter fused this iteration
+  int landmark_fixes = 0;    //!< rocks, rows and walls the filter fused this iteration
+  bool relocalised = false;  //!< of which a lost filter's fix on a wall
 };
 
 //! Per-step error of the motions registration measured and the filter used, against the truth

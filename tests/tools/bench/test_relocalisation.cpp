@@ -1,0 +1,52 @@
+// A lost filter's relocalisation on a pit wall in the closed loop: the flight software drives the
+// simulated rover through the first 37 iterations of the unobstructed goal trial of seed 9. Its
+// own executable, so that CTest runs it beside the closed-loop group.
+#include "tools/bench/trials.hpp"
+
+#include <CppUTest/TestHarness.h>
+
+#include <cmath>
+
+using namespace rovernav::bench;
+
+namespace {
+
+double position_error_m(const rovernav::geometry::Pose2& a, const rovernav::geometry::Pose2& b) {
+  return std::hypot(a.x_m - b.x_m, a.y_m - b.y_m);
+}
+
+}  // namespace
+
+TEST_GROUP(BenchRelocalisation){};
+
+TEST(BenchRelocalisation, ALostFilterFixesItsPoseOnAWallTwoMapsInARowConfirm) {
+  // GIVEN the unobstructed goal trial of seed 9 at Level 1: a registration the prediction misled
+  // turned the filter's heading 0.3 rad from the truth (sure of itself: sigma 0.08 rad),
+  // and from iteration 28 the south wall is in view as a line cluster that the filter places
+  // 0.7-1.8 m from the wall, so that no line is sighted (tools/bench/README.md)
+  TrialOptions options;
+  options.seed = 9;
+  options.iterations = 37;
+  options.level_px = 1;
+  TrialResult result;
+  std::string error;
+  CHECK_TEXT(run_trial(make_trial(Scenario::kUnobstructed, options), nullptr, &result, &error),
+             error.c_str());
+  LONGS_EQUAL(37, result.records.size());
+  // THEN at iteration 35 the filter is lost: more than 0.2 m and 0.2 rad off (measured 0.31 m,
+  // 0.30 rad); that map shows it lost on the wall, but one map alone does not fix it
+  const TrialRecord& lost = result.records[35];
+  const TrialRecord& fixed = result.records[36];
+  CHECK(position_error_m(lost.filter, lost.truth) > 0.2);
+  CHECK(std::fabs(rovernav::geometry::wrap_angle_rad(lost.filter.theta_rad -
+                                                     lost.truth.theta_rad)) > 0.2);
+  CHECK_FALSE(lost.relocalised);
+  // AND the map of iteration 36 agrees with it on the same wall: one relocalisation, which
+  // leaves the filter within 0.1 m and 0.05 rad of the truth (measured 0.05 m, 0.018 rad)
+  CHECK(result.stats.lost_wall_maps >= 2U);
+  LONGS_EQUAL(1, result.stats.relocalisations);
+  CHECK(fixed.relocalised);
+  CHECK(position_error_m(fixed.filter, fixed.truth) < 0.1);
+  CHECK(std::fabs(rovernav::geometry::wrap_angle_rad(fixed.filter.theta_rad -
+                                                     fixed.truth.theta_rad)) < 0.05);
+}
