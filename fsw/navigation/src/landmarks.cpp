@@ -22,6 +22,29 @@ bool in_view(const planning::ClusterShape& k, const LandmarkConfig& config) {
          std::fabs(std::atan2(k.y_m, k.x_m)) <= config.max_bearing_rad;
 }
 
+// A line's length and unit direction, from (x0, y0) to (x1, y1).
+struct LineAxis {
+  double length_m;
+  double ux;
+  double uy;
+};
+
+LineAxis line_axis(const LineLandmark& l) {
+  const double length_m = std::hypot(l.x1_m - l.x0_m, l.y1_m - l.y0_m);
+  return LineAxis{length_m, (l.x1_m - l.x0_m) / length_m, (l.y1_m - l.y0_m) / length_m};
+}
+
+// The line's unit normal on the rover's side of it, pointing from `pose` to the line.
+void normal_toward_line(const LineLandmark& l, const LineAxis& axis, const geometry::Pose2& pose,
+                        double* nx, double* ny) {
+  *nx = -axis.uy;
+  *ny = axis.ux;
+  if (*nx * (l.x0_m - pose.x_m) + *ny * (l.y0_m - pose.y_m) < 0.0) {
+    *nx = -*nx;
+    *ny = -*ny;
+  }
+}
+
 }  // namespace
 
 double sighting_sigma_m(const LandmarkConfig& config, double range_m) {
@@ -268,9 +291,10 @@ LineAssociationResult associate_lines(const planning::ClusterShape* clusters,
     double best_d2 = HUGE_VAL;
     for (std::size_t l = 0; l < m; ++l) {
       const LineLandmark& row = lines[l];
-      const double length_m = std::hypot(row.x1_m - row.x0_m, row.y1_m - row.y0_m);
-      const double ux = (row.x1_m - row.x0_m) / length_m;
-      const double uy = (row.y1_m - row.y0_m) / length_m;
+      const LineAxis axis = line_axis(row);
+      const double length_m = axis.length_m;
+      const double ux = axis.ux;
+      const double uy = axis.uy;
       // A cluster longer than the row is something else (a wall, a ridge), and so is one across it.
       const double skew_rad = std::fabs(std::sin(k.tilt_rad + pose.theta_rad - std::atan2(uy, ux)));
       if (k.a_m > 0.5 * length_m + row.radius_m + config.size_margin_m ||
@@ -283,12 +307,9 @@ LineAssociationResult associate_lines(const planning::ClusterShape* clusters,
       }
       // The normal on the filter's side, pointing from the rover to the row; the near face is
       // centroid_shift radii nearer than the row's centre line.
-      double nx = -uy;
-      double ny = ux;
-      if (nx * (row.x0_m - pose.x_m) + ny * (row.y0_m - pose.y_m) < 0.0) {
-        nx = -nx;
-        ny = -ny;
-      }
+      double nx = 0.0;
+      double ny = 0.0;
+      normal_toward_line(row, axis, pose, &nx, &ny);
       const double shift_m = config.centroid_shift * row.radius_m;
       const estimation::LineSighting sighting{std::atan2(ny, nx),
                                               nx * row.x0_m + ny * row.y0_m,
@@ -360,16 +381,14 @@ LostWall find_lost_wall(const planning::ClusterShape* clusters, std::size_t clus
     std::size_t wall = m;
     for (std::size_t l = 0; l < m; ++l) {
       const LineLandmark& w = lines[l];
-      const double length_m = std::hypot(w.x1_m - w.x0_m, w.y1_m - w.y0_m);
-      const double ux = (w.x1_m - w.x0_m) / length_m;
-      const double uy = (w.y1_m - w.y0_m) / length_m;
-      const double skew = std::fabs(std::sin(k.tilt_rad + pose.theta_rad - std::atan2(uy, ux)));
-      const double along_m = ux * (wx_m - w.x0_m) + uy * (wy_m - w.y0_m);
+      const LineAxis a = line_axis(w);
+      const double skew = std::fabs(std::sin(k.tilt_rad + pose.theta_rad - std::atan2(a.uy, a.ux)));
+      const double along_m = a.ux * (wx_m - w.x0_m) + a.uy * (wy_m - w.y0_m);
       if (skew > std::sin(config.lost_max_skew_rad) || along_m < -config.line_end_margin_m ||
-          along_m > length_m + config.line_end_margin_m) {
+          along_m > a.length_m + config.line_end_margin_m) {
         continue;
       }
-      const double d_m = std::fabs(-uy * (wx_m - w.x0_m) + ux * (wy_m - w.y0_m)) - w.radius_m;
+      const double d_m = std::fabs(-a.uy * (wx_m - w.x0_m) + a.ux * (wy_m - w.y0_m)) - w.radius_m;
       if (d_m < nearest_m) {
         next_m = nearest_m;
         nearest_m = d_m;
@@ -383,17 +402,12 @@ LostWall find_lost_wall(const planning::ClusterShape* clusters, std::size_t clus
       continue;  // no wall, a row nearest, or two lines it could be
     }
     const LineLandmark& w = lines[wall];
-    const double length_m = std::hypot(w.x1_m - w.x0_m, w.y1_m - w.y0_m);
-    const double ux = (w.x1_m - w.x0_m) / length_m;
-    const double uy = (w.y1_m - w.y0_m) / length_m;
+    const LineAxis axis = line_axis(w);
     // The normal on the filter's side, pointing from the rover to the wall (a wall's face is
     // what the range map sees: no shift).
-    double nx = -uy;
-    double ny = ux;
-    if (nx * (w.x0_m - pose.x_m) + ny * (w.y0_m - pose.y_m) < 0.0) {
-      nx = -nx;
-      ny = -ny;
-    }
+    double nx = 0.0;
+    double ny = 0.0;
+    normal_toward_line(w, axis, pose, &nx, &ny);
     const estimation::LineSighting point{std::atan2(ny, nx),
                                          nx * w.x0_m + ny * w.y0_m,
                                          k.x_m,
@@ -412,7 +426,7 @@ LostWall find_lost_wall(const planning::ClusterShape* clusters, std::size_t clus
       // nearest the filter's heading.
       const double heading_rad =
           pose.theta_rad +
-          std::remainder(std::atan2(uy, ux) - k.tilt_rad - pose.theta_rad, geometry::kPi);
+          std::remainder(std::atan2(axis.uy, axis.ux) - k.tilt_rad - pose.theta_rad, geometry::kPi);
       result = LostWall{true, wall, point,
                         estimation::HeadingSighting{heading_rad, config.wall_heading_sigma_rad,
                                                     config.line_gate_chi2},
