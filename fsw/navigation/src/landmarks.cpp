@@ -79,6 +79,7 @@ LandmarkConfig default_landmark_config() {
                         config::kLineGateChi2,
                         config::kLostWallMinSemiAxisM,
                         config::kLostWallMinAspect,
+                        config::kLostWallMaxSemiMinorM,
                         config::kLostWallMaxSkewRad,
                         config::kLostWallMaxOffsetM,
                         config::kLostWallAmbiguityM,
@@ -109,11 +110,12 @@ bool landmark_config_valid(const LandmarkConfig& c) {
          non_negative(c.line_end_margin_m) && positive(c.line_max_skew_rad) &&
          positive(c.line_gate_chi2) && positive(c.lost_min_semi_axis_m) &&
          std::isfinite(c.lost_min_aspect) && c.lost_min_aspect >= 1.0 &&
-         positive(c.lost_max_skew_rad) && c.lost_max_skew_rad < 0.25 * geometry::kPi &&
-         positive(c.lost_max_offset_m) && non_negative(c.lost_ambiguity_m) &&
-         positive(c.lost_sigma_m) && c.lost_sigma_m <= config::kLostSigmaMaxM &&
-         positive(c.lost_sigma_rad) && c.lost_sigma_rad <= geometry::kPi &&
-         positive(c.wall_heading_sigma_rad) && positive(c.lost_agreement_rad);
+         positive(c.lost_max_semi_minor_m) && positive(c.lost_max_skew_rad) &&
+         c.lost_max_skew_rad < 0.25 * geometry::kPi && positive(c.lost_max_offset_m) &&
+         non_negative(c.lost_ambiguity_m) && positive(c.lost_sigma_m) &&
+         c.lost_sigma_m <= config::kLostSigmaMaxM && positive(c.lost_sigma_rad) &&
+         c.lost_sigma_rad <= geometry::kPi && positive(c.wall_heading_sigma_rad) &&
+         positive(c.lost_agreement_rad);
 }
 
 AssociationResult associate_landmarks(const planning::ClusterShape* clusters,
@@ -369,7 +371,7 @@ LostWall find_lost_wall(const planning::ClusterShape* clusters, std::size_t clus
     const planning::ClusterShape& k = clusters[i];
     const double range_m = std::hypot(k.x_m, k.y_m);
     if (!in_view(k, config) || k.a_m < config.lost_min_semi_axis_m ||
-        k.a_m < config.lost_min_aspect * k.b_m) {
+        k.a_m < config.lost_min_aspect * k.b_m || k.b_m > config.lost_max_semi_minor_m) {
       continue;
     }
     // The centroid in the world as the filter places it, and the lines nearest and next to it

@@ -5,9 +5,21 @@
 #include <cstdint>
 #include <random>
 
+#include "fsw/estimation/estimator.hpp"
 #include "fsw/geometry/pose2.hpp"
 
 namespace rovernav::estimation::test {
+
+//! The default filter, started at `believed` with standard deviations sigma_xy_m in X and in Y
+//! and sigma_theta_rad in heading, uncorrelated.
+inline FilterConfig filter_config_at(const geometry::Pose2& believed, double sigma_xy_m,
+                                     double sigma_theta_rad) {
+  FilterConfig c = default_filter_config();
+  c.initial_pose = believed;
+  c.p0_diag =
+      Vector3(sigma_xy_m * sigma_xy_m, sigma_xy_m * sigma_xy_m, sigma_theta_rad * sigma_theta_rad);
+  return c;
+}
 
 //! Seeded standard normal samples (Box-Muller on the standardised mt19937_64, so the sequence is
 //! the same with every standard library).

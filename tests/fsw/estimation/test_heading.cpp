@@ -2,6 +2,7 @@
 // of theta, and the widening that lets a landmark far from where the filter expects one in.
 #include <cmath>
 
+#include "estimation_test_support.hpp"
 #include "fsw/estimation/estimator.hpp"
 #include "fsw/events/events.hpp"
 
@@ -11,20 +12,6 @@
 using namespace rovernav;
 using namespace rovernav::estimation;
 
-namespace {
-
-Estimator filter_at(const geometry::Pose2& believed, double sigma_xy_m, double sigma_theta_rad) {
-  FilterConfig c = default_filter_config();
-  c.initial_pose = believed;
-  c.p0_diag =
-      Vector3(sigma_xy_m * sigma_xy_m, sigma_xy_m * sigma_xy_m, sigma_theta_rad * sigma_theta_rad);
-  Estimator e;
-  CHECK(e.configure(c));
-  return e;
-}
-
-}  // namespace
-
 TEST_GROUP(EstimatorHeading){void setup() override{events::log().clear();
 }
 }
@@ -32,7 +19,8 @@ TEST_GROUP(EstimatorHeading){void setup() override{events::log().clear();
 
 TEST(EstimatorHeading, AHeadingSightingMovesThetaByTheScalarKalmanGain) {
   // GIVEN a filter 0.3 rad left of a heading of 0.1 rad, its heading sigma 0.4 rad
-  Estimator e = filter_at(geometry::Pose2{2.0, 1.0, 0.4}, 0.2, 0.4);
+  Estimator e;
+  CHECK(e.configure(test::filter_config_at(geometry::Pose2{2.0, 1.0, 0.4}, 0.2, 0.4)));
   // WHEN it sees the heading 0.1 rad with sigma 0.1 rad
   const VisionOutcome o = e.update_heading(HeadingSighting{0.1, 0.1, 10.83});
   // THEN theta moves by k = 0.16 / (0.16 + 0.01) of the innovation, its variance to (1 - k) 0.16,
@@ -50,7 +38,8 @@ TEST(EstimatorHeading, AHeadingSightingMovesThetaByTheScalarKalmanGain) {
 TEST(EstimatorHeading, APositionCorrelatedWithTheHeadingMovesWithIt) {
   // GIVEN a filter unsure of its heading that drove forward, so that its position error is
   // correlated with its heading error
-  Estimator e = filter_at(geometry::Pose2{1.0, 1.0, 0.4}, 0.05, 0.2);
+  Estimator e;
+  CHECK(e.configure(test::filter_config_at(geometry::Pose2{1.0, 1.0, 0.4}, 0.05, 0.2)));
   for (int i = 0; i < 5; ++i) {
     e.propagate(2.0, 2.0);
   }
@@ -79,14 +68,16 @@ TEST(EstimatorHeading, APositionCorrelatedWithTheHeadingMovesWithIt) {
 
 TEST(EstimatorHeading, TheInnovationIsWrappedAcrossPi) {
   // GIVEN a filter heading 3.1 rad and a sighting of -3.1 rad (0.083 rad further on)
-  Estimator e = filter_at(geometry::Pose2{0.0, 0.0, 3.1}, 0.1, 0.2);
+  Estimator e;
+  CHECK(e.configure(test::filter_config_at(geometry::Pose2{0.0, 0.0, 3.1}, 0.1, 0.2)));
   CHECK(e.update_heading(HeadingSighting{-3.1, 0.01, 10.83}).status == VisionStatus::kUsed);
   // THEN theta turns through pi to the sighting, not the long way round
   DOUBLES_EQUAL(-3.1, e.state().theta_rad, 0.002);
 }
 
 TEST(EstimatorHeading, AFarHeadingIsGatedAndBadInputIsRefused) {
-  Estimator e = filter_at(geometry::Pose2{0.0, 0.0, 0.0}, 0.1, 0.02);
+  Estimator e;
+  CHECK(e.configure(test::filter_config_at(geometry::Pose2{0.0, 0.0, 0.0}, 0.1, 0.02)));
   // GIVEN a sighting 0.5 rad off a filter sure to 0.02 rad  THEN it is rejected, nothing changes
   CHECK(e.update_heading(HeadingSighting{0.5, 0.05, 10.83}).status == VisionStatus::kRejected);
   DOUBLES_EQUAL(0.0, e.state().theta_rad, 0.0);
@@ -99,7 +90,8 @@ TEST(EstimatorHeading, AFarHeadingIsGatedAndBadInputIsRefused) {
 
 TEST(EstimatorHeading, InflatingLetsALostFilterTakeWhatItsGateRefused) {
   // GIVEN a filter sure of a heading 0.5 rad off
-  Estimator e = filter_at(geometry::Pose2{1.0, 2.0, 0.5}, 0.1, 0.02);
+  Estimator e;
+  CHECK(e.configure(test::filter_config_at(geometry::Pose2{1.0, 2.0, 0.5}, 0.1, 0.02)));
   const HeadingSighting wall{0.0, 0.05, 10.83};
   CHECK(e.update_heading(wall).status == VisionStatus::kRejected);
   // AND, having driven, its position correlated with its heading

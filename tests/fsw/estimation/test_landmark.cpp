@@ -31,16 +31,6 @@ LandmarkSighting sighting_of(const geometry::Pose2& truth, double wx_m, double w
 }
 
 // A filter that believes it is at `believed` with the given prior sigmas.
-Estimator filter_at(const geometry::Pose2& believed, double sigma_xy_m, double sigma_theta_rad) {
-  FilterConfig c = default_filter_config();
-  c.initial_pose = believed;
-  c.p0_diag =
-      Vector3(sigma_xy_m * sigma_xy_m, sigma_xy_m * sigma_xy_m, sigma_theta_rad * sigma_theta_rad);
-  Estimator e;
-  CHECK(e.configure(c));
-  return e;
-}
-
 }  // namespace
 
 TEST_GROUP(EstimatorLandmark){void setup() override{events::log().clear();
@@ -51,7 +41,8 @@ TEST_GROUP(EstimatorLandmark){void setup() override{events::log().clear();
 TEST(EstimatorLandmark, TwoRocksCorrectPositionAndHeading) {
   // GIVEN a rover that believes it is 12 cm and 0.1 rad off the truth, with a prior that covers it
   const geometry::Pose2 truth{3.0, 2.0, 0.4};
-  Estimator e = filter_at(geometry::Pose2{3.1, 1.93, 0.5}, 0.15, 0.15);
+  Estimator e;
+  CHECK(e.configure(test::filter_config_at(geometry::Pose2{3.1, 1.93, 0.5}, 0.15, 0.15)));
   // WHEN it sees two rocks 1.5-2 m away, each to 1 cm, a few times (the EKF relinearises)
   for (int pass = 0; pass < 3; ++pass) {
     CHECK(e.update_landmark(sighting_of(truth, 4.6, 2.9, 0.01)).status == VisionStatus::kUsed);
@@ -71,7 +62,8 @@ TEST(EstimatorLandmark, OneRockFixesWhatItCanSee) {
   // GIVEN a rover 10 cm to the side of where it believes it is, heading known to 1 mrad, seeing
   // one rock 2 m straight ahead
   const geometry::Pose2 truth{1.0, 1.0, 0.0};
-  Estimator e = filter_at(geometry::Pose2{1.0, 1.1, 0.0}, 0.15, 0.001);
+  Estimator e;
+  CHECK(e.configure(test::filter_config_at(geometry::Pose2{1.0, 1.1, 0.0}, 0.15, 0.001)));
   // WHEN the sighting is fused
   const VisionOutcome out = e.update_landmark(sighting_of(truth, 3.0, 1.0, 0.01));
   // THEN the sideways error is gone and the range is kept
@@ -83,7 +75,8 @@ TEST(EstimatorLandmark, OneRockFixesWhatItCanSee) {
 TEST(EstimatorLandmark, OneRockLeavesTheRotationAboutItUnobserved) {
   // GIVEN a rover uncertain in position (15 cm) and heading (0.15 rad), seeing one rock 2 m ahead
   const geometry::Pose2 truth{1.0, 1.0, 0.0};
-  Estimator e = filter_at(truth, 0.15, 0.15);
+  Estimator e;
+  CHECK(e.configure(test::filter_config_at(truth, 0.15, 0.15)));
   CHECK(e.update_landmark(sighting_of(truth, 3.0, 1.0, 0.01)).status == VisionStatus::kUsed);
   const Matrix3& p = e.covariance();
   // THEN the range to it is fixed (x), and so is y + 2 m x theta (its bearing) ...
@@ -100,7 +93,8 @@ TEST(EstimatorLandmark, OneRockLeavesTheRotationAboutItUnobserved) {
 TEST(EstimatorLandmark, AFarSightingIsGatedAndChangesNothing) {
   // GIVEN a confident filter and a sighting 1 m from where the rock should appear
   const geometry::Pose2 truth{1.0, 1.0, 0.0};
-  Estimator e = filter_at(truth, 0.02, 0.01);
+  Estimator e;
+  CHECK(e.configure(test::filter_config_at(truth, 0.02, 0.01)));
   LandmarkSighting s = sighting_of(truth, 3.0, 1.0, 0.05);
   s.seen_y_m += 1.0;
   // WHEN it is offered
@@ -117,7 +111,8 @@ TEST(EstimatorLandmark, AFarSightingIsGatedAndChangesNothing) {
 
 TEST(EstimatorLandmark, BadInputIsRefused) {
   const geometry::Pose2 truth{1.0, 1.0, 0.0};
-  Estimator e = filter_at(truth, 0.1, 0.1);
+  Estimator e;
+  CHECK(e.configure(test::filter_config_at(truth, 0.1, 0.1)));
   const double nan = std::numeric_limits<double>::quiet_NaN();
   LandmarkSighting s = sighting_of(truth, 3.0, 1.0, 0.05);
   LandmarkSighting bad = s;
@@ -146,7 +141,8 @@ TEST(EstimatorLandmark, UpdatedCovarianceIsConsistent) {
     const geometry::Pose2 truth{2.0, 2.0, 0.3};
     const geometry::Pose2 believed{truth.x_m + sigma_xy_m * g(), truth.y_m + sigma_xy_m * g(),
                                    truth.theta_rad + sigma_theta_rad * g()};
-    Estimator e = filter_at(believed, sigma_xy_m, sigma_theta_rad);
+    Estimator e;
+    CHECK(e.configure(test::filter_config_at(believed, sigma_xy_m, sigma_theta_rad)));
     for (const double* rock :
          {std::array<double, 2>{4.0, 2.5}.data(), std::array<double, 2>{3.2, 0.8}.data()}) {
       LandmarkSighting s = sighting_of(truth, rock[0], rock[1], sigma_seen_m);

@@ -29,16 +29,6 @@ LineSighting row_point_seen_from(const geometry::Pose2& truth, double line_x_m, 
                       10.83};
 }
 
-Estimator filter_at(const geometry::Pose2& believed, double sigma_xy_m, double sigma_theta_rad) {
-  FilterConfig c = default_filter_config();
-  c.initial_pose = believed;
-  c.p0_diag =
-      Vector3(sigma_xy_m * sigma_xy_m, sigma_xy_m * sigma_xy_m, sigma_theta_rad * sigma_theta_rad);
-  Estimator e;
-  CHECK(e.configure(c));
-  return e;
-}
-
 }  // namespace
 
 TEST_GROUP(EstimatorLine){void setup() override{events::log().clear();
@@ -50,7 +40,8 @@ TEST(EstimatorLine, APointStraightAheadFixesTheDistanceAcrossTheRowOnly) {
   // GIVEN a rover heading east 1.5 m west of a north-south row, believing itself 0.2 m west and
   // 0.2 m south of the truth, its heading known
   const geometry::Pose2 truth{3.0, 2.0, 0.0};
-  Estimator e = filter_at(geometry::Pose2{2.8, 1.8, 0.0}, 0.25, 1e-4);
+  Estimator e;
+  CHECK(e.configure(test::filter_config_at(geometry::Pose2{2.8, 1.8, 0.0}, 0.25, 1e-4)));
   // WHEN it sees the row's point straight ahead to 1 cm
   CHECK(e.update_line(row_point_seen_from(truth, 4.5, 2.0, 0.01)).status == VisionStatus::kUsed);
   // THEN X is on the truth and sure; Y (along the row) is as unsure and as wrong as before
@@ -64,7 +55,8 @@ TEST(EstimatorLine, APointStraightAheadFixesTheDistanceAcrossTheRowOnly) {
 TEST(EstimatorLine, PointsAlongTheRowAlsoFixTheHeading) {
   // GIVEN the same rover whose filter is 0.2 m west and 0.1 rad left of the truth
   const geometry::Pose2 truth{3.0, 2.0, 0.0};
-  Estimator e = filter_at(geometry::Pose2{2.8, 2.0, 0.1}, 0.25, 0.15);
+  Estimator e;
+  CHECK(e.configure(test::filter_config_at(geometry::Pose2{2.8, 2.0, 0.1}, 0.25, 0.15)));
   // WHEN it sees points of the row 0.9 m left and 0.9 m right of straight ahead, a few times
   for (int pass = 0; pass < 3; ++pass) {
     CHECK(e.update_line(row_point_seen_from(truth, 4.5, 2.9, 0.01)).status == VisionStatus::kUsed);
@@ -78,7 +70,8 @@ TEST(EstimatorLine, PointsAlongTheRowAlsoFixTheHeading) {
 
 TEST(EstimatorLine, AFarLineIsGatedAndBadInputIsRefused) {
   const geometry::Pose2 truth{3.0, 2.0, 0.0};
-  Estimator e = filter_at(truth, 0.1, 0.05);
+  Estimator e;
+  CHECK(e.configure(test::filter_config_at(truth, 0.1, 0.05)));
   // GIVEN a point seen 1 m beyond the row  THEN it is refused and nothing changes
   LineSighting far = row_point_seen_from(truth, 4.5, 2.0, 0.01);
   far.seen_x_m += 1.0;
@@ -123,7 +116,8 @@ TEST(EstimatorLine, UpdatedCovarianceIsConsistent) {
     const geometry::Pose2 truth{2.0, 2.0, 0.3};
     const geometry::Pose2 believed{truth.x_m + sigma_xy_m * g(), truth.y_m + sigma_xy_m * g(),
                                    truth.theta_rad + sigma_theta_rad * g()};
-    Estimator e = filter_at(believed, sigma_xy_m, sigma_theta_rad);
+    Estimator e;
+    CHECK(e.configure(test::filter_config_at(believed, sigma_xy_m, sigma_theta_rad)));
     const double c = std::cos(truth.theta_rad);
     const double s = std::sin(truth.theta_rad);
     const double seen[3][3] = {{0.0, 1.5, 0.8}, {0.0, 1.5, -0.8}, {geometry::kPi / 3.0, 1.2, 0.3}};

@@ -220,6 +220,9 @@ TEST(Landmarks, DefaultsAreValidAndBadValuesAreRefused) {
   c.lost_min_aspect = NAN;
   CHECK_FALSE(landmark_config_valid(c));
   c = default_landmark_config();
+  c.lost_max_semi_minor_m = 0.0;
+  CHECK_FALSE(landmark_config_valid(c));
+  c = default_landmark_config();
   c.lost_max_offset_m = 0.0;
   CHECK_FALSE(landmark_config_valid(c));
   c = default_landmark_config();
@@ -508,6 +511,12 @@ TEST(Landmarks, OnlyALongStraightClusterAlongOneWallShowsAFilterLost) {
   CHECK_FALSE(find_lost_wall(&short_one, 1, kWalls, 4, kLostBelief, sure, c).found);
   const planning::ClusterShape blob = south_wall_cluster(6.6, 1.5, 0.4, kAlongTheWall);
   CHECK_FALSE(find_lost_wall(&blob, 1, kWalls, 4, kLostBelief, sure, c).found);
+  // AND a long cluster 4.3 times longer than wide but 0.7 m wide, as rocks by a wall seen with it
+  // make (unobstructed seed 38), while one as long and 0.45 m wide is the wall
+  const planning::ClusterShape wide = south_wall_cluster(6.6, 3.0, 0.7, kAlongTheWall);
+  CHECK_FALSE(find_lost_wall(&wide, 1, kWalls, 4, kLostBelief, sure, c).found);
+  const planning::ClusterShape thin = south_wall_cluster(6.6, 3.0, 0.45, kAlongTheWall);
+  CHECK(find_lost_wall(&thin, 1, kWalls, 4, kLostBelief, sure, c).found);
   // AND a cluster turned 0.8 rad off every wall's direction (as the filter sees it)
   planning::ClusterShape across = south_wall_cluster(6.6, 1.5, 0.2, kAlongTheWall);
   across.tilt_rad += 0.8 - 0.4;  // the filter's 0.4 rad error plus 0.4 more

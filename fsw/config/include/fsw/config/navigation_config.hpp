@@ -101,11 +101,17 @@ constexpr double kLineGateChi2 = 10.83;  //!< chi-square, 1 dof, 99.9 %
 // Relocalisation on a wall (navigation::find_lost_wall). In unobstructed seed 9 the south wall
 // was in view as a line cluster on 60 iterations while the filter, 0.24-1.88 m and 0.18-0.50
 // rad off, placed it 0.67-1.78 m from the wall and turned by up to 0.5 rad (tools/bench/README.md,
-// "Measured"); its first cluster 5 times longer than wide was 2.8 m long.
+// "Measured"); from iteration 31 its clusters were 1.1-2.8 m long, 4.0-5.5 times longer than
+// wide and 0.29-0.39 m wide (semi-minor axis). At an aspect of 5 the fix came at iteration 36,
+// after the lost filter had driven the rover into two rocks' ellipse (2 contacts on the way
+// out); at 4 it comes at 34, but without a width bound unobstructed seed 38 was fixed wrongly
+// (0.12 -> -0.20 rad) on north wall clusters 0.69-0.87 m wide.
 //! A lost filter's wall: a cluster at least this long (semi-major axis, m) ...
 constexpr double kLostWallMinSemiAxisM = 1.0;
 //! ... and this many times its semi-minor axis (the pit's other clusters are blobs or rows) ...
-constexpr double kLostWallMinAspect = 5.0;
+constexpr double kLostWallMinAspect = 4.0;
+//! ... and no wider than this (semi-minor axis, m): a wall's face is thin ...
+constexpr double kLostWallMaxSemiMinorM = 0.5;
 //! ... within this of a wall's direction as the filter sees it (rad; under pi/4, so a wall is
 //! never taken for one across it) ...
 constexpr double kLostWallMaxSkewRad = 0.7;

@@ -86,11 +86,13 @@ struct LandmarkConfig {
   double line_max_skew_rad;
   double line_gate_chi2;  //!< the filter's gate for a line's point (1 dof), > 0
   //! Relocalisation on a wall (find_lost_wall): a cluster at least lost_min_semi_axis_m (m, > 0)
-  //! long and lost_min_aspect (>= 1) times its semi-minor axis, within lost_max_skew_rad (rad,
+  //! long and lost_min_aspect (>= 1) times its semi-minor axis, which is at most
+  //! lost_max_semi_minor_m (m, > 0), within lost_max_skew_rad (rad,
   //! in (0, pi/4)) of a wall's direction, placed by the filter within lost_max_offset_m (m, > 0)
   //! of that wall and with every other line lost_ambiguity_m (m, >= 0) farther.
   double lost_min_semi_axis_m;
   double lost_min_aspect;
+  double lost_max_semi_minor_m;
   double lost_max_skew_rad;
   double lost_max_offset_m;
   double lost_ambiguity_m;
