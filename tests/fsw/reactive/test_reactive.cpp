@@ -35,7 +35,7 @@ TEST_GROUP(Reactive) {
 TEST(Reactive, FreeCorridorDrivesForward) {
   // GIVEN tilted ground, a rock beside the corridor and one beyond the danger distance
   SyntheticRangeMap map = ground_only();
-  add_rock(&map, kGround, 0.6, 0.8, 0.40, 0.60, 0.15);   // left of the 0.35 m half width
+  add_rock(&map, kGround, 0.6, 0.8, 0.50, 0.70, 0.15);   // left of the 0.45 m half width
   add_rock(&map, kGround, 1.3, 1.5, -0.10, 0.10, 0.15);  // straight ahead, but past 1.0 m
   // WHEN it decides  THEN it drives forward; the tilted ground made no obstacle points
   const reactive::ReactiveDecision d = avoider.decide(map);
@@ -49,9 +49,10 @@ TEST(Reactive, FreeCorridorDrivesForward) {
 
 TEST(Reactive, ARockWithinTheMarginBesideTheRoverBlocks) {
   // GIVEN a rock clear of the rover's own half width (0.25 m) but within the corridor's margin,
-  // where a turn in place would sweep a corner into it (the corners reach 0.39 m)
+  // where a turn in place would sweep a corner into it (the corners reach 0.39 m), and its high
+  // points 0.36-0.44 m off: a rock's outline reaches beyond them
   SyntheticRangeMap map = ground_only();
-  add_rock(&map, kGround, 0.6, 0.8, 0.28, 0.34, 0.15);
+  add_rock(&map, kGround, 0.6, 0.8, 0.36, 0.44, 0.15);
   // WHEN it decides  THEN the corridor is blocked and it turns away, to the right
   const reactive::ReactiveDecision d = avoider.decide(map);
   CHECK(d.corridor_points > 0U);
