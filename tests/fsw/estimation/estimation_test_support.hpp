@@ -1,6 +1,7 @@
 #pragma once
-// Helpers of the estimation tests: a seeded Gaussian source, chi-square quantiles and the true
-// motion of the rover, written independently of the code under test.
+// Helpers of the estimation tests: a filter started where a test puts it, and a seeded Gaussian
+// source, chi-square quantiles and the true motion of the rover, written independently of the
+// code under test.
 #include <cmath>
 #include <cstdint>
 #include <random>

@@ -30,7 +30,6 @@ LandmarkSighting sighting_of(const geometry::Pose2& truth, double wx_m, double w
   return s;
 }
 
-// A filter that believes it is at `believed` with the given prior sigmas.
 }  // namespace
 
 TEST_GROUP(EstimatorLandmark){void setup() override{events::log().clear();

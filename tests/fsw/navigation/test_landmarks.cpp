@@ -459,7 +459,7 @@ planning::ClusterShape south_wall_cluster(double centre_x_m, double a_m, double 
 
 // A rover driving along the south wall 0.6 m from it, heading 0.3 rad toward it, whose filter
 // believes itself 0.5 m farther north and 0.4 rad to the left, sure of itself (unobstructed seed
-// 9 at about iteration 35 of the bench). The filter places the wall's point 1.17 m from the
+// 9 at about iteration 33 of the bench). The filter places the wall's point 1.17 m from the
 // south wall and 3.33 m from the north one.
 const geometry::Pose2 kAlongTheWall{5.0, 0.6, -0.3};
 const geometry::Pose2 kLostBelief{5.0, 1.1, 0.1};
@@ -512,10 +512,11 @@ TEST(Landmarks, OnlyALongStraightClusterAlongOneWallShowsAFilterLost) {
   const planning::ClusterShape blob = south_wall_cluster(6.6, 1.5, 0.4, kAlongTheWall);
   CHECK_FALSE(find_lost_wall(&blob, 1, kWalls, 4, kLostBelief, sure, c).found);
   // AND a long cluster 4.3 times longer than wide but 0.7 m wide, as rocks by a wall seen with it
-  // make (unobstructed seed 38), while one as long and 0.45 m wide is the wall
+  // make (unobstructed seed 38), while one 4.4 times longer than 0.45 m is the wall (seed 9's
+  // were 4.0-5.5 times longer than wide)
   const planning::ClusterShape wide = south_wall_cluster(6.6, 3.0, 0.7, kAlongTheWall);
   CHECK_FALSE(find_lost_wall(&wide, 1, kWalls, 4, kLostBelief, sure, c).found);
-  const planning::ClusterShape thin = south_wall_cluster(6.6, 3.0, 0.45, kAlongTheWall);
+  const planning::ClusterShape thin = south_wall_cluster(6.6, 2.0, 0.45, kAlongTheWall);
   CHECK(find_lost_wall(&thin, 1, kWalls, 4, kLostBelief, sure, c).found);
   // AND a cluster turned 0.8 rad off every wall's direction (as the filter sees it)
   planning::ClusterShape across = south_wall_cluster(6.6, 1.5, 0.2, kAlongTheWall);
@@ -569,7 +570,7 @@ TEST(Landmarks, TheLongestLostClusterIsTakenAndAnExpectedWallVetoesThem) {
 TEST(Landmarks, TwoMapsInARowConfirmALostWallWhenTheirHeadingsAgree) {
   const estimation::Matrix3 sure = covariance(0.2, 0.08);
   const LandmarkConfig c = default_landmark_config();
-  // GIVEN the lost filter's map at iteration 35, and the map after a step of 0.3 m and a turn of
+  // GIVEN the lost filter's map at iteration 33, and the map after a step of 0.3 m and a turn of
   // 0.1 rad to the right that the filter predicted exactly: it is then 0.62 m and 0.4 rad off
   const geometry::Pose2 truth_after =
       geometry::compose_pose(kAlongTheWall, geometry::Pose2{0.3, 0.0, -0.1});
@@ -581,15 +582,15 @@ TEST(Landmarks, TwoMapsInARowConfirmALostWallWhenTheirHeadingsAgree) {
   const LostWall lost_after = find_lost_wall(&after, 1, kWalls, 4, belief_after, sure, c);
   CHECK(lost_before.found);
   CHECK(lost_after.found);
-  const LostWallTrack previous{true, 35U, lost_before.line, lost_before.heading.heading_rad,
+  const LostWallTrack previous{true, 33U, lost_before.line, lost_before.heading.heading_rad,
                                kLostBelief.theta_rad};
-  const LostWallTrack current{true, 36U, lost_after.line, lost_after.heading.heading_rad,
+  const LostWallTrack current{true, 34U, lost_after.line, lost_after.heading.heading_rad,
                               belief_after.theta_rad};
   // THEN the walls' headings turned as the filter did: the loss is confirmed
   CHECK(lost_wall_confirmed(previous, current, c));
   // AND not when the map before is not the one just before, showed no wall or another wall
   LostWallTrack older = previous;
-  older.iteration = 34U;
+  older.iteration = 32U;
   CHECK_FALSE(lost_wall_confirmed(older, current, c));
   LostWallTrack none = previous;
   none.seen = false;

@@ -49,10 +49,10 @@ TEST(Reactive, FreeCorridorDrivesForward) {
 
 TEST(Reactive, ARockWithinTheMarginBesideTheRoverBlocks) {
   // GIVEN a rock clear of the rover's own half width (0.25 m) but within the corridor's margin,
-  // where a turn in place would sweep a corner into it (the corners reach 0.39 m), and its high
-  // points 0.36-0.44 m off: a rock's outline reaches beyond them
+  // where a turn in place would sweep a corner into it (the corners reach 0.39 m), its high
+  // points 0.42 m off: a rock's outline reaches beyond them
   SyntheticRangeMap map = ground_only();
-  add_rock(&map, kGround, 0.6, 0.8, 0.36, 0.44, 0.15);
+  add_rock(&map, kGround, 0.6, 0.8, 0.42, 0.42, 0.15);
   // WHEN it decides  THEN the corridor is blocked and it turns away, to the right
   const reactive::ReactiveDecision d = avoider.decide(map);
   CHECK(d.corridor_points > 0U);
@@ -83,11 +83,11 @@ TEST(Reactive, BlockedInTheCentreTurnsTowardTheFreerSide) {
   LONGS_EQUAL(tie.left_points, tie.right_points);
   // GIVEN the same rock and more rocks in the right window  THEN it turns left
   SyntheticRangeMap right = centre;
-  add_rock(&right, kGround, 0.7, 0.9, -0.60, -0.40, 0.15);
+  add_rock(&right, kGround, 0.7, 0.9, -0.70, -0.50, 0.15);
   CHECK(avoider.decide(right).step == motion::StepKind::kTurnLeft);
   // GIVEN the same rock and a nearer rock in the left window  THEN it turns right
   SyntheticRangeMap left = centre;
-  add_rock(&left, kGround, 0.45, 0.55, 0.40, 0.60, 0.15);
+  add_rock(&left, kGround, 0.45, 0.55, 0.50, 0.70, 0.15);
   const reactive::ReactiveDecision d = avoider.decide(left);
   CHECK(d.step == motion::StepKind::kTurnRight);
   DOUBLES_EQUAL(0.45, d.left_clear_m, 1e-6);

@@ -1,11 +1,12 @@
 // The bench's short closed-loop regression: the flight software (host-sim topology) drives the
 // simulated rover for a few iterations of a reactive roam (and of the goal trials, for their
 // landmarks).
+#include <cmath>
+
 #include "tools/bench/trials.hpp"
 
+// CppUTest last: its leak detector redefines new, which the standard headers must not see.
 #include <CppUTest/TestHarness.h>
-
-#include <cmath>
 
 using namespace rovernav::bench;
 

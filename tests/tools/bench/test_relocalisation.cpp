@@ -1,11 +1,12 @@
 // A lost filter's relocalisation on a pit wall in the closed loop: the flight software drives the
 // simulated rover through the first 35 iterations of the unobstructed goal trial of seed 9. Its
 // own executable, so that CTest runs it beside the closed-loop group.
+#include <cmath>
+
 #include "tools/bench/trials.hpp"
 
+// CppUTest last: its leak detector redefines new, which the standard headers must not see.
 #include <CppUTest/TestHarness.h>
-
-#include <cmath>
 
 using namespace rovernav::bench;
 

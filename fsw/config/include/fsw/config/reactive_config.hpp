@@ -12,8 +12,9 @@ constexpr double kReactiveObstacleHeightM = 0.08;  //!< higher above the ground 
 //! hypot(kRoverHalfLengthM, kRoverHalfWidthM) = 0.39 m, and a rock's outline reaches 0.03-0.13 m
 //! beyond its points higher than kReactiveObstacleHeightM (the bench's rocks, 5th to 95th
 //! percentile). Bench, reactive trial: 15 rock contacts on seeds 1-10 with the bare half width
-//! (0.25 m, an earlier slip setting); 4 on seeds 1-10 and 21-40 with 0.35 m, two of them corners
-//! swung into a rock passed 0.42 m off; none with 0.45 m (fsw/reactive/README.md).
+//! (0.25 m, an earlier slip setting); 4 on seeds 1-10 and 21-40 with 0.35 m, two of them rear
+//! corners swung, turning in place, into a rock passed beside the corridor; none with 0.45 m
+//! (fsw/reactive/README.md).
 constexpr double kReactiveCorridorHalfWidthM = 0.45;
 static_assert(kReactiveCorridorHalfWidthM >= kRoverHalfWidthM, "the corridor holds the rover");
 constexpr double kReactiveSideWidthM = 0.50;  //!< width of each side window beside the corridor
