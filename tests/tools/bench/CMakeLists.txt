@@ -18,6 +18,9 @@ rovernav_add_unit_test(bench_closed_loop SOURCES test_closed_loop.cpp LIBS bench
 # A lost filter relocalises on a wall in the closed loop (apart, so that it runs beside it).
 rovernav_add_unit_test(bench_relocalisation SOURCES test_relocalisation.cpp LIBS bench_trials
                        TIMEOUT 900 LABELS bench)
+# The obstructed trial's row fixes the pose in the closed loop (apart, for the same reason).
+rovernav_add_unit_test(bench_row_fix SOURCES test_row_fix.cpp LIBS bench_trials
+                       TIMEOUT 900 LABELS bench)
 # bench-registration's command line and a two-stop run.
 add_test(NAME tools_bench_registration_cli
          COMMAND ${CMAKE_COMMAND} -DEXE=$<TARGET_FILE:bench-registration>
