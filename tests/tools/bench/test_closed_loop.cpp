@@ -31,10 +31,6 @@ TrialResult run_roam(std::uint64_t seed, bool slip,
   return result;
 }
 
-double position_error_m(const rovernav::geometry::Pose2& a, const rovernav::geometry::Pose2& b) {
-  return std::hypot(a.x_m - b.x_m, a.y_m - b.y_m);
-}
-
 }  // namespace
 
 TEST_GROUP(BenchClosedLoop){};

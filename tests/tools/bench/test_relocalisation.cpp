@@ -10,14 +10,6 @@
 
 using namespace rovernav::bench;
 
-namespace {
-
-double position_error_m(const rovernav::geometry::Pose2& a, const rovernav::geometry::Pose2& b) {
-  return std::hypot(a.x_m - b.x_m, a.y_m - b.y_m);
-}
-
-}  // namespace
-
 TEST_GROUP(BenchRelocalisation){};
 
 TEST(BenchRelocalisation, ALostFilterFixesItsPoseOnAWallTwoMapsInARowConfirm) {

@@ -77,10 +77,6 @@ std::string gp_string(const std::string& s) {
   return q + "'";
 }
 
-double position_error_m(const geometry::Pose2& estimate, const geometry::Pose2& truth) {
-  return std::hypot(estimate.x_m - truth.x_m, estimate.y_m - truth.y_m);
-}
-
 // A scratch folder that removes itself.
 class ScratchDir {
  public:
@@ -143,6 +139,10 @@ bool run_gnuplot(const ScratchDir& dir, const std::string& script, const std::st
 }
 
 }  // namespace
+
+double position_error_m(const geometry::Pose2& estimate, const geometry::Pose2& truth) {
+  return std::hypot(estimate.x_m - truth.x_m, estimate.y_m - truth.y_m);
+}
 
 bool write_trial_csv(const std::string& path, const std::vector<TrialRecord>& records,
                      std::string* error) {

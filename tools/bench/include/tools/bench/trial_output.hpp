@@ -169,6 +169,9 @@ struct TableRow {
   int collisions;
 };
 
+//! |estimate - truth| in the ground plane (m).
+double position_error_m(const geometry::Pose2& estimate, const geometry::Pose2& truth);
+
 //! The row for a trial: position errors |estimate - truth| over all records (max, mean, last),
 //! iterations = the largest iteration number, distance = summed truth steps between records.
 TableRow summarize_trial(const std::string& trial, const std::vector<TrialRecord>& records,
