@@ -1,15 +1,17 @@
 # fsw/: hardware-free flight logic, one component per folder. Every component is built for the
-# host and for the board; components added by later work are picked up when their folder exists.
+# host and for the board; a listed component without its folder is a configure error.
 set(ROVERNAV_FSW_COMPONENTS
     config events geometry sched heartbeat
     imaging stereo camera rangemap
     registration
     estimation
     planning motion reactive
-    telemetry navigation)
+    localisation guidance navigation)
 foreach(component IN LISTS ROVERNAV_FSW_COMPONENTS)
-  if(EXISTS ${CMAKE_CURRENT_SOURCE_DIR}/${component}/CMakeLists.txt)
-    add_subdirectory(${component})
+  if(NOT EXISTS ${CMAKE_CURRENT_SOURCE_DIR}/${component}/CMakeLists.txt)
+    message(FATAL_ERROR "fsw/CMakeLists.txt lists the component '${component}', but "
+                        "fsw/${component}/CMakeLists.txt does not exist")
   endif()
+  add_subdirectory(${component})
 endforeach()
 set(ROVERNAV_FSW_COMPONENTS ${ROVERNAV_FSW_COMPONENTS} PARENT_SCOPE)

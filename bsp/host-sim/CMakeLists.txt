@@ -2,8 +2,8 @@
 # The topology (every flight component instance) is a library so that the bench links the same one.
 add_library(host_sim_topology STATIC topology.cpp)
 target_include_directories(host_sim_topology PUBLIC ${CMAKE_CURRENT_SOURCE_DIR})
-target_link_libraries(host_sim_topology PUBLIC fsw_navigation fsw_motion fsw_heartbeat fsw_sched
-                      fsw_events hal_null platform)
+target_link_libraries(host_sim_topology PUBLIC fsw_navigation fsw_guidance fsw_localisation
+                      fsw_motion fsw_heartbeat fsw_sched fsw_events hal_null platform)
 
 add_executable(rovernav-host-sim main.cpp)
 target_link_libraries(rovernav-host-sim PRIVATE host_sim_topology)

@@ -62,7 +62,7 @@ int main() {
 
   events::dump_to_console();
   sched::dump_to_console(topology::scheduler);
-  const navigation::ExecutiveStats& nav = topology::executive.stats();
+  const navigation::NavigationStats& nav = topology::sequencer.stats();
   platform::console_print("NAV iterations=");
   platform::console_print_uint(nav.iterations);
   platform::console_print(" vision_used=");

@@ -13,10 +13,21 @@ namespace rovernav::topology {
 hal::NullFrameGrabber frame_grabber;
 hal::LoopbackWheels wheels(10'000);
 
+navigation::StereoFrame stereo_frame;
+rangemap::FlightRangeMap range_maps[2];
+
 sched::Scheduler scheduler;
 heartbeat::Heartbeat heartbeat;
 motion::StepExecutor step_executor;
-navigation::Executive executive;
+rangemap::RangeMapStage range_map_stage;
+registration::RegistrationStage registration_stage;
+estimation::Estimator estimator;
+planning::Planner planner;
+planning::ObstacleExtractor obstacle_extractor;
+reactive::ReactiveAvoider reactive_avoider;
+guidance::Guidance guidance;
+localisation::Localiser localiser;
+navigation::Sequencer sequencer;
 camera::Cahvor left_camera;
 camera::Cahvor right_camera;
 
@@ -27,9 +38,7 @@ const sched::TaskEntry kSchedule[] = {
     {"motion", &step_executor, 1, 20'000},
     {"heartbeat", &heartbeat, 10, 20'000},
 };
-}  // namespace
 
-namespace {
 // Reports a refused step of the boot sequence on the console, so a failed boot says which.
 bool report(bool ok, const char* what) {
   if (!ok) {
@@ -39,22 +48,49 @@ bool report(bool ok, const char* what) {
   }
   return ok;
 }
+
+// Every component's built-in test on its own instance (camera pair, range map on a synthetic
+// pair, registration, filter, planning and reactive avoidance).
+bool built_in_test() {
+  return camera::self_check(left_camera, right_camera) &&
+         range_map_stage.self_check(stereo_frame.left, stereo_frame.right, hal::kFrameWidthPx,
+                                    hal::kFrameHeightPx, &range_maps[0]) &&
+         registration_stage.self_check() && estimation::self_check(estimator) &&
+         guidance.self_check();
+}
+
+bool connect() {
+  return guidance.connect(
+             guidance::GuidancePorts{&planner, &obstacle_extractor, &reactive_avoider}) &&
+         sequencer.connect(navigation::SequencerPorts{
+             &frame_grabber,
+             &stereo_frame,
+             {&range_maps[0], &range_maps[1]},
+             &range_map_stage,
+             &registration_stage,
+             &estimator,
+             &localiser,
+             &guidance,
+             &step_executor,
+         });
+}
+
 }  // namespace
 
 bool configure() {
   camera::nominal_stereo_pair(&left_camera, &right_camera);
-  bool ok = report(executive.self_check(left_camera, right_camera), "built-in test");
+  bool ok = report(connect(), "connections");
+  ok = ok && report(built_in_test(), "built-in test");
   ok = ok && report(heartbeat.configure(heartbeat::Config{1}), "heartbeat");
   ok = ok && report(step_executor.configure(motion::default_motion_config(&wheels, &wheels)),
                     "step executor");
-  navigation::ExecutiveConfig mission = navigation::default_executive_config(
-      &frame_grabber, &step_executor, left_camera, right_camera, navigation::Mode::kReactive,
-      geometry::Pose2{0.0, 0.0, 0.0});
+  navigation::MissionConfig mission = navigation::default_mission_config(
+      left_camera, right_camera, navigation::Mode::kReactive, geometry::Pose2{0.0, 0.0, 0.0});
   mission.max_iterations = config::kMaxNavigationIterations;
-  ok = ok && report(executive.configure(mission), "navigation executive");
+  ok = ok && report(sequencer.configure(mission), "navigation sequencer");
   ok = ok && report(scheduler.configure(
                         sched::Config{kSchedule, sizeof(kSchedule) / sizeof(kSchedule[0]),
-                                      config::kTickPeriodNs, platform::monotonic_ns, &executive}),
+                                      config::kTickPeriodNs, platform::monotonic_ns, &sequencer}),
                     "scheduler");
   return ok;
 }

@@ -1,22 +1,44 @@
 #pragma once
 // The mps2-an500 topology: every component instance of the image, static, in one place.
 #include "fsw/camera/cahvor.hpp"
+#include "fsw/estimation/estimator.hpp"
+#include "fsw/guidance/guidance.hpp"
 #include "fsw/heartbeat/heartbeat.hpp"
+#include "fsw/localisation/localiser.hpp"
 #include "fsw/motion/step.hpp"
-#include "fsw/navigation/executive.hpp"
+#include "fsw/navigation/sequencer.hpp"
+#include "fsw/planning/obstacle_extractor.hpp"
+#include "fsw/planning/planner.hpp"
+#include "fsw/rangemap/range_map.hpp"
+#include "fsw/rangemap/range_map_stage.hpp"
+#include "fsw/reactive/reactive.hpp"
+#include "fsw/registration/registration_stage.hpp"
 #include "fsw/sched/scheduler.hpp"
 
 namespace rovernav::topology {
 
+// Buffers the stages share.
+extern navigation::StereoFrame stereo_frame;    //!< the acquired pair
+extern rangemap::FlightRangeMap range_maps[2];  //!< the latest map and the vision reference
+
+// Components.
 extern sched::Scheduler scheduler;
 extern heartbeat::Heartbeat heartbeat;
 extern motion::StepExecutor step_executor;  //!< bang-bang steps, every tick
-extern navigation::Executive executive;     //!< the vision pipeline: the background job
-extern camera::Cahvor left_camera;          //!< the stereo pair's models (nominal until calibrated)
+extern rangemap::RangeMapStage range_map_stage;
+extern registration::RegistrationStage registration_stage;
+extern estimation::Estimator estimator;
+extern planning::Planner planner;
+extern planning::ObstacleExtractor obstacle_extractor;
+extern reactive::ReactiveAvoider reactive_avoider;
+extern guidance::Guidance guidance;
+extern localisation::Localiser localiser;
+extern navigation::Sequencer sequencer;  //!< the iteration's state machine: the background job
+extern camera::Cahvor left_camera;       //!< the stereo pair's models (nominal until calibrated)
 extern camera::Cahvor right_camera;
 
-//! Runs the built-in tests, then configures every component and the schedule for a reactive
-//! roam; false when a test fails or a configuration is rejected.
+//! Runs the built-in tests, then connects and configures every component and the schedule for
+//! a reactive roam; false when a test fails or a configuration is rejected.
 bool configure();
 
 }  // namespace rovernav::topology

@@ -180,19 +180,9 @@ bool Planner::cone_clear(double x_m, double y_m, double heading_rad) const {
 PlanResult Planner::plan(const geometry::Pose2& pose) {
   RN_ASSERT(configured_);
   ++stats_.plans;
-  PlanResult r{PlanStatus::kNoGoal,
-               pose.theta_rad,
-               pose.theta_rad,
-               0.0,
-               0.0,
-               false,
-               false,
-               false,
-               false,
-               false,
-               false,
-               0.0,
-               0.0};
+  PlanResult r{};
+  r.streamline_rad = pose.theta_rad;
+  r.heading_rad = pose.theta_rad;
   r.forward_clear = step_clear(pose.x_m, pose.y_m, pose.theta_rad);
   r.aim_x_m = has_goal_ ? goal_x_m_ : pose.x_m;
   r.aim_y_m = has_goal_ ? goal_y_m_ : pose.y_m;

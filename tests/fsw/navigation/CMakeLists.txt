@@ -1,2 +1,1 @@
-rovernav_add_unit_test(fsw_navigation SOURCES test_executive.cpp test_landmarks.cpp
-  LIBS fsw_navigation hal_null hal_loopback)
+rovernav_add_unit_test(fsw_navigation SOURCES test_sequencer.cpp LIBS fsw_navigation)

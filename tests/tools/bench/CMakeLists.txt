@@ -10,7 +10,7 @@ if(TARGET fsw_rangemap)
                          LIBS bench_sim fsw_rangemap)
   # A pit wall as a line landmark: the flight range map, extractor and association on a render.
   rovernav_add_unit_test(bench_wall_sighting SOURCES test_wall_sighting.cpp
-                         LIBS bench_sim fsw_rangemap fsw_navigation)
+                         LIBS bench_sim fsw_rangemap fsw_localisation)
 endif()
 # The closed-loop regression: a few iterations of the reactive trial, flight code in the loop.
 rovernav_add_unit_test(bench_closed_loop SOURCES test_closed_loop.cpp LIBS bench_trials

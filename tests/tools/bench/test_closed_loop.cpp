@@ -69,9 +69,9 @@ TEST(BenchClosedLoop, TheRoamFixesItsPoseOnAWall) {
   CHECK_TEXT(run_trial(make_trial(Scenario::kReactive, options), nullptr, &without, &error),
              error.c_str());
   // THEN a wall is fused, every fix a line's (the roam has no designated rocks), none without
-  CHECK(with.stats.line_fixes >= 1U);
-  LONGS_EQUAL(0, with.stats.landmark_fixes);
-  LONGS_EQUAL(0, without.stats.line_fixes);
+  CHECK(with.localisation.line_fixes >= 1U);
+  LONGS_EQUAL(0, with.localisation.landmark_fixes);
+  LONGS_EQUAL(0, without.localisation.line_fixes);
   // AND at each fix the heading is nearer the truth than without it (measured 0.086 against
   // 0.091 rad) and the position no farther (5 mm: both are within 3 mm of the truth there)
   LONGS_EQUAL(without.records.size(), with.records.size());
@@ -86,7 +86,7 @@ TEST(BenchClosedLoop, TheRoamFixesItsPoseOnAWall) {
       CHECK(position_error_m(r.filter, r.truth) < position_error_m(o.filter, o.truth) + 0.005);
     }
   }
-  LONGS_EQUAL(with.stats.line_fixes, fixes);
+  LONGS_EQUAL(with.localisation.line_fixes, fixes);
 }
 
 TEST(BenchClosedLoop, TheSameSeedGivesTheSameRun) {
@@ -132,11 +132,11 @@ TEST(BenchClosedLoop, AGoalTrialFixesItsPoseOnTheDesignatedRocks) {
     }
   }
   CHECK(fixes >= 2);
-  LONGS_EQUAL(fixes, with.stats.landmark_fixes);
+  LONGS_EQUAL(fixes, with.localisation.landmark_fixes);
   // AND without landmarks (the paper's setup) there is no fix
   options.landmark_sightings = 0;
   TrialResult without;
   CHECK_TEXT(run_trial(make_trial(Scenario::kUnobstructed, options), nullptr, &without, &error),
              error.c_str());
-  LONGS_EQUAL(0, without.stats.landmark_fixes);
+  LONGS_EQUAL(0, without.localisation.landmark_fixes);
 }

@@ -36,8 +36,8 @@ TEST(BenchRelocalisation, ALostFilterFixesItsPoseOnAWallTwoMapsInARowConfirm) {
   CHECK_FALSE(lost.relocalised);
   // AND the map of iteration 34 agrees with it on the same wall: one relocalisation, which
   // leaves the filter within 0.1 m and 0.05 rad of the truth (measured 0.054 m, 0.013 rad)
-  CHECK(result.stats.lost_wall_maps >= 2U);
-  LONGS_EQUAL(1, result.stats.relocalisations);
+  CHECK(result.localisation.lost_wall_maps >= 2U);
+  LONGS_EQUAL(1, result.localisation.relocalisations);
   CHECK(fixed.relocalised);
   CHECK(position_error_m(fixed.filter, fixed.truth) < 0.1);
   CHECK(std::fabs(rovernav::geometry::wrap_angle_rad(fixed.filter.theta_rad -

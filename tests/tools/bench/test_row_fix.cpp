@@ -38,8 +38,8 @@ TEST(BenchRowFix, TheObstructedTrialFixesItsPoseOnTheRow) {
   // against the iteration before and against the same iteration without the row (measured: 2.5 ->
   // 1.4 cm, heading 0.020 -> 0.010 rad; when seed 1 fused the row at iteration 11, before the
   // route, the test asked for 1 cm less across the row, and here X falls by 0.9 cm)
-  CHECK(with.stats.line_fixes >= 1U);
-  LONGS_EQUAL(0, without.stats.line_fixes);
+  CHECK(with.localisation.line_fixes >= 1U);
+  LONGS_EQUAL(0, without.localisation.line_fixes);
   const TrialRecord& before = with.records[with.records.size() - 2];
   const TrialRecord& after = with.records.back();
   const TrialRecord& unfixed = without.records.back();

@@ -6,7 +6,7 @@
 
 #include "flight_range_map.hpp"
 #include "fsw/estimation/estimator.hpp"
-#include "fsw/navigation/landmarks.hpp"
+#include "fsw/localisation/landmarks.hpp"
 #include "fsw/planning/obstacle_extractor.hpp"
 #include "tools/bench/simulator.hpp"
 
@@ -40,10 +40,10 @@ void see_from(const geometry::Pose2& truth, const geometry::Pose2& believed) {
 }
 
 // The pit's four wall faces, as the bench designates them (9.1 x 4.5 m).
-const navigation::LineLandmark kWalls[4] = {{0.0, 0.0, 9.1, 0.0, 0.0},
-                                            {9.1, 0.0, 9.1, 4.5, 0.0},
-                                            {9.1, 4.5, 0.0, 4.5, 0.0},
-                                            {0.0, 4.5, 0.0, 0.0, 0.0}};
+const localisation::LineLandmark kWalls[4] = {{0.0, 0.0, 9.1, 0.0, 0.0},
+                                              {9.1, 0.0, 9.1, 4.5, 0.0},
+                                              {9.1, 4.5, 0.0, 4.5, 0.0},
+                                              {0.0, 4.5, 0.0, 0.0, 0.0}};
 
 }  // namespace
 
@@ -61,10 +61,10 @@ TEST(BenchWallSighting, TheWallAheadGivesAPointOnItsFaceThatFixesTheErrorAcrossI
   estimation::Estimator filter;
   CHECK_TRUE(filter.configure(fc));
   // WHEN the wall faces are looked for among the map's clusters
-  navigation::LineAssociation sightings[config::kMaxLineLandmarks] = {};
-  const navigation::LineAssociationResult r = navigation::associate_lines(
+  localisation::LineAssociation sightings[config::kMaxLineLandmarks] = {};
+  const localisation::LineAssociationResult r = localisation::associate_lines(
       extractor.found_shapes(), extractor.found(), kWalls, 4, believed, filter.covariance(),
-      navigation::default_landmark_config(), sightings);
+      localisation::default_landmark_config(), sightings);
   // THEN the east wall, and only it, is sighted
   LONGS_EQUAL(1, r.sightings);
   LONGS_EQUAL(0, r.ambiguous);
@@ -94,10 +94,10 @@ TEST(BenchWallSighting, AWallFarFromWhereTheFilterExpectsItIsNoSighting) {
   estimation::Matrix3 covariance = estimation::Matrix3::Zero();
   covariance.diagonal() = estimation::Vector3(0.0025, 0.0025, 0.0004);
   // WHEN the walls are looked for
-  navigation::LineAssociation sightings[config::kMaxLineLandmarks] = {};
-  const navigation::LineAssociationResult r =
-      navigation::associate_lines(extractor.found_shapes(), extractor.found(), kWalls, 4, believed,
-                                  covariance, navigation::default_landmark_config(), sightings);
+  localisation::LineAssociation sightings[config::kMaxLineLandmarks] = {};
+  const localisation::LineAssociationResult r = localisation::associate_lines(
+      extractor.found_shapes(), extractor.found(), kWalls, 4, believed, covariance,
+      localisation::default_landmark_config(), sightings);
   // THEN the wall is not sighted: it is 0.6 m beyond where the filter's gate allows it (the
   // cluster is there: the test above sights it in this same view)
   LONGS_EQUAL(0, r.sightings);

@@ -222,7 +222,7 @@ bool run_seed(const Options& o, std::uint64_t seed, const std::string& dir,
                    setup.start.theta_rad, setup.goal_x_m, setup.goal_y_m, w.x_min_m, w.y_min_m,
                    w.x_max_m, w.y_max_m, setup.max_iterations);
     }
-    const rovernav::navigation::ExecutiveStats& st = result.stats;
+    const rovernav::localisation::LocaliserStats& st = result.localisation;
     std::fprintf(stderr,
                  "[%s seed %llu] landmark fixes: %u rock, %u line; relocalisations on a wall: %u "
                  "(maps that showed the filter lost on one: %u)\n",

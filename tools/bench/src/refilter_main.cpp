@@ -1,7 +1,7 @@
 // bench-refilter: runs the flight Kalman filter (fsw/estimation) again over trial CSVs that
 // rovernav-bench wrote, with the bench's tuning changed, and compares its position error with the
 // recorded filter's. Each record's wheel rotations are recovered from its dead-reckoned motion,
-// and its registration (the motion, the scale on R) is fused as the executive fused it. The
+// and its registration (the motion, the scale on R) is fused as the sequencer fused it. The
 // motions are the recorded ones: the rover's path does not change with the tuning, so the
 // comparison holds everything but the filter fixed (in the closed loop a different estimate
 // steers a different path, and ten seeds do not separate a 10 % change from that).
@@ -33,7 +33,7 @@ void usage(FILE* out) {
       "Runs the flight filter with the bench's tuning (tools/bench/src/trials.cpp), so changed,\n"
       "over each trial's recorded steps: the wheel rotations recovered from the dead-reckoned\n"
       "motion, then the registration fused with the recorded scale on R, the vision reference\n"
-      "renewed as the executive renews it. Prints per file the replayed and the recorded\n"
+      "renewed as the sequencer renews it. Prints per file the replayed and the recorded\n"
       "filter's mean and max position error against the truth (m) and its final heading error\n"
       "(rad), the registrations fused and rejected; then per trial name the medians, and on how\n"
       "many files the replay's mean error is lower and higher (by more than 0.5 mm). With the\n"
@@ -179,7 +179,7 @@ bool replay(const std::vector<bench::TrialRecord>& rows, const estimation::Filte
                       &left, &right);
       filter.propagate(left, right);
     }
-    // As the executive: a measured motion is fused (unless it was implausible); a rejection or
+    // As the sequencer: a measured motion is fused (unless it was implausible); a rejection or
     // a failed registration renews the reference; the first map becomes the reference; a
     // missing or thin map leaves the reference where it was.
     if (r.motion_measured && r.vision != "failed_implausible") {

@@ -3,7 +3,7 @@
 // turns 10 degrees or drives 20 cm with slip of the bench's size (turns lose 30-70 %, drives
 // 10-50 % with a little yaw; the terrain terms of the bench's model are left out), and takes
 // another; both pairs go through the flight range-map generator and the flight registration
-// (the navigation executive's configuration), started from the filter's prediction (the commanded
+// (the navigation mission's configuration), started from the filter's prediction (the commanded
 // motion less the trial's mean slip, as in the closed loop) and from the true motion. Prints the
 // rms error of dx, dy, dtheta per motion kind.
 #include <cmath>
@@ -14,7 +14,9 @@
 #include <string>
 #include <vector>
 
-#include "fsw/navigation/executive.hpp"
+#include "fsw/navigation/mission.hpp"
+#include "fsw/rangemap/range_map_stage.hpp"
+#include "fsw/registration/registration_stage.hpp"
 #include "tools/bench/simulator.hpp"
 #include "tools/bench/trials.hpp"
 #include "tools/common/args.hpp"
@@ -38,8 +40,8 @@ void usage(FILE* out) {
       "  --turn-steps K a turn is K back-to-back 10-degree turn steps, registered once\n"
       "                 (default 1, 1..9)\n"
       "  --scenario S   whose pit: reactive, unobstructed or obstructed (reactive)\n"
-      "  --surface P    registration pairing: points or planes (the executive's)\n"
-      "  --range-m M    register points within M of the rover (default: the executive's)\n"
+      "  --surface P    registration pairing: points or planes (the sequencer's)\n"
+      "  --range-m M    register points within M of the rover (default: the sequencer's)\n"
       "  --level L      range-map level: 16, 8, 4 (default), 2 or 1 (rovernav-bench uses 1)\n"
       "  --true-ranges WHAT  replace the range-map points on WHAT (what the left pixel's ray\n"
       "                 hits: sand, other (rocks and walls) or all) by the simulator's true\n"
@@ -49,7 +51,7 @@ void usage(FILE* out) {
       "                 + and - on alternate pairs of stops (a turn and a drive), as an\n"
       "                 unmodelled slip (a wheel on a rock) would, to measure\n"
       "                 registration's capture range (default 0)\n"
-      "  --max-iterations N  ICP's iteration bound, 1..200 (default: the executive's)\n"
+      "  --max-iterations N  ICP's iteration bound, 1..200 (default: the sequencer's)\n"
       "  --stops-on-low-rocks  put a wheel of each stop's second pose on a rock 3-8 cm high\n"
       "                 (lower than those the rover must avoid), so that the two poses differ\n"
       "                 in pitch and roll as on a rock in the loop (default: stops anywhere)\n"
@@ -65,30 +67,25 @@ void usage(FILE* out) {
 //! Which range-map points --true-ranges replaces by the truth.
 enum class TrueRanges { kNone, kSand, kOther, kAll };
 
-// The flight pipeline on one pair: range map and the points the executive registers.
+// The flight pipeline on one pair: range map and the points the sequencer registers.
 struct Look {
   rangemap::FlightRangeMap map;
-  navigation::NearPoints near;
+  registration::NearPoints near;
 };
 
 class Pipeline {
  public:
-  bool configure(const camera::Cahvor& left, const camera::Cahvor& right,
-                 const navigation::ExecutiveConfig& exec) {
-    rangemap::GeneratorConfig g = rangemap::default_generator_config(left.width_px, left.height_px);
-    g.final_step_px = exec.level_px;
-    g.danger_distance_m = exec.danger_distance_m;
-    range_m_ = exec.registration_range_m;
-    min_points_ = exec.min_map_points;
-    max_mu_m_ = exec.max_registration_mu_m;
-    return rig_.configure(rangemap::default_camera_rig_config(left, right)) &&
-           generator_.configure(g) && icp_.configure(exec.icp);
+  bool configure(const navigation::MissionConfig& mission) {
+    range_m_ = mission.registration.range_m;
+    min_points_ = mission.registration.min_points;
+    max_mu_m_ = mission.registration.max_mu_m;
+    return stage_.configure(mission.range_map) && icp_.configure(mission.registration.icp);
   }
   bool look(const std::vector<std::uint8_t>& left, const std::vector<std::uint8_t>& right,
             Look* out) {
     const imaging::GreyView l{left.data(), hal::kFrameWidthPx, hal::kFrameHeightPx};
     const imaging::GreyView r{right.data(), hal::kFrameWidthPx, hal::kFrameHeightPx};
-    if (generator_.generate(l, r, rig_, &rig_, &out->map) != rangemap::GenerateStatus::kOk) {
+    if (stage_.generate(l, r, &out->map) != rangemap::GenerateStatus::kOk) {
       return false;
     }
     out->near.select(out->map, range_m_);
@@ -122,7 +119,7 @@ class Pipeline {
     t.translation() = Eigen::Vector3d(guess.x_m, guess.y_m, 0.0);
     return icp_.register_maps(current.near, reference.near, t);
   }
-  //! True when the executive would use the result: status kOk and pairs within its mean bound.
+  //! True when the sequencer would use the result: status kOk and pairs within its mean bound.
   bool accepted(const registration::Result& r) const {
     return r.status == registration::Status::kOk && r.mu_m <= max_mu_m_;
   }
@@ -131,8 +128,7 @@ class Pipeline {
   double range_m_ = 3.0;
   std::uint32_t min_points_ = 3;
   double max_mu_m_ = 1.0;
-  rangemap::CameraRig rig_;
-  rangemap::FlightRangeMapGenerator generator_;
+  rangemap::RangeMapStage stage_;
   registration::Icp<config::kRangeMapCapacityPoints> icp_;
 };
 
@@ -170,13 +166,13 @@ int main(int argc, char** argv) {
   int stops = 20;
   int turn_steps = 1;
   bench::Scenario scenario = bench::Scenario::kReactive;
-  bool surface_set = false;  // otherwise the executive's
+  bool surface_set = false;  // otherwise the sequencer's
   registration::Surface surface = registration::Surface::kTangentPlanes;
   double range_m = 0.0;
   int level = 4;
   std::string csv_path;
   double guess_yaw_error_rad = 0.0;
-  int max_iterations = 0;  // otherwise the executive's
+  int max_iterations = 0;  // otherwise the sequencer's
   bool stops_on_low_rocks = false;
   TrueRanges true_ranges = TrueRanges::kNone;
   for (int i = 1; i < argc; ++i) {
@@ -305,18 +301,19 @@ int main(int argc, char** argv) {
   // One configuration for every stop: the rig is the trials' nominal pair whatever the seed.
   const auto rig =
       std::make_shared<const bench::StereoRig>(bench::make_trial(scenario, {}).sim.rig);
-  navigation::ExecutiveConfig exec =
-      navigation::default_executive_config(nullptr, nullptr, rig->left_model(), rig->right_model(),
-                                           navigation::Mode::kReactive, geometry::Pose2{0, 0, 0});
+  navigation::MissionConfig mission = navigation::default_mission_config(
+      rig->left_model(), rig->right_model(), navigation::Mode::kReactive, geometry::Pose2{0, 0, 0});
   if (surface_set) {
-    exec.icp.surface = surface;
+    mission.registration.icp.surface = surface;
   }
   if (max_iterations > 0) {
-    exec.icp.max_iterations = static_cast<std::uint32_t>(max_iterations);
+    mission.registration.icp.max_iterations = static_cast<std::uint32_t>(max_iterations);
   }
-  exec.level_px = static_cast<std::uint8_t>(level);
-  exec.registration_range_m = range_m > 0.0 ? range_m : exec.registration_range_m;
-  if (!pipeline->configure(rig->left_model(), rig->right_model(), exec)) {
+  mission.range_map.level_px = static_cast<std::uint8_t>(level);
+  if (range_m > 0.0) {
+    mission.registration.range_m = range_m;
+  }
+  if (!pipeline->configure(mission)) {
     std::fprintf(stderr, "bench-registration: the flight pipeline refused its config\n");
     return 1;
   }
@@ -464,12 +461,13 @@ int main(int argc, char** argv) {
     std::fprintf(stderr, "bench-registration: %s\n", io_error.c_str());
     return 1;
   }
-  std::printf("# %s pit, seeds %d..%d, pairing %s, ", bench::scenario_name(scenario), seed,
-              seed + seeds - 1,
-              exec.icp.surface == registration::Surface::kPoints ? "points" : "planes");
+  std::printf(
+      "# %s pit, seeds %d..%d, pairing %s, ", bench::scenario_name(scenario), seed,
+      seed + seeds - 1,
+      mission.registration.icp.surface == registration::Surface::kPoints ? "points" : "planes");
   const char* const truth_names[] = {"none", "sand", "other", "all"};
   std::printf("range %.2f m, level %d, true ranges %s, guess yaw error %.3f rad%s\n",
-              exec.registration_range_m, level, truth_names[static_cast<int>(true_ranges)],
+              mission.registration.range_m, level, truth_names[static_cast<int>(true_ranges)],
               guess_yaw_error_rad, stops_on_low_rocks ? ", stops on low rocks" : "");
   std::printf("%-6s %-9s %4s  %8s %8s %9s   %8s %8s %9s  %3s\n", "motion", "start", "n", "rms_dx_m",
               "rms_dy_m", "rms_dth_rad", "mean_dx_m", "mean_dy_m", "mean_dth_rad", "failed");

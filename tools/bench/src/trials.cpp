@@ -124,7 +124,7 @@ TrialSetup make_trial(Scenario scenario, const TrialOptions& options) {
       }
       // The row is one cluster in a range map (its rocks are closer than the rover's width), which
       // fits no rock: the operator designates it as a line landmark too.
-      t.rows.push_back(navigation::LineLandmark{4.5, 1.35, 4.5, 1.35 + 0.3 * 6, 0.2});
+      t.rows.push_back(localisation::LineLandmark{4.5, 1.35, 4.5, 1.35 + 0.3 * 6, 0.2});
       // The operator bounds the row with one ellipse that holds every rock grown by the radius the
       // rover sweeps turning in place (the planner steers the rover's centre), 5 cm longer than
       // the row so grown. The ellipse of semi-axes (0.9 + r + grow, r + grow) this replaced left
@@ -318,58 +318,57 @@ bool run_trial(const TrialSetup& setup, const ProgressFn& progress, TrialResult*
     *error = "the host-sim topology refused its configuration";
     return false;
   }
-  navigation::ExecutiveConfig mission = navigation::default_executive_config(
-      &grabber, &topology::step_executor, sim.rig().left_model(), sim.rig().right_model(),
-      setup.mode, setup.start);
-  mission.goal_x_m = setup.goal_x_m;
-  mission.goal_y_m = setup.goal_y_m;
+  navigation::MissionConfig mission = navigation::default_mission_config(
+      sim.rig().left_model(), sim.rig().right_model(), setup.mode, setup.start);
+  mission.guidance.goal_x_m = setup.goal_x_m;
+  mission.guidance.goal_y_m = setup.goal_y_m;
   mission.max_iterations = setup.max_iterations;
-  mission.level_px = setup.level_px;
+  mission.range_map.level_px = setup.level_px;
   mission.filter = setup.filter;
-  mission.vision_noise_reference_matches = kVisionNoiseReferenceMatches;
+  mission.registration.noise_reference_matches = kVisionNoiseReferenceMatches;
   mission.filter.initial_pose = setup.start;
   if (setup.landmark_sightings > 0U) {
     mission.landmarks.min_sightings = setup.landmark_sightings;
   }
-  if (!topology::executive.configure(mission)) {
-    *error = "the navigation executive refused the mission";
+  if (!topology::sequencer.configure(mission)) {
+    *error = "the navigation sequencer refused the mission";
     return false;
   }
   const std::vector<ObstacleEllipse> obstacles = designated_obstacles(setup, sim.world());
   if (setup.mode == navigation::Mode::kGoToGoal) {
-    if (!topology::executive.set_workspace(setup.workspace)) {
+    if (!topology::guidance.set_workspace(setup.workspace)) {
       *error = "the planner refused the pit as its workspace";
       return false;
     }
     for (const ObstacleEllipse& e : obstacles) {
-      if (!topology::executive.add_obstacle(planner_obstacle(e))) {
+      if (!topology::guidance.add_obstacle(planner_obstacle(e), topology::estimator.state())) {
         *error = "the planner refused an obstacle (list full?)";
         return false;
       }
     }
     if (setup.landmark_sightings > 0U) {
       // The operator's designated rocks, at their true place (as surveyed from above); the
-      // executive fuses only the large ones, the rest keep their clusters from being taken for
+      // localiser fuses only the large ones, the rest keep their clusters from being taken for
       // a large one.
       for (const Rock& rock : sim.world().rocks()) {
         if (rock.height_m > sim.world().config().rock_clearance_m &&
-            !topology::executive.add_landmark({rock.x_m, rock.y_m, rock.radius_m})) {
-          *error = "the executive refused a landmark (list full?)";
+            !topology::localiser.add_landmark({rock.x_m, rock.y_m, rock.radius_m})) {
+          *error = "the localiser refused a landmark (list full?)";
           return false;
         }
       }
-      for (const navigation::LineLandmark& row : setup.rows) {
-        if (!topology::executive.add_line_landmark(row)) {
-          *error = "the executive refused a row of rocks as a line landmark (list full?)";
+      for (const localisation::LineLandmark& row : setup.rows) {
+        if (!topology::localiser.add_line_landmark(row)) {
+          *error = "the localiser refused a row of rocks as a line landmark (list full?)";
           return false;
         }
       }
     }
   }
   if (setup.landmark_sightings > 0U) {
-    for (const navigation::LineLandmark& wall : setup.walls) {
-      if (!topology::executive.add_line_landmark(wall)) {
-        *error = "the executive refused a wall as a line landmark (list full?)";
+    for (const localisation::LineLandmark& wall : setup.walls) {
+      if (!topology::localiser.add_line_landmark(wall)) {
+        *error = "the localiser refused a wall as a line landmark (list full?)";
         return false;
       }
     }
@@ -383,15 +382,15 @@ bool run_trial(const TrialSetup& setup, const ProgressFn& progress, TrialResult*
   std::uint32_t seen = 0;
   std::uint64_t tick = 0;
   std::vector<geometry::Pose2> truth_by_iteration;  // the true pose each record was taken at
-  for (; tick < max_ticks && !topology::executive.finished(); ++tick) {
+  for (; tick < max_ticks && !topology::sequencer.finished(); ++tick) {
     topology::scheduler.on_tick();
     // The background job runs until it waits for the step executor (each call is one stage).
     for (int slice = 0; slice < 64; ++slice) {
       const bool more = topology::scheduler.run_background();
-      if (topology::executive.records() != seen) {
+      if (topology::sequencer.records() != seen) {
         // Recorded after the filter update, before the next step starts: the rover stands still.
-        seen = topology::executive.records();
-        const navigation::IterationRecord& last = topology::executive.last_record();
+        seen = topology::sequencer.records();
+        const navigation::IterationRecord& last = topology::sequencer.last_record();
         truth_by_iteration.resize(last.iteration + 1U, sim.rover().true_pose2());
         truth_by_iteration[last.iteration] = sim.rover().true_pose2();
         result->records.push_back(to_trial_record(last, sim, truth_by_iteration));
@@ -408,8 +407,9 @@ bool run_trial(const TrialSetup& setup, const ProgressFn& progress, TrialResult*
   }
   result->ticks = tick;
   result->sim_time_s = static_cast<double>(tick) * kTickS;
-  result->stats = topology::executive.stats();
-  result->goal_declared = topology::executive.goal_reached();
+  result->stats = topology::sequencer.stats();
+  result->localisation = topology::localiser.stats();
+  result->goal_declared = topology::sequencer.goal_reached();
   result->wall_contacts = sim.rover().wall_contacts();
   const geometry::Pose2 truth = sim.rover().true_pose2();
   result->true_goal_distance_m = std::hypot(truth.x_m - setup.goal_x_m, truth.y_m - setup.goal_y_m);

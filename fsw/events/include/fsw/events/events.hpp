@@ -21,7 +21,7 @@ inline void raise(std::uint16_t id, platform::Severity severity, std::int32_t ar
 
 //! Base ids, one block of 256 per component.
 enum Base : std::uint16_t {
-  kExecutiveBase = 0x0100,
+  kLocalisationBase = 0x0100,
   kSchedulerBase = 0x0200,
   kHeartbeatBase = 0x0300,
   kRangeMapBase = 0x0400,

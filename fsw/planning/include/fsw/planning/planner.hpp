@@ -74,20 +74,21 @@ enum class PlanStatus : std::uint8_t {
 
 //! One planning iteration's result.
 struct PlanResult {
-  PlanStatus status;
-  double streamline_rad;   //!< direction of (u, v) at the rover (after a stagnation nudge)
-  double heading_rad;      //!< heading to steer to: the streamline unless the guard turned it
-  double goal_distance_m;  //!< from the rover to the goal
-  double speed_ratio;      //!< |V| / U at the rover, before any nudge
-  bool forward_clear;      //!< a forward step from the current pose is safe
-  bool nudged;             //!< the rover was at a stagnation point
-  bool guarded;            //!< the guard turned the heading away from the streamline
-  bool goal_in_obstacle;   //!< the goal lies inside an obstacle grown by margin + clearance
-  bool final_approach;     //!< the goal is near and its segment clear: heading straight at it
-  bool routed;             //!< the flow aimed at a point of the route, not at the goal
-  double aim_x_m;  //!< where the free stream pointed (eq. (23)): the goal or a route point (the
-                   //!< goal, or the pose without one, when there was nothing to plan)
-  double aim_y_m;
+  PlanStatus status = PlanStatus::kNoGoal;
+  double streamline_rad = 0.0;   //!< direction of (u, v) at the rover (after a stagnation nudge)
+  double heading_rad = 0.0;      //!< heading to steer to: the streamline unless the guard turned it
+  double goal_distance_m = 0.0;  //!< from the rover to the goal
+  double speed_ratio = 0.0;      //!< |V| / U at the rover, before any nudge
+  bool forward_clear = false;    //!< a forward step from the current pose is safe
+  bool nudged = false;           //!< the rover was at a stagnation point
+  bool guarded = false;          //!< the guard turned the heading away from the streamline
+  bool goal_in_obstacle = false;  //!< the goal lies inside an obstacle grown by margin + clearance
+  bool final_approach = false;  //!< the goal is near and its segment clear: heading straight at it
+  bool routed = false;          //!< the flow aimed at a point of the route, not at the goal
+  //! Where the free stream pointed (eq. (23)): the goal or a route point (the goal, or the pose
+  //! without one, when there was nothing to plan).
+  double aim_x_m = 0.0;
+  double aim_y_m = 0.0;
 };
 
 //! Counters for telemetry.

@@ -6,7 +6,9 @@
 #include <string>
 #include <vector>
 
-#include "fsw/navigation/executive.hpp"
+#include "fsw/localisation/landmarks.hpp"
+#include "fsw/localisation/localiser.hpp"
+#include "fsw/navigation/mission.hpp"
 #include "tools/bench/simulator.hpp"
 #include "tools/bench/trial_output.hpp"
 
@@ -54,9 +56,9 @@ struct TrialSetup {
   estimation::FilterConfig filter;   //!< the operator's tuning (initial pose = start)
   std::uint32_t landmark_sightings;  //!< TrialOptions::landmark_sightings
   //! Rows of rocks the operator designates as line landmarks (fused with landmark_sightings > 0).
-  std::vector<navigation::LineLandmark> rows;
+  std::vector<localisation::LineLandmark> rows;
   //! The pit's wall faces as line landmarks (every trial; fused with landmark_sightings > 0).
-  std::vector<navigation::LineLandmark> walls;
+  std::vector<localisation::LineLandmark> walls;
 };
 
 //! The setup of a scenario for the options.
@@ -82,7 +84,8 @@ struct TrialResult {
   TableRow row;
   bool goal_declared = false;         //!< the flight software said it reached the goal
   double true_goal_distance_m = 0.0;  //!< from the true final position (goal trials)
-  navigation::ExecutiveStats stats{};
+  navigation::NavigationStats stats{};
+  localisation::LocaliserStats localisation{};
   std::uint64_t ticks = 0;
   double sim_time_s = 0.0;
   std::vector<Rock> rocks;
@@ -109,7 +112,7 @@ constexpr std::uint32_t kMaxRockDraws = 20;
 //! The goal counts as reached when the rover declares it and its TRUE position is this close.
 constexpr double kGoalToleranceM = 0.5;
 //! The bench's N_ref for the scale on R
-//! (navigation::ExecutiveConfig::vision_noise_reference_matches; see the tuning in trials.cpp).
+//! (registration::RegistrationStageConfig::noise_reference_matches; see the tuning in trials.cpp).
 constexpr std::uint32_t kVisionNoiseReferenceMatches = 500;
 
 }  // namespace rovernav::bench

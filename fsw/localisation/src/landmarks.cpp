@@ -1,10 +1,10 @@
-#include "fsw/navigation/landmarks.hpp"
+#include "fsw/localisation/landmarks.hpp"
 
 #include <cmath>
 
 #include "platform/assert.hpp"
 
-namespace rovernav::navigation {
+namespace rovernav::localisation {
 namespace {
 
 bool positive(double v) {
@@ -450,4 +450,4 @@ bool lost_wall_confirmed(const LostWallTrack& previous, const LostWallTrack& cur
   return std::fabs(disagreement_rad) <= config.lost_agreement_rad;
 }
 
-}  // namespace rovernav::navigation
+}  // namespace rovernav::localisation

@@ -1,12 +1,12 @@
 // The project headers come first: CppUTest's leak-detector macros must not see the standard ones.
-#include "fsw/navigation/landmarks.hpp"
+#include "fsw/localisation/landmarks.hpp"
 
 #include <cmath>
 
 #include <CppUTest/TestHarness.h>
 
 using namespace rovernav;
-using namespace rovernav::navigation;
+using namespace rovernav::localisation;
 
 namespace {
 

@@ -34,7 +34,7 @@
 #include "fsw/geometry/pose2.hpp"
 #include "fsw/planning/obstacle_extractor.hpp"
 
-namespace rovernav::navigation {
+namespace rovernav::localisation {
 
 //! A rock the operator designated (world frame).
 struct Landmark {
@@ -234,4 +234,4 @@ AssociationResult associate_landmarks(const planning::ClusterShape* clusters,
                                       const estimation::Matrix3& covariance,
                                       const LandmarkConfig& config, LandmarkAssociation* out);
 
-}  // namespace rovernav::navigation
+}  // namespace rovernav::localisation

@@ -1,0 +1,97 @@
+#pragma once
+// Guidance: where the next step goes. In go-to-goal the potential-flow planner (paper section
+// 5.2) steers from the filtered pose around the designated obstacles and those the range maps
+// show; in the reactive roam the avoider (section 5.1) turns away from what the latest range map
+// shows. The planner, the obstacle extractor and the avoider are the topology's instances.
+#include <cstddef>
+#include <cstdint>
+
+#include "fsw/geometry/pose2.hpp"
+#include "fsw/motion/step.hpp"
+#include "fsw/planning/obstacle_extractor.hpp"
+#include "fsw/planning/planner.hpp"
+#include "fsw/rangemap/range_map.hpp"
+#include "fsw/reactive/reactive.hpp"
+
+namespace rovernav::guidance {
+
+//! What the rover is doing.
+enum class Mode : std::uint8_t {
+  kIdle = 0,      //!< nothing: the sequencer has no work
+  kReactive = 1,  //!< roam, avoiding what the range map shows (no goal)
+  kGoToGoal = 2,  //!< potential-flow path to the goal around the obstacles
+};
+
+//! "idle", "reactive" or "go_to_goal".
+const char* mode_name(Mode mode);
+
+//! A mission's guidance.
+struct GuidanceConfig {
+  Mode mode;
+  double goal_x_m;  //!< world frame (go-to-goal)
+  double goal_y_m;
+  bool map_obstacles;  //!< go-to-goal: add the obstacles found in the range maps
+  planning::PlannerConfig planner;
+  planning::ExtractorConfig extractor;
+  reactive::ReactiveConfig reactive;
+};
+
+//! The flight defaults for `mode` with the goal at (goal_x_m, goal_y_m).
+GuidanceConfig default_guidance_config(Mode mode, double goal_x_m, double goal_y_m);
+
+//! The instances guidance works with (the topology's).
+struct GuidancePorts {
+  planning::Planner* planner;
+  planning::ObstacleExtractor* extractor;
+  reactive::ReactiveAvoider* reactive;
+};
+
+//! The next step and what the planner said of the goal.
+struct Decision {
+  motion::StepKind step;  //!< kNone: nothing more to do
+  bool goal_reached;
+  double goal_distance_m;  //!< go-to-goal only
+};
+
+class Guidance {
+ public:
+  Guidance() = default;
+  Guidance(const Guidance&) = delete;
+  Guidance& operator=(const Guidance&) = delete;
+
+  //! Stores the instances; false when one is missing.
+  bool connect(const GuidancePorts& ports);
+  //! Validates and applies a mission: the planner, extractor and avoider configured, the
+  //! obstacle list and the workspace emptied, the goal set in go-to-goal.
+  bool configure(const GuidanceConfig& config);
+  //! Adds a user-designated obstacle (world frame) seen from `rover`; false when it is invalid
+  //! or the list is full.
+  bool add_obstacle(const planning::Obstacle& obstacle, const geometry::Pose2& rover);
+  //! Bounds the go-to-goal steps to a workspace; false when the rectangle is not valid.
+  bool set_workspace(const planning::Workspace& workspace);
+
+  Mode mode() const { return config_.mode; }
+  //! True when the range maps' obstacles go into the planner's list.
+  bool maps_obstacles() const { return config_.mode == Mode::kGoToGoal && config_.map_obstacles; }
+  //! Finds the obstacle clusters of `map` seen from `pose` (world), adding them to the
+  //! planner's list when maps_obstacles().
+  void perceive(const rangemap::RangeMap& map, const geometry::Pose2& pose);
+  //! The clusters of the last perceive() in the rover frame (cluster_count() of them).
+  const planning::ClusterShape* clusters() const { return ports_.extractor->found_shapes(); }
+  std::size_t cluster_count() const { return ports_.extractor->found(); }
+  //! The step from `pose`; `map` is the latest range map, null when the iteration has none.
+  Decision decide(const geometry::Pose2& pose, const rangemap::RangeMap* map);
+  //! Built-in test of the planner, extractor and avoider; leaves guidance unconfigured.
+  bool self_check();
+
+  const planning::Planner& planner() const { return *ports_.planner; }
+
+ private:
+  Decision goal_step(const geometry::Pose2& pose);
+
+  GuidancePorts ports_{};
+  GuidanceConfig config_{};
+  bool configured_ = false;
+};
+
+}  // namespace rovernav::guidance

@@ -1,0 +1,129 @@
+#include "fsw/guidance/guidance.hpp"
+
+#include "fsw/planning/range_map_adaptor.hpp"
+#include "platform/assert.hpp"
+
+namespace rovernav::guidance {
+
+const char* mode_name(Mode mode) {
+  switch (mode) {
+    case Mode::kIdle:
+      return "idle";
+    case Mode::kReactive:
+      return "reactive";
+    case Mode::kGoToGoal:
+      return "go_to_goal";
+  }
+  return "?";
+}
+
+GuidanceConfig default_guidance_config(Mode mode, double goal_x_m, double goal_y_m) {
+  GuidanceConfig c{};
+  c.mode = mode;
+  c.goal_x_m = goal_x_m;
+  c.goal_y_m = goal_y_m;
+  c.map_obstacles = false;
+  c.planner = planning::default_planner_config();
+  c.extractor = planning::default_extractor_config();
+  c.reactive = reactive::default_reactive_config();
+  return c;
+}
+
+bool Guidance::connect(const GuidancePorts& ports) {
+  if (ports.planner == nullptr || ports.extractor == nullptr || ports.reactive == nullptr) {
+    return false;
+  }
+  ports_ = ports;
+  return true;
+}
+
+bool Guidance::configure(const GuidanceConfig& config) {
+  configured_ = false;
+  if (ports_.planner == nullptr || !ports_.planner->configure(config.planner) ||
+      !ports_.extractor->configure(config.extractor) ||
+      !ports_.reactive->configure(config.reactive)) {
+    return false;
+  }
+  ports_.planner->obstacles().clear();
+  ports_.planner->clear_goal();
+  ports_.planner->clear_workspace();
+  if (config.mode == Mode::kGoToGoal &&
+      !ports_.planner->set_goal(config.goal_x_m, config.goal_y_m)) {
+    return false;
+  }
+  config_ = config;
+  configured_ = true;
+  return true;
+}
+
+bool Guidance::add_obstacle(const planning::Obstacle& obstacle, const geometry::Pose2& rover) {
+  RN_ASSERT(configured_);
+  return ports_.planner->obstacles().add_commanded(obstacle, rover) == planning::MapStatus::kAdded;
+}
+
+bool Guidance::set_workspace(const planning::Workspace& workspace) {
+  RN_ASSERT(configured_);
+  return ports_.planner->set_workspace(workspace);
+}
+
+void Guidance::perceive(const rangemap::RangeMap& map, const geometry::Pose2& pose) {
+  RN_ASSERT(configured_);
+  (void)ports_.extractor->extract(map, pose,
+                                  maps_obstacles() ? &ports_.planner->obstacles() : nullptr);
+}
+
+Decision Guidance::decide(const geometry::Pose2& pose, const rangemap::RangeMap* map) {
+  RN_ASSERT(configured_);
+  switch (config_.mode) {
+    case Mode::kGoToGoal:
+      return goal_step(pose);
+    case Mode::kReactive:
+      // Blind, turning in place is the safe move.
+      return Decision{
+          map != nullptr ? ports_.reactive->decide(*map).step : motion::StepKind::kTurnLeft, false,
+          0.0};
+    case Mode::kIdle:
+      break;
+  }
+  return Decision{motion::StepKind::kNone, false, 0.0};
+}
+
+Decision Guidance::goal_step(const geometry::Pose2& pose) {
+  const planning::PlanResult plan = ports_.planner->plan(pose);
+  Decision d{motion::StepKind::kNone, false, plan.goal_distance_m};
+  switch (plan.status) {
+    case planning::PlanStatus::kGoalReached:
+      d.goal_reached = true;
+      break;
+    case planning::PlanStatus::kSteer:
+      d.step = motion::choose_step(pose.theta_rad, plan.heading_rad, plan.forward_clear,
+                                   config_.planner.heading_tolerance_rad);
+      break;
+    case planning::PlanStatus::kNoSafeHeading:
+      d.step = motion::StepKind::kTurnLeft;  // every forward step is blocked: turn in place
+      break;
+    case planning::PlanStatus::kNoGoal:
+      break;
+  }
+  return d;
+}
+
+bool Guidance::self_check() {
+  configured_ = false;
+  if (ports_.planner == nullptr || !ports_.planner->configure(planning::default_planner_config()) ||
+      !ports_.extractor->configure(planning::default_extractor_config()) ||
+      !ports_.reactive->configure(reactive::default_reactive_config())) {
+    return false;
+  }
+  const planning::EmptyRangeMap none;
+  const geometry::Pose2 origin{0.0, 0.0, 0.0};
+  ports_.planner->obstacles().clear();
+  (void)ports_.extractor->extract(none, origin, &ports_.planner->obstacles());
+  const bool ok = ports_.planner->set_goal(1.0, 0.0) &&
+                  ports_.planner->plan(origin).status == planning::PlanStatus::kSteer &&
+                  ports_.reactive->decide(none).step == motion::StepKind::kForward;
+  ports_.planner->clear_goal();
+  return ok;
+}
+
+}  // namespace rovernav::guidance

@@ -1,0 +1,104 @@
+#pragma once
+// The navigation sequencer: one stop-look-think-move iteration after another (DESIGN.md),
+//   acquire a stereo pair -> range map (section 2.1) -> register it against the reference map
+//   (section 2.2) -> Kalman filter update (section 3) -> localise on landmarks -> plan (section
+//   5.2, or reactive avoidance) -> start the bang-bang step -> when the step executor (a tick
+//   task) reports it done, propagate the filter with the step's wheel rotations.
+// It owns only the iteration's state machine and its failure handling; every stage is a
+// component the topology connects. It is the scheduler's background job: every step() does one
+// stage and returns, and the tick work (the step executor's motor control) preempts it.
+//
+// Vision reference: the map the last used vision motion ended on (or the first map). After a
+// vision failure or a rejection by the filter's gate the filter carries on by dead reckoning; a
+// map too thin to register leaves the reference as it is (the next map measures both steps),
+// while a failed or rejected registration replaces it by the latest map once it is
+// config::kMaxReferenceAgeIterations old. A landmark fix makes the latest map the reference,
+// taken at the fixed pose.
+#include <cstdint>
+
+#include "fsw/estimation/estimator.hpp"
+#include "fsw/guidance/guidance.hpp"
+#include "fsw/localisation/localiser.hpp"
+#include "fsw/motion/step.hpp"
+#include "fsw/navigation/mission.hpp"
+#include "fsw/rangemap/range_map.hpp"
+#include "fsw/rangemap/range_map_stage.hpp"
+#include "fsw/registration/registration_stage.hpp"
+#include "fsw/sched/scheduler.hpp"
+#include "hal/frame_grabber.hpp"
+
+namespace rovernav::navigation {
+
+//! The components and buffers one iteration goes through, all the topology's.
+struct SequencerPorts {
+  hal::FrameGrabber* grabber;
+  StereoFrame* frame;
+  rangemap::RangeMap* maps[2];  //!< the latest map and the vision reference, in turn
+  rangemap::RangeMapPort* range_map;
+  registration::MotionMeasurementPort* registration;
+  estimation::Estimator* estimator;
+  localisation::Localiser* localiser;
+  guidance::Guidance* guidance;
+  motion::StepExecutor* motion;  //!< configured by the board; the scheduler runs it every tick
+};
+
+class Sequencer final : public sched::BackgroundJob {
+ public:
+  Sequencer() = default;
+  Sequencer(const Sequencer&) = delete;
+  Sequencer& operator=(const Sequencer&) = delete;
+
+  //! Stores the connections; false when one is missing.
+  bool connect(const SequencerPorts& ports);
+  //! Validates and applies a mission to every connected component; resets every counter and the
+  //! landmarks. False (nothing runs) when any part is refused.
+  bool configure(const MissionConfig& mission);
+
+  //! One stage of the iteration; true while there is more to do before the next tick, false
+  //! while waiting for the step executor, and once the mission has ended.
+  bool step() override;
+
+  //! True once the iteration bound or the goal ended the mission (or in idle mode).
+  bool finished() const { return state_ == State::kFinished; }
+  bool goal_reached() const { return goal_reached_; }
+  //! Iterations recorded so far; last_record() is the newest.
+  std::uint32_t records() const { return records_; }
+  const IterationRecord& last_record() const { return record_; }
+  const NavigationStats& stats() const { return stats_; }
+
+ private:
+  enum class State : std::uint8_t { kAcquire, kRangeMap, kRegister, kPlan, kMoving, kFinished };
+
+  void acquire();
+  void make_range_map();
+  void register_and_update();
+  void fuse_vision(const registration::Measurement& measured);
+  void plan_and_move();
+  void localise(const geometry::Pose2& pose);
+  void record_iteration(motion::StepKind step);
+  void start_step(motion::StepKind step);
+  void finish_step();
+  void fail_vision(VisionFailure failure);
+  void adopt_latest_map_as_reference();
+  void take_reference();
+  void keep_or_renew_reference();
+  void end_mission();
+
+  SequencerPorts ports_{};
+  bool connected_ = false;
+  bool configured_ = false;
+  MissionConfig mission_{};
+  State state_ = State::kFinished;
+  std::uint32_t iteration_ = 0;
+  std::uint32_t records_ = 0;
+  bool goal_reached_ = false;
+  bool have_map_ = false;        // this iteration produced a usable map in maps[latest_]
+  bool have_reference_ = false;  // maps[reference_] is the reference map
+  std::uint8_t latest_ = 0;
+  std::uint8_t reference_ = 0;
+  std::uint32_t reference_iteration_ = 0;
+  IterationRecord record_{};
+  NavigationStats stats_{};
+};
+
+}  // namespace rovernav::navigation

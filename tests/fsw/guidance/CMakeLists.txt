@@ -1,0 +1,1 @@
+rovernav_add_unit_test(fsw_guidance SOURCES test_guidance.cpp LIBS fsw_guidance)
