@@ -11,16 +11,12 @@ constexpr std::uint32_t kMinRegistrationPoints = 30;  //!< a thinner range map i
 //! A vision motion that claims more than this over one iteration is a registration failure.
 constexpr double kMaxVisionStepM = 0.6;
 constexpr double kMaxVisionTurnRad = 0.6;
-//! After a failed or rejected registration, a reference map this many iterations old is replaced
-//! by the latest map. 1 replaces it at once: keeping it for 3 iterations, so that the next map
-//! measures the failed step too, made the bench's reactive trial worse (filter mean error 1.79 m
-//! against 1.04 m, seed 1, measured with an earlier registration), as longer motions registered
-//! less reliably.
+//! Age (iterations) at which a failed or rejected registration's reference map is replaced: 1,
+//! at once, as longer motions register less reliably (`rovernav-bench --scenario reactive`).
 constexpr std::uint32_t kMaxReferenceAgeIterations = 1;
-//! The executive refines range-map points nearer than this to the requested level. Farther than
-//! the danger distance (config::kDangerDistanceM, the reactive corridor): the rock-only maps of a
-//! sand pit hold too few points at 1 m for registration (bench, unobstructed trial, seed 10:
-//! vision yaw error 0.058 rad rms per step refining to 1.0 m, 0.026 rad to 2.5 m).
+//! Range-map points nearer than this (m) are refined to the requested level; beyond the danger
+//! distance because sand with rocks alone holds too few points within 1 m to register well
+//! (`rovernav-bench --scenario unobstructed`, motion_errors.csv).
 constexpr double kRefineDistanceM = 2.5;
 //! Range-map points farther than this from the rover are not registered.
 constexpr double kRegistrationRangeM = 3.0;
@@ -34,13 +30,13 @@ constexpr double kMaxRegistrationMuM = 1.0;
 // Landmarks (beyond the paper): rocks whose world position and radius the operator designated
 // are sighted as obstacle clusters of the range map and fused as positions in the rover frame.
 constexpr std::size_t kMaxLandmarks = 64;  //!< designated rocks the executive holds
-//! Line landmarks the executive holds: designated rows of rocks and wall faces (a pit has four).
+//! Line landmarks the executive holds: designated rows of rocks and wall faces (four walls).
 constexpr std::size_t kMaxLineLandmarks = 8;
 //! A cluster's centroid lies on the rock's near face: the sighting is moved this many radii
 //! farther from the rover.
 constexpr double kLandmarkCentroidShift = 0.4;
 //! Sighting sigma per axis (m) out to kLandmarkSigmaRangeM, growing with the square of the range
-//! beyond it (stereo's range error does): 1.5 to 2 times the errors measured below.
+//! beyond it (stereo's range error does): 1.5 to 2 times the clusters' error against the rock.
 constexpr double kLandmarkSigmaM = 0.05;
 constexpr double kLandmarkSigmaRangeM = 1.5;
 constexpr double kLandmarkGateChi2 = 13.8;  //!< chi-square, 2 dof, 99.9 %
@@ -52,12 +48,8 @@ constexpr double kLandmarkAmbiguityM = 0.3;
 //! Two sightings of one map agree when their distance apart differs from their rocks' by less
 //! than this (m): it does not depend on the filter's error.
 constexpr double kLandmarkPairToleranceM = 0.15;
-// How well clusters sight rocks (`rovernav-bench --landmarks 1`, unobstructed seed 1, 107
-// sightings against the true rock): within 2 m and 0.85 rad of the heading they err 0.02-0.035 m
-// rms along and 0.013-0.030 m across the line of sight; from 2 to 2.5 m 0.066 and 0.093 m (hence
-// the sigma's growth); beyond 0.85 rad, where the view's edge (60 degrees) cuts the rock, 0.05-0.08
-// m across, up to 0.26 m. Keeping only sightings within 2 m lost too many of them (unobstructed
-// seeds 1-8: goals 5 to 3 against the paper's setup).
+// Sighting range and bearing: stereo's range error grows beyond 2 m and the view's edge (60
+// degrees) cuts rocks beyond 0.85 rad (`rovernav-bench --scenario unobstructed --landmarks 1`).
 constexpr double kLandmarkMaxRangeM = 2.5;       //!< farther clusters are not sightings
 constexpr double kLandmarkMaxBearingRad = 0.85;  //!< nor are clusters farther off the heading
 //! A cluster sights a rock when its semi-major axis is between these many radii (plus the margin).
@@ -69,19 +61,13 @@ constexpr double kLandmarkRefixDistanceM = 0.3;
 constexpr double kLandmarkRefixTurnRad = 0.35;
 //! Designated rocks smaller than this are sighted but not fused.
 constexpr double kLandmarkMinFixRadiusM = 0.2;
-//! A map's only sighting stands within kLandmarkLoneMatchM plus kLandmarkLoneMatchRad per metre
-//! of range of where the filter expects the rock. A filter that overrates its own error (sigma
-//! 0.33 m, true error 0.07 m) opens its gate wide enough to take another cluster near the rover
-//! for a rock; in the three such fixes of obstructed seeds 21-40 (`--landmarks 1`, an
-//! instrumented build) the lone sighting lay 0.69-0.86 m from where the rock was expected, and
-//! the filter went 0.45-0.76 m off, sure of itself (tools/bench/README.md, "Landmarks").
-//! Sightings that were right lay within 0.10-0.48 m.
+//! A map's only sighting stands within kLandmarkLoneMatchM (m) plus kLandmarkLoneMatchRad (m per
+//! m of range) of where the filter expects the rock: a filter that overrates its own error would
+//! otherwise take another cluster for the rock (`rovernav-bench --scenario obstructed`).
 constexpr double kLandmarkLoneMatchM = 0.3;
 constexpr double kLandmarkLoneMatchRad = 0.1;
-//! ... and only when the filter expects the rock within this of its heading: the cameras' view
-//! (60 degrees either side). The bad lone fixes of obstructed seeds 5, 21 and 34 (an instrumented
-//! build) were of rocks the filter expected 71-85 degrees off its heading, behind the view's
-//! edge; the right lone fixes seen, 29-49 degrees.
+//! ... and only when the filter expects the rock within this of its heading (rad): the cameras'
+//! view, 60 degrees either side; a rock expected beyond it cannot be the cluster seen.
 constexpr double kLandmarkLoneViewRad = 1.0471975511965976;
 // Rows (line landmarks): rocks closer than the rover's width make one cluster, which fits no
 // rock; its principal axis and near face give the row's direction and distance instead.
@@ -93,22 +79,15 @@ constexpr double kLineMinAspect = 3.0;
 //! ends (m).
 constexpr double kLineEndMarginM = 0.5;
 //! ... and its major axis lies within this of the row's direction, as the filter expects it
-//! (rad). A cluster's axis gives the row's direction poorly (0.11 rad rms, up to 0.30: seeds 1-3
-//! of the obstructed trial, 18 sightings against the true pose, an instrumented build), so the
-//! sighting fused is a point on the row, not its direction.
+//! (rad). A cluster's axis gives a row's direction poorly, so the sighting fused is a point on
+//! the row, not its direction.
 constexpr double kLineMaxSkewRad = 0.4;
 constexpr double kLineGateChi2 = 10.83;  //!< chi-square, 1 dof, 99.9 %
-// Relocalisation on a wall (navigation::find_lost_wall). In unobstructed seed 9 the south wall
-// was in view as a line cluster on 60 iterations while the filter, 0.24-1.88 m and 0.18-0.50
-// rad off, placed it 0.67-1.78 m from the wall and turned by up to 0.5 rad (tools/bench/README.md,
-// "Measured"); from iteration 31 its clusters were 1.1-2.8 m long, 4.0-5.5 times longer than
-// wide and 0.29-0.39 m wide (semi-minor axis). At an aspect of 5 the fix came at iteration 36,
-// after the lost filter had driven the rover into two rocks' ellipse (2 contacts on the way
-// out); at 4 it comes at 34, but without a width bound unobstructed seed 38 was fixed wrongly
-// (0.12 -> -0.20 rad) on north wall clusters 0.69-0.87 m wide.
+// Relocalisation on a wall (navigation::find_lost_wall): a wall seen face-on is a long, thin
+// cluster; the bounds below tell it from rocks and rows (`rovernav-bench --scenario unobstructed`).
 //! A lost filter's wall: a cluster at least this long (semi-major axis, m) ...
 constexpr double kLostWallMinSemiAxisM = 1.0;
-//! ... and this many times its semi-minor axis (the pit's other clusters are blobs or rows) ...
+//! ... and this many times its semi-minor axis (rocks are blobs, rows shorter) ...
 constexpr double kLostWallMinAspect = 4.0;
 //! ... and no wider than this (semi-minor axis, m): a wall's face is thin ...
 constexpr double kLostWallMaxSemiMinorM = 0.5;
@@ -117,20 +96,20 @@ constexpr double kLostWallMaxSemiMinorM = 0.5;
 constexpr double kLostWallMaxSkewRad = 0.7;
 //! ... placed by the filter within this of the wall (m) ...
 constexpr double kLostWallMaxOffsetM = 2.0;
-//! ... with every other wall this much farther (m): the pit is 4.5 m wide.
+//! ... with every other wall this much farther (m): under half the 4.5 m between the long walls.
 constexpr double kLostWallAmbiguityM = 2.0;
-//! The lost filter's standard deviations grow by these (added in squares) before the fix: its
-//! error was up to 1.9 m and 0.5 rad.
+//! Growth (m, rad; added in squares) of a lost filter's standard deviations before the fix: the
+//! order of a lost filter's error.
 constexpr double kLostSigmaM = 1.0;
 constexpr double kLostSigmaRad = 0.5;
-//! The largest lost_sigma_m a configuration may give (m): beyond the pit's 9.1 m nothing is
-//! known less.
+//! The largest lost_sigma_m a configuration may give (m): beyond the 9.1 m workspace's length
+//! nothing is known less.
 constexpr double kLostSigmaMaxM = 10.0;
 //! A wall's direction from its cluster's principal axis, as a heading sighting (rad).
 constexpr double kWallHeadingSigmaRad = 0.05;
 //! A lost filter is fixed only when two maps in a row show it lost on the same wall and the
-//! headings their clusters imply differ by the filter's own turn to within this (rad). On one
-//! map alone, 4 of 9 fixes in 14 runs took a right filter 1.2-1.9 m wrong (tools/bench/README.md).
+//! headings their clusters imply differ by the filter's own turn to within this (rad): one map
+//! alone can take a right filter for a lost one.
 constexpr double kLostWallAgreementRad = 0.05;
 
 }  // namespace rovernav::config

@@ -49,7 +49,7 @@ constexpr double kRouteCorridorM = 0.10;
 //! more, up to 1.8 times at the edge, fading linearly (in whole cost units: to nothing at about
 //! 0.32 m with 5 cm cells): the route keeps a berth where there is room.
 constexpr double kRouteBerthM = 0.40;
-constexpr double kRouteCellM = 0.05;  //!< grid cell side (the bench's pit: 166 x 74 cells)
+constexpr double kRouteCellM = 0.05;  //!< grid cell side (m; an 8.3 x 3.7 m workspace: 166 x 74)
 //! Cells in the grid; a workspace that needs more gets coarser cells.
 constexpr std::size_t kRouteMaxCells = 16'384;
 static_assert(kRouteMaxCells < 0xFFFF, "route cells are indexed by uint16");

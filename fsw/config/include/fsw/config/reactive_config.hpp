@@ -7,14 +7,10 @@
 namespace rovernav::config {
 
 constexpr double kReactiveObstacleHeightM = 0.08;  //!< higher above the ground fit: obstacle
-//! Half the corridor's width: the rover's half width plus a margin, so that a rock passed beside
-//! the corridor stays clear of the corners when the rover later turns in place. They sweep
-//! hypot(kRoverHalfLengthM, kRoverHalfWidthM) = 0.39 m, and a rock's outline reaches 0.03-0.13 m
-//! beyond its points higher than kReactiveObstacleHeightM (the bench's rocks, 5th to 95th
-//! percentile). Bench, reactive trial: 15 rock contacts on seeds 1-10 with the bare half width
-//! (0.25 m, an earlier slip setting); 4 on seeds 1-10 and 21-40 with 0.35 m, two of them rear
-//! corners swung, turning in place, into a rock passed beside the corridor; none with 0.45 m
-//! (fsw/reactive/README.md).
+//! Half the corridor's width (m): the rover's half width plus a margin, so that a rock passed
+//! beside the corridor clears the corners, which sweep hypot(kRoverHalfLengthM, kRoverHalfWidthM)
+//! = 0.39 m turning in place, and a rock's outline reaches beyond its points higher than
+//! kReactiveObstacleHeightM (chosen with `rovernav-bench --scenario reactive`: no rock contact).
 constexpr double kReactiveCorridorHalfWidthM = 0.45;
 static_assert(kReactiveCorridorHalfWidthM >= kRoverHalfWidthM, "the corridor holds the rover");
 constexpr double kReactiveSideWidthM = 0.50;  //!< width of each side window beside the corridor

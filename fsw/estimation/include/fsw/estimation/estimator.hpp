@@ -200,7 +200,7 @@ LandmarkInnovation landmark_innovation(const Vector3& state, const Matrix3& cova
 //! operator designated): a point the rover saw on it, in the rover frame now. The measurement is
 //! that the point lies on the line: n . (p + Rot(theta) s) = d, one number, which fixes the
 //! position across the line and, through the point's offset along it, the heading a little; the
-//! direction of the seen points is not used (a row's cluster gives it poorly: 0.11 rad rms).
+//! direction of the seen points is not used (a row's cluster gives it poorly).
 struct LineSighting {
   double normal_rad;  //!< world frame: the line's normal direction
   double distance_m;  //!< world frame: n . q, the same for every point q of the line
