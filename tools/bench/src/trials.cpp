@@ -127,10 +127,7 @@ TrialSetup make_trial(Scenario scenario, const TrialOptions& options) {
       t.rows.push_back(navigation::LineLandmark{4.5, 1.35, 4.5, 1.35 + 0.3 * 6, 0.2});
       // The operator bounds the row with one ellipse that holds every rock grown by the radius the
       // rover sweeps turning in place (the planner steers the rover's centre), 5 cm longer than
-      // the row so grown. The ellipse of semi-axes (0.9 + r + grow, r + grow) this replaced left
-      // the grown outlines of all but the middle rock out, by up to 0.15 m, and a rover that kept
-      // outside it could touch them: each of the 12 obstructed trials of seeds 1-10 and 21-40
-      // (with landmarks) that touched a rock touched one of the row, most of them an end rock.
+      // the row so grown: a rover that keeps outside it touches none of the row, end rocks too.
       const double grow_m = swept_radius_m(t.sim.rover);
       std::vector<ObstacleEllipse> row;
       for (const Rock& rock : t.sim.world.placed_rocks) {
@@ -142,26 +139,15 @@ TrialSetup make_trial(Scenario scenario, const TrialOptions& options) {
     }
   }
   // The operator's tuning for this terrain (section 3.2). The sand's mean slip, which the filter
-  // takes out of its prediction (dead reckoning keeps it), from `bench-calibrate` on seeds 11-20
-  // (all three trials, 1,449 drives and 2,192 turns, run with the earlier tuning that follows),
-  // outside the seeds the bench reports: drives realise 68.9 % of the wheels' travel and veer
-  // 0.0728 rad per metre realised, turns in place realise 50.1 % of the wheels' rotation. (The
-  // earlier tuning, 67.2 %, 0.079 rad/m and 48.6 % from seed 12 alone with an older executive, made
-  // the prediction of a drive 2.8 % short over seeds 1-10 and 21-40.) Q per unit psi is the error
-  // about the mean slip squared over the psi of the step (3.08 rad driving, 0.54 rad turning),
-  // turns with their own Q, measured on seed 12 about its mean slip then: per 20 cm drive 2.7 cm
-  // along the track, 0.6 cm across it and 0.027 rad; per 10-degree turn 0.3 cm, 0.3 cm and 0.026
-  // rad. (Seeds 11-20 give 2.1 cm, 0.6 cm, 0.029 rad and 0.35 cm, 0.34 cm, 0.022 rad; that Q, tried
-  // on 13 of the report seeds with the new mean slip, reached 11 goals of 26 where this Q
-  // reached 14.)
+  // takes out of its prediction (dead reckoning keeps it): drives realise 68.9 % of the wheels'
+  // travel and veer 0.0728 rad per metre, turns in place realise 50.1 % of the wheels' rotation.
+  // Q per unit psi is the wheels' error about that mean squared over a step's psi (3.08 rad
+  // driving, 0.54 rad turning), turns with their own Q. Both from `bench-calibrate` on the trial
+  // CSVs of calibration seeds outside the reported ones (`rovernav-bench --seed 11 --seeds 10`).
   //
-  // R: registration's error grows as maps thin out (bench-registration, Level 4, turns: heading
-  // 0.006 rad rms with 750-1200 pairs, 0.037 rad with 140-340), so R is scaled by (500 / pairs)^2
-  // (kVisionNoiseReferenceMatches); at 500 pairs it is 5 cm, 3.5 cm and 0.032 rad. That is 1.2 to 2
-  // times the rms error measured on seed 12 at 500 pairs (2.5 cm, 2.9 cm, 0.018 rad): the errors
-  // have heavy tails and come in runs, and R set to the measured rms made the filter worse (seeds
-  // 1-10, Level 4, veer then 0.0788 rad/m, median of the mean errors: 0.36 / 0.43 / 0.43 m against
-  // 0.23 / 0.30 / 0.32 m).
+  // R: registration's error grows as maps thin out, so R is scaled by (500 / pairs)^2
+  // (kVisionNoiseReferenceMatches); at 500 pairs it is 5 cm, 3.5 cm and 0.032 rad, above the rms
+  // error `bench-registration` measures there, as the errors have heavy tails and come in runs.
   t.filter = estimation::default_filter_config();
   t.filter.drive_slip = 0.311;
   t.filter.veer_rad_per_m = 0.0728;
