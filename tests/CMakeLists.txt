@@ -13,8 +13,9 @@ foreach(component IN LISTS ROVERNAV_FSW_COMPONENTS)
     add_subdirectory(fsw/${component})
   endif()
 endforeach()
-# Host tools and the bench, added when their folders exist.
-foreach(area IN ITEMS tools)
+# The host-sim board's simulated hardware, the host tools and the bench, added when their folders
+# exist.
+foreach(area IN ITEMS bsp tools)
   if(EXISTS ${CMAKE_CURRENT_SOURCE_DIR}/${area}/CMakeLists.txt)
     add_subdirectory(${area})
   endif()

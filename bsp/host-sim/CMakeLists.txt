@@ -8,9 +8,11 @@ target_link_libraries(host_sim_topology PUBLIC fsw_navigation fsw_motion fsw_hea
 add_executable(rovernav-host-sim main.cpp)
 target_link_libraries(rovernav-host-sim PRIVATE host_sim_topology)
 
-# HAL backends on the bench simulator. bench_sim is defined later (tools/bench, added after bsp/);
-# CMake resolves target names when it generates, so linking it here works.
+# The simulated hardware (world, rover, cameras): host_sim_models.
+add_subdirectory(sim)
+
+# HAL backends on the simulated hardware.
 add_library(host_sim_devices STATIC sim_devices.cpp)
 target_include_directories(host_sim_devices PUBLIC ${CMAKE_CURRENT_SOURCE_DIR}/include)
-target_link_libraries(host_sim_devices PUBLIC hal bench_sim)
+target_link_libraries(host_sim_devices PUBLIC hal host_sim_models)
 target_compile_options(host_sim_devices PRIVATE -O2)

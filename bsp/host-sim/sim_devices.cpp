@@ -7,7 +7,7 @@ namespace rovernav::hostsim {
 void SimFrameGrabber::set_fault_rates(double p_timeout, double p_bad, std::uint64_t seed) {
   p_timeout_ = p_timeout;
   p_bad_ = p_bad;
-  faults_ = bench::Rng(seed);
+  faults_ = sim::Rng(seed);
 }
 
 hal::Status SimFrameGrabber::acquire(std::uint8_t* left, std::uint8_t* right,

@@ -1,31 +1,28 @@
-# tools/bench: the bench simulator (host only). bench_sim is the simulated pit, rover, stereo rig
-# and renderer, plus the trial output helpers; bsp/host-sim wraps it in HAL backends
-# (host_sim_devices). The simulator is compiled with -O2 even in Debug trees because CTest runs a
-# closed-loop regression there.
-add_library(bench_sim STATIC
-  src/world.cpp
-  src/rover.cpp
+# tools/bench: the bench (host only) runs trials of the flight software on the host-sim board's
+# simulated hardware (host_sim_models, bsp/host-sim/sim) and writes their outputs. bench_support is
+# the bench's own helpers: trial outputs (CSV, tables, plots), the reference dead reckoner, scripted
+# roams for the slip calibration, camera model files. Compiled with -O2 even in Debug trees, as the
+# models are, because CTest runs a closed-loop regression there.
+add_library(bench_support STATIC
   src/dead_reckoning.cpp
   src/scripted_roam.cpp
   src/trial_output.cpp
-  src/renderer.cpp
-  src/stereo_rig.cpp
-  src/simulator.cpp)
-target_include_directories(bench_sim PUBLIC ${CMAKE_CURRENT_SOURCE_DIR}/include)
-target_link_libraries(bench_sim PUBLIC fsw_camera fsw_config fsw_geometry fsw_motion hal
-                      tools_common Eigen3::Eigen)
-target_compile_options(bench_sim PRIVATE -O2)
+  src/rig_files.cpp)
+target_include_directories(bench_support PUBLIC ${CMAKE_CURRENT_SOURCE_DIR}/include)
+target_link_libraries(bench_support PUBLIC host_sim_models fsw_camera fsw_config fsw_geometry
+                      fsw_motion hal tools_common Eigen3::Eigen)
+target_compile_options(bench_support PRIVATE -O2)
 
 # Simulator checks: slip calibration (dead reckoning vs truth on a scripted roam), render timing,
 # camera model files.
 add_executable(bench-sim-check src/sim_check_main.cpp)
-target_link_libraries(bench-sim-check PRIVATE bench_sim)
+target_link_libraries(bench-sim-check PRIVATE bench_support)
 target_compile_options(bench-sim-check PRIVATE -O2)
 
 # --- rovernav-bench (the trial runner) goes here -------------------------------------------
 add_library(bench_trials STATIC src/trials.cpp)
 target_include_directories(bench_trials PUBLIC ${CMAKE_CURRENT_SOURCE_DIR}/include)
-target_link_libraries(bench_trials PUBLIC bench_sim host_sim_devices host_sim_topology)
+target_link_libraries(bench_trials PUBLIC bench_support host_sim_devices host_sim_topology)
 add_executable(rovernav-bench src/bench_main.cpp)
 target_link_libraries(rovernav-bench PRIVATE bench_trials tools_common)
 

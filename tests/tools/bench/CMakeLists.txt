@@ -1,16 +1,13 @@
-# Tests of the bench simulator (tools/bench).
-rovernav_add_unit_test(bench_world SOURCES test_world.cpp LIBS bench_sim)
-rovernav_add_unit_test(bench_rover SOURCES test_rover.cpp LIBS bench_sim)
-rovernav_add_unit_test(bench_trial_output SOURCES test_trial_output.cpp LIBS bench_sim)
-rovernav_add_unit_test(bench_render SOURCES test_render.cpp LIBS bench_sim)
-rovernav_add_unit_test(bench_sim_devices SOURCES test_sim_devices.cpp LIBS host_sim_devices)
+# Tests of the bench (tools/bench); the simulated hardware's own are in tests/bsp/host-sim.
+rovernav_add_unit_test(bench_trial_output SOURCES test_trial_output.cpp LIBS bench_support)
+rovernav_add_unit_test(bench_rig_files SOURCES test_rig_files.cpp LIBS bench_support)
 # The flight range-map code on a rendered flat plane (when fsw/rangemap is part of the tree).
 if(TARGET fsw_rangemap)
   rovernav_add_unit_test(bench_rangemap_flat SOURCES test_rangemap_flat.cpp
-                         LIBS bench_sim fsw_rangemap)
+                         LIBS host_sim_models fsw_rangemap)
   # A pit wall as a line landmark: the flight range map, extractor and association on a render.
   rovernav_add_unit_test(bench_wall_sighting SOURCES test_wall_sighting.cpp
-                         LIBS bench_sim fsw_rangemap fsw_navigation)
+                         LIBS host_sim_models fsw_rangemap fsw_navigation)
 endif()
 # The closed-loop regression: a few iterations of the reactive trial, flight code in the loop.
 rovernav_add_unit_test(bench_closed_loop SOURCES test_closed_loop.cpp LIBS bench_trials

@@ -8,13 +8,13 @@
 #include "fsw/rangemap/camera_rig.hpp"
 #include "fsw/rangemap/generator.hpp"
 #include "fsw/rangemap/range_map.hpp"
-#include "tools/bench/simulator.hpp"
+#include "host_sim/sim/simulator.hpp"
 
 namespace rovernav::bench_test {
 
 //! Renders a pair from `sim` and generates `map` with `generator` configured by `config`; true
 //! when the rig and generator take their configurations and the generation succeeds.
-inline bool flight_range_map(bench::Simulator& sim, const rangemap::GeneratorConfig& config,
+inline bool flight_range_map(sim::Simulator& sim, const rangemap::GeneratorConfig& config,
                              rangemap::FlightRangeMapGenerator* generator,
                              rangemap::FlightRangeMap* map) {
   std::vector<std::uint8_t> left(hal::kFrameBytes);

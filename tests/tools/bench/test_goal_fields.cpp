@@ -11,8 +11,8 @@
 
 #include "fsw/config/planning_config.hpp"
 #include "fsw/geometry/pose2.hpp"
+#include "host_sim/sim/world.hpp"
 #include "tools/bench/trials.hpp"
-#include "tools/bench/world.hpp"
 #include "tools/plan/closed_loop.hpp"
 #include "tools/plan/obstacle_csv.hpp"
 
@@ -36,7 +36,7 @@ TEST(GoalTrialFields, IdealLocalisationReachesTheGoalsOfSeedsOneToForty) {
       TrialOptions options;
       options.seed = seed;
       const TrialSetup setup = make_trial(scenario, options);
-      const World world(setup.sim.world);
+      const sim::World world(setup.sim.world);
       std::vector<planning::Obstacle> obstacles;
       for (const ObstacleEllipse& e : designated_obstacles(setup, world)) {
         obstacles.push_back(planner_obstacle(e));
@@ -90,7 +90,8 @@ TEST(GoalTrialFields, TheCorridorSearchFindsBlockedAndOpenFields) {
   // GIVEN the obstructed trial of seed 1 with its designated obstacles
   TrialOptions options;
   const TrialSetup setup = make_trial(Scenario::kObstructed, options);
-  const std::vector<ObstacleEllipse> field = designated_obstacles(setup, World(setup.sim.world));
+  const std::vector<ObstacleEllipse> field =
+      designated_obstacles(setup, sim::World(setup.sim.world));
   // THEN the goal is reachable past the ends of the row
   CHECK(goal_reachable(setup, field, kGoalCorridorM));
   // WHEN a wall of an ellipse spans the pit between start and goal  THEN it is not
@@ -117,11 +118,12 @@ TEST(GoalTrialFields, RocksAreDrawnAgainOnlyWhereTheyBlockTheGoal) {
   TrialSetup setup = make_trial(Scenario::kUnobstructed, options);
   // THEN the trial uses a later draw, which leaves one, and the first draw does not
   CHECK(setup.sim.world.rock_draw > 0U);
-  CHECK(goal_reachable(setup, designated_obstacles(setup, World(setup.sim.world)), kGoalCorridorM));
+  CHECK(goal_reachable(setup, designated_obstacles(setup, sim::World(setup.sim.world)),
+                       kGoalCorridorM));
   const std::uint32_t used = setup.sim.world.rock_draw;
   setup.sim.world.rock_draw = 0;
-  CHECK_FALSE(
-      goal_reachable(setup, designated_obstacles(setup, World(setup.sim.world)), kGoalCorridorM));
+  CHECK_FALSE(goal_reachable(setup, designated_obstacles(setup, sim::World(setup.sim.world)),
+                             kGoalCorridorM));
   // AND the choice is deterministic; a seed whose first draw is open keeps it
   LONGS_EQUAL(used, make_trial(Scenario::kUnobstructed, options).sim.world.rock_draw);
   options.seed = 1;
@@ -133,7 +135,8 @@ TEST(GoalTrialFields, TheObstacleCsvIsWhatRovernavPlanReads) {
   // rocks cylinders)
   TrialOptions options;
   const TrialSetup setup = make_trial(Scenario::kObstructed, options);
-  const std::vector<ObstacleEllipse> field = designated_obstacles(setup, World(setup.sim.world));
+  const std::vector<ObstacleEllipse> field =
+      designated_obstacles(setup, sim::World(setup.sim.world));
   // WHEN the bench writes them and the planner tool reads them back
   const std::string path = "goal_fields_obstacles.csv";
   std::string error;

@@ -5,7 +5,7 @@
 
 #include "flight_range_map.hpp"
 #include "fsw/rangemap/range_map.hpp"
-#include "tools/bench/simulator.hpp"
+#include "host_sim/sim/simulator.hpp"
 
 // CppUTest last: its leak detector redefines operator new for what follows.
 #include <CppUTest/TestHarness.h>
@@ -17,8 +17,8 @@ namespace {
 // Static, like the flight instances (the generator's buffers are large); built before the tests.
 rangemap::FlightRangeMapGenerator generator;
 rangemap::FlightRangeMap range_map;
-const std::shared_ptr<const bench::StereoRig> kRig =
-    std::make_shared<const bench::StereoRig>(bench::StereoRigConfig::nominal());
+const std::shared_ptr<const sim::StereoRig> kRig =
+    std::make_shared<const sim::StereoRig>(sim::StereoRigConfig::nominal());
 
 }  // namespace
 
@@ -27,13 +27,13 @@ TEST_GROUP(BenchRangeMapOnFlatPlane){};
 TEST(BenchRangeMapOnFlatPlane, FlightRangeMapPointsLieOnTheGround) {
   // GIVEN a flat sand plane (no relief, no rocks; sand texture at 0.25 relative sd, the default
   // 0.08 gives fewer points) rendered with noise by the simulator, the rover level on it
-  bench::SimConfig c;
+  sim::SimConfig c;
   c.world.undulation_amplitude_m = 0.0;
   c.world.ripple_amplitude_m = 0.0;
   c.world.random_rock_count = 0;
   c.world.sand_texture_contrast = 0.25;
   c.rover.start = geometry::Pose2{3.0, 2.25, 0.0};
-  bench::Simulator sim(c, kRig);
+  sim::Simulator sim(c, kRig);
   // WHEN the FLIGHT range-map code runs on it with the simulator's own camera models
   rangemap::GeneratorConfig gc =
       rangemap::default_generator_config(hal::kFrameWidthPx, hal::kFrameHeightPx);

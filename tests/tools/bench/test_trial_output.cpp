@@ -251,7 +251,7 @@ TEST(BenchTrialOutput, PlotsArePngFilesMadeByGnuplot) {
   std::string error;
   TrajectoryPlot plot;
   plot.title = "test trajectory (it's to scale)";
-  plot.rocks = {Rock{3.0, 2.0, 0.3, 0.2}, Rock{5.0, 1.0, 0.1, 0.03}};
+  plot.rocks = {sim::Rock{3.0, 2.0, 0.3, 0.2}, sim::Rock{5.0, 1.0, 0.1, 0.03}};
   plot.obstacles = {ObstacleEllipse{3.0, 2.0, 0.5, 0.35, 0.4}};
   plot.has_goal = true;
   plot.goal_x_m = 8.0;
@@ -290,10 +290,10 @@ TEST(BenchTrialOutput, PlotsArePngFilesMadeByGnuplot) {
 }
 
 TEST(BenchTrialOutput, RockObstaclesAreTheTallRocksInflated) {
-  WorldConfig c;
+  sim::WorldConfig c;
   c.random_rock_count = 0;
-  c.placed_rocks = {Rock{2.0, 2.0, 0.2, 0.15}, Rock{4.0, 2.0, 0.1, 0.05}};
-  const World w(c);
+  c.placed_rocks = {sim::Rock{2.0, 2.0, 0.2, 0.15}, sim::Rock{4.0, 2.0, 0.1, 0.05}};
+  const sim::World w(c);
   const std::vector<ObstacleEllipse> o = rock_obstacles(w, 0.3);
   LONGS_EQUAL(1, o.size());
   DOUBLES_EQUAL(2.0, o[0].x_m, 0.0);

@@ -8,7 +8,7 @@
 #include "fsw/estimation/estimator.hpp"
 #include "fsw/navigation/landmarks.hpp"
 #include "fsw/planning/obstacle_extractor.hpp"
-#include "tools/bench/simulator.hpp"
+#include "host_sim/sim/simulator.hpp"
 
 // CppUTest last: its leak detector redefines operator new for what follows.
 #include <CppUTest/TestHarness.h>
@@ -21,16 +21,16 @@ namespace {
 rangemap::FlightRangeMapGenerator generator;
 rangemap::FlightRangeMap range_map;
 planning::ObstacleExtractor extractor;
-const std::shared_ptr<const bench::StereoRig> kRig =
-    std::make_shared<const bench::StereoRig>(bench::StereoRigConfig::nominal());
+const std::shared_ptr<const sim::StereoRig> kRig =
+    std::make_shared<const sim::StereoRig>(sim::StereoRigConfig::nominal());
 
 // The flight range map and clusters of what the simulator shows from `truth`, at Level 1 (the
 // bench's level), the clusters placed with the filter's `believed` pose.
 void see_from(const geometry::Pose2& truth, const geometry::Pose2& believed) {
-  bench::SimConfig c;
+  sim::SimConfig c;
   c.world.random_rock_count = 0;  // the wall alone
   c.rover.start = truth;
-  bench::Simulator sim(c, kRig);
+  sim::Simulator sim(c, kRig);
   rangemap::GeneratorConfig gc =
       rangemap::default_generator_config(hal::kFrameWidthPx, hal::kFrameHeightPx);
   gc.final_step_px = 1;

@@ -15,7 +15,7 @@
 #include <vector>
 
 #include "fsw/navigation/executive.hpp"
-#include "tools/bench/simulator.hpp"
+#include "host_sim/sim/simulator.hpp"
 #include "tools/bench/trials.hpp"
 #include "tools/common/args.hpp"
 #include "tools/common/file_io.hpp"
@@ -96,15 +96,15 @@ class Pipeline {
   }
   //! Moves the points of `look` on the chosen surfaces onto the true surface along their left
   //! pixel's ray (the simulator's range image from the same pose), and selects again.
-  void use_true_points(const bench::Simulator& sim, TrueRanges which, Look* look) const {
-    bench::RangeImage left;
-    bench::RangeImage right;
+  void use_true_points(const sim::Simulator& sim, TrueRanges which, Look* look) const {
+    sim::RangeImage left;
+    sim::RangeImage right;
     sim.render_truth(&left, &right);
     for (std::size_t i = 0; i < look->map.size(); ++i) {
       rangemap::RangePoint& p = look->map.mutable_at(i);
       const std::size_t pixel = std::size_t{p.yl_px} * left.width_px + p.xl_px;
       const Eigen::Vector3d truth = left.point_rover[pixel];
-      const bool sand = left.surface[pixel] == bench::Surface::kSand;
+      const bool sand = left.surface[pixel] == sim::Surface::kSand;
       const bool chosen = which == TrueRanges::kAll || (which == TrueRanges::kSand && sand) ||
                           (which == TrueRanges::kOther && !sand);
       if (chosen && truth.allFinite() && std::isfinite(p.x_m)) {
@@ -303,8 +303,7 @@ int main(int argc, char** argv) {
   std::vector<std::uint8_t> left(hal::kFrameBytes);
   std::vector<std::uint8_t> right(hal::kFrameBytes);
   // One configuration for every stop: the rig is the trials' nominal pair whatever the seed.
-  const auto rig =
-      std::make_shared<const bench::StereoRig>(bench::make_trial(scenario, {}).sim.rig);
+  const auto rig = std::make_shared<const sim::StereoRig>(bench::make_trial(scenario, {}).sim.rig);
   navigation::ExecutiveConfig exec =
       navigation::default_executive_config(nullptr, nullptr, rig->left_model(), rig->right_model(),
                                            navigation::Mode::kReactive, geometry::Pose2{0, 0, 0});
@@ -326,12 +325,12 @@ int main(int argc, char** argv) {
     const bench::TrialSetup setup = bench::make_trial(scenario, options);
     std::mt19937_64 rng(options.seed * 7919U + 17U);
     std::uniform_real_distribution<double> unit(0.0, 1.0);
-    bench::SimConfig sim_config = setup.sim;
+    sim::SimConfig sim_config = setup.sim;
     // The rocks a wheel can stand on: lower than the rover's clearance, high enough to tilt it.
-    std::vector<bench::Rock> low_rocks;
+    std::vector<sim::Rock> low_rocks;
     if (stops_on_low_rocks) {
-      const bench::Simulator probe(sim_config, rig);
-      for (const bench::Rock& rock : probe.world().rocks()) {
+      const sim::Simulator probe(sim_config, rig);
+      for (const sim::Rock& rock : probe.world().rocks()) {
         if (rock.height_m >= kLowRockMinM && rock.height_m <= sim_config.world.rock_clearance_m) {
           low_rocks.push_back(rock);
         }
@@ -372,7 +371,7 @@ int main(int argc, char** argv) {
       geometry::Pose2 start = a;
       if (stops_on_low_rocks) {
         // b puts one of its four corner wheels on the rock's top; a is b before the motion.
-        const bench::Rock& rock =
+        const sim::Rock& rock =
             low_rocks[static_cast<std::size_t>(unit(rng) * static_cast<double>(low_rocks.size())) %
                       low_rocks.size()];
         const double wheel_x_m =
@@ -392,9 +391,9 @@ int main(int argc, char** argv) {
         }
       }
       sim_config.rover.start = start;
-      bench::Simulator sim_a(sim_config, rig);
+      sim::Simulator sim_a(sim_config, rig);
       sim_config.rover.start = b;
-      bench::Simulator sim_b(sim_config, rig);
+      sim::Simulator sim_b(sim_config, rig);
       if (sim_a.rover().colliding() || sim_b.rover().colliding()) {
         continue;
       }
@@ -416,8 +415,8 @@ int main(int argc, char** argv) {
       }
       const geometry::Pose2 truth =
           geometry::relative_pose(sim_a.rover().true_pose2(), sim_b.rover().true_pose2());
-      const bench::Pose3& tilt_a = sim_a.rover().true_pose();
-      const bench::Pose3& tilt_b = sim_b.rover().true_pose();
+      const sim::Pose3& tilt_a = sim_a.rover().true_pose();
+      const sim::Pose3& tilt_b = sim_b.rover().true_pose();
       Errors* row = errors[turn ? 0 : 1];
       // The filter's prediction, ICP's first guess: the command less the trial's mean slip.
       geometry::Pose2 predicted = command;

@@ -5,7 +5,7 @@
 #include <cstdlib>
 
 #include "fsw/config/config.hpp"
-#include "tools/bench/random.hpp"
+#include "host_sim/sim/random.hpp"
 
 namespace rovernav::bench {
 
@@ -24,8 +24,8 @@ double mean_abs_side_change(const hal::EncoderSample& a, const hal::EncoderSampl
 
 }  // namespace
 
-int run_step(Rover& rover, StepKind kind, DeadReckoner* dr) {
-  const RoverConfig& c = rover.config();
+int run_step(sim::Rover& rover, StepKind kind, DeadReckoner* dr) {
+  const sim::RoverConfig& c = rover.config();
   // Nominal wheel rotation per side, in counts.
   const double wheel_travel_m = kind == StepKind::kForward
                                     ? config::kForwardStepM
@@ -56,10 +56,10 @@ int run_step(Rover& rover, StepKind kind, DeadReckoner* dr) {
   return ticks;
 }
 
-RoamResult scripted_roam(Rover& rover, int iterations, double forward_probability,
+RoamResult scripted_roam(sim::Rover& rover, int iterations, double forward_probability,
                          std::uint64_t script_seed) {
-  Rng rng(script_seed);
-  const RoverConfig& c = rover.config();
+  sim::Rng rng(script_seed);
+  const sim::RoverConfig& c = rover.config();
   DeadReckoner dr(rover.true_pose2(), rover.encoders(), c.wheel_radius_m, c.half_wheel_base_m,
                   c.encoder_counts_per_rev);
   RoamResult result{};

@@ -9,10 +9,11 @@
 
 #include <chrono>
 
-#include "tools/bench/rover.hpp"
+#include "host_sim/sim/rover.hpp"
+#include "host_sim/sim/simulator.hpp"
+#include "host_sim/sim/world.hpp"
+#include "tools/bench/rig_files.hpp"
 #include "tools/bench/scripted_roam.hpp"
-#include "tools/bench/simulator.hpp"
-#include "tools/bench/world.hpp"
 #include "tools/common/args.hpp"
 #include "tools/common/image_io.hpp"
 
@@ -40,26 +41,26 @@ void usage(FILE* out) {
 
 struct SlipParam {
   const char* name;
-  double bench::SlipConfig::*field;
+  double sim::SlipConfig::*field;
 };
 const SlipParam kSlipParams[] = {
-    {"forward_slip_mean", &bench::SlipConfig::forward_slip_mean},
-    {"forward_slip_sd", &bench::SlipConfig::forward_slip_sd},
-    {"turn_slip_mean", &bench::SlipConfig::turn_slip_mean},
-    {"turn_slip_sd", &bench::SlipConfig::turn_slip_sd},
-    {"heading_drift_sd_rad_per_m", &bench::SlipConfig::heading_drift_sd_rad_per_m},
-    {"heading_drift_bias_rad_per_m", &bench::SlipConfig::heading_drift_bias_rad_per_m},
-    {"lateral_drift_sd", &bench::SlipConfig::lateral_drift_sd},
-    {"turn_drift_sd_m_per_rad", &bench::SlipConfig::turn_drift_sd_m_per_rad},
-    {"uphill_slip_per_grade", &bench::SlipConfig::uphill_slip_per_grade},
-    {"side_slope_drift_per_grade", &bench::SlipConfig::side_slope_drift_per_grade},
-    {"rock_slip", &bench::SlipConfig::rock_slip},
-    {"rock_heading_drift_sd_rad_per_m", &bench::SlipConfig::rock_heading_drift_sd_rad_per_m},
-    {"wheel_speed_sd", &bench::SlipConfig::wheel_speed_sd},
+    {"forward_slip_mean", &sim::SlipConfig::forward_slip_mean},
+    {"forward_slip_sd", &sim::SlipConfig::forward_slip_sd},
+    {"turn_slip_mean", &sim::SlipConfig::turn_slip_mean},
+    {"turn_slip_sd", &sim::SlipConfig::turn_slip_sd},
+    {"heading_drift_sd_rad_per_m", &sim::SlipConfig::heading_drift_sd_rad_per_m},
+    {"heading_drift_bias_rad_per_m", &sim::SlipConfig::heading_drift_bias_rad_per_m},
+    {"lateral_drift_sd", &sim::SlipConfig::lateral_drift_sd},
+    {"turn_drift_sd_m_per_rad", &sim::SlipConfig::turn_drift_sd_m_per_rad},
+    {"uphill_slip_per_grade", &sim::SlipConfig::uphill_slip_per_grade},
+    {"side_slope_drift_per_grade", &sim::SlipConfig::side_slope_drift_per_grade},
+    {"rock_slip", &sim::SlipConfig::rock_slip},
+    {"rock_heading_drift_sd_rad_per_m", &sim::SlipConfig::rock_heading_drift_sd_rad_per_m},
+    {"wheel_speed_sd", &sim::SlipConfig::wheel_speed_sd},
 };
 
 // Applies "name=value" to the slip model; false when the name or value is bad.
-bool set_slip_param(const std::string& assignment, bench::SlipConfig* slip) {
+bool set_slip_param(const std::string& assignment, sim::SlipConfig* slip) {
   const std::size_t eq = assignment.find('=');
   if (eq == std::string::npos) {
     return false;
@@ -80,21 +81,21 @@ bool set_slip_param(const std::string& assignment, bench::SlipConfig* slip) {
   return false;
 }
 
-int run_slip(int seeds, int iterations, double forward_probability, const bench::SlipConfig& slip) {
+int run_slip(int seeds, int iterations, double forward_probability, const sim::SlipConfig& slip) {
   std::printf(
       "seed,iterations,forward,turns,distance_m,dr_mean_m,dr_max_m,dr_final_m,collisions\n");
   double sum_mean = 0.0;
   double sum_max = 0.0;
   for (int seed = 1; seed <= seeds; ++seed) {
-    bench::WorldConfig wc;
+    sim::WorldConfig wc;
     wc.seed = static_cast<std::uint64_t>(seed);
-    wc.keep_clear.push_back(bench::KeepClear{1.0, 2.25, 0.6});
-    const bench::World world(wc);
-    bench::RoverConfig rc;
+    wc.keep_clear.push_back(sim::KeepClear{1.0, 2.25, 0.6});
+    const sim::World world(wc);
+    sim::RoverConfig rc;
     rc.start = geometry::Pose2{1.0, 2.25, 0.0};
-    bench::SlipConfig sc = slip;
+    sim::SlipConfig sc = slip;
     sc.seed = 1000 + static_cast<std::uint64_t>(seed);
-    bench::Rover rover(world, rc, sc);
+    sim::Rover rover(world, rc, sc);
     const bench::RoamResult r = bench::scripted_roam(rover, iterations, forward_probability,
                                                      2000 + static_cast<std::uint64_t>(seed));
     std::printf("%d,%d,%d,%d,%.3f,%.3f,%.3f,%.3f,%u\n", seed, iterations, r.forward_steps,
@@ -109,11 +110,11 @@ int run_slip(int seeds, int iterations, double forward_probability, const bench:
 }
 
 int run_render(const std::string& dir, std::uint64_t seed, const geometry::Pose2& pose) {
-  bench::SimConfig config;
+  sim::SimConfig config;
   config.world.seed = seed;
   config.rover.start = pose;
   const auto t0 = std::chrono::steady_clock::now();
-  bench::Simulator sim(config);
+  sim::Simulator sim(config);
   const auto t1 = std::chrono::steady_clock::now();
   std::vector<std::uint8_t> left(hal::kFrameBytes);
   std::vector<std::uint8_t> right(hal::kFrameBytes);
@@ -131,7 +132,7 @@ int run_render(const std::string& dir, std::uint64_t seed, const geometry::Pose2
     std::fprintf(stderr, "bench-sim-check: %s\n", error.c_str());
     return 1;
   }
-  if (!sim.rig().write_cahvor_files(dir + "/left.cahvor", dir + "/right.cahvor", &error)) {
+  if (!bench::write_cahvor_files(sim.rig(), dir + "/left.cahvor", dir + "/right.cahvor", &error)) {
     std::fprintf(stderr, "bench-sim-check: %s\n", error.c_str());
     return 1;
   }
@@ -154,7 +155,7 @@ int main(int argc, char** argv) {
   int seeds = 10;
   int iterations = 80;
   double forward_probability = 0.7;
-  bench::SlipConfig slip_config;
+  sim::SlipConfig slip_config;
   for (int i = 1; i < argc; ++i) {
     const std::string a = argv[i];
     if (a == "--help" || a == "-h") {

@@ -288,9 +288,9 @@ bool write_motion_error_csv(const std::string& path,
   return write_atomically(path, text, error);
 }
 
-std::vector<ObstacleEllipse> rock_obstacles(const World& world, double inflate_m) {
+std::vector<ObstacleEllipse> rock_obstacles(const sim::World& world, double inflate_m) {
   std::vector<ObstacleEllipse> out;
-  for (const Rock& r : world.rocks()) {
+  for (const sim::Rock& r : world.rocks()) {
     if (r.height_m > world.config().rock_clearance_m) {
       out.push_back(
           ObstacleEllipse{r.x_m, r.y_m, r.radius_m + inflate_m, r.radius_m + inflate_m, 0.0});
@@ -475,7 +475,7 @@ bool plot_trajectories(const std::string& png_path, const std::vector<TrialRecor
   }
   std::ostringstream tall;
   std::ostringstream low;
-  for (const Rock& k : plot.rocks) {
+  for (const sim::Rock& k : plot.rocks) {
     (k.height_m > plot.rock_clearance_m ? tall : low)
         << k.x_m << ' ' << k.y_m << ' ' << k.radius_m << '\n';
   }

@@ -24,11 +24,11 @@ std::string vision_text(const navigation::IterationRecord& r) {
 }
 
 //! The radius the footprint sweeps turning in place about its centre.
-double swept_radius_m(const RoverConfig& rover) {
+double swept_radius_m(const sim::RoverConfig& rover) {
   return std::hypot(rover.half_length_m, rover.half_width_m);
 }
 
-TrialRecord to_trial_record(const navigation::IterationRecord& r, const Simulator& sim,
+TrialRecord to_trial_record(const navigation::IterationRecord& r, const sim::Simulator& sim,
                             const std::vector<geometry::Pose2>& truth_by_iteration) {
   TrialRecord rec;
   rec.iteration = static_cast<int>(r.iteration);
@@ -85,7 +85,7 @@ TrialSetup make_trial(Scenario scenario, const TrialOptions& options) {
   t.sim.slip.seed = options.seed * 7919U + 13U;
   t.sim.render.noise_seed = options.seed * 104729U + 5U;
   if (!options.slip) {
-    t.sim.slip = SlipConfig::none();
+    t.sim.slip = sim::SlipConfig::none();
   }
   t.level_px = options.level_px;
   switch (scenario) {
@@ -120,7 +120,7 @@ TrialSetup make_trial(Scenario scenario, const TrialOptions& options) {
       t.sim.world.keep_clear = {
           {t.start.x_m, t.start.y_m, 0.8}, {t.goal_x_m, t.goal_y_m, 0.6}, {4.5, 2.25, 1.6}};
       for (int i = 0; i < 7; ++i) {
-        t.sim.world.placed_rocks.push_back(Rock{4.5, 1.35 + 0.3 * i, 0.2, 0.16});
+        t.sim.world.placed_rocks.push_back(sim::Rock{4.5, 1.35 + 0.3 * i, 0.2, 0.16});
       }
       // The row is one cluster in a range map (its rocks are closer than the rover's width), which
       // fits no rock: the operator designates it as a line landmark too.
@@ -133,7 +133,7 @@ TrialSetup make_trial(Scenario scenario, const TrialOptions& options) {
       // (with landmarks) that touched a rock touched one of the row, most of them an end rock.
       const double grow_m = swept_radius_m(t.sim.rover);
       std::vector<ObstacleEllipse> row;
-      for (const Rock& rock : t.sim.world.placed_rocks) {
+      for (const sim::Rock& rock : t.sim.world.placed_rocks) {
         row.push_back(ObstacleEllipse{rock.x_m, rock.y_m, rock.radius_m + grow_m,
                                       rock.radius_m + grow_m, 0.0});
       }
@@ -193,7 +193,7 @@ TrialSetup make_trial(Scenario scenario, const TrialOptions& options) {
     // designated obstacles leave no corridor to it inside the pit is drawn again.
     for (std::uint32_t draw = 0; draw < kMaxRockDraws; ++draw) {
       t.sim.world.rock_draw = draw;
-      if (goal_reachable(t, designated_obstacles(t, World(t.sim.world)), kGoalCorridorM)) {
+      if (goal_reachable(t, designated_obstacles(t, sim::World(t.sim.world)), kGoalCorridorM)) {
         break;
       }
     }
@@ -206,7 +206,8 @@ TrialSetup make_trial(Scenario scenario, const TrialOptions& options) {
   return t;
 }
 
-std::vector<ObstacleEllipse> designated_obstacles(const TrialSetup& setup, const World& world) {
+std::vector<ObstacleEllipse> designated_obstacles(const TrialSetup& setup,
+                                                  const sim::World& world) {
   // User-designated obstacles, as in the paper: the rocks the rover must not touch, bounded by
   // circles grown by the radius the rover sweeps turning in place, plus any the scenario adds.
   std::vector<ObstacleEllipse> obstacles = setup.obstacles;
@@ -309,7 +310,7 @@ planning::Obstacle planner_obstacle(const ObstacleEllipse& e) {
 
 bool run_trial(const TrialSetup& setup, const ProgressFn& progress, TrialResult* result,
                std::string* error) {
-  Simulator sim(setup.sim);
+  sim::Simulator sim(setup.sim);
   hostsim::SimFrameGrabber grabber(sim);
   hostsim::SimMotorDrive motors(sim);
   hostsim::SimWheelEncoders encoders(sim);
@@ -351,7 +352,7 @@ bool run_trial(const TrialSetup& setup, const ProgressFn& progress, TrialResult*
       // The operator's designated rocks, at their true place (as surveyed from above); the
       // executive fuses only the large ones, the rest keep their clusters from being taken for
       // a large one.
-      for (const Rock& rock : sim.world().rocks()) {
+      for (const sim::Rock& rock : sim.world().rocks()) {
         if (rock.height_m > sim.world().config().rock_clearance_m &&
             !topology::executive.add_landmark({rock.x_m, rock.y_m, rock.radius_m})) {
           *error = "the executive refused a landmark (list full?)";

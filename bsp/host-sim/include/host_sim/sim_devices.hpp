@@ -1,5 +1,5 @@
 #pragma once
-// HAL backends of the host-sim board that talk to the bench simulator (tools/bench). The flight
+// HAL backends of the host-sim board on its simulated hardware (host_sim/sim). The flight
 // software sees the simulated rover only through these: frames rendered from the true pose, the
 // motor commands, the encoder counts. Faults can be injected for tests.
 #include <cstdint>
@@ -7,8 +7,8 @@
 #include "hal/frame_grabber.hpp"
 #include "hal/motor_drive.hpp"
 #include "hal/wheel_encoders.hpp"
-#include "tools/bench/random.hpp"
-#include "tools/bench/simulator.hpp"
+#include "host_sim/sim/random.hpp"
+#include "host_sim/sim/simulator.hpp"
 
 namespace rovernav::hostsim {
 
@@ -16,7 +16,7 @@ namespace rovernav::hostsim {
 class SimFrameGrabber final : public hal::FrameGrabber {
  public:
   //! A grabber on `sim` (which must outlive it).
-  explicit SimFrameGrabber(bench::Simulator& sim) : sim_(sim), faults_(0) {}
+  explicit SimFrameGrabber(sim::Simulator& sim) : sim_(sim), faults_(0) {}
 
   //! Renders into the caller's buffers; kOk (info: frame id, 256 x 243), kInvalidArgument (null
   //! or small buffers), or an injected kTimeout (buffers untouched) / kBadFrame (buffers zeroed).
@@ -37,8 +37,8 @@ class SimFrameGrabber final : public hal::FrameGrabber {
   std::uint32_t frames() const { return next_frame_id_; }
 
  private:
-  bench::Simulator& sim_;
-  bench::Rng faults_;
+  sim::Simulator& sim_;
+  sim::Rng faults_;
   double p_timeout_ = 0.0;
   double p_bad_ = 0.0;
   std::uint32_t timeouts_pending_ = 0;
@@ -51,14 +51,14 @@ class SimFrameGrabber final : public hal::FrameGrabber {
 class SimMotorDrive final : public hal::MotorDrive {
  public:
   //! A drive of `sim` (which must outlive it).
-  explicit SimMotorDrive(bench::Simulator& sim) : sim_(sim) {}
+  explicit SimMotorDrive(sim::Simulator& sim) : sim_(sim) {}
   //! kOk, or kInvalidArgument for a value outside the enums (nothing changes then).
   hal::Status set(hal::Side side, hal::Drive drive) override;
   //! Commands accepted.
   std::uint32_t commands() const { return commands_; }
 
  private:
-  bench::Simulator& sim_;
+  sim::Simulator& sim_;
   std::uint32_t commands_ = 0;
 };
 
@@ -66,14 +66,14 @@ class SimMotorDrive final : public hal::MotorDrive {
 class SimWheelEncoders final : public hal::WheelEncoders {
  public:
   //! Encoders of `sim` (which must outlive it).
-  explicit SimWheelEncoders(bench::Simulator& sim) : sim_(sim) {}
+  explicit SimWheelEncoders(sim::Simulator& sim) : sim_(sim) {}
   //! kOk with the cumulative counts, kInvalidArgument for a null sample, or an injected kTimeout.
   hal::Status read(hal::EncoderSample* sample) override;
   //! The next `n` reads time out.
   void inject_timeouts(std::uint32_t n) { timeouts_pending_ = n; }
 
  private:
-  bench::Simulator& sim_;
+  sim::Simulator& sim_;
   std::uint32_t timeouts_pending_ = 0;
 };
 

@@ -6,8 +6,8 @@
 #include <vector>
 
 #include "fsw/geometry/pose2.hpp"
+#include "host_sim/sim/rover.hpp"
 #include "tools/bench/dead_reckoning.hpp"
-#include "tools/bench/rover.hpp"
 
 namespace rovernav::bench {
 
@@ -18,7 +18,7 @@ enum class StepKind : std::uint8_t { kForward = 0, kTurnLeft = 1, kTurnRight = 2
 //! (config::kTurnStepRad), both sides on until the mean |count change| of the two sides reaches
 //! the nominal wheel rotation, checked every board tick; then both off. `dr` (optional) is updated
 //! every tick. Returns the ticks used (bounded by 20 x the nominal duration).
-int run_step(Rover& rover, StepKind kind, DeadReckoner* dr);
+int run_step(sim::Rover& rover, StepKind kind, DeadReckoner* dr);
 
 //! One iteration of a roam.
 struct RoamSample {
@@ -42,7 +42,7 @@ struct RoamResult {
 //! A roam of `iterations` steps: turns away (10-degree steps, persistent direction) when the wall
 //! or a tall rock is within ~0.4 m ahead of the true pose, otherwise drives forward with
 //! probability `forward_probability` or turns left/right at random (seeded by `script_seed`).
-RoamResult scripted_roam(Rover& rover, int iterations, double forward_probability,
+RoamResult scripted_roam(sim::Rover& rover, int iterations, double forward_probability,
                          std::uint64_t script_seed);
 
 }  // namespace rovernav::bench

@@ -8,7 +8,7 @@
 #include <vector>
 
 #include "fsw/geometry/pose2.hpp"
-#include "tools/bench/world.hpp"
+#include "host_sim/sim/world.hpp"
 
 namespace rovernav::bench {
 
@@ -98,7 +98,7 @@ bool write_obstacle_csv(const std::string& path, const std::vector<ObstacleEllip
 
 //! The rocks taller than the world's clearance as circular obstacles (a = b = radius +
 //! inflate_m), e.g. for the planner's user-designated obstacles or the plot.
-std::vector<ObstacleEllipse> rock_obstacles(const World& world, double inflate_m);
+std::vector<ObstacleEllipse> rock_obstacles(const sim::World& world, double inflate_m);
 
 //! True when (x_m, y_m) lies in the ellipse or on its outline.
 bool ellipse_contains(const ObstacleEllipse& e, double x_m, double y_m);
@@ -130,7 +130,7 @@ struct TrajectoryPlot {
   std::string title;
   double pit_x_m = 9.1;
   double pit_y_m = 4.5;
-  std::vector<Rock> rocks;                 //!< drawn to scale
+  std::vector<sim::Rock> rocks;            //!< drawn to scale
   double rock_clearance_m = 0.08;          //!< taller rocks are drawn dark (obstacles)
   std::vector<ObstacleEllipse> obstacles;  //!< drawn as outlines
   bool has_goal = false;

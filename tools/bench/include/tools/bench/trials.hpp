@@ -7,7 +7,7 @@
 #include <vector>
 
 #include "fsw/navigation/executive.hpp"
-#include "tools/bench/simulator.hpp"
+#include "host_sim/sim/simulator.hpp"
 #include "tools/bench/trial_output.hpp"
 
 namespace rovernav::bench {
@@ -40,7 +40,7 @@ struct TrialOptions {
 struct TrialSetup {
   Scenario scenario;
   std::string name;
-  SimConfig sim;
+  sim::SimConfig sim;
   navigation::Mode mode;
   geometry::Pose2 start;
   double goal_x_m;
@@ -65,7 +65,7 @@ TrialSetup make_trial(Scenario scenario, const TrialOptions& options);
 //! The obstacles the operator designates for a goal trial (world frame): the scenario's own, then
 //! every rock too high to drive over, grown by the radius the rover sweeps turning in place, with
 //! crowded rocks bounded together (merge_crowded, kCrowdedGapM).
-std::vector<ObstacleEllipse> designated_obstacles(const TrialSetup& setup, const World& world);
+std::vector<ObstacleEllipse> designated_obstacles(const TrialSetup& setup, const sim::World& world);
 
 //! True when a corridor corridor_m wide leads from the setup's start to its goal inside its
 //! workspace, clear of the obstacles as the planner keeps from them (grown by its flow margin and
@@ -85,7 +85,7 @@ struct TrialResult {
   navigation::ExecutiveStats stats{};
   std::uint64_t ticks = 0;
   double sim_time_s = 0.0;
-  std::vector<Rock> rocks;
+  std::vector<sim::Rock> rocks;
   std::vector<ObstacleEllipse> obstacles;  //!< the user-designated obstacles given to the planner
   std::uint32_t wall_contacts = 0;
 };

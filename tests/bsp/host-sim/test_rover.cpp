@@ -1,15 +1,16 @@
 #include <cmath>
 
 #include "fsw/config/config.hpp"
+#include "host_sim/sim/rover.hpp"
+#include "host_sim/sim/world.hpp"
 #include "tools/bench/dead_reckoning.hpp"
-#include "tools/bench/rover.hpp"
 #include "tools/bench/scripted_roam.hpp"
-#include "tools/bench/world.hpp"
 
 // CppUTest last: its leak detector redefines operator new for what follows.
 #include <CppUTest/TestHarness.h>
 
 using namespace rovernav;
+using namespace rovernav::sim;
 using namespace rovernav::bench;
 
 namespace {
@@ -51,9 +52,9 @@ double position_error_m(const geometry::Pose2& a, const geometry::Pose2& b) {
 
 }  // namespace
 
-TEST_GROUP(BenchRover){};
+TEST_GROUP(SimRover){};
 
-TEST(BenchRover, SlipFreeMotionMakesDeadReckoningExact) {
+TEST(SimRover, SlipFreeMotionMakesDeadReckoningExact) {
   // GIVEN a flat pit and a rover with slip off (per-wheel speed spread still on: arcs happen)
   const World world(flat_config());
   RoverConfig rc;
@@ -107,7 +108,7 @@ TEST(BenchRover, SlipFreeMotionMakesDeadReckoningExact) {
   CHECK(position_bound_m < 0.005);
 }
 
-TEST(BenchRover, WithSlipTheEncodersStillReportTheCommandedRotation) {
+TEST(SimRover, WithSlipTheEncodersStillReportTheCommandedRotation) {
   // GIVEN the default slip, no wheel speed spread, flat sand
   const World world(flat_config());
   RoverConfig rc;
@@ -136,7 +137,7 @@ TEST(BenchRover, WithSlipTheEncodersStillReportTheCommandedRotation) {
   DOUBLES_EQUAL(1.0 - rover.step_slip().forward, rover.distance_m() / rolled_m, 0.02);
 }
 
-TEST(BenchRover, TurnsInPlaceUnderRotateWithSlip) {
+TEST(SimRover, TurnsInPlaceUnderRotateWithSlip) {
   // GIVEN flat sand and the default slip
   const World world(flat_config());
   RoverConfig rc;
@@ -167,7 +168,7 @@ TEST(BenchRover, TurnsInPlaceUnderRotateWithSlip) {
   LONGS_EQUAL(20, rover.steps());  // a draw per period of motion between command changes
 }
 
-TEST(BenchRover, SameSeedsSameCommandsSameMotion) {
+TEST(SimRover, SameSeedsSameCommandsSameMotion) {
   const World world(WorldConfig{});
   RoverConfig rc;
   rc.start = geometry::Pose2{1.0, 2.25, 0.0};
@@ -189,7 +190,7 @@ TEST(BenchRover, SameSeedsSameCommandsSameMotion) {
   CHECK(a.true_pose().x_m != c.true_pose().x_m);
 }
 
-TEST(BenchRover, AttitudeFollowsTheGroundUnderTheWheels) {
+TEST(SimRover, AttitudeFollowsTheGroundUnderTheWheels) {
   // GIVEN a wide rock under the rover's left wheels only (centre 20 cm left of the rover centre)
   WorldConfig wc = flat_config();
   wc.placed_rocks.push_back(Rock{5.0, 2.2, 0.35, 0.10});
@@ -212,7 +213,7 @@ TEST(BenchRover, AttitudeFollowsTheGroundUnderTheWheels) {
   DOUBLES_EQUAL(-p.roll_rad, flipped.true_pose().roll_rad, 0.05);
 }
 
-TEST(BenchRover, NoseUpOnAnUphillIsNegativePitch) {
+TEST(SimRover, NoseUpOnAnUphillIsNegativePitch) {
   // GIVEN a wide low rock under the front wheels
   WorldConfig wc = flat_config();
   wc.placed_rocks.push_back(Rock{5.25, 2.0, 0.33, 0.06});
@@ -225,7 +226,7 @@ TEST(BenchRover, NoseUpOnAnUphillIsNegativePitch) {
   CHECK((rover.world_from_rover().linear() * Eigen::Vector3d::UnitX()).z() > 0.02);
 }
 
-TEST(BenchRover, WallsStopTheRoverAndTallRocksAreCountedAsCollisions) {
+TEST(SimRover, WallsStopTheRoverAndTallRocksAreCountedAsCollisions) {
   // GIVEN a rover 0.5 m from the +X wall, facing it
   WorldConfig wc = flat_config();
   wc.placed_rocks.push_back(Rock{3.0, 2.0, 0.10, 0.15});
@@ -254,7 +255,7 @@ TEST(BenchRover, WallsStopTheRoverAndTallRocksAreCountedAsCollisions) {
   CHECK(second.true_pose().x_m > 3.5);
 }
 
-TEST(BenchRover, DefaultSlipMakesDeadReckoningDriftLikeThePaper) {
+TEST(SimRover, DefaultSlipMakesDeadReckoningDriftLikeThePaper) {
   // GIVEN ten default pits and the default slip
   double mean_sum_m = 0.0;
   for (int seed = 1; seed <= 10; ++seed) {

@@ -1,12 +1,12 @@
-#include "tools/bench/renderer.hpp"
+#include "host_sim/sim/renderer.hpp"
 
 #include <algorithm>
 #include <cmath>
 #include <limits>
 
-#include "tools/bench/random.hpp"
+#include "host_sim/sim/random.hpp"
 
-namespace rovernav::bench {
+namespace rovernav::sim {
 
 namespace {
 constexpr double kNaN = std::numeric_limits<double>::quiet_NaN();
@@ -134,4 +134,4 @@ void Renderer::render_range(const CameraRays& rays, const Eigen::Isometry3d& wor
   }
 }
 
-}  // namespace rovernav::bench
+}  // namespace rovernav::sim

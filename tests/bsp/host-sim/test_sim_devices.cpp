@@ -13,12 +13,12 @@ using namespace rovernav::hostsim;
 namespace {
 
 // Built before the tests run (the leak detector would count it otherwise).
-const std::shared_ptr<const bench::StereoRig> kRig =
-    std::make_shared<const bench::StereoRig>(bench::StereoRigConfig::nominal());
+const std::shared_ptr<const sim::StereoRig> kRig =
+    std::make_shared<const sim::StereoRig>(sim::StereoRigConfig::nominal());
 
-bench::SimConfig sim_config() {
-  bench::SimConfig c;
-  c.world.keep_clear.push_back(bench::KeepClear{2.0, 2.25, 0.8});
+sim::SimConfig sim_config() {
+  sim::SimConfig c;
+  c.world.keep_clear.push_back(sim::KeepClear{2.0, 2.25, 0.8});
   c.rover.start = geometry::Pose2{2.0, 2.25, 0.0};
   return c;
 }
@@ -28,20 +28,20 @@ std::array<std::uint8_t, hal::kFrameBytes> right_buffer;
 
 }  // namespace
 
-TEST_GROUP(BenchSimDevices) {
-  std::unique_ptr<bench::Simulator> sim;
+TEST_GROUP(HostSimDevices) {
+  std::unique_ptr<sim::Simulator> sim;
   void setup() override {
-    sim = std::make_unique<bench::Simulator>(sim_config(), kRig);
+    sim = std::make_unique<sim::Simulator>(sim_config(), kRig);
   }
   void teardown() override {
     sim.reset();
   }
 };
 
-TEST(BenchSimDevices, GrabberDeliversTheSimulatorsRenderingWithIncrementingIds) {
+TEST(HostSimDevices, GrabberDeliversTheSimulatorsRenderingWithIncrementingIds) {
   // GIVEN a grabber on a simulator and a second, identical simulator as reference
   SimFrameGrabber grabber(*sim);
-  bench::Simulator reference(sim_config(), kRig);
+  sim::Simulator reference(sim_config(), kRig);
   std::vector<std::uint8_t> ref_left(hal::kFrameBytes), ref_right(hal::kFrameBytes);
   hal::FrameInfo info{};
   for (std::uint32_t k = 0; k < 2; ++k) {
@@ -59,7 +59,7 @@ TEST(BenchSimDevices, GrabberDeliversTheSimulatorsRenderingWithIncrementingIds) 
   CHECK(left_buffer != right_buffer);
 }
 
-TEST(BenchSimDevices, GrabberInjectsTimeoutsAndBadFrames) {
+TEST(HostSimDevices, GrabberInjectsTimeoutsAndBadFrames) {
   SimFrameGrabber grabber(*sim);
   hal::FrameInfo info{};
   left_buffer.fill(0x5A);
@@ -82,7 +82,7 @@ TEST(BenchSimDevices, GrabberInjectsTimeoutsAndBadFrames) {
   LONGS_EQUAL(3, grabber.attempts());
 }
 
-TEST(BenchSimDevices, GrabberFaultRatesAreSeededAndRoughlyAsAsked) {
+TEST(HostSimDevices, GrabberFaultRatesAreSeededAndRoughlyAsAsked) {
   SimFrameGrabber grabber(*sim);
   grabber.set_fault_rates(0.5, 0.5, 11);  // every acquisition fails: half timeouts, half bad
   hal::FrameInfo info{};
@@ -97,7 +97,7 @@ TEST(BenchSimDevices, GrabberFaultRatesAreSeededAndRoughlyAsAsked) {
   LONGS_EQUAL(0, sim->frames_rendered());  // nothing was rendered for failed acquisitions
 }
 
-TEST(BenchSimDevices, GrabberRejectsBadBuffers) {
+TEST(HostSimDevices, GrabberRejectsBadBuffers) {
   SimFrameGrabber grabber(*sim);
   hal::FrameInfo info{};
   CHECK(grabber.acquire(left_buffer.data(), right_buffer.data(), hal::kFrameBytes - 1, &info) ==
@@ -108,7 +108,7 @@ TEST(BenchSimDevices, GrabberRejectsBadBuffers) {
         hal::Status::kInvalidArgument);
 }
 
-TEST(BenchSimDevices, MotorCommandsMoveTheRoverAndTheEncodersCountIt) {
+TEST(HostSimDevices, MotorCommandsMoveTheRoverAndTheEncodersCountIt) {
   SimMotorDrive drive(*sim);
   SimWheelEncoders encoders(*sim);
   hal::EncoderSample before{};
@@ -133,7 +133,7 @@ TEST(BenchSimDevices, MotorCommandsMoveTheRoverAndTheEncodersCountIt) {
   CHECK(sim->rover().drive(hal::Side::kLeft) == hal::Drive::kForward);
 }
 
-TEST(BenchSimDevices, EncodersInjectTimeoutsAndRejectNull) {
+TEST(HostSimDevices, EncodersInjectTimeoutsAndRejectNull) {
   SimWheelEncoders encoders(*sim);
   hal::EncoderSample sample{};
   encoders.inject_timeouts(2);

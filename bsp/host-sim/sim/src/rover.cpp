@@ -1,9 +1,9 @@
-#include "tools/bench/rover.hpp"
+#include "host_sim/sim/rover.hpp"
 
 #include <algorithm>
 #include <cmath>
 
-namespace rovernav::bench {
+namespace rovernav::sim {
 
 namespace {
 
@@ -222,4 +222,4 @@ Eigen::Isometry3d Rover::world_from_rover() const {
   return t;
 }
 
-}  // namespace rovernav::bench
+}  // namespace rovernav::sim

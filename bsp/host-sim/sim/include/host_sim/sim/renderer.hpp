@@ -10,9 +10,9 @@
 
 #include <Eigen/Geometry>
 
-#include "tools/bench/world.hpp"
+#include "host_sim/sim/world.hpp"
 
-namespace rovernav::bench {
+namespace rovernav::sim {
 
 //! Unprojects a pixel (x = column, y = row; integers are pixel centres) to a ray in the rover
 //! frame: origin and unit direction. False when the pixel has no ray.
@@ -100,4 +100,4 @@ class Renderer {
   RenderConfig config_;
 };
 
-}  // namespace rovernav::bench
+}  // namespace rovernav::sim

@@ -4,12 +4,12 @@
 #include <cstdint>
 #include <memory>
 
-#include "tools/bench/renderer.hpp"
-#include "tools/bench/rover.hpp"
-#include "tools/bench/stereo_rig.hpp"
-#include "tools/bench/world.hpp"
+#include "host_sim/sim/renderer.hpp"
+#include "host_sim/sim/rover.hpp"
+#include "host_sim/sim/stereo_rig.hpp"
+#include "host_sim/sim/world.hpp"
 
-namespace rovernav::bench {
+namespace rovernav::sim {
 
 //! Everything that defines a simulation run (all seeded: same config, same run).
 struct SimConfig {
@@ -61,4 +61,4 @@ class Simulator {
   std::uint32_t frames_ = 0;
 };
 
-}  // namespace rovernav::bench
+}  // namespace rovernav::sim

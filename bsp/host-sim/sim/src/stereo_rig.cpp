@@ -1,11 +1,10 @@
-#include "tools/bench/stereo_rig.hpp"
+#include "host_sim/sim/stereo_rig.hpp"
 
 #include <cmath>
 
 #include "fsw/config/camera_config.hpp"
-#include "tools/common/cahvor_file.hpp"
 
-namespace rovernav::bench {
+namespace rovernav::sim {
 
 namespace {
 
@@ -60,10 +59,4 @@ StereoRig::StereoRig(const StereoRigConfig& config)
       left_rays_(config.width_px, config.height_px, config.ray_samples, unprojector(left_)),
       right_rays_(config.width_px, config.height_px, config.ray_samples, unprojector(right_)) {}
 
-bool StereoRig::write_cahvor_files(const std::string& left_path, const std::string& right_path,
-                                   std::string* error) const {
-  return tools::write_cahvor_file(left_path, left_, error) &&
-         tools::write_cahvor_file(right_path, right_, error);
-}
-
-}  // namespace rovernav::bench
+}  // namespace rovernav::sim

@@ -11,7 +11,7 @@
 
 #include "fsw/geometry/pose2.hpp"
 
-namespace rovernav::bench {
+namespace rovernav::sim {
 
 //! A rock: a smooth, slightly irregular dome on the sand. Its footprint lies inside radius_m.
 struct Rock {
@@ -161,4 +161,4 @@ class World {
   std::vector<RockShape> shapes_;
 };
 
-}  // namespace rovernav::bench
+}  // namespace rovernav::sim

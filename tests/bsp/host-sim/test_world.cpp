@@ -1,12 +1,12 @@
 #include <cmath>
 
-#include "tools/bench/world.hpp"
+#include "host_sim/sim/world.hpp"
 
 // CppUTest last: its leak detector redefines operator new for what follows.
 #include <CppUTest/TestHarness.h>
 
 using namespace rovernav;
-using namespace rovernav::bench;
+using namespace rovernav::sim;
 
 namespace {
 
@@ -21,9 +21,9 @@ WorldConfig flat_config() {
 
 }  // namespace
 
-TEST_GROUP(BenchWorld){};
+TEST_GROUP(SimWorld){};
 
-TEST(BenchWorld, SameSeedGivesTheSameWorldAndAnotherSeedDoesNot) {
+TEST(SimWorld, SameSeedGivesTheSameWorldAndAnotherSeedDoesNot) {
   // GIVEN two worlds from one config and a third with another seed
   WorldConfig c;
   c.seed = 42;
@@ -53,7 +53,7 @@ TEST(BenchWorld, SameSeedGivesTheSameWorldAndAnotherSeedDoesNot) {
   CHECK(a.rocks()[0].x_m != other.rocks()[0].x_m);
 }
 
-TEST(BenchWorld, AnotherRockDrawMovesTheRocksAndKeepsTheSand) {
+TEST(SimWorld, AnotherRockDrawMovesTheRocksAndKeepsTheSand) {
   // GIVEN the same seed with its first and its second draw of random rocks
   WorldConfig c;
   c.seed = 42;
@@ -72,7 +72,7 @@ TEST(BenchWorld, AnotherRockDrawMovesTheRocksAndKeepsTheSand) {
   CHECK(moved > 5);
 }
 
-TEST(BenchWorld, RandomRocksRespectTheirRangesAndKeepClearAreas) {
+TEST(SimWorld, RandomRocksRespectTheirRangesAndKeepClearAreas) {
   // GIVEN a config with a keep-clear circle at the start
   WorldConfig c;
   c.keep_clear.push_back(KeepClear{1.0, 2.25, 0.8});
@@ -88,7 +88,7 @@ TEST(BenchWorld, RandomRocksRespectTheirRangesAndKeepClearAreas) {
   }
 }
 
-TEST(BenchWorld, FlatSandHasZeroHeightAndSlope) {
+TEST(SimWorld, FlatSandHasZeroHeightAndSlope) {
   const World w(flat_config());
   for (double x = 0.0; x <= 9.1; x += 0.61) {
     DOUBLES_EQUAL(0.0, w.height_m(x, 2.0), 0.0);
@@ -97,7 +97,7 @@ TEST(BenchWorld, FlatSandHasZeroHeightAndSlope) {
   }
 }
 
-TEST(BenchWorld, UndulationStaysWithinItsAmplitude) {
+TEST(SimWorld, UndulationStaysWithinItsAmplitude) {
   // GIVEN the default relief and no rocks
   WorldConfig c;
   c.random_rock_count = 0;
@@ -111,7 +111,7 @@ TEST(BenchWorld, UndulationStaysWithinItsAmplitude) {
   }
 }
 
-TEST(BenchWorld, PlacedRockStandsWhereItWasPut) {
+TEST(SimWorld, PlacedRockStandsWhereItWasPut) {
   // GIVEN a flat pit with one 15 cm rock of radius 20 cm at (5, 2)
   WorldConfig c = flat_config();
   c.placed_rocks.push_back(Rock{5.0, 2.0, 0.20, 0.15});
@@ -127,7 +127,7 @@ TEST(BenchWorld, PlacedRockStandsWhereItWasPut) {
   LONGS_EQUAL(-1, w.rock_index_at(5.25, 2.0));
 }
 
-TEST(BenchWorld, FootprintCollidesOnlyWithRocksTallerThanTheClearance) {
+TEST(SimWorld, FootprintCollidesOnlyWithRocksTallerThanTheClearance) {
   // GIVEN a tall rock (15 cm) at (5, 2) and a low one (5 cm) at (7, 2), radius 10 cm each
   WorldConfig c = flat_config();
   c.placed_rocks.push_back(Rock{5.0, 2.0, 0.10, 0.15});
@@ -148,7 +148,7 @@ TEST(BenchWorld, FootprintCollidesOnlyWithRocksTallerThanTheClearance) {
   CHECK_FALSE(w.rover_collides(geometry::Pose2{7.0, 2.0, 0.0}, hw, hl));
 }
 
-TEST(BenchWorld, RaysHitTheFloorTheWallsOrTheSky) {
+TEST(SimWorld, RaysHitTheFloorTheWallsOrTheSky) {
   const World w(flat_config());
   // GIVEN a ray from 0.5 m up toward the floor point (2, 1, 0)
   const Eigen::Vector3d o(1.0, 1.0, 0.5);
@@ -167,7 +167,7 @@ TEST(BenchWorld, RaysHitTheFloorTheWallsOrTheSky) {
   CHECK(std::isinf(sky.range_m));
 }
 
-TEST(BenchWorld, RaysFindRocksAndTheirSurfaceMatchesTheHeightField) {
+TEST(SimWorld, RaysFindRocksAndTheirSurfaceMatchesTheHeightField) {
   // GIVEN the default pit
   const World w(WorldConfig{});
   const Rock& r = w.rocks()[0];

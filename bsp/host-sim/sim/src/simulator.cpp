@@ -1,8 +1,8 @@
-#include "tools/bench/simulator.hpp"
+#include "host_sim/sim/simulator.hpp"
 
 #include <utility>
 
-namespace rovernav::bench {
+namespace rovernav::sim {
 
 Simulator::Simulator(const SimConfig& config, std::shared_ptr<const StereoRig> rig)
     : config_(config),
@@ -25,4 +25,4 @@ void Simulator::render_truth(RangeImage* left, RangeImage* right) const {
   renderer_.render_range(rig_->right_rays(), pose, right);
 }
 
-}  // namespace rovernav::bench
+}  // namespace rovernav::sim

@@ -6,12 +6,11 @@
 // pinhole field) with barrel distortion R = (0, -0.05, 0.003), which widens the distorted
 // horizontal field to about 128 degrees.
 #include <cstdint>
-#include <string>
 
 #include "fsw/camera/cahvor.hpp"
-#include "tools/bench/renderer.hpp"
+#include "host_sim/sim/renderer.hpp"
 
-namespace rovernav::bench {
+namespace rovernav::sim {
 
 //! Mount and lens of the pair; the left camera is at +y.
 struct StereoRigConfig {
@@ -48,11 +47,6 @@ class StereoRig {
   //! The configuration.
   const StereoRigConfig& config() const { return config_; }
 
-  //! Writes both models in JPL's text format (camera::write_cahvor) to the two paths, each
-  //! through a temp file and a rename; false with a message naming the file on failure.
-  bool write_cahvor_files(const std::string& left_path, const std::string& right_path,
-                          std::string* error) const;
-
  private:
   StereoRigConfig config_;
   camera::Cahvor left_;
@@ -61,4 +55,4 @@ class StereoRig {
   CameraRays right_rays_;
 };
 
-}  // namespace rovernav::bench
+}  // namespace rovernav::sim

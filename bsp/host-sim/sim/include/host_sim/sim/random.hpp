@@ -6,7 +6,7 @@
 #include <cstdint>
 #include <random>
 
-namespace rovernav::bench {
+namespace rovernav::sim {
 
 //! A seeded stream of uniform and normal draws, identical on every run for one seed.
 class Rng {
@@ -73,4 +73,4 @@ inline double value_noise(std::uint64_t seed, double x, double y) {
   return a + (b - a) * sy;
 }
 
-}  // namespace rovernav::bench
+}  // namespace rovernav::sim

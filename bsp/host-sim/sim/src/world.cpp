@@ -1,12 +1,12 @@
-#include "tools/bench/world.hpp"
+#include "host_sim/sim/world.hpp"
 
 #include <algorithm>
 #include <cmath>
 #include <limits>
 
-#include "tools/bench/random.hpp"
+#include "host_sim/sim/random.hpp"
 
-namespace rovernav::bench {
+namespace rovernav::sim {
 
 namespace {
 
@@ -488,4 +488,4 @@ bool World::rover_collides(const geometry::Pose2& pose, double half_width_m,
   return colliding_rock(pose, half_width_m, half_length_m) >= 0;
 }
 
-}  // namespace rovernav::bench
+}  // namespace rovernav::sim

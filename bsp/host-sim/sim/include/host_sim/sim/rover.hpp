@@ -14,10 +14,10 @@
 #include "fsw/geometry/pose2.hpp"
 #include "hal/motor_drive.hpp"
 #include "hal/wheel_encoders.hpp"
-#include "tools/bench/random.hpp"
-#include "tools/bench/world.hpp"
+#include "host_sim/sim/random.hpp"
+#include "host_sim/sim/world.hpp"
 
-namespace rovernav::bench {
+namespace rovernav::sim {
 
 //! The true pose: planar pose plus height and attitude from the terrain under the wheels.
 //! World-from-rover rotation = Rz(theta) * Ry(pitch) * Rx(roll): pitch_rad > 0 is nose DOWN
@@ -157,4 +157,4 @@ class Rover {
   std::uint32_t steps_ = 0;
 };
 
-}  // namespace rovernav::bench
+}  // namespace rovernav::sim

@@ -1,17 +1,16 @@
 #include <algorithm>
 #include <cmath>
-#include <cstdio>
 #include <memory>
 #include <vector>
 
 #include "fsw/camera/cahvor.hpp"
-#include "tools/bench/simulator.hpp"
+#include "host_sim/sim/simulator.hpp"
 
 // CppUTest last: its leak detector redefines operator new for what follows.
 #include <CppUTest/TestHarness.h>
 
 using namespace rovernav;
-using namespace rovernav::bench;
+using namespace rovernav::sim;
 
 namespace {
 
@@ -71,9 +70,9 @@ double parabola_peak(double minus, double centre, double plus) {
 
 }  // namespace
 
-TEST_GROUP(BenchRender){};
+TEST_GROUP(SimRender){};
 
-TEST(BenchRender, FlatPlaneRangeImageLiesOnThePlaneAlongTheRays) {
+TEST(SimRender, FlatPlaneRangeImageLiesOnThePlaneAlongTheRays) {
   // GIVEN a flat pit and the rover standing level on it
   Simulator sim(flat_sim(0.08), nominal_rig());
   RangeImage left;
@@ -100,7 +99,7 @@ TEST(BenchRender, FlatPlaneRangeImageLiesOnThePlaneAlongTheRays) {
   CHECK(left.point_rover[bottom].x() > 0.0 && left.point_rover[bottom].x() < 0.4);
 }
 
-TEST(BenchRender, RenderedPairShowsTheGeometricDisparities) {
+TEST(SimRender, RenderedPairShowsTheGeometricDisparities) {
   // GIVEN a flat, well-textured sand plane rendered with noise
   Simulator sim(flat_sim(0.35), nominal_rig());
   std::vector<std::uint8_t> l(hal::kFrameBytes);
@@ -175,7 +174,7 @@ TEST(BenchRender, RenderedPairShowsTheGeometricDisparities) {
   CHECK(max_disparity > 10.0);
 }
 
-TEST(BenchRender, SameConfigSameImagesAndEachExposureHasItsOwnNoise) {
+TEST(SimRender, SameConfigSameImagesAndEachExposureHasItsOwnNoise) {
   SimConfig c;
   c.rover.start = geometry::Pose2{1.0, 2.25, 0.2};
   Simulator a(c, nominal_rig());
@@ -198,7 +197,7 @@ TEST(BenchRender, SameConfigSameImagesAndEachExposureHasItsOwnNoise) {
   LONGS_EQUAL(2, b.frames_rendered());
 }
 
-TEST(BenchRender, RocksHaveHighContrastAndSandLowContrast) {
+TEST(SimRender, RocksHaveHighContrastAndSandLowContrast) {
   // GIVEN the default pit, the rover 1.2 m in front of a placed 30 cm rock
   SimConfig c;
   c.world.placed_rocks.push_back(Rock{4.2, 2.25, 0.30, 0.18});
@@ -229,7 +228,7 @@ TEST(BenchRender, RocksHaveHighContrastAndSandLowContrast) {
   CHECK(sd_sand > 1.5);  // the sand is not blank either (texture + noise)
 }
 
-TEST(BenchRender, TiltedRoverSeesTheGroundWhereTheHeightFieldIs) {
+TEST(SimRender, TiltedRoverSeesTheGroundWhereTheHeightFieldIs) {
   // GIVEN the rover with its left wheels on a wide rock (rolled) in the default pit
   SimConfig c;
   c.world.placed_rocks.push_back(Rock{5.0, 2.45, 0.35, 0.10});
@@ -256,7 +255,7 @@ TEST(BenchRender, TiltedRoverSeesTheGroundWhereTheHeightFieldIs) {
   CHECK(std::fabs(tl.point_rover[row + 30].z() - tl.point_rover[row + kW - 30].z()) > 0.03);
 }
 
-TEST(BenchRender, CameraModelsAreTheNominalPairAndWriteAsCahvorFiles) {
+TEST(SimRender, CameraModelsAreTheNominalPair) {
   Simulator sim(flat_sim(0.08), nominal_rig());
   camera::Cahvor nl;
   camera::Cahvor nr;
@@ -268,22 +267,4 @@ TEST(BenchRender, CameraModelsAreTheNominalPairAndWriteAsCahvorFiles) {
   DOUBLES_EQUAL(config::kStereoBaselineM,
                 camera::baseline_m(sim.rig().left_model(), sim.rig().right_model()), 1e-12);
   CHECK(sim.rig().left_model().c.y() > 0.0);  // left camera at +y
-  std::string error;
-  const std::string dir = "/tmp";
-  const std::string lp = dir + "/bench_render_test_left.cahvor";
-  const std::string rp = dir + "/bench_render_test_right.cahvor";
-  CHECK_TRUE(sim.rig().write_cahvor_files(lp, rp, &error));
-  std::FILE* f = std::fopen(lp.c_str(), "rb");
-  CHECK(f != nullptr);
-  char text[2048] = {};
-  const std::size_t n = std::fread(text, 1, sizeof(text) - 1, f);
-  std::fclose(f);
-  camera::Cahvor back;
-  std::uint32_t line = 0;
-  CHECK(camera::parse_cahvor(text, n, &back, &line) == camera::ParseStatus::kOk);
-  CHECK(back.a.isApprox(sim.rig().left_model().a, 1e-12));
-  std::remove(lp.c_str());
-  std::remove(rp.c_str());
-  CHECK_FALSE(sim.rig().write_cahvor_files("/nonexistent-dir/l.cahvor", rp, &error));
-  STRCMP_CONTAINS("/nonexistent-dir/l.cahvor", error.c_str());
 }

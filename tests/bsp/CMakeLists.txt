@@ -1,0 +1,2 @@
+# Tests of the boards' host-buildable parts, one folder per board.
+add_subdirectory(host-sim)
