@@ -7,14 +7,26 @@ namespace rovernav::hostsim {
 void SimFrameGrabber::set_fault_rates(double p_timeout, double p_bad, std::uint64_t seed) {
   p_timeout_ = p_timeout;
   p_bad_ = p_bad;
-  faults_ = bench::Rng(seed);
+  faults_ = sim::Rng(seed);
+}
+
+void SimFrameGrabber::attach(sim::Simulator* sim) {
+  sim_ = sim;
+  set_fault_rates(0.0, 0.0, 0);
+  timeouts_pending_ = 0;
+  bad_pending_ = 0;
+  attempts_ = 0;
+  next_frame_id_ = 0;
 }
 
 hal::Status SimFrameGrabber::acquire(std::uint8_t* left, std::uint8_t* right,
                                      std::size_t capacity_bytes, hal::FrameInfo* info) {
   ++attempts_;
-  const std::size_t w = sim_.rig().config().width_px;
-  const std::size_t h = sim_.rig().config().height_px;
+  if (sim_ == nullptr) {
+    return hal::Status::kTimeout;
+  }
+  const std::size_t w = sim_->rig().config().width_px;
+  const std::size_t h = sim_->rig().config().height_px;
   if (left == nullptr || right == nullptr || info == nullptr || capacity_bytes < w * h) {
     return hal::Status::kInvalidArgument;
   }
@@ -42,7 +54,7 @@ hal::Status SimFrameGrabber::acquire(std::uint8_t* left, std::uint8_t* right,
     std::memset(right, 0, w * h);
     return hal::Status::kBadFrame;
   }
-  sim_.render_pair(left, right);
+  sim_->render_pair(left, right);
   return hal::Status::kOk;
 }
 
@@ -53,7 +65,10 @@ hal::Status SimMotorDrive::set(hal::Side side, hal::Drive drive) {
   if (!side_ok || !drive_ok) {
     return hal::Status::kInvalidArgument;
   }
-  sim_.rover().set_drive(side, drive);
+  if (sim_ == nullptr) {
+    return hal::Status::kFault;
+  }
+  sim_->rover().set_drive(side, drive);
   ++commands_;
   return hal::Status::kOk;
 }
@@ -62,11 +77,14 @@ hal::Status SimWheelEncoders::read(hal::EncoderSample* sample) {
   if (sample == nullptr) {
     return hal::Status::kInvalidArgument;
   }
+  if (sim_ == nullptr) {
+    return hal::Status::kTimeout;
+  }
   if (timeouts_pending_ > 0) {
     --timeouts_pending_;
     return hal::Status::kTimeout;
   }
-  *sample = sim_.rover().encoders();
+  *sample = sim_->rover().encoders();
   return hal::Status::kOk;
 }
 

@@ -1,15 +1,12 @@
 #include "topology.hpp"
 
 #include "fsw/config/config.hpp"
-#include "hal/null/null_devices.hpp"
 
 namespace rovernav::topology {
 
-namespace {
-hal::NullFrameGrabber null_grabber;
-hal::NullMotorDrive null_motors;
-hal::NullWheelEncoders null_encoders;
-}  // namespace
+hostsim::SimFrameGrabber cameras;
+hostsim::SimMotorDrive motors;
+hostsim::SimWheelEncoders encoders;
 
 navigation::StereoFrame stereo_frame;
 rangemap::FlightRangeMap range_maps[2];
@@ -36,15 +33,14 @@ const sched::TaskEntry kSchedule[] = {
 };
 }  // namespace
 
-Devices null_devices() {
-  return Devices{&null_grabber, &null_motors, &null_encoders};
-}
-
-bool configure(const Devices& devices, sched::ClockFn clock) {
+bool configure(sim::Simulator* world, sched::ClockFn clock) {
+  cameras.attach(world);
+  motors.attach(world);
+  encoders.attach(world);
   bool ok =
       guidance.connect(guidance::GuidancePorts{&planner, &obstacle_extractor, &reactive_avoider});
   ok = ok && sequencer.connect(navigation::SequencerPorts{
-                 devices.grabber,
+                 &cameras,
                  &stereo_frame,
                  {&range_maps[0], &range_maps[1]},
                  &range_map_stage,
@@ -55,11 +51,16 @@ bool configure(const Devices& devices, sched::ClockFn clock) {
                  &step_executor,
              });
   ok = ok && heartbeat.configure(heartbeat::Config{1});
-  ok = ok &&
-       step_executor.configure(motion::default_motion_config(devices.motors, devices.encoders));
+  ok = ok && step_executor.configure(motion::default_motion_config(&motors, &encoders));
   ok = ok && scheduler.configure(sched::Config{kSchedule, sizeof(kSchedule) / sizeof(kSchedule[0]),
                                                config::kTickPeriodNs, clock, &sequencer});
   return ok;
+}
+
+void detach() {
+  cameras.attach(nullptr);
+  motors.attach(nullptr);
+  encoders.attach(nullptr);
 }
 
 }  // namespace rovernav::topology

@@ -1,6 +1,7 @@
 #pragma once
-// The host-sim topology: the flight components as one host process, every instance static. The
-// devices are whatever the host gives (null backends, or the bench simulator's backends).
+// The host-sim topology: the flight components as one host process, every instance static, on
+// the HAL backends of the simulated hardware (host_sim/sim_devices.hpp). The simulated world
+// itself is outside the board: whoever runs it (the bench) attaches it with configure().
 #include "fsw/estimation/estimator.hpp"
 #include "fsw/guidance/guidance.hpp"
 #include "fsw/heartbeat/heartbeat.hpp"
@@ -14,11 +15,15 @@
 #include "fsw/reactive/reactive.hpp"
 #include "fsw/registration/registration_stage.hpp"
 #include "fsw/sched/scheduler.hpp"
-#include "hal/frame_grabber.hpp"
-#include "hal/motor_drive.hpp"
-#include "hal/wheel_encoders.hpp"
+#include "host_sim/sim/simulator.hpp"
+#include "host_sim/sim_devices.hpp"
 
 namespace rovernav::topology {
+
+// Devices: the simulated stereo cameras, motor drives and wheel encoders.
+extern hostsim::SimFrameGrabber cameras;
+extern hostsim::SimMotorDrive motors;
+extern hostsim::SimWheelEncoders encoders;
 
 // Buffers the stages share.
 extern navigation::StereoFrame stereo_frame;    //!< the acquired pair
@@ -38,18 +43,12 @@ extern guidance::Guidance guidance;
 extern localisation::Localiser localiser;
 extern navigation::Sequencer sequencer;  //!< the iteration's state machine: the background job
 
-//! The devices the board wires.
-struct Devices {
-  hal::FrameGrabber* grabber;
-  hal::MotorDrive* motors;
-  hal::WheelEncoders* encoders;
-};
+//! Attaches the devices to `world` (null: none, the hardware is absent), connects every
+//! component and configures the tick components and the schedule, measured with `clock`. The
+//! sequencer is configured per mission by the caller.
+bool configure(sim::Simulator* world, sched::ClockFn clock);
 
-//! Null backends (no camera, no motors, still wheels).
-Devices null_devices();
-
-//! Connects every component to `devices` and configures the tick components and the schedule,
-//! measured with `clock`. The sequencer is configured per mission by the caller.
-bool configure(const Devices& devices, sched::ClockFn clock);
+//! Detaches the devices from the world (before the world goes).
+void detach();
 
 }  // namespace rovernav::topology

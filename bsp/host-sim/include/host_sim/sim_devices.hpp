@@ -1,5 +1,5 @@
 #pragma once
-// HAL backends of the host-sim board that talk to the bench simulator (tools/bench). The flight
+// HAL backends of the host-sim board on its simulated hardware (host_sim/sim). The flight
 // software sees the simulated rover only through these: frames rendered from the true pose, the
 // motor commands, the encoder counts. Faults can be injected for tests.
 #include <cstdint>
@@ -7,20 +7,23 @@
 #include "hal/frame_grabber.hpp"
 #include "hal/motor_drive.hpp"
 #include "hal/wheel_encoders.hpp"
-#include "tools/bench/random.hpp"
-#include "tools/bench/simulator.hpp"
+#include "host_sim/sim/random.hpp"
+#include "host_sim/sim/simulator.hpp"
 
 namespace rovernav::hostsim {
 
 //! The stereo cameras: renders the pair from the simulator's current true pose.
 class SimFrameGrabber final : public hal::FrameGrabber {
  public:
-  //! A grabber on `sim` (which must outlive it).
-  explicit SimFrameGrabber(bench::Simulator& sim) : sim_(sim), faults_(0) {}
+  //! A grabber on `sim` (which must outlive it, or be detached first; null: no camera).
+  explicit SimFrameGrabber(sim::Simulator* sim = nullptr) : sim_(sim), faults_(0) {}
+  //! Connects the grabber to `sim` (null detaches it) and clears every injected fault and count.
+  void attach(sim::Simulator* sim);
 
   //! Renders into the caller's buffers; kOk (info: frame id, 256 x 243), kInvalidArgument (null
-  //! or small buffers), or an injected kTimeout (buffers untouched) / kBadFrame (buffers zeroed).
-  //! Frame ids increment with every exposure, bad frames included; timeouts expose nothing.
+  //! or small buffers), kTimeout with no simulator attached, or an injected kTimeout (buffers
+  //! untouched) / kBadFrame (buffers zeroed). Frame ids increment with every exposure, bad frames
+  //! included; timeouts expose nothing.
   hal::Status acquire(std::uint8_t* left, std::uint8_t* right, std::size_t capacity_bytes,
                       hal::FrameInfo* info) override;
 
@@ -37,8 +40,8 @@ class SimFrameGrabber final : public hal::FrameGrabber {
   std::uint32_t frames() const { return next_frame_id_; }
 
  private:
-  bench::Simulator& sim_;
-  bench::Rng faults_;
+  sim::Simulator* sim_;
+  sim::Rng faults_;
   double p_timeout_ = 0.0;
   double p_bad_ = 0.0;
   std::uint32_t timeouts_pending_ = 0;
@@ -50,30 +53,42 @@ class SimFrameGrabber final : public hal::FrameGrabber {
 //! The motor drives: bang-bang commands go to the simulated rover's sides.
 class SimMotorDrive final : public hal::MotorDrive {
  public:
-  //! A drive of `sim` (which must outlive it).
-  explicit SimMotorDrive(bench::Simulator& sim) : sim_(sim) {}
-  //! kOk, or kInvalidArgument for a value outside the enums (nothing changes then).
+  //! A drive of `sim` (which must outlive it, or be detached first; null: no motors).
+  explicit SimMotorDrive(sim::Simulator* sim = nullptr) : sim_(sim) {}
+  //! Connects the drive to `sim` (null detaches it) and clears the count.
+  void attach(sim::Simulator* sim) {
+    sim_ = sim;
+    commands_ = 0;
+  }
+  //! kOk, kInvalidArgument for a value outside the enums (nothing changes then), or kFault when
+  //! no simulator is attached.
   hal::Status set(hal::Side side, hal::Drive drive) override;
   //! Commands accepted.
   std::uint32_t commands() const { return commands_; }
 
  private:
-  bench::Simulator& sim_;
+  sim::Simulator* sim_;
   std::uint32_t commands_ = 0;
 };
 
 //! The wheel encoders: the simulated wheels' own rotation (they cannot see slip).
 class SimWheelEncoders final : public hal::WheelEncoders {
  public:
-  //! Encoders of `sim` (which must outlive it).
-  explicit SimWheelEncoders(bench::Simulator& sim) : sim_(sim) {}
-  //! kOk with the cumulative counts, kInvalidArgument for a null sample, or an injected kTimeout.
+  //! Encoders of `sim` (which must outlive it, or be detached first; null: no encoders).
+  explicit SimWheelEncoders(sim::Simulator* sim = nullptr) : sim_(sim) {}
+  //! Connects the encoders to `sim` (null detaches them) and clears the injected faults.
+  void attach(sim::Simulator* sim) {
+    sim_ = sim;
+    timeouts_pending_ = 0;
+  }
+  //! kOk with the cumulative counts, kInvalidArgument for a null sample, or a kTimeout (injected,
+  //! or no simulator attached).
   hal::Status read(hal::EncoderSample* sample) override;
   //! The next `n` reads time out.
   void inject_timeouts(std::uint32_t n) { timeouts_pending_ = n; }
 
  private:
-  bench::Simulator& sim_;
+  sim::Simulator* sim_;
   std::uint32_t timeouts_pending_ = 0;
 };
 

@@ -13,12 +13,12 @@ using namespace rovernav::hostsim;
 namespace {
 
 // Built before the tests run (the leak detector would count it otherwise).
-const std::shared_ptr<const bench::StereoRig> kRig =
-    std::make_shared<const bench::StereoRig>(bench::StereoRigConfig::nominal());
+const std::shared_ptr<const sim::StereoRig> kRig =
+    std::make_shared<const sim::StereoRig>(sim::StereoRigConfig::nominal());
 
-bench::SimConfig sim_config() {
-  bench::SimConfig c;
-  c.world.keep_clear.push_back(bench::KeepClear{2.0, 2.25, 0.8});
+sim::SimConfig sim_config() {
+  sim::SimConfig c;
+  c.world.keep_clear.push_back(sim::KeepClear{2.0, 2.25, 0.8});
   c.rover.start = geometry::Pose2{2.0, 2.25, 0.0};
   return c;
 }
@@ -28,20 +28,20 @@ std::array<std::uint8_t, hal::kFrameBytes> right_buffer;
 
 }  // namespace
 
-TEST_GROUP(BenchSimDevices) {
-  std::unique_ptr<bench::Simulator> sim;
+TEST_GROUP(HostSimDevices) {
+  std::unique_ptr<sim::Simulator> sim;
   void setup() override {
-    sim = std::make_unique<bench::Simulator>(sim_config(), kRig);
+    sim = std::make_unique<sim::Simulator>(sim_config(), kRig);
   }
   void teardown() override {
     sim.reset();
   }
 };
 
-TEST(BenchSimDevices, GrabberDeliversTheSimulatorsRenderingWithIncrementingIds) {
+TEST(HostSimDevices, GrabberDeliversTheSimulatorsRenderingWithIncrementingIds) {
   // GIVEN a grabber on a simulator and a second, identical simulator as reference
-  SimFrameGrabber grabber(*sim);
-  bench::Simulator reference(sim_config(), kRig);
+  SimFrameGrabber grabber(sim.get());
+  sim::Simulator reference(sim_config(), kRig);
   std::vector<std::uint8_t> ref_left(hal::kFrameBytes), ref_right(hal::kFrameBytes);
   hal::FrameInfo info{};
   for (std::uint32_t k = 0; k < 2; ++k) {
@@ -59,8 +59,8 @@ TEST(BenchSimDevices, GrabberDeliversTheSimulatorsRenderingWithIncrementingIds) 
   CHECK(left_buffer != right_buffer);
 }
 
-TEST(BenchSimDevices, GrabberInjectsTimeoutsAndBadFrames) {
-  SimFrameGrabber grabber(*sim);
+TEST(HostSimDevices, GrabberInjectsTimeoutsAndBadFrames) {
+  SimFrameGrabber grabber(sim.get());
   hal::FrameInfo info{};
   left_buffer.fill(0x5A);
   // GIVEN one injected timeout and one bad frame
@@ -82,8 +82,8 @@ TEST(BenchSimDevices, GrabberInjectsTimeoutsAndBadFrames) {
   LONGS_EQUAL(3, grabber.attempts());
 }
 
-TEST(BenchSimDevices, GrabberFaultRatesAreSeededAndRoughlyAsAsked) {
-  SimFrameGrabber grabber(*sim);
+TEST(HostSimDevices, GrabberFaultRatesAreSeededAndRoughlyAsAsked) {
+  SimFrameGrabber grabber(sim.get());
   grabber.set_fault_rates(0.5, 0.5, 11);  // every acquisition fails: half timeouts, half bad
   hal::FrameInfo info{};
   int timeouts = 0;
@@ -97,8 +97,8 @@ TEST(BenchSimDevices, GrabberFaultRatesAreSeededAndRoughlyAsAsked) {
   LONGS_EQUAL(0, sim->frames_rendered());  // nothing was rendered for failed acquisitions
 }
 
-TEST(BenchSimDevices, GrabberRejectsBadBuffers) {
-  SimFrameGrabber grabber(*sim);
+TEST(HostSimDevices, GrabberRejectsBadBuffers) {
+  SimFrameGrabber grabber(sim.get());
   hal::FrameInfo info{};
   CHECK(grabber.acquire(left_buffer.data(), right_buffer.data(), hal::kFrameBytes - 1, &info) ==
         hal::Status::kInvalidArgument);
@@ -108,9 +108,9 @@ TEST(BenchSimDevices, GrabberRejectsBadBuffers) {
         hal::Status::kInvalidArgument);
 }
 
-TEST(BenchSimDevices, MotorCommandsMoveTheRoverAndTheEncodersCountIt) {
-  SimMotorDrive drive(*sim);
-  SimWheelEncoders encoders(*sim);
+TEST(HostSimDevices, MotorCommandsMoveTheRoverAndTheEncodersCountIt) {
+  SimMotorDrive drive(sim.get());
+  SimWheelEncoders encoders(sim.get());
   hal::EncoderSample before{};
   CHECK(encoders.read(&before) == hal::Status::kOk);
   // WHEN both sides are driven forward for one second of simulated time
@@ -133,12 +133,41 @@ TEST(BenchSimDevices, MotorCommandsMoveTheRoverAndTheEncodersCountIt) {
   CHECK(sim->rover().drive(hal::Side::kLeft) == hal::Drive::kForward);
 }
 
-TEST(BenchSimDevices, EncodersInjectTimeoutsAndRejectNull) {
-  SimWheelEncoders encoders(*sim);
+TEST(HostSimDevices, EncodersInjectTimeoutsAndRejectNull) {
+  SimWheelEncoders encoders(sim.get());
   hal::EncoderSample sample{};
   encoders.inject_timeouts(2);
   CHECK(encoders.read(&sample) == hal::Status::kTimeout);
   CHECK(encoders.read(&sample) == hal::Status::kTimeout);
   CHECK(encoders.read(&sample) == hal::Status::kOk);
   CHECK(encoders.read(nullptr) == hal::Status::kInvalidArgument);
+}
+
+TEST(HostSimDevices, DetachedDevicesAnswerAsAbsentHardwareAndAttachClearsFaults) {
+  // GIVEN devices with no simulator (the board's own program, before a trial attaches one)
+  SimFrameGrabber grabber;
+  SimMotorDrive drive;
+  SimWheelEncoders encoders;
+  hal::FrameInfo info{};
+  hal::EncoderSample sample{};
+  // THEN the camera times out, the motors fault, the encoders time out
+  CHECK(grabber.acquire(left_buffer.data(), right_buffer.data(), hal::kFrameBytes, &info) ==
+        hal::Status::kTimeout);
+  CHECK(drive.set(hal::Side::kLeft, hal::Drive::kForward) == hal::Status::kFault);
+  CHECK(encoders.read(&sample) == hal::Status::kTimeout);
+  // WHEN a simulator is attached, faults injected before it are gone
+  grabber.inject_timeouts(3);
+  encoders.inject_timeouts(3);
+  grabber.attach(sim.get());
+  drive.attach(sim.get());
+  encoders.attach(sim.get());
+  CHECK(grabber.acquire(left_buffer.data(), right_buffer.data(), hal::kFrameBytes, &info) ==
+        hal::Status::kOk);
+  LONGS_EQUAL(0, info.frame_id);
+  CHECK(drive.set(hal::Side::kLeft, hal::Drive::kOff) == hal::Status::kOk);
+  CHECK(encoders.read(&sample) == hal::Status::kOk);
+  // AND detaching makes them absent again
+  grabber.attach(nullptr);
+  CHECK(grabber.acquire(left_buffer.data(), right_buffer.data(), hal::kFrameBytes, &info) ==
+        hal::Status::kTimeout);
 }
