@@ -188,17 +188,16 @@ struct LostWall {
 };
 
 //! Relocalisation on a wall (beyond the paper): when a registration the prediction misled has
-//! turned the filter's heading by more than it knows (unobstructed seed 9: 0.18-0.50 rad off,
-//! sigma 0.08-0.12 rad), a wall in full view is no sighting for associate_lines (its skew and
-//! offset exceed the bounds, its point the gate). A candidate is a long straight cluster
-//! (LandmarkConfig::lost_*) beside a wall's span (within line_end_margin_m of its ends) and
-//! running along it, nearer that wall than any other line, wall or row, by lost_ambiguity_m.
-//! Returns the longest candidate whose point the filter's gate or the lone-match bound refuses;
-//! found is false when there is none, and when any candidate's point passes both (the filter sees
-//! a wall where it expects it: it is not lost). The heading is the rover's heading the wall
-//! implies: the wall's direction less the cluster's tilt, taken modulo pi nearest the filter's.
-//! A long straight cluster is not enough to name a wall (rocks beside a wall, another wall seen
-//! aslant): one map alone must not fix the filter (lost_wall_confirmed). Looks at
+//! turned the filter's heading by more than it knows (several sigma off), a wall in full view is no
+//! sighting for associate_lines (its skew and offset exceed the bounds, its point the gate). A
+//! candidate is a long straight cluster (LandmarkConfig::lost_*) beside a wall's span (within
+//! line_end_margin_m of its ends) and running along it, nearer that wall than any other line, wall
+//! or row, by lost_ambiguity_m. Returns the longest candidate whose point the filter's gate or the
+//! lone-match bound refuses; found is false when there is none, and when any candidate's point
+//! passes both (the filter sees a wall where it expects it: it is not lost). The heading is the
+//! rover's heading the wall implies: the wall's direction less the cluster's tilt, taken modulo pi
+//! nearest the filter's. A long straight cluster is not enough to name a wall (rocks beside a wall,
+//! another wall seen aslant): one map alone must not fix the filter (lost_wall_confirmed). Looks at
 //! config::kMaxClustersPerMap clusters and config::kMaxLineLandmarks lines at most.
 LostWall find_lost_wall(const planning::ClusterShape* clusters, std::size_t cluster_count,
                         const LineLandmark* lines, std::size_t line_count,
