@@ -1,29 +1,10 @@
 #include "fsw/navigation/sequencer.hpp"
 
 #include "fsw/config/navigation_config.hpp"
-#include "platform/assert.hpp"
-#include "platform/time.hpp"
 
 namespace rovernav::navigation {
 namespace {
-
 using platform::Severity;
-
-//! Records the time from its construction to its end as one stage's cost.
-class StageTimer {
- public:
-  StageTimer(StageCosts* costs, Stage stage)
-      : costs_(costs), stage_(stage), start_ns_(platform::monotonic_ns()) {}
-  StageTimer(const StageTimer&) = delete;
-  StageTimer& operator=(const StageTimer&) = delete;
-  ~StageTimer() { (*costs_)[stage_] = platform::monotonic_ns() - start_ns_; }
-
- private:
-  StageCosts* costs_;
-  Stage stage_;
-  std::uint64_t start_ns_;
-};
-
 }  // namespace
 
 bool Sequencer::connect(const SequencerPorts& ports) {

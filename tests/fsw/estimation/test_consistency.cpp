@@ -23,7 +23,7 @@ struct WheelStep {
   double dr_rad;
 };
 
-// 20 cm forward, 10-degree turns, arcs and a reverse, as the navigation executive drives.
+// 20 cm forward, 10-degree turns, arcs and a reverse, as the navigation sequencer drives.
 constexpr double kForwardRad = 0.20 / kR;
 constexpr double kTurnRad = 0.17453292519943295 * kB / kR;
 constexpr WheelStep kProgram[] = {{kForwardRad, kForwardRad},
@@ -103,7 +103,7 @@ double average_final_nees(UpdateForm form, int runs, std::uint32_t* rejected) {
       const VisionOutcome out = e.update_vision(m);
       if (out.status == VisionStatus::kRejected) {
         ++*rejected;
-        e.set_vision_reference();  // what the executive does: the current map is the reference
+        e.set_vision_reference();  // what the sequencer does: the current map is the reference
       }
       truth_ref = truth;
     }

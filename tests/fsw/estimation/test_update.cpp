@@ -221,7 +221,7 @@ TEST(EstimatorUpdate, ReferenceFollowsTheContract) {
   CHECK(out.status == VisionStatus::kRejected);
   DOUBLES_EQUAL(predicted.x_m, e.state().x_m, 0.0);
   DOUBLES_EQUAL(ref.x_m, e.vision_reference().x_m, 0.0);
-  // WHEN the executive starts a new reference map here  THEN the reference is the current state
+  // WHEN the sequencer starts a new reference map here  THEN the reference is the current state
   e.set_vision_reference();
   DOUBLES_EQUAL(predicted.x_m, e.vision_reference().x_m, 0.0);
   LONGS_EQUAL(1, e.counters().reference_resets);

@@ -325,7 +325,7 @@ TEST(Icp, AccelerationCutsIterationsNotAccuracy) {
 
 TEST(Icp, BootSelfCheckPassesAndCanFail) {
   // GIVEN the flight instance  THEN the built-in test passes without a warning and leaves the
-  // executive's defaults configured
+  // sequencer's defaults configured
   CHECK_TRUE(registration::self_check(icp));
   LONGS_EQUAL(0, events::log().size());
   CHECK_TRUE(icp.config().surface == registration::default_config().surface);

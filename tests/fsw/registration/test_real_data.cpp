@@ -86,7 +86,7 @@ void report(const char* name, const Result& r, const Eigen::Isometry3d& truth) {
       translation_error_m(r, truth));
 }
 
-// The navigation executive's defaults; only the iteration bound is raised for the bunny's slow
+// The navigation sequencer's defaults; only the iteration bound is raised for the bunny's slow
 // tail (its 17-degree initial error is within the default correction bounds).
 registration::Config bunny_config() {
   registration::Config config = registration::default_config();

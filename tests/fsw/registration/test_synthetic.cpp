@@ -75,7 +75,7 @@ TEST_GROUP(SyntheticRangeMaps){};
 
 TEST(SyntheticRangeMaps, InPlaneMotionWithinOneCentimetreAndPointTwoDegrees) {
   // GIVEN one rocky terrain and rover motions up to 15 degrees and 30 centimetres (the maps
-  // overlap only partly) and the navigation executive's default configuration
+  // overlap only partly) and the navigation sequencer's default configuration
   const test::Terrain terrain(42, 400);
   const Case cases[] = {{0.30, 0.0, 0.0},
                         {0.20, 0.05, 10.0},

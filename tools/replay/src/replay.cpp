@@ -53,7 +53,7 @@ void print_help(std::ostream& out) {
          "  vision_*: the rover's motion measured by range-map registration, in the rover frame\n"
          "  (x forward, y left, theta CCW) at the previous vision row (or the start),\n"
          "  all three empty when the step has no vision update. After a rejected vision row the\n"
-         "  filter takes that row's pose as the new vision reference (the executive starts a new\n"
+         "  filter takes that row's pose as the new vision reference (the sequencer starts a new\n"
          "  reference map), so the next vision row still measures from the previous vision row.\n"
          "\n"
          "Output (--out), CSV with the header\n"
@@ -396,7 +396,7 @@ int run(int argc, const char* const* argv, std::ostream& out, std::ostream& err)
         vision = "used";
       } else if (outcome.status == estimation::VisionStatus::kRejected) {
         vision = "rejected";
-        filter.set_vision_reference();  // the executive takes this step's map as the reference
+        filter.set_vision_reference();  // the sequencer takes this step's map as the reference
       } else {
         err << kProgram << ": " << options.input << ": step " << s.step
             << ": the vision motion could not be fused (numerically unusable)\n";

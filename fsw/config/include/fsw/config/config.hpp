@@ -8,7 +8,7 @@
 
 namespace rovernav::config {
 
-// --- Executive and scheduler ---------------------------------------------------------------
+// --- Sequencer and scheduler --------------------------------------------------------------
 constexpr std::uint32_t kTickPeriodNs = 10'000'000;  //!< 100 Hz board tick
 constexpr std::size_t kMaxScheduledTasks = 16;       //!< rows in a board's schedule table
 constexpr std::size_t kEventLogCapacity = 128;  //!< events held before the oldest is overwritten

@@ -1,5 +1,5 @@
 #pragma once
-// Bounds and defaults of the navigation executive (the stop-look-think-move iteration).
+// Bounds and defaults of the navigation sequencer (the stop-look-think-move iteration).
 #include <cstddef>
 #include <cstdint>
 
@@ -21,7 +21,7 @@ constexpr double kRefineDistanceM = 2.5;
 //! Range-map points farther than this from the rover are not registered.
 constexpr double kRegistrationRangeM = 3.0;
 //! Bounds of the scale on R for a registration's number of matched pairs
-//! (ExecutiveConfig::vision_noise_reference_matches).
+//! (registration::RegistrationStageConfig::noise_reference_matches).
 constexpr double kVisionNoiseScaleMin = 0.25;
 constexpr double kVisionNoiseScaleMax = 16.0;
 //! A registration whose matched pairs lie farther apart than this on average has failed.
@@ -29,8 +29,8 @@ constexpr double kMaxRegistrationMuM = 1.0;
 
 // Landmarks (beyond the paper): rocks whose world position and radius the operator designated
 // are sighted as obstacle clusters of the range map and fused as positions in the rover frame.
-constexpr std::size_t kMaxLandmarks = 64;  //!< designated rocks the executive holds
-//! Line landmarks the executive holds: designated rows of rocks and wall faces (four walls).
+constexpr std::size_t kMaxLandmarks = 64;  //!< designated rocks the sequencer holds
+//! Line landmarks the sequencer holds: designated rows of rocks and wall faces (four walls).
 constexpr std::size_t kMaxLineLandmarks = 8;
 //! A cluster's centroid lies on the rock's near face: the sighting is moved this many radii
 //! farther from the rover.

@@ -31,7 +31,7 @@ constexpr double kIcpAlignedStepsCosine = 0.98480775301220802;
 //! Target points sampled to estimate the data resolution D (median nearest-neighbour spacing).
 constexpr std::size_t kIcpResolutionSamples = 255;
 
-// --- Defaults of the navigation executive -----------------------------------------------------
+// --- Defaults of the navigation sequencer ----------------------------------------------------
 constexpr std::uint32_t kIcpDefaultMaxIterations = 60;  //!< iterations per registration
 //! Zhang (1994): the first distance threshold D_max^0 is 20 data resolutions.
 constexpr double kIcpInitialMaxDistanceResolutions = 20.0;

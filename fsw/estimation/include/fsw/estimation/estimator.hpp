@@ -21,7 +21,7 @@
 //   vision motion carries (the heading's coupling into position aside): a larger G trusts the
 //   wheels more and vision less.
 //
-// The vision reference (the contract with the navigation executive):
+// The vision reference (the contract with the navigation sequencer):
 //   A vision motion is the rover's motion since the moment the reference range map was taken,
 //   expressed in the rover frame at that moment. The filter keeps the pose (and covariance) it
 //   had at that moment, the "vision reference", and forms eq. (14)'s measurement from it:
@@ -32,9 +32,9 @@
 //   - A REJECTED (or invalid) update leaves the reference unchanged: the next motion may still be
 //     measured against the old reference map.
 //   - set_vision_reference() makes the current state the reference without an update. Call it
-//     when the executive starts a new reference map (the first map, or a new one after
+//     when the sequencer starts a new reference map (the first map, or a new one after
 //     registration failed or was rejected), at the pose where that map was taken, i.e. before the
-//     next propagate(). After a rejection the executive normally does exactly this.
+//     next propagate(). After a rejection the sequencer normally does exactly this.
 //   - Both rely on the rover standing still from taking a map to fusing its motion (stop, look,
 //     think, move): wheel rotations in between would be attributed to the wrong reference.
 //

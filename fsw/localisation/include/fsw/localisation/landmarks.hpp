@@ -207,7 +207,7 @@ LostWall find_lost_wall(const planning::ClusterShape* clusters, std::size_t clus
 //! What one map's find_lost_wall showed, kept for the next map's (lost_wall_confirmed).
 struct LostWallTrack {
   bool seen;                   //!< the map showed the filter lost on a wall
-  std::uint32_t iteration;     //!< the executive's iteration of the map
+  std::uint32_t iteration;     //!< the sequencer's iteration of the map
   std::size_t line;            //!< LostWall::line
   double implied_heading_rad;  //!< LostWall::heading's heading: the rover's, as the wall implies
   double filter_heading_rad;   //!< the filter's heading when the map was taken

@@ -14,6 +14,7 @@
 #include "fsw/rangemap/range_map_stage.hpp"
 #include "fsw/registration/registration_stage.hpp"
 #include "hal/frame_grabber.hpp"
+#include "platform/time.hpp"
 
 namespace rovernav::navigation {
 
@@ -64,6 +65,21 @@ struct StageCosts {
   std::uint64_t ns[static_cast<std::size_t>(Stage::kCount)];
   std::uint64_t& operator[](Stage s) { return ns[static_cast<std::size_t>(s)]; }
   std::uint64_t operator[](Stage s) const { return ns[static_cast<std::size_t>(s)]; }
+};
+
+//! Records the board clock's time from its construction to its end as one stage's cost.
+class StageTimer {
+ public:
+  StageTimer(StageCosts* costs, Stage stage)
+      : costs_(costs), stage_(stage), start_ns_(platform::monotonic_ns()) {}
+  StageTimer(const StageTimer&) = delete;
+  StageTimer& operator=(const StageTimer&) = delete;
+  ~StageTimer() { (*costs_)[stage_] = platform::monotonic_ns() - start_ns_; }
+
+ private:
+  StageCosts* costs_;
+  Stage stage_;
+  std::uint64_t start_ns_;
 };
 
 //! Telemetry of one iteration, taken after the filter update while the rover stands still.

@@ -98,7 +98,7 @@ class RouteGrid {
   std::array<Obstacle, config::kMaxPlanningObstacles> obstacles_{};
   double x0_m_ = 0.0;  // centre of cell 0
   double y0_m_ = 0.0;
-  double cell_m_ = config::kRouteCellM;
+  double cell_m_ = 0.0;  // set by build(); zero-initialised keeps the planner in .bss
   std::size_t nx_ = 0;
   std::size_t ny_ = 0;
   std::size_t queued_ = 0;

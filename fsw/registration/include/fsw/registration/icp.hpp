@@ -80,7 +80,7 @@ struct Config {
   bool accelerate;                      //!< extrapolate runs of aligned, shrinking steps
 };
 
-//! The navigation executive's defaults (fsw/config/registration_config.hpp).
+//! The navigation sequencer's defaults (fsw/config/registration_config.hpp).
 Config default_config();
 
 //! True when every field of `config` is in range.
