@@ -1,5 +1,4 @@
 #include <Eigen/LU>
-#include <array>
 #include <cmath>
 #include <limits>
 
@@ -142,8 +141,8 @@ TEST(EstimatorLandmark, UpdatedCovarianceIsConsistent) {
                                    truth.theta_rad + sigma_theta_rad * g()};
     Estimator e;
     CHECK(e.configure(test::filter_config_at(believed, sigma_xy_m, sigma_theta_rad)));
-    for (const double* rock :
-         {std::array<double, 2>{4.0, 2.5}.data(), std::array<double, 2>{3.2, 0.8}.data()}) {
+    constexpr double kRocks[2][2] = {{4.0, 2.5}, {3.2, 0.8}};
+    for (const auto& rock : kRocks) {
       LandmarkSighting s = sighting_of(truth, rock[0], rock[1], sigma_seen_m);
       s.seen_x_m += sigma_seen_m * g();
       s.seen_y_m += sigma_seen_m * g();
