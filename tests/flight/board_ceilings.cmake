@@ -1,0 +1,13 @@
+# Instruction ceilings of the board benchmark's stages that are still over their flight budget
+# (fsw/config/budget_config.hpp): the count measured on the emulated board plus 2 %, so that a
+# change that makes a stage dearer fails here until the budget itself is met. A stage within its
+# budget is held to the budget and has no ceiling.
+set(ROVERNAV_BOARD_CEILINGS
+    rangemap_level4=122929000
+    rangemap_level1=1383411600
+    icp_1000=48468800
+    icp_12000=577140200
+    filter_update=2570
+    planner_32=61900
+    planner_32_guard=304100
+    iteration_level4=460047300)
