@@ -23,7 +23,9 @@
 
 namespace rovernav::embedded {
 extern const std::uint8_t stop0_left[], stop0_right[], stop1_left[], stop1_right[];
-extern const std::uint16_t stop0_left_width_px, stop0_left_height_px;
+extern const std::uint16_t stop0_left_width_px, stop0_left_height_px, stop0_right_width_px,
+    stop0_right_height_px, stop1_left_width_px, stop1_left_height_px, stop1_right_width_px,
+    stop1_right_height_px;
 extern const char left_cahvor[], right_cahvor[];
 }  // namespace rovernav::embedded
 
@@ -55,7 +57,7 @@ Eigen::Vector3f terrain_source[kTerrainPoints];
 bool all_ran = true;
 
 imaging::GreyView view(const std::uint8_t* pixels) {
-  return imaging::GreyView{pixels, embedded::stop0_left_width_px, embedded::stop0_left_height_px};
+  return imaging::GreyView{pixels, hal::kFrameWidthPx, hal::kFrameHeightPx};
 }
 
 void report(const char* stage, std::uint64_t instructions, std::uint64_t budget, bool ran,
@@ -127,12 +129,6 @@ void sample_terrain(const geometry::Pose2& pose, int rows, int cols, Eigen::Vect
   }
 }
 
-Eigen::Isometry3d forward_guess(double dx_m) {
-  Eigen::Isometry3d t = Eigen::Isometry3d::Identity();
-  t.translation() = Eigen::Vector3d(dx_m, 0.0, 0.0);
-  return t;
-}
-
 void bench_range_maps() {
   for (const std::uint8_t level : {std::uint8_t{4}, std::uint8_t{1}}) {
     const bool configured = range_map_stage.configure(
@@ -159,7 +155,8 @@ void bench_icp(const char* stage, int rows, int cols, std::uint64_t budget) {
   const std::uint64_t t0 = platform::monotonic_ns();
   const registration::Result r =
       icp.register_maps(registration::PointArrayView(terrain_source, n),
-                        registration::PointArrayView(terrain_target, n), forward_guess(0.2));
+                        registration::PointArrayView(terrain_target, n),
+                        registration::planar_isometry(geometry::Pose2{0.2, 0.0, 0.0}));
   const std::uint64_t t1 = platform::monotonic_ns();
   const bool ok = configured && r.status == registration::Status::kOk &&
                   std::hypot(r.dx_m - truth.x_m, r.dy_m - truth.y_m) < 0.01 &&
@@ -221,7 +218,7 @@ class FlashGrabber final : public hal::FrameGrabber {
   hal::Status acquire(std::uint8_t* left, std::uint8_t* right, std::size_t capacity_bytes,
                       hal::FrameInfo* info) override {
     const std::size_t bytes = hal::kFrameBytes;
-    if (capacity_bytes < bytes) {
+    if (left == nullptr || right == nullptr || info == nullptr || capacity_bytes < bytes) {
       return hal::Status::kInvalidArgument;
     }
     const bool second = (frames_ % 2U) == 1U;
@@ -325,6 +322,19 @@ int main() {
   bsp::timer_init();
   bsp::uart_init();
   platform::console_print("rovernav board benchmark, board mps2-an500\n");
+  const std::uint16_t sizes[4][2] = {
+      {embedded::stop0_left_width_px, embedded::stop0_left_height_px},
+      {embedded::stop0_right_width_px, embedded::stop0_right_height_px},
+      {embedded::stop1_left_width_px, embedded::stop1_left_height_px},
+      {embedded::stop1_right_width_px, embedded::stop1_right_height_px}};
+  bool sized = true;
+  for (const auto& size : sizes) {
+    sized = sized && size[0] == hal::kFrameWidthPx && size[1] == hal::kFrameHeightPx;
+  }
+  if (!sized) {
+    platform::console_print("BENCH FAILED: the embedded pairs are not the flight cameras' size\n");
+    board_halt(1);
+  }
   std::uint32_t line = 0;
   const char* texts[2] = {embedded::left_cahvor, embedded::right_cahvor};
   camera::Cahvor* models[2] = {&left_camera, &right_camera};

@@ -14,14 +14,19 @@ bool Sequencer::connect(const SequencerPorts& ports) {
                ports.estimator != nullptr && ports.localiser != nullptr &&
                ports.guidance != nullptr && ports.motion != nullptr;
   ports_ = connected_ ? ports : SequencerPorts{};
+  configured_ = false;  // a new connection needs a mission configured on it
+  state_ = State::kFinished;
   return connected_;
 }
 
 bool Sequencer::configure(const MissionConfig& mission) {
   configured_ = false;
   state_ = State::kFinished;
+  // The parts with a validator are checked before any component is touched.
   if (!connected_ || mission.max_iterations == 0U ||
       mission.max_iterations > config::kMaxNavigationIterations ||
+      estimation::check_config(mission.filter) != estimation::ConfigStatus::kOk ||
+      !localisation::landmark_config_valid(mission.landmarks) ||
       !ports_.range_map->configure(mission.range_map) ||
       !ports_.registration->configure(mission.registration) ||
       !ports_.estimator->configure(mission.filter) ||

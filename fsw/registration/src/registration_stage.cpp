@@ -5,16 +5,12 @@
 #include "platform/assert.hpp"
 
 namespace rovernav::registration {
-namespace {
-
 Eigen::Isometry3d planar_isometry(const geometry::Pose2& motion) {
   Eigen::Isometry3d t = Eigen::Isometry3d::Identity();
   t.linear() = Eigen::AngleAxisd(motion.theta_rad, Eigen::Vector3d::UnitZ()).toRotationMatrix();
   t.translation() = Eigen::Vector3d(motion.x_m, motion.y_m, 0.0);
   return t;
 }
-
-}  // namespace
 
 void NearPoints::select(const rangemap::RangeMap& map, double max_range_m) {
   map_ = &map;

@@ -114,10 +114,7 @@ class Pipeline {
   }
   registration::Result reg(const Look& current, const Look& reference,
                            const geometry::Pose2& guess) {
-    Eigen::Isometry3d t = Eigen::Isometry3d::Identity();
-    t.linear() = Eigen::AngleAxisd(guess.theta_rad, Eigen::Vector3d::UnitZ()).toRotationMatrix();
-    t.translation() = Eigen::Vector3d(guess.x_m, guess.y_m, 0.0);
-    return icp_.register_maps(current.near, reference.near, t);
+    return icp_.register_maps(current.near, reference.near, registration::planar_isometry(guess));
   }
   //! True when the sequencer would use the result: status kOk and pairs within its mean bound.
   bool accepted(const registration::Result& r) const {

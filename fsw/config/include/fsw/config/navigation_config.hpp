@@ -29,8 +29,8 @@ constexpr double kMaxRegistrationMuM = 1.0;
 
 // Landmarks (beyond the paper): rocks whose world position and radius the operator designated
 // are sighted as obstacle clusters of the range map and fused as positions in the rover frame.
-constexpr std::size_t kMaxLandmarks = 64;  //!< designated rocks the sequencer holds
-//! Line landmarks the sequencer holds: designated rows of rocks and wall faces (four walls).
+constexpr std::size_t kMaxLandmarks = 64;  //!< designated rocks the localiser holds
+//! Line landmarks the localiser holds: designated rows of rocks and wall faces (four walls).
 constexpr std::size_t kMaxLineLandmarks = 8;
 //! A cluster's centroid lies on the rock's near face: the sighting is moved this many radii
 //! farther from the rover.
@@ -83,7 +83,7 @@ constexpr double kLineEndMarginM = 0.5;
 //! the row, not its direction.
 constexpr double kLineMaxSkewRad = 0.4;
 constexpr double kLineGateChi2 = 10.83;  //!< chi-square, 1 dof, 99.9 %
-// Relocalisation on a wall (navigation::find_lost_wall): a wall seen face-on is a long, thin
+// Relocalisation on a wall (localisation::find_lost_wall): a wall seen face-on is a long, thin
 // cluster; the bounds below tell it from rocks and rows (`rovernav-bench --scenario unobstructed`).
 //! A lost filter's wall: a cluster at least this long (semi-major axis, m) ...
 constexpr double kLostWallMinSemiAxisM = 1.0;

@@ -70,7 +70,6 @@ class Guidance {
   //! Bounds the go-to-goal steps to a workspace; false when the rectangle is not valid.
   bool set_workspace(const planning::Workspace& workspace);
 
-  Mode mode() const { return config_.mode; }
   //! True when the range maps' obstacles go into the planner's list.
   bool maps_obstacles() const { return config_.mode == Mode::kGoToGoal && config_.map_obstacles; }
   //! Finds the obstacle clusters of `map` seen from `pose` (world), adding them to the

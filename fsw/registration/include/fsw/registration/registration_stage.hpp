@@ -31,6 +31,9 @@ class NearPoints {
 };
 static_assert(config::kRangeMapCapacityPoints <= 65536U, "NearPoints indexes with uint16");
 
+//! The rigid motion of an in-plane motion (x, y, heading; z and tilt zero): ICP's initial guess.
+Eigen::Isometry3d planar_isometry(const geometry::Pose2& motion);
+
 //! The scale on R for a registration with `matches` pairs: (reference_matches / matches)^2 within
 //! config::kVisionNoiseScaleMin..Max; 1 when reference_matches (or matches) is 0.
 double vision_noise_scale(std::uint32_t reference_matches, std::uint32_t matches);
