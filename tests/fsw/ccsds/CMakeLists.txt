@@ -1,0 +1,3 @@
+rovernav_add_unit_test(fsw_ccsds
+  SOURCES test_crc16.cpp test_space_packet.cpp test_cuc_time.cpp test_packet.cpp test_cobs.cpp
+  LIBS fsw_ccsds)
