@@ -1,7 +1,7 @@
 # fsw/: hardware-free flight logic, one component per folder. Every component is built for the
 # host and for the board; a listed component without its folder is a configure error.
 set(ROVERNAV_FSW_COMPONENTS
-    config events ccsds geometry sched heartbeat
+    config events ccsds auth geometry sched heartbeat
     imaging stereo camera rangemap
     registration
     estimation
