@@ -10,6 +10,8 @@ hostsim::SimWheelEncoders encoders;
 
 navigation::StereoFrame stereo_frame;
 rangemap::FlightRangeMap range_maps[2];
+navigation::PipelineScratch pipeline_scratch;
+platform::ScratchOwner pipeline_scratch_owner;
 
 sched::Scheduler scheduler;
 heartbeat::Heartbeat heartbeat;
@@ -37,8 +39,10 @@ bool configure(sim::Simulator* world, sched::ClockFn clock) {
   cameras.attach(world);
   motors.attach(world);
   encoders.attach(world);
-  bool ok =
-      guidance.connect(guidance::GuidancePorts{&planner, &obstacle_extractor, &reactive_avoider});
+  bool ok = range_map_stage.connect(&pipeline_scratch.range_map, &pipeline_scratch_owner) &&
+            registration_stage.connect(&pipeline_scratch.registration, &pipeline_scratch_owner);
+  ok = ok &&
+       guidance.connect(guidance::GuidancePorts{&planner, &obstacle_extractor, &reactive_avoider});
   ok = ok && sequencer.connect(navigation::SequencerPorts{
                  &cameras,
                  &stereo_frame,

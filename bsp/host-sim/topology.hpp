@@ -7,6 +7,7 @@
 #include "fsw/heartbeat/heartbeat.hpp"
 #include "fsw/localisation/localiser.hpp"
 #include "fsw/motion/step.hpp"
+#include "fsw/navigation/scratch.hpp"
 #include "fsw/navigation/sequencer.hpp"
 #include "fsw/planning/obstacle_extractor.hpp"
 #include "fsw/planning/planner.hpp"
@@ -28,6 +29,9 @@ extern hostsim::SimWheelEncoders encoders;
 // Buffers the stages share.
 extern navigation::StereoFrame stereo_frame;    //!< the acquired pair
 extern rangemap::FlightRangeMap range_maps[2];  //!< the latest map and the vision reference
+//! The range-map and registration stages' working arrays, overlaid (one holds them at a time).
+extern navigation::PipelineScratch pipeline_scratch;
+extern platform::ScratchOwner pipeline_scratch_owner;
 
 // Components.
 extern sched::Scheduler scheduler;

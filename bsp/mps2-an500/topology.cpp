@@ -15,6 +15,8 @@ hal::LoopbackWheels wheels(10'000);
 
 navigation::StereoFrame stereo_frame;
 rangemap::FlightRangeMap range_maps[2];
+navigation::PipelineScratch pipeline_scratch;
+platform::ScratchOwner pipeline_scratch_owner;
 
 sched::Scheduler scheduler;
 heartbeat::Heartbeat heartbeat;
@@ -60,7 +62,9 @@ bool built_in_test() {
 }
 
 bool connect() {
-  return guidance.connect(
+  return range_map_stage.connect(&pipeline_scratch.range_map, &pipeline_scratch_owner) &&
+         registration_stage.connect(&pipeline_scratch.registration, &pipeline_scratch_owner) &&
+         guidance.connect(
              guidance::GuidancePorts{&planner, &obstacle_extractor, &reactive_avoider}) &&
          sequencer.connect(navigation::SequencerPorts{
              &frame_grabber,

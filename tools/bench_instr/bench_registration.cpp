@@ -16,8 +16,8 @@ namespace {
 
 using namespace rovernav;
 
-registration::Icp<config::kRegistrationCapacityPoints> icp;
-registration::KdTree<config::kRegistrationCapacityPoints> tree;
+registration::StaticIcp<config::kRegistrationCapacityPoints> icp;
+registration::StaticKdTree<config::kRegistrationCapacityPoints> tree;
 
 struct Size {
   int rows;

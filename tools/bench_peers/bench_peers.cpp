@@ -95,7 +95,7 @@ int main(int argc, char** argv) {
   target = tools::subsample_evenly(target, kPoints);
   source = tools::subsample_evenly(source, kPoints);
 
-  static registration::KdTree<kPoints> ours;
+  static registration::StaticKdTree<kPoints> ours;
   NanoCloud nano_cloud{&target.points};
   std::unique_ptr<NanoTree> theirs;
   const double build_ours_s = best_seconds(repeats, [&] { (void)ours.build(target); });

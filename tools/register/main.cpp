@@ -23,7 +23,7 @@ constexpr int kExitBadInput = 2;
 constexpr double kPi = 3.14159265358979323846;
 constexpr double kDegPerRad = 180.0 / kPi;
 
-registration::Icp<config::kRegistrationCapacityPoints> icp;  // static: too big for the stack
+registration::StaticIcp<config::kRegistrationCapacityPoints> icp;  // static: too big for the stack
 
 void print_usage(std::FILE* out) {
   std::fprintf(

@@ -12,6 +12,7 @@
 #include "fsw/estimation/estimator.hpp"
 #include "fsw/guidance/guidance.hpp"
 #include "fsw/localisation/localiser.hpp"
+#include "fsw/navigation/scratch.hpp"
 #include "fsw/navigation/sequencer.hpp"
 #include "fsw/planning/planner.hpp"
 #include "fsw/rangemap/range_map_stage.hpp"
@@ -39,9 +40,12 @@ static_assert(kTerrainPoints <= config::kRegistrationCapacityPoints, "ICP holds 
 
 camera::Cahvor left_camera;
 camera::Cahvor right_camera;
+// The stages' working arrays overlaid as in the flight topology, so that the figures are its.
+navigation::PipelineScratch scratch;
+platform::ScratchOwner scratch_owner;
 rangemap::RangeMapStage range_map_stage;
 rangemap::FlightRangeMap maps[2];
-registration::RangeMapIcp icp;
+registration::StaticIcp<config::kRegistrationCapacityPoints> icp;
 registration::RegistrationStage registration_stage;
 estimation::Estimator estimator;
 planning::Planner planner;
@@ -344,6 +348,11 @@ int main() {
       platform::console_print("BENCH FAILED: a camera model does not parse\n");
       board_halt(1);
     }
+  }
+  if (!range_map_stage.connect(&scratch.range_map, &scratch_owner) ||
+      !registration_stage.connect(&scratch.registration, &scratch_owner)) {
+    platform::console_print("BENCH FAILED: the stages refuse their scratch\n");
+    board_halt(1);
   }
   bench_range_maps();
   bench_icp("icp_1000", 40, 25, config::kBudgetIcp1000);

@@ -9,9 +9,22 @@ bool level_valid(std::uint8_t level_px) {
   return level_px == 16U || level_px == 8U || level_px == 4U || level_px == 2U || level_px == 1U;
 }
 
+namespace {
+constexpr const char* kScratchHolder = "range map";
+}  // namespace
+
+bool RangeMapStage::connect(FlightGeneratorBuffers* buffers, platform::ScratchOwner* owner) {
+  if (buffers == nullptr || owner == nullptr) {
+    return false;
+  }
+  generator_.lend(buffers->workspace());
+  owner_ = owner;
+  return true;
+}
+
 bool RangeMapStage::configure(const RangeMapStageConfig& config) {
   configured_ = false;
-  if (!level_valid(config.level_px) || !(config.danger_distance_m > 0.0)) {
+  if (owner_ == nullptr || !level_valid(config.level_px) || !(config.danger_distance_m > 0.0)) {
     return false;
   }
   GeneratorConfig generator =
@@ -29,12 +42,17 @@ bool RangeMapStage::configure(const RangeMapStageConfig& config) {
 GenerateStatus RangeMapStage::generate(const imaging::GreyView& left,
                                        const imaging::GreyView& right, RangeMap* map) {
   RN_ASSERT(configured_);
+  const platform::ScratchClaim claim(owner_, kScratchHolder);
   return generator_.generate(left, right, rig_, &rig_, map);
 }
 
 bool RangeMapStage::self_check(std::uint8_t* left, std::uint8_t* right, std::uint16_t width_px,
                                std::uint16_t height_px, RangeMap* map) {
   configured_ = false;
+  if (owner_ == nullptr) {
+    return false;
+  }
+  const platform::ScratchClaim claim(owner_, kScratchHolder);
   const bool ok = rangemap::self_check(&generator_, map, left, right, width_px, height_px);
   map->reset(true);
   return ok;

@@ -12,19 +12,41 @@ Eigen::Isometry3d planar_isometry(const geometry::Pose2& motion) {
   return t;
 }
 
-void NearPoints::select(const rangemap::RangeMap& map, double max_range_m) {
+namespace {
+constexpr const char* kScratchHolder = "registration";
+
+std::size_t indexable(const rangemap::RangeMap& map) {
+  return map.size() < config::kRangeMapCapacityPoints
+             ? map.size()
+             : std::size_t{config::kRangeMapCapacityPoints};
+}
+}  // namespace
+
+void NearPoints::select(const rangemap::RangeMap& map, double max_range_m, std::uint16_t* index) {
+  RN_ASSERT(index != nullptr);
   map_ = &map;
+  index_ = index;
   count_ = 0;
   const float max_sq = static_cast<float>(max_range_m * max_range_m);
-  const std::size_t n = map.size() < config::kRangeMapCapacityPoints
-                            ? map.size()
-                            : std::size_t{config::kRangeMapCapacityPoints};
+  const std::size_t n = indexable(map);
   for (std::size_t i = 0; i < n; ++i) {
     const Eigen::Vector3f p = map.point(i);
     if (p.squaredNorm() <= max_sq) {
-      index_[count_++] = static_cast<std::uint16_t>(i);
+      index[count_++] = static_cast<std::uint16_t>(i);
     }
   }
+}
+
+std::size_t NearPoints::count(const rangemap::RangeMap& map, double max_range_m) {
+  const float max_sq = static_cast<float>(max_range_m * max_range_m);
+  const std::size_t n = indexable(map);
+  std::size_t count = 0;
+  for (std::size_t i = 0; i < n; ++i) {
+    if (map.point(i).squaredNorm() <= max_sq) {
+      ++count;
+    }
+  }
+  return count;
 }
 
 double vision_noise_scale(std::uint32_t reference_matches, std::uint32_t matches) {
@@ -48,10 +70,19 @@ RegistrationStageConfig default_registration_stage_config() {
   return c;
 }
 
+bool RegistrationStage::connect(RegistrationScratch* scratch, platform::ScratchOwner* owner) {
+  if (scratch == nullptr || owner == nullptr) {
+    return false;
+  }
+  scratch_ = scratch;
+  owner_ = owner;
+  return true;
+}
+
 bool RegistrationStage::configure(const RegistrationStageConfig& config) {
   configured_ = false;
-  if (config.min_points < 3U || !(config.range_m > 0.0) || !(config.max_mu_m > 0.0) ||
-      !icp_.configure(config.icp)) {
+  if (scratch_ == nullptr || config.min_points < 3U || !(config.range_m > 0.0) ||
+      !(config.max_mu_m > 0.0) || !icp_.configure(config.icp)) {
     return false;
   }
   config_ = config;
@@ -61,8 +92,8 @@ bool RegistrationStage::configure(const RegistrationStageConfig& config) {
 
 bool RegistrationStage::select(std::uint8_t slot, const rangemap::RangeMap& map) {
   RN_ASSERT(configured_ && slot < 2U);
-  near_[slot].select(map, config_.range_m);
-  return near_[slot].size() >= config_.min_points;
+  maps_[slot] = &map;
+  return NearPoints::count(map, config_.range_m) >= config_.min_points;
 }
 
 Measurement RegistrationStage::measure(std::uint8_t latest, std::uint8_t reference,
@@ -70,7 +101,13 @@ Measurement RegistrationStage::measure(std::uint8_t latest, std::uint8_t referen
   RN_ASSERT(configured_ && latest < 2U && reference < 2U && latest != reference);
   Measurement m{};
   m.noise_scale = 1.0;
-  m.icp = icp_.register_maps(near_[latest], near_[reference], planar_isometry(predicted));
+  RN_ASSERT(maps_[latest] != nullptr && maps_[reference] != nullptr);
+  const platform::ScratchClaim claim(owner_, kScratchHolder);
+  NearPoints near[2];
+  near[latest].select(*maps_[latest], config_.range_m, scratch_->near_index[latest]);
+  near[reference].select(*maps_[reference], config_.range_m, scratch_->near_index[reference]);
+  icp_.attach(&scratch_->icp);
+  m.icp = icp_.register_maps(near[latest], near[reference], planar_isometry(predicted));
   // Pairs that fit badly mean ICP settled in a wrong alignment, converged or not; pairs that fit
   // mean the alignment holds even if the motion still wandered at the iteration bound.
   if (m.icp.status != Status::kOk || !(m.icp.mu_m <= config_.max_mu_m)) {
@@ -91,6 +128,11 @@ Measurement RegistrationStage::measure(std::uint8_t latest, std::uint8_t referen
 
 bool RegistrationStage::self_check() {
   configured_ = false;
+  if (scratch_ == nullptr) {
+    return false;
+  }
+  const platform::ScratchClaim claim(owner_, kScratchHolder);
+  icp_.attach(&scratch_->icp);
   return icp_.configure(default_config()) && registration::self_check(icp_);
 }
 

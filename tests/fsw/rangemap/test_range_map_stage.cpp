@@ -12,6 +12,8 @@ using namespace rovernav;
 
 namespace {
 // Large: static, as on the board.
+rangemap::FlightGeneratorBuffers g_buffers;
+platform::ScratchOwner g_scratch_owner;
 rangemap::RangeMapStage g_stage;
 rangemap::FlightRangeMap g_map;
 std::uint8_t g_left[hal::kFrameBytes];
@@ -26,7 +28,15 @@ rangemap::RangeMapStageConfig nominal(std::uint8_t level_px, double danger_m) {
 }
 }  // namespace
 
-TEST_GROUP(RangeMapStage){};
+TEST_GROUP(RangeMapStage){void setup()
+                              override{CHECK(g_stage.connect(&g_buffers, &g_scratch_owner));
+}
+// Every call gives its scratch back.
+void teardown() override {
+  POINTERS_EQUAL(nullptr, g_scratch_owner.holder());
+}
+}
+;
 
 TEST(RangeMapStage, AcceptsTheFiveLevelsAndRefusesAnythingElse) {
   for (const std::uint8_t level : {16, 8, 4, 2, 1}) {

@@ -26,8 +26,8 @@ namespace {
 constexpr double kPi = 3.14159265358979323846;
 constexpr double kRadPerDeg = kPi / 180.0;
 
-registration::RangeMapIcp icp;
-registration::Icp<64> small_icp;
+registration::StaticIcp<config::kRegistrationCapacityPoints> icp;
+registration::StaticIcp<64> small_icp;
 
 // 900 points spread at random (no grid to lock onto) over 1.2 m x 1.2 m of ground ahead of the
 // rover with 20 rocks, in the previous rover frame.

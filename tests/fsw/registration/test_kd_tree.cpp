@@ -14,11 +14,12 @@
 using rovernav::registration::KdTree;
 using rovernav::registration::Neighbour;
 using rovernav::registration::PointArrayView;
+using rovernav::registration::StaticKdTree;
 
 namespace {
 
 constexpr std::size_t kCapacity = 4096;
-KdTree<kCapacity> tree;  // static: the tree's arrays do not belong on a test's stack
+StaticKdTree<kCapacity> tree;  // static: the tree's arrays do not belong on a test's stack
 
 // The squared distance computed as the tree does (same float operations, same rounding).
 float squared_distance(const Eigen::Vector3f& p, const Eigen::Vector3f& q) {

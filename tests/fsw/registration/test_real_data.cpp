@@ -22,7 +22,7 @@ namespace {
 constexpr double kPi = 3.14159265358979323846;
 constexpr double kDegPerRad = 180.0 / kPi;
 
-registration::Icp<config::kRegistrationCapacityPoints> icp;
+registration::StaticIcp<config::kRegistrationCapacityPoints> icp;
 
 tools::PointCloud load(const std::string& relative, std::size_t max_points) {
   tools::PointCloud cloud;
@@ -117,7 +117,7 @@ Eigen::Isometry3d pcl_ground_truth() {
 
 // Mean distance from each point of `a` to its nearest point of `b`.
 double mean_distance_m(const tools::PointCloud& a, const tools::PointCloud& b) {
-  static registration::KdTree<65000> tree;
+  static registration::StaticKdTree<65000> tree;
   CHECK_TRUE(tree.build(b));
   double sum_m = 0.0;
   for (const Eigen::Vector3f& p : a.points) {

@@ -17,7 +17,10 @@ namespace {
 
 // Large: static, as on the board.
 rangemap::FlightRangeMap g_maps[2];
+registration::RegistrationScratch g_scratch;
+platform::ScratchOwner g_scratch_owner;
 registration::RegistrationStage g_stage;
+std::uint16_t g_near_index[2][rovernav::config::kRangeMapCapacityPoints];
 
 void fill(rangemap::RangeMap* map, const std::vector<Eigen::Vector3f>& points) {
   map->reset(true);
@@ -46,7 +49,14 @@ void two_stops(const geometry::Pose2& motion) {
 
 }  // namespace
 
-TEST_GROUP(RegistrationStage){};
+TEST_GROUP(RegistrationStage){void setup()
+                                  override{CHECK(g_stage.connect(&g_scratch, &g_scratch_owner));
+}
+void teardown() override {
+  POINTERS_EQUAL(nullptr, g_scratch_owner.holder());
+}
+}
+;
 
 TEST(RegistrationStage, RefusesBadBounds) {
   registration::RegistrationStageConfig bad = registration::default_registration_stage_config();
@@ -96,9 +106,9 @@ TEST(RegistrationStage, MeasuresTheMotionBetweenTwoStops) {
   const registration::Measurement m = g_stage.measure(1, 0, geometry::Pose2{0.12, 0.0, 0.105}, 1);
   // THEN it is ICP's motion on the two maps' points within the registration range
   registration::NearPoints near[2];
-  near[0].select(g_maps[0], c.range_m);
-  near[1].select(g_maps[1], c.range_m);
-  static registration::RangeMapIcp icp;
+  near[0].select(g_maps[0], c.range_m, g_near_index[0]);
+  near[1].select(g_maps[1], c.range_m, g_near_index[1]);
+  static registration::StaticIcp<rovernav::config::kRegistrationCapacityPoints> icp;
   CHECK(icp.configure(c.icp));
   const registration::Result direct = icp.register_maps(
       near[1], near[0], registration::planar_isometry(geometry::Pose2{0.12, 0.0, 0.105}));

@@ -24,7 +24,7 @@ namespace {
 constexpr double kPi = 3.14159265358979323846;
 constexpr double kRadPerDeg = kPi / 180.0;
 
-registration::Icp<config::kRegistrationCapacityPoints> icp;
+registration::StaticIcp<config::kRegistrationCapacityPoints> icp;
 rangemap::StaticRangeMap<4096> previous_map;
 rangemap::StaticRangeMap<4096> current_map;
 

@@ -71,6 +71,7 @@ enum class TrueRanges { kNone, kSand, kOther, kAll };
 struct Look {
   rangemap::FlightRangeMap map;
   registration::NearPoints near;
+  std::uint16_t near_index[config::kRangeMapCapacityPoints];
 };
 
 class Pipeline {
@@ -79,7 +80,8 @@ class Pipeline {
     range_m_ = mission.registration.range_m;
     min_points_ = mission.registration.min_points;
     max_mu_m_ = mission.registration.max_mu_m;
-    return stage_.configure(mission.range_map) && icp_.configure(mission.registration.icp);
+    return stage_.connect(&buffers_, &scratch_owner_) && stage_.configure(mission.range_map) &&
+           icp_.configure(mission.registration.icp);
   }
   bool look(const std::vector<std::uint8_t>& left, const std::vector<std::uint8_t>& right,
             Look* out) {
@@ -88,7 +90,7 @@ class Pipeline {
     if (stage_.generate(l, r, &out->map) != rangemap::GenerateStatus::kOk) {
       return false;
     }
-    out->near.select(out->map, range_m_);
+    out->near.select(out->map, range_m_, out->near_index);
     return out->near.size() >= min_points_;
   }
   //! Moves the points of `look` on the chosen surfaces onto the true surface along their left
@@ -110,7 +112,7 @@ class Pipeline {
         p.z_m = static_cast<float>(truth.z());
       }
     }
-    look->near.select(look->map, range_m_);
+    look->near.select(look->map, range_m_, look->near_index);
   }
   registration::Result reg(const Look& current, const Look& reference,
                            const geometry::Pose2& guess) {
@@ -125,8 +127,10 @@ class Pipeline {
   double range_m_ = 3.0;
   std::uint32_t min_points_ = 3;
   double max_mu_m_ = 1.0;
+  rangemap::FlightGeneratorBuffers buffers_;
+  platform::ScratchOwner scratch_owner_;
   rangemap::RangeMapStage stage_;
-  registration::Icp<config::kRangeMapCapacityPoints> icp_;
+  registration::StaticIcp<config::kRangeMapCapacityPoints> icp_;
 };
 
 struct Errors {

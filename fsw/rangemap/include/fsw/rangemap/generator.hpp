@@ -132,6 +132,26 @@ class RangeMapGenerator {
   bool capacity_reported_ = false;
 };
 
+//! A generator's working arrays for images up to Traits::kMaxWidthPx x kMaxHeightPx, apart from
+//! it so that the owner places them (a static generator, or a stage's scratch). Plain data.
+template <class Traits>
+struct GeneratorBuffers {
+  using Wavelet = imaging::WaveletBuffers<Traits::kMaxWidthPx, Traits::kMaxHeightPx>;
+  static constexpr std::size_t kBitWords =
+      (std::size_t{Traits::kMaxWidthPx} * Traits::kMaxHeightPx + 31U) / 32U;
+  Wavelet wavelet;
+  std::uint32_t visited[kBitWords];
+  std::uint32_t pending[kBitWords];
+  std::uint32_t refine[kBitWords];
+
+  //! The workspace over these arrays.
+  GeneratorWorkspace workspace() {
+    return GeneratorWorkspace{
+        wavelet.coeffs, Wavelet::kCoeffs, wavelet.line, Wavelet::kLine,      visited,
+        pending,        refine,           kBitWords,    Traits::kMaxWidthPx, Traits::kMaxHeightPx};
+  }
+};
+
 //! A generator with static buffers for images up to Traits::kMaxWidthPx x kMaxHeightPx.
 template <class Traits>
 class StaticRangeMapGenerator final : public RangeMapGenerator {
@@ -139,24 +159,32 @@ class StaticRangeMapGenerator final : public RangeMapGenerator {
   StaticRangeMapGenerator() = default;
   //! False (and unconfigured) on an invalid configuration.
   bool configure(const GeneratorConfig& config) {
-    return configure_with(
-        config, GeneratorWorkspace{wavelet_.coeffs, Buffers::kCoeffs, wavelet_.line, Buffers::kLine,
-                                   visited_, pending_, refine_, kBitWords, Traits::kMaxWidthPx,
-                                   Traits::kMaxHeightPx});
+    return configure_with(config, buffers_.workspace());
   }
   //! Bytes of static storage of this instance.
   static constexpr std::size_t static_bytes() { return sizeof(StaticRangeMapGenerator); }
 
  private:
-  using Buffers = imaging::WaveletBuffers<Traits::kMaxWidthPx, Traits::kMaxHeightPx>;
-  static constexpr std::size_t kBitWords =
-      (std::size_t{Traits::kMaxWidthPx} * Traits::kMaxHeightPx + 31U) / 32U;
-  Buffers wavelet_;
-  std::uint32_t visited_[kBitWords];
-  std::uint32_t pending_[kBitWords];
-  std::uint32_t refine_[kBitWords];
+  GeneratorBuffers<Traits> buffers_;
 };
 
+//! A generator working in arrays its owner lends it (a stage's scratch, held for each call).
+class LentBuffersRangeMapGenerator final : public RangeMapGenerator {
+ public:
+  LentBuffersRangeMapGenerator() = default;
+  //! The arrays to work in; configure() again after.
+  void lend(const GeneratorWorkspace& workspace) { lent_ = workspace; }
+  //! False (and unconfigured) on an invalid configuration or no lent arrays.
+  bool configure(const GeneratorConfig& config) {
+    return lent_.coeffs != nullptr && configure_with(config, lent_);
+  }
+
+ private:
+  GeneratorWorkspace lent_{};
+};
+
+//! The flight stage's working arrays (256 x 243).
+using FlightGeneratorBuffers = GeneratorBuffers<config::FlightRangeMapTraits>;
 //! The flight instance's type (256 x 243).
 using FlightRangeMapGenerator = StaticRangeMapGenerator<config::FlightRangeMapTraits>;
 //! The host tools' instance type (up to 1024 x 1024).

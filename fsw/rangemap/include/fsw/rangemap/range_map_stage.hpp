@@ -1,7 +1,7 @@
 #pragma once
 // The range-map stage of the navigation iteration (paper section 2.1): the calibrated pair's
 // search geometry and the adaptive generator, run on the frame the sequencer acquired, into a
-// range map the topology owns.
+// range map the topology owns. The generator's arrays are scratch the stage holds per call.
 #include <cstdint>
 
 #include "fsw/camera/cahvor.hpp"
@@ -9,6 +9,7 @@
 #include "fsw/rangemap/camera_rig.hpp"
 #include "fsw/rangemap/generator.hpp"
 #include "fsw/rangemap/range_map.hpp"
+#include "platform/scratch.hpp"
 
 namespace rovernav::rangemap {
 
@@ -43,6 +44,8 @@ class RangeMapStage final : public RangeMapPort {
   RangeMapStage(const RangeMapStage&) = delete;
   RangeMapStage& operator=(const RangeMapStage&) = delete;
 
+  //! Gives the stage its working arrays, which it claims from `owner` for each call.
+  bool connect(FlightGeneratorBuffers* buffers, platform::ScratchOwner* owner);
   bool configure(const RangeMapStageConfig& config) override;
   GenerateStatus generate(const imaging::GreyView& left, const imaging::GreyView& right,
                           RangeMap* map) override;
@@ -55,7 +58,8 @@ class RangeMapStage final : public RangeMapPort {
  private:
   bool configured_ = false;
   CameraRig rig_;
-  FlightRangeMapGenerator generator_;
+  platform::ScratchOwner* owner_ = nullptr;
+  LentBuffersRangeMapGenerator generator_;
 };
 
 }  // namespace rovernav::rangemap

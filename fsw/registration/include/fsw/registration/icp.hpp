@@ -161,15 +161,37 @@ void tangent_plane_normal(const Tree& tree, const Cloud& cloud, std::size_t j,
 }
 }  // namespace detail
 
-//! Zhang's adaptive ICP over clouds of up to Capacity points each (source and target).
+//! An ICP's arrays (the target's tree, the matches, the target normals), apart from it so that
+//! the owner places them: a static StaticIcp, or a stage's scratch. Plain data: no constructor.
+template <std::size_t Capacity>
+struct IcpStorage {
+  KdTreeStorage<Capacity> tree;
+  KdIndex<Capacity> match[Capacity];  // closest target point per source point, or kNoMatch
+  // Unit normal of each target point's tangent plane times 127; all zero when it has none.
+  std::int8_t normal[Capacity][3];
+};
+
+//! Zhang's adaptive ICP over clouds of up to Capacity points each (source and target). Its arrays
+//! are attached storage; they hold nothing between one register_maps() and the next.
 template <std::size_t Capacity>
 class Icp {
  public:
   using Tree = KdTree<Capacity>;
   using Index = typename Tree::Index;
+  using Storage = IcpStorage<Capacity>;
   static constexpr Index kNoMatch = static_cast<Index>(~static_cast<Index>(0));
 
   Icp() = default;
+
+  //! Gives the ICP its arrays; the target must be set again.
+  void attach(Storage* storage) {
+    RN_ASSERT(storage != nullptr);
+    tree_.attach(&storage->tree);
+    match_ = storage->match;
+    normal_ = storage->normal;
+    target_points_ = 0;
+    resolution_m_ = 0.0;
+  }
 
   //! Validates and stores `config`; false (and unconfigured) when it is out of range.
   bool configure(const Config& config);
@@ -214,9 +236,20 @@ class Icp {
   std::size_t target_points_ = 0;
   Eigen::Vector3d target_centroid_ = Eigen::Vector3d::Zero();
   Tree tree_;
-  Index match_[Capacity];  // closest target point per source point, or kNoMatch
-  // Unit normal of each target point's tangent plane times 127; all zero when it has none.
-  std::int8_t normal_[Capacity][3];
+  Index* match_ = nullptr;
+  std::int8_t (*normal_)[3] = nullptr;
+};
+
+//! An ICP with its own static arrays (host tools and tests; make it static, not a local).
+template <std::size_t Capacity>
+class StaticIcp final : public Icp<Capacity> {
+ public:
+  StaticIcp() { this->attach(&storage_); }
+  StaticIcp(const StaticIcp&) = delete;
+  StaticIcp& operator=(const StaticIcp&) = delete;
+
+ private:
+  typename Icp<Capacity>::Storage storage_;
 };
 
 template <std::size_t Capacity>
@@ -231,7 +264,7 @@ bool Icp<Capacity>::configure(const Config& config) {
 template <std::size_t Capacity>
 template <class Target>
 Status Icp<Capacity>::set_target(const Target& target) {
-  RN_ASSERT(configured_);
+  RN_ASSERT(configured_ && tree_.attached());
   target_points_ = 0;
   resolution_m_ = 0.0;
   if (!tree_.build(target)) {

@@ -51,13 +51,26 @@ constexpr std::uint32_t floor_log2(std::size_t n) {
 }
 }  // namespace detail
 
-//! A k-d tree over at most Capacity points of a cloud adaptor; no heap, no recursion.
+//! Point index type of a tree of Capacity points: 16 bits when it suffices (halves the RAM).
+template <std::size_t Capacity>
+using KdIndex = std::conditional_t<(Capacity < 0xFFFFU), std::uint16_t, std::uint32_t>;
+
+//! A tree's arrays, apart from it so that the owner places them: a static StaticKdTree, or a
+//! stage's scratch that other stages use while the tree is idle. Plain data: no constructor.
+template <std::size_t Capacity>
+struct KdTreeStorage {
+  KdIndex<Capacity> index[Capacity];
+  std::uint8_t split_axis[Capacity];  // at the mid position of each internal node
+};
+
+//! A k-d tree over at most Capacity points of a cloud adaptor; no heap, no recursion. Its arrays
+//! are attached storage, which must outlive every build and query.
 template <std::size_t Capacity>
 class KdTree {
  public:
   static_assert(Capacity >= 1U && Capacity < 0xFFFFFFFFU, "capacity out of range");
-  //! Point index type: 16 bits when it suffices (halves the tree's RAM).
-  using Index = std::conditional_t<(Capacity < 0xFFFFU), std::uint16_t, std::uint32_t>;
+  using Index = KdIndex<Capacity>;
+  using Storage = KdTreeStorage<Capacity>;
   static constexpr std::size_t kLeafPoints = config::kKdTreeLeafPoints;
   static_assert(kLeafPoints >= 1U, "a leaf holds at least one point");
   //! Maximum depth of any node (the root is depth 0).
@@ -68,6 +81,16 @@ class KdTree {
   static constexpr std::size_t kMaxNeighbours = 32;
 
   KdTree() = default;
+
+  //! Gives the tree its arrays (and empties it).
+  void attach(Storage* storage) {
+    RN_ASSERT(storage != nullptr);
+    index_ = storage->index;
+    split_axis_ = storage->split_axis;
+    count_ = 0;
+  }
+  //! True once attach() gave the tree its arrays.
+  bool attached() const { return index_ != nullptr; }
 
   //! Indexes `cloud` (which must outlive every query); false (and empty) when it holds no
   //! points, more than Capacity points, or a non-finite coordinate.
@@ -193,16 +216,27 @@ class KdTree {
   template <class Cloud, class Results>
   void search(const Cloud& cloud, const Eigen::Vector3f& query, Results* results) const;
 
-  // Left uninitialised on purpose: a static instance is zeroed at load, and the constructor does
-  // no work (build fills what it uses).
-  Index index_[Capacity];
-  std::uint8_t split_axis_[Capacity];  // at the mid position of each internal node
+  Index* index_ = nullptr;
+  std::uint8_t* split_axis_ = nullptr;
   std::uint32_t count_ = 0;
+};
+
+//! A tree with its own static arrays (host tools and tests; make it static, not a local).
+template <std::size_t Capacity>
+class StaticKdTree final : public KdTree<Capacity> {
+ public:
+  StaticKdTree() { this->attach(&storage_); }
+  StaticKdTree(const StaticKdTree&) = delete;
+  StaticKdTree& operator=(const StaticKdTree&) = delete;
+
+ private:
+  typename KdTree<Capacity>::Storage storage_;
 };
 
 template <std::size_t Capacity>
 template <class Cloud>
 bool KdTree<Capacity>::build(const Cloud& cloud) {
+  RN_ASSERT(attached());
   count_ = 0;
   const std::size_t n = cloud.size();
   if (n == 0U || n > Capacity) {

@@ -2,7 +2,8 @@
 // The registration stage of the navigation iteration (paper section 2.2): indexes the points of
 // each range map near enough to register (stereo range error grows with the square of range),
 // registers the latest map against the reference from the filter's prediction, and judges the
-// result. The range maps are the topology's; the stage keeps only an index into each.
+// result. The range maps are the topology's; the stage indexes their near points when it
+// measures, in scratch it holds only for that call.
 #include <cstddef>
 #include <cstdint>
 
@@ -12,24 +13,35 @@
 #include "fsw/rangemap/range_map.hpp"
 #include "fsw/registration/icp.hpp"
 #include "fsw/registration/self_check.hpp"
+#include "platform/scratch.hpp"
 
 namespace rovernav::registration {
 
 //! The points of a range map nearer than a range, read through the nanoflann-style adaptor
-//! (size(), point(i)) without copying them.
+//! (size(), point(i)) without copying them; the index is the caller's array.
 class NearPoints {
  public:
-  //! Indexes the points of `map` within `max_range_m` of the rover-frame origin.
-  void select(const rangemap::RangeMap& map, double max_range_m);
+  //! Indexes into `index` (kRangeMapCapacityPoints entries) the points of `map` within
+  //! `max_range_m` of the rover-frame origin.
+  void select(const rangemap::RangeMap& map, double max_range_m, std::uint16_t* index);
+  //! How many points select() would index.
+  static std::size_t count(const rangemap::RangeMap& map, double max_range_m);
   std::size_t size() const { return count_; }
   Eigen::Vector3f point(std::size_t i) const { return map_->point(index_[i]); }
 
  private:
   const rangemap::RangeMap* map_ = nullptr;
+  const std::uint16_t* index_ = nullptr;
   std::size_t count_ = 0;
-  std::uint16_t index_[config::kRangeMapCapacityPoints] = {};
 };
 static_assert(config::kRangeMapCapacityPoints <= 65536U, "NearPoints indexes with uint16");
+
+//! The stage's working arrays, live only inside one measure() or self_check(): the near points
+//! of both maps and the ICP's arrays. The topology overlays them with other stages' scratch.
+struct RegistrationScratch {
+  std::uint16_t near_index[2][config::kRangeMapCapacityPoints];
+  RangeMapIcp::Storage icp;
+};
 
 //! The rigid motion of an in-plane motion (x, y, heading; z and tilt zero): ICP's initial guess.
 Eigen::Isometry3d planar_isometry(const geometry::Pose2& motion);
@@ -72,7 +84,8 @@ class MotionMeasurementPort {
  public:
   //! Validates and stores; false (nothing changes) on a bad value.
   virtual bool configure(const RegistrationStageConfig& config) = 0;
-  //! Indexes the near points of `map` as slot 0 or 1; true when there are enough to register.
+  //! Takes `map` as slot 0 or 1 (it must stay unchanged until replaced); true when it has enough
+  //! near points to register.
   virtual bool select(std::uint8_t slot, const rangemap::RangeMap& map) = 0;
   //! Registers slot `latest` against slot `reference`, started from `predicted` (the motion the
   //! filter predicts since the reference), the maps `steps` (>= 1) motion steps apart.
@@ -90,6 +103,8 @@ class RegistrationStage final : public MotionMeasurementPort {
   RegistrationStage(const RegistrationStage&) = delete;
   RegistrationStage& operator=(const RegistrationStage&) = delete;
 
+  //! Gives the stage its working arrays, which it claims from `owner` for each call.
+  bool connect(RegistrationScratch* scratch, platform::ScratchOwner* owner);
   bool configure(const RegistrationStageConfig& config) override;
   bool select(std::uint8_t slot, const rangemap::RangeMap& map) override;
   Measurement measure(std::uint8_t latest, std::uint8_t reference, const geometry::Pose2& predicted,
@@ -100,7 +115,9 @@ class RegistrationStage final : public MotionMeasurementPort {
  private:
   RegistrationStageConfig config_{};
   bool configured_ = false;
-  NearPoints near_[2];
+  RegistrationScratch* scratch_ = nullptr;
+  platform::ScratchOwner* owner_ = nullptr;
+  const rangemap::RangeMap* maps_[2] = {nullptr, nullptr};
   RangeMapIcp icp_;
 };
 
