@@ -187,12 +187,7 @@ void Matcher::search(const imaging::GreyView& ref, int x, int y, const imaging::
   result->count = 0;
   result->candidates = 0;
   const WindowSums ref_sums = window_sums(ref, x, y);
-  std::uint8_t rw[kWindowPixels];  // the reference window, contiguous
-  for (int j = 0; j < kSide; ++j) {
-    for (int i = 0; i < kSide; ++i) {
-      rw[j * kSide + i] = ref.at(x - kWindowRadiusPx + i, y - kWindowRadiusPx + j);
-    }
-  }
+  const PackedWindow rw = pack_window(ref, x, y);
   const int x_min = kWindowRadiusPx;
   const int x_max = image.width_px - 1 - kWindowRadiusPx;
   int y_first = 0;
@@ -223,15 +218,8 @@ void Matcher::search(const imaging::GreyView& ref, int x, int y, const imaging::
           sums.sum_sq = sums.sum_sq + a * a - b * b;
         }
       }
-      std::uint32_t cross = 0;
-      const std::uint8_t* win = top + (xx - kWindowRadiusPx);
-      for (int j = 0; j < kSide; ++j) {
-        const std::uint8_t* row = win + static_cast<std::size_t>(j) * image.width_px;
-        const std::uint8_t* rr = rw + j * kSide;
-        for (int i = 0; i < kSide; ++i) {
-          cross += static_cast<std::uint32_t>(rr[i]) * row[i];
-        }
-      }
+      const std::uint32_t cross =
+          packed_cross_sum(rw, top + (xx - kWindowRadiusPx), image.width_px);
       ++result->candidates;
       if (scaled_variance(sums) <= min_variance_) {
         continue;

@@ -206,3 +206,27 @@ TEST(Ncc, SubWindowScores) {
   const imaging::GreyView vf{flat.data(), kW, kH};
   DOUBLES_EQUAL(1.0, sub_window_score(va, 30, 20, vf, 30, 20, SubWindow{-3, 3, -3, 0}, 2.0), 0.0);
 }
+
+TEST(Ncc, PackedCrossSumsAreThePlainOnes) {
+  // GIVEN two noise images and one all-255 image (the largest products)
+  const std::vector<std::uint8_t> a = noise_image(11);
+  const std::vector<std::uint8_t> b = noise_image(12);
+  const std::vector<std::uint8_t> bright(kW * kH, 255U);
+  const imaging::GreyView va{a.data(), kW, kH};
+  const imaging::GreyView vb{b.data(), kW, kH};
+  const imaging::GreyView vw{bright.data(), kW, kH};
+  // WHEN every reference window is packed and summed against windows across the other image
+  for (int y = kWindowRadiusPx; y + kWindowRadiusPx < kH; y += 5) {
+    for (int x = kWindowRadiusPx; x + kWindowRadiusPx < kW; x += 3) {
+      const PackedWindow packed = pack_window(va, x, y);
+      for (int xb = kWindowRadiusPx; xb + kWindowRadiusPx < kW; xb += 7) {
+        const std::uint8_t* top_left =
+            vb.pixels + (y - kWindowRadiusPx) * kW + (xb - kWindowRadiusPx);
+        // THEN the packed sum is the plain one, to the integer
+        LONGS_EQUAL(cross_sum(va, x, y, vb, xb, y), packed_cross_sum(packed, top_left, kW));
+      }
+    }
+  }
+  const PackedWindow white = pack_window(vw, kWindowRadiusPx, kWindowRadiusPx);
+  LONGS_EQUAL(49 * 255 * 255, packed_cross_sum(white, bright.data(), kW));
+}

@@ -3,7 +3,12 @@
 // subpixel parabola (eq. (5)). With N = 49 pixels, every term is scaled by N^2 so that it stays an
 // integer: cov = N sum(ab) - sum(a) sum(b), var = N sum(a^2) - sum(a)^2, S = cov / sqrt(var_a
 // var_b). Comparisons against the threshold and between candidates use squares only.
+#include <cstddef>
 #include <cstdint>
+
+#if defined(__ARM_FEATURE_DSP)
+#include <arm_acle.h>
+#endif
 
 #include "fsw/imaging/image.hpp"
 
@@ -38,6 +43,47 @@ WindowSums window_sums(const imaging::GreyView& image, int x, int y);
 //! sum(a b) over the windows centred on (xa, ya) in a and (xb, yb) in b; both fit.
 std::uint32_t cross_sum(const imaging::GreyView& a, int xa, int ya, const imaging::GreyView& b,
                         int xb, int yb);
+
+//! A reference window laid out for dual 16-bit multiply-accumulates (the Cortex-M7's SMLAD):
+//! per row, the weights of pixels (0, 2), (1, 3), (-, 5) and (4, 6) as halfword pairs, so that a
+//! row is two 4-byte loads (pixels 0-3 and 3-6) and four instructions' worth of products.
+struct PackedWindow {
+  std::uint32_t lanes[2 * kWindowRadiusPx + 1][4];
+};
+
+//! The window centred on (x, y) of `image`, packed; the window fits.
+PackedWindow pack_window(const imaging::GreyView& image, int x, int y);
+
+//! sum(a b) of the packed window against the window whose top-left pixel is `top_left` in an
+//! image of row stride `stride_px`: the same integer as cross_sum(), in fewer instructions.
+inline std::uint32_t packed_cross_sum(const PackedWindow& ref, const std::uint8_t* top_left,
+                                      int stride_px) {
+  std::uint32_t sum = 0;
+  for (int j = 0; j < 2 * kWindowRadiusPx + 1; ++j) {
+    const std::uint8_t* row = top_left + static_cast<std::ptrdiff_t>(j) * stride_px;
+    const std::uint32_t* w = ref.lanes[j];
+#if defined(__ARM_FEATURE_DSP)
+    std::uint32_t a;
+    std::uint32_t b;
+    __builtin_memcpy(&a, row, 4);  // one unaligned load (the M7 allows it on normal memory)
+    __builtin_memcpy(&b, row + 3, 4);
+    std::int32_t acc = static_cast<std::int32_t>(sum);
+    acc = __smlad(__uxtb16(a), w[0], acc);
+    acc = __smlad(__uxtb16((a >> 8U) | (a << 24U)), w[1], acc);
+    acc = __smlad(__uxtb16(b), w[2], acc);
+    acc = __smlad(__uxtb16((b >> 8U) | (b << 24U)), w[3], acc);
+    sum = static_cast<std::uint32_t>(acc);
+#else
+    // The same lanes, one product at a time (the host has no SMLAD).
+    const std::uint32_t a[4] = {row[0], row[1], row[2], row[3]};
+    const std::uint32_t b[4] = {row[3], row[4], row[5], row[6]};
+    sum += a[0] * (w[0] & 0xFFFFU) + a[2] * (w[0] >> 16U) + a[1] * (w[1] & 0xFFFFU) +
+           a[3] * (w[1] >> 16U) + b[0] * (w[2] & 0xFFFFU) + b[2] * (w[2] >> 16U) +
+           b[1] * (w[3] & 0xFFFFU) + b[3] * (w[3] >> 16U);
+#endif
+  }
+  return sum;
+}
 
 //! The terms of eq. (2) from the sums.
 NccTerms ncc_terms(const WindowSums& ref, const WindowSums& cand, std::uint32_t cross);
