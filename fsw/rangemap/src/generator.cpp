@@ -269,7 +269,6 @@ void RangeMapGenerator::correlate() {
   RangeMapStats& stats = map_->mutable_stats();
   const std::size_t level = level_index(step_px_);
   const int step = step_px_;
-  const float nan = std::numeric_limits<float>::quiet_NaN();
   for (int y = roi_.y0_px; y < roi_.y1_px; y += step) {
     for (int x = roi_.x0_px; x < roi_.x1_px; x += step) {
       if (!test_bit(workspace_.pending_bits, x, y)) {
@@ -293,16 +292,16 @@ void RangeMapGenerator::correlate() {
         reject(reason_of(outcome));
         continue;
       }
-      const RangePoint point{nan,
-                             nan,
-                             nan,
-                             static_cast<float>(match.right_px.x()),
-                             static_cast<float>(match.right_px.y()),
-                             static_cast<std::uint16_t>(x),
-                             static_cast<std::uint16_t>(y),
-                             score_q15(match.score),
-                             step_px_,
-                             0};
+      RangePoint point{};
+      point.x = fixed::MetresQ3_12::nan();
+      point.y = fixed::MetresQ3_12::nan();
+      point.z = fixed::MetresQ3_12::nan();
+      point.xr = fixed::PixelsQ10_6::from(match.right_px.x());
+      point.yr = fixed::PixelsQ10_6::from(match.right_px.y());
+      point.score_q15 = score_q15(match.score);
+      point.xl_px = static_cast<std::uint16_t>(x) & 0x7FFU;
+      point.yl_px = static_cast<std::uint16_t>(y) & 0x7FFU;
+      point.level_px = step_px_ & 0x1FU;
       const bool pushed = map_->push(point);
       RN_ASSERT(pushed);
       if (triangulator_ == nullptr) {
@@ -329,7 +328,8 @@ void RangeMapGenerator::triangulate() {
     Eigen::Vector3d xyz_m;
     double range_m = 0.0;
     if (!triangulator_->triangulate(Eigen::Vector2d(p.xl_px, p.yl_px),
-                                    Eigen::Vector2d(p.xr_px, p.yr_px), &xyz_m, &range_m)) {
+                                    Eigen::Vector2d(p.xr.to_double(), p.yr.to_double()), &xyz_m,
+                                    &range_m)) {
       reject(RejectReason::kTriangulationFailed);
       continue;
     }
@@ -337,9 +337,15 @@ void RangeMapGenerator::triangulate() {
       reject(RejectReason::kOutOfRange);
       continue;
     }
-    p.x_m = static_cast<float>(xyz_m.x());
-    p.y_m = static_cast<float>(xyz_m.y());
-    p.z_m = static_cast<float>(xyz_m.z());
+    // A point the stored format cannot hold (a tool's rig, far from its origin) is out of range.
+    bool saturated[3] = {false, false, false};
+    p.x = fixed::MetresQ3_12::from(xyz_m.x(), &saturated[0]);
+    p.y = fixed::MetresQ3_12::from(xyz_m.y(), &saturated[1]);
+    p.z = fixed::MetresQ3_12::from(xyz_m.z(), &saturated[2]);
+    if (saturated[0] || saturated[1] || saturated[2]) {
+      reject(RejectReason::kOutOfRange);
+      continue;
+    }
     map_->mutable_at(kept++) = p;
     ++stats.accepted;
     ++stats.accepted_by_level[level];

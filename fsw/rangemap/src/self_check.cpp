@@ -62,7 +62,8 @@ bool verify_self_check(const RangeMap& map, std::uint16_t width_px, std::uint16_
     if (in_box(p.xl_px - 4, p.yl_px, width_px, height_px) &&
         in_box(p.xl_px + 4, p.yl_px, width_px, height_px)) {
       ++on_box;
-      if (std::fabs(static_cast<double>(p.xl_px) - p.xr_px - kSelfCheckDisparityPx) > 0.5) {
+      if (std::fabs(static_cast<double>(p.xl_px) - p.xr.to_double() - kSelfCheckDisparityPx) >
+          0.5) {
         return false;
       }
     }

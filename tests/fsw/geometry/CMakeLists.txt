@@ -1,1 +1,1 @@
-rovernav_add_unit_test(fsw_geometry SOURCES test_pose2.cpp LIBS fsw_geometry)
+rovernav_add_unit_test(fsw_geometry SOURCES test_pose2.cpp test_fixed_point.cpp LIBS fsw_geometry)

@@ -50,9 +50,9 @@ class FakeRangeMap final : public rangemap::RangeMapPort {
     }
     for (std::uint32_t i = 0; i < points; ++i) {
       rangemap::RangePoint p{};
-      p.x_m = 1.0F + 0.01F * static_cast<float>(i % 100U);
-      p.y_m = -0.5F + 0.01F * static_cast<float>(i / 100U);
-      p.z_m = 0.0F;
+      p.x = fixed::MetresQ3_12::from(1.0 + 0.01 * (i % 100U));
+      p.y = fixed::MetresQ3_12::from(-0.5 + 0.01 * (i / 100U));
+      p.z = fixed::MetresQ3_12::from(0.0);
       p.score_q15 = 29000;
       p.level_px = 4;
       (void)map->push(p);

@@ -81,11 +81,11 @@ TEST(Generator, Level16FindsTheRockAndNotTheGround) {
     CHECK(p.yl_px >= kRock.y0 - 15 && p.yl_px < kRock.y1 + 15);
     LONGS_EQUAL(16, p.level_px);
     if (scene().on_rock(p.xl_px - 4, p.yl_px) && scene().on_rock(p.xl_px + 4, p.yl_px)) {
-      DOUBLES_EQUAL(20.0, p.xl_px - p.xr_px, 0.15);
-      DOUBLES_EQUAL(p.yl_px, p.yr_px, 0.0);
+      DOUBLES_EQUAL(20.0, p.xl_px - p.xr.to_double(), 0.15);
+      DOUBLES_EQUAL(p.yl_px, p.yr.to_double(), 0.0);
       CHECK(p.score_q15 > 26214);  // S > 0.8
     }
-    CHECK(std::isnan(p.x_m));
+    CHECK(p.x.is_nan());
   }
   check_counts_add_up(map);
   const RangeMapStats& s = map.stats();
@@ -116,7 +116,7 @@ TEST(Generator, RefinementDensifiesAroundInterestingPoints) {
     const RangePoint& p = map.at(i);
     if (scene().on_rock(p.xl_px - 4, p.yl_px) && scene().on_rock(p.xl_px + 4, p.yl_px)) {
       ++on_rock;
-      right_disparity += std::fabs(p.xl_px - p.xr_px - 20.0) < 0.2 ? 1U : 0U;
+      right_disparity += std::fabs(p.xl_px - p.xr.to_double() - 20.0) < 0.2 ? 1U : 0U;
     }
   }
   CHECK(on_rock > 4000);

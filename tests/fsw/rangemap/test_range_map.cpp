@@ -8,8 +8,20 @@
 using namespace rovernav::rangemap;
 
 namespace {
-RangePoint point_at(float x, float y, float z) {
-  return RangePoint{x, y, z, 10.5F, 20.25F, 11, 20, 30000, 16, 0};
+using rovernav::fixed::MetresQ3_12;
+using rovernav::fixed::PixelsQ10_6;
+RangePoint point_at(double x, double y, double z) {
+  RangePoint p{};
+  p.x = MetresQ3_12::from(x);
+  p.y = MetresQ3_12::from(y);
+  p.z = MetresQ3_12::from(z);
+  p.xr = PixelsQ10_6::from(10.5);
+  p.yr = PixelsQ10_6::from(20.25);
+  p.score_q15 = 30000;
+  p.xl_px = 11;
+  p.yl_px = 20;
+  p.level_px = 16;
+  return p;
 }
 StaticRangeMap<3> small_map;
 }  // namespace
@@ -21,11 +33,11 @@ TEST_GROUP(RangeMap){void setup() override{small_map.reset(true);
 
 TEST(RangeMap, AdaptorReadsThePoints) {
   // GIVEN two points  THEN size() and point(i) expose them in metres, at() the provenance
-  CHECK(small_map.push(point_at(1.0F, 2.0F, 3.0F)));
-  CHECK(small_map.push(point_at(-1.0F, 0.5F, 0.25F)));
+  CHECK(small_map.push(point_at(1.0, 2.0, 3.0)));
+  CHECK(small_map.push(point_at(-1.0, 0.5, 0.25)));
   LONGS_EQUAL(2, small_map.size());
   CHECK(small_map.point(1).isApprox(Eigen::Vector3f(-1.0F, 0.5F, 0.25F)));
-  DOUBLES_EQUAL(20.25, small_map.at(0).yr_px, 0.0);
+  DOUBLES_EQUAL(20.25, small_map.at(0).yr.to_double(), 0.0);
   LONGS_EQUAL(16, small_map.at(0).level_px);
   CHECK(small_map.metric());
 }
@@ -58,5 +70,5 @@ TEST(RangeMap, LevelsAndNames) {
   s.rejected[kRejectReasonCount - 1] = 3;
   LONGS_EQUAL(5, s.total_rejected());
   // The flight map holds config::kRangeMapCapacityPoints points of 28 bytes
-  CHECK(sizeof(FlightRangeMap) >= 16384U * 28U && sizeof(FlightRangeMap) < 16384U * 28U + 256U);
+  CHECK(sizeof(FlightRangeMap) >= 16384U * 16U && sizeof(FlightRangeMap) < 16384U * 16U + 256U);
 }

@@ -48,7 +48,7 @@ Accuracy accuracy(const RangeMap& m, const tools::FloatImage& truth) {
       ++a.unknown;
       continue;
     }
-    const double e = (p.xl_px - static_cast<double>(p.xr_px)) - d_true;
+    const double e = (p.xl_px - p.xr.to_double()) - d_true;
     ++a.matches;
     if (std::fabs(e) <= 1.0) {
       ++n1;
@@ -172,7 +172,7 @@ TEST(RealStereo, MotorcycleLevel1WithCahvorModels) {
     const float d_true = p.truth.at(q.xl_px, q.yl_px);
     if (std::isfinite(d_true)) {
       const double z_true = f_px * baseline_m / (d_true + doffs_px);
-      rel.push_back(std::fabs(q.z_m - z_true) / z_true);
+      rel.push_back(std::fabs(q.z.to_double() - z_true) / z_true);
     }
   }
   std::sort(rel.begin(), rel.end());
@@ -211,7 +211,7 @@ double pull_toward_whole_pixels_px(const RangeMap& m, const tools::FloatImage& t
   for (std::size_t i = 0; i < m.size(); ++i) {
     const RangePoint& p = m.at(i);
     const float d_true = truth.at(p.xl_px, p.yl_px);
-    const double e = (p.xl_px - static_cast<double>(p.xr_px)) - d_true;
+    const double e = (p.xl_px - p.xr.to_double()) - d_true;
     if (!std::isfinite(d_true) || std::fabs(e) > 1.0) {
       continue;
     }

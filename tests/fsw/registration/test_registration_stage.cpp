@@ -26,9 +26,9 @@ void fill(rangemap::RangeMap* map, const std::vector<Eigen::Vector3f>& points) {
   map->reset(true);
   for (const Eigen::Vector3f& p : points) {
     rangemap::RangePoint point{};
-    point.x_m = p.x();
-    point.y_m = p.y();
-    point.z_m = p.z();
+    point.x = fixed::MetresQ3_12::from(p.x());
+    point.y = fixed::MetresQ3_12::from(p.y());
+    point.z = fixed::MetresQ3_12::from(p.z());
     point.level_px = 4;
     CHECK_TRUE(map->push(point));
   }

@@ -30,12 +30,12 @@ rangemap::StaticRangeMap<4096> current_map;
 
 void fill(rangemap::RangeMap* map, const std::vector<Eigen::Vector3f>& points, bool metric) {
   map->reset(metric);
-  const float nan = std::numeric_limits<float>::quiet_NaN();
+  using fixed::MetresQ3_12;
   for (const Eigen::Vector3f& p : points) {
     rangemap::RangePoint point{};
-    point.x_m = metric ? p.x() : nan;
-    point.y_m = metric ? p.y() : nan;
-    point.z_m = metric ? p.z() : nan;
+    point.x = metric ? MetresQ3_12::from(p.x()) : MetresQ3_12::nan();
+    point.y = metric ? MetresQ3_12::from(p.y()) : MetresQ3_12::nan();
+    point.z = metric ? MetresQ3_12::from(p.z()) : MetresQ3_12::nan();
     point.level_px = 4;
     CHECK_TRUE(map->push(point));
   }

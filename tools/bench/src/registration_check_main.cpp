@@ -106,10 +106,10 @@ class Pipeline {
       const bool sand = left.surface[pixel] == sim::Surface::kSand;
       const bool chosen = which == TrueRanges::kAll || (which == TrueRanges::kSand && sand) ||
                           (which == TrueRanges::kOther && !sand);
-      if (chosen && truth.allFinite() && std::isfinite(p.x_m)) {
-        p.x_m = static_cast<float>(truth.x());
-        p.y_m = static_cast<float>(truth.y());
-        p.z_m = static_cast<float>(truth.z());
+      if (chosen && truth.allFinite() && !p.x.is_nan()) {
+        p.x = fixed::MetresQ3_12::from(truth.x());
+        p.y = fixed::MetresQ3_12::from(truth.y());
+        p.z = fixed::MetresQ3_12::from(truth.z());
       }
     }
     look->near.select(look->map, range_m_, look->near_index);

@@ -23,10 +23,10 @@ std::string matches_csv(const rangemap::RangeMap& map) {
   char row[128];
   for (std::size_t i = 0; i < map.size(); ++i) {
     const rangemap::RangePoint& p = map.at(i);
-    const int n = std::snprintf(row, sizeof(row), "%u,%u,%.3f,%.3f,%.4f,%u\n",
-                                static_cast<unsigned>(p.xl_px), static_cast<unsigned>(p.yl_px),
-                                static_cast<double>(p.xr_px), static_cast<double>(p.yr_px),
-                                p.score_q15 / 32767.0, static_cast<unsigned>(p.level_px));
+    const int n =
+        std::snprintf(row, sizeof(row), "%u,%u,%.3f,%.3f,%.4f,%u\n", static_cast<unsigned>(p.xl_px),
+                      static_cast<unsigned>(p.yl_px), p.xr.to_double(), p.yr.to_double(),
+                      p.score_q15 / 32767.0, static_cast<unsigned>(p.level_px));
     csv.append(row, static_cast<std::size_t>(n));
   }
   return csv;

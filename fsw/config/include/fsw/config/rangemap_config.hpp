@@ -4,6 +4,7 @@
 #include <cstddef>
 #include <cstdint>
 
+#include "fsw/config/camera_config.hpp"
 #include "fsw/config/config.hpp"
 
 namespace rovernav::config {
@@ -17,9 +18,13 @@ constexpr std::int16_t kWaveletNoiseThreshold = 3;  //!< |W| below this counts a
 constexpr float kGroundBandK = 3.0F;  //!< interesting outside mean +- k * spread, per channel
 
 // --- Correlation (section 2.1.2) ------------------------------------------------------------
-constexpr double kCorrelationThreshold = 0.8;     //!< accept a match when S exceeds this
-constexpr std::uint16_t kEpipolarRowBandPx = 10;  //!< rows searched either side of the line
-constexpr std::uint16_t kEpipolarColBandPx = 8;   //!< columns searched either side of the line
+constexpr double kCorrelationThreshold = 0.8;  //!< accept a match when S exceeds this
+//! Rows searched either side of the epipolar line: the vertical disparity a calibrated pair
+//! keeps (calibration residual and mast flexure, about a pixel), with a pixel to spare.
+constexpr std::uint16_t kEpipolarRowBandPx = 2;
+//! Columns searched beyond the ends of the line (the range bounds): the subpixel fit and the
+//! border test need the neighbours of a best match at either end.
+constexpr std::uint16_t kEpipolarColBandPx = 2;
 constexpr double kUniquenessRatio = 0.9;  //!< reject when the second peak reaches this * best
 constexpr std::uint16_t kUniquenessRadiusPx = 2;    //!< peaks nearer than this are the same peak
 constexpr std::uint16_t kLeftRightTolerancePx = 1;  //!< back-match must land this near the start
@@ -52,5 +57,23 @@ static_assert(kToolRangeMapCapacityPoints >=
                   std::size_t{kToolImageMaxWidthPx} * kToolImageMaxHeightPx,
               "a tool range map holds a Level-1 map of the largest image");
 static_assert(kInitialStepPx == 16 && kFinalStepPx >= 1, "levels are 16, 8, 4, 2, 1");
+
+// --- Stored formats of a range-map point (fixed::Scaled, fsw/geometry/fixed_point.hpp) -------
+// x, y, z: fixed::MetresQ3_12, +-7.9998 m at 1/4096 m. Points lie within kMaxRangeM of the left
+// camera, which is within kCameraMountReachM of the rover origin. Stereo's range noise is
+// z^2 / (f b) times the disparity noise (a tenth of a pixel): 2 mm at kMinRangeM and 0.3 m at
+// kMaxRangeM for the flight pair, so the 0.12 mm rounding is an order below it or more. A tool's
+// point outside the format is rejected as out of range, not saturated.
+// xr, yr: fixed::PixelsQ10_6, 0 .. 1023.98 px at 1/64 px: the widest tool image is 1024 px, and
+// the 1/128 px rounding is a tenth of the subpixel estimate's own error.
+//! Farthest a camera centre is from the rover origin (m): the mount, plus the baseline.
+constexpr double kCameraMountReachM = 0.54 + kStereoBaselineM;
+static_assert(kCameraMountReachM * kCameraMountReachM >=
+                  kCameraMountForwardM * kCameraMountForwardM +
+                      kCameraMountHeightM * kCameraMountHeightM,
+              "the reach covers the mount");
+static_assert(kMaxRangeM + kCameraMountReachM < 7.99, "flight points fit Q3.12 metres");
+static_assert(kToolImageMaxWidthPx <= 1024 && kToolImageMaxHeightPx <= 1024,
+              "right-image pixels fit unsigned Q10.6");
 
 }  // namespace rovernav::config

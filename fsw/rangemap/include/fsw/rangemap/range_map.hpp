@@ -7,23 +7,27 @@
 #include <Eigen/Core>
 
 #include "fsw/config/rangemap_config.hpp"
+#include "fsw/geometry/fixed_point.hpp"
 
 namespace rovernav::rangemap {
 
-//! One range-map point.
+//! One range-map point, stored in fixed point (fsw/config/rangemap_config.hpp says why each
+//! format's resolution suffices).
 struct RangePoint {
-  float x_m;  //!< rover frame (the camera models' frame); NaN when not triangulated (rectified)
-  float y_m;
-  float z_m;
-  float xr_px;  //!< right pixel, subpixel (eq. (5))
-  float yr_px;
-  std::uint16_t xl_px;  //!< left pixel (an interest point, integer)
-  std::uint16_t yl_px;
-  std::int16_t score_q15;  //!< NCC score S * 32767
-  std::uint8_t level_px;   //!< stepsize of the level that found it: 16, 8, 4, 2 or 1
-  std::uint8_t reserved;
+  fixed::MetresQ3_12 x;  //!< rover frame (the camera models' frame); NaN when not triangulated
+  fixed::MetresQ3_12 y;
+  fixed::MetresQ3_12 z;
+  fixed::PixelsQ10_6 xr;  //!< right pixel, subpixel (eq. (5))
+  fixed::PixelsQ10_6 yr;
+  std::int16_t score_q15;      //!< NCC score S * 32767
+  std::uint16_t xl_px : 11;    //!< left pixel (an interest point, integer), below 2048
+  std::uint16_t level_px : 5;  //!< stepsize of the level that found it: 16, 8, 4, 2 or 1
+  std::uint16_t yl_px : 11;
+  std::uint16_t spare : 5;
 };
-static_assert(sizeof(RangePoint) == 28, "range-map points are packed into 28 bytes");
+static_assert(sizeof(RangePoint) == 16, "range-map points are packed into 16 bytes");
+static_assert(config::kToolImageMaxWidthPx <= 2048 && config::kToolImageMaxHeightPx <= 2048,
+              "left pixels fit 11 bits");
 
 //! Why an interesting point did not become a range-map point.
 enum class RejectReason : std::uint8_t {
