@@ -8,7 +8,6 @@ hostsim::SimFrameGrabber cameras;
 hostsim::SimMotorDrive motors;
 hostsim::SimWheelEncoders encoders;
 
-navigation::StereoFrame stereo_frame;
 rangemap::FlightRangeMap range_maps[2];
 navigation::PipelineScratch pipeline_scratch;
 platform::ScratchOwner pipeline_scratch_owner;
@@ -39,13 +38,14 @@ bool configure(sim::Simulator* world, sched::ClockFn clock) {
   cameras.attach(world);
   motors.attach(world);
   encoders.attach(world);
-  bool ok = range_map_stage.connect(&pipeline_scratch.range_map, &pipeline_scratch_owner) &&
-            registration_stage.connect(&pipeline_scratch.registration, &pipeline_scratch_owner);
+  bool ok =
+      range_map_stage.connect(&pipeline_scratch.range_map.generator, &pipeline_scratch_owner) &&
+      registration_stage.connect(&pipeline_scratch.registration, &pipeline_scratch_owner);
   ok = ok &&
        guidance.connect(guidance::GuidancePorts{&planner, &obstacle_extractor, &reactive_avoider});
   ok = ok && sequencer.connect(navigation::SequencerPorts{
                  &cameras,
-                 &stereo_frame,
+                 &pipeline_scratch.range_map.frame,
                  {&range_maps[0], &range_maps[1]},
                  &range_map_stage,
                  &registration_stage,
@@ -53,6 +53,7 @@ bool configure(sim::Simulator* world, sched::ClockFn clock) {
                  &localiser,
                  &guidance,
                  &step_executor,
+                 &pipeline_scratch_owner,
              });
   ok = ok && heartbeat.configure(heartbeat::Config{1});
   ok = ok && step_executor.configure(motion::default_motion_config(&motors, &encoders));

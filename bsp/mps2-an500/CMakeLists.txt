@@ -1,6 +1,8 @@
 # The flight image for QEMU's mps2-an500 (Cortex-M7).
-# RAM budget of the flight software on this board: 3 MiB of the 4 MiB SSRAM2/3 data RAM.
-set(MPS2_AN500_RAM_BUDGET_BYTES 3145728)
+# RAM budget of the flight software (data + bss + stack): 1 MiB, what a radiation-hardened
+# board of the class gives it (DESIGN.md budgets), of the emulated board's 4 MiB; the link fails
+# above it.
+set(MPS2_AN500_RAM_BUDGET_BYTES 1048576)
 add_executable(rovernav_flight startup.cpp board.cpp topology.cpp main.cpp)
 set_target_properties(rovernav_flight PROPERTIES SUFFIX ".elf")
 target_include_directories(rovernav_flight PRIVATE ${CMAKE_CURRENT_SOURCE_DIR})

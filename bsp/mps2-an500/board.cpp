@@ -198,3 +198,23 @@ void SysTick_Handler() {
   }
 }
 }
+
+extern "C" std::uint32_t __stack_limit, __stack_top;
+
+namespace rovernav::bsp {
+
+std::uint32_t stack_used_bytes() {
+  const std::uint32_t* p = &__stack_limit;
+  while (p < &__stack_top && *p == kStackPaint) {
+    ++p;
+  }
+  return static_cast<std::uint32_t>(reinterpret_cast<std::uintptr_t>(&__stack_top) -
+                                    reinterpret_cast<std::uintptr_t>(p));
+}
+
+std::uint32_t stack_size_bytes() {
+  return static_cast<std::uint32_t>(reinterpret_cast<std::uintptr_t>(&__stack_top) -
+                                    reinterpret_cast<std::uintptr_t>(&__stack_limit));
+}
+
+}  // namespace rovernav::bsp

@@ -26,4 +26,12 @@ void uart_put(char c);
 //! The semihosting command line (empty when none); used to select the boot test mode.
 const char* semihosting_cmdline();
 
+//! The word the unused stack holds.
+constexpr std::uint32_t kStackPaint = 0x5AC5A5C5U;
+//! Bytes of the stack ever used since reset: the reset handler fills the stack below itself with
+//! a pattern, and this finds the deepest word no longer holding it.
+std::uint32_t stack_used_bytes();
+//! Bytes of the stack (the linker script's STACK_SIZE).
+std::uint32_t stack_size_bytes();
+
 }  // namespace rovernav::bsp

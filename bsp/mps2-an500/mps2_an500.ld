@@ -8,7 +8,9 @@ MEMORY
 
 /* RAM_BUDGET (data + bss + stack, bytes) comes from this bsp's CMakeLists.txt via --defsym; the
  * link fails above it. */
-STACK_SIZE = 32K;
+/* The stack: at least twice the deepest use measured (the flight image and the board benchmark
+ * print STACK used_bytes; the flight tests fail when it passes half of this). */
+STACK_SIZE = 16K;
 
 ENTRY(Reset_Handler)
 

@@ -1,10 +1,12 @@
 // Vector table and reset handler for the mps2-an500 (Cortex-M7).
 #include <cstdint>
 
+#include "board.hpp"
 #include "platform/assert.hpp"
 
 extern "C" {
-extern std::uint32_t __data_start, __data_end, __data_load, __bss_start, __bss_end, __stack_top;
+extern std::uint32_t __data_start, __data_end, __data_load, __bss_start, __bss_end, __stack_top,
+    __stack_limit;
 extern void (*__init_array_start[])();
 extern void (*__init_array_end[])();
 int main();
@@ -49,6 +51,11 @@ extern "C" void Reset_Handler() {
   *cpacr |= (0xFU << 20);
   __asm volatile("dsb\n isb" ::: "memory");
 
+  // Paint the stack below this frame, for stack_used_bytes().
+  std::uint32_t* const here = reinterpret_cast<std::uint32_t*>(__builtin_frame_address(0)) - 16;
+  for (std::uint32_t* p = &__stack_limit; p < here; ++p) {
+    *p = rovernav::bsp::kStackPaint;
+  }
   const std::uint32_t* load = &__data_load;
   for (std::uint32_t* p = &__data_start; p < &__data_end; ++p, ++load) {
     *p = *load;

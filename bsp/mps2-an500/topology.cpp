@@ -13,7 +13,6 @@ namespace rovernav::topology {
 hal::NullFrameGrabber frame_grabber;
 hal::LoopbackWheels wheels(10'000);
 
-navigation::StereoFrame stereo_frame;
 rangemap::FlightRangeMap range_maps[2];
 navigation::PipelineScratch pipeline_scratch;
 platform::ScratchOwner pipeline_scratch_owner;
@@ -55,20 +54,21 @@ bool report(bool ok, const char* what) {
 // pair, registration, filter, planning and reactive avoidance).
 bool built_in_test() {
   return camera::self_check(left_camera, right_camera) &&
-         range_map_stage.self_check(stereo_frame.left, stereo_frame.right, hal::kFrameWidthPx,
+         range_map_stage.self_check(pipeline_scratch.range_map.frame.left,
+                                    pipeline_scratch.range_map.frame.right, hal::kFrameWidthPx,
                                     hal::kFrameHeightPx, &range_maps[0]) &&
          registration_stage.self_check() && estimation::self_check(estimator) &&
          guidance.self_check();
 }
 
 bool connect() {
-  return range_map_stage.connect(&pipeline_scratch.range_map, &pipeline_scratch_owner) &&
+  return range_map_stage.connect(&pipeline_scratch.range_map.generator, &pipeline_scratch_owner) &&
          registration_stage.connect(&pipeline_scratch.registration, &pipeline_scratch_owner) &&
          guidance.connect(
              guidance::GuidancePorts{&planner, &obstacle_extractor, &reactive_avoider}) &&
          sequencer.connect(navigation::SequencerPorts{
              &frame_grabber,
-             &stereo_frame,
+             &pipeline_scratch.range_map.frame,
              {&range_maps[0], &range_maps[1]},
              &range_map_stage,
              &registration_stage,
@@ -76,6 +76,7 @@ bool connect() {
              &localiser,
              &guidance,
              &step_executor,
+             &pipeline_scratch_owner,
          });
 }
 

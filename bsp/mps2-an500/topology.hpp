@@ -19,9 +19,8 @@
 namespace rovernav::topology {
 
 // Buffers the stages share.
-extern navigation::StereoFrame stereo_frame;    //!< the acquired pair
 extern rangemap::FlightRangeMap range_maps[2];  //!< the latest map and the vision reference
-//! The range-map and registration stages' working arrays, overlaid (one holds them at a time).
+//! The acquired pair and the range-map and registration stages' working arrays, overlaid.
 extern navigation::PipelineScratch pipeline_scratch;
 extern platform::ScratchOwner pipeline_scratch_owner;
 

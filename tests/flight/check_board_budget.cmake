@@ -7,6 +7,8 @@ set(expected_stages rangemap_level4 rangemap_level1 icp_1000 icp_12000 filter_pr
 execute_process(COMMAND ${QEMU} -M mps2-an500 -nographic -semihosting -icount shift=0 -kernel ${ELF}
                 RESULT_VARIABLE rc OUTPUT_VARIABLE out ERROR_VARIABLE err TIMEOUT 600)
 message("${out}${err}")
+include(${CMAKE_CURRENT_LIST_DIR}/check_stack.cmake)
+rovernav_check_stack("${out}")
 if(NOT rc EQUAL 0)
   message(FATAL_ERROR "the board benchmark exited with ${rc}: a stage did not run (see above)")
 endif()

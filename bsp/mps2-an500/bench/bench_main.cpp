@@ -54,7 +54,6 @@ reactive::ReactiveAvoider avoider;
 guidance::Guidance guidance;
 localisation::Localiser localiser;
 motion::StepExecutor step_executor;
-navigation::StereoFrame frame;
 navigation::Sequencer sequencer;
 Eigen::Vector3f terrain_target[kTerrainPoints];
 Eigen::Vector3f terrain_source[kTerrainPoints];
@@ -270,14 +269,15 @@ void bench_iteration() {
   bool ok = guidance.connect(guidance::GuidancePorts{&planner, &extractor, &avoider}) &&
             step_executor.configure(motion::default_motion_config(&wheels, &wheels)) &&
             sequencer.connect(navigation::SequencerPorts{&flash_grabber,
-                                                         &frame,
+                                                         &scratch.range_map.frame,
                                                          {&maps[0], &maps[1]},
                                                          &range_map_stage,
                                                          &registration_stage,
                                                          &estimator,
                                                          &localiser,
                                                          &guidance,
-                                                         &step_executor});
+                                                         &step_executor,
+                                                         &scratch_owner});
   // A goal straight ahead: the first step is the 20 cm drive that the second stop was taken at.
   navigation::MissionConfig mission = navigation::default_mission_config(
       left_camera, right_camera, navigation::Mode::kGoToGoal, geometry::Pose2{0.0, 0.0, 0.0});
@@ -349,7 +349,7 @@ int main() {
       board_halt(1);
     }
   }
-  if (!range_map_stage.connect(&scratch.range_map, &scratch_owner) ||
+  if (!range_map_stage.connect(&scratch.range_map.generator, &scratch_owner) ||
       !registration_stage.connect(&scratch.registration, &scratch_owner)) {
     platform::console_print("BENCH FAILED: the stages refuse their scratch\n");
     board_halt(1);
@@ -360,6 +360,11 @@ int main() {
   bench_filter();
   bench_planner();
   bench_iteration();
+  platform::console_print("STACK used_bytes=");
+  platform::console_print_uint(bsp::stack_used_bytes());
+  platform::console_print(" size_bytes=");
+  platform::console_print_uint(bsp::stack_size_bytes());
+  platform::console_print("\n");
   platform::console_print(all_ran ? "BENCH OK\n" : "BENCH FAILED: a stage did not run\n");
   board_halt(all_ran ? 0 : 1);
 }

@@ -86,6 +86,7 @@ void Sequencer::acquire() {
   record_.step = motion::StepKind::kNone;
   have_map_ = false;
   hal::FrameInfo info{};
+  RN_ASSERT(ports_.frame_region == nullptr || ports_.frame_region->holder() == nullptr);
   const hal::Status status =
       ports_.grabber->acquire(ports_.frame->left, ports_.frame->right, hal::kFrameBytes, &info);
   const camera::Cahvor& camera = mission_.range_map.left_camera;
@@ -99,6 +100,7 @@ void Sequencer::acquire() {
 }
 
 void Sequencer::make_range_map() {
+  RN_ASSERT(ports_.frame_region == nullptr || ports_.frame_region->holder() == nullptr);
   const camera::Cahvor& camera = mission_.range_map.left_camera;
   const imaging::GreyView left{ports_.frame->left, camera.width_px, camera.height_px};
   const imaging::GreyView right{ports_.frame->right, camera.width_px, camera.height_px};

@@ -40,6 +40,9 @@ struct SequencerPorts {
   localisation::Localiser* localiser;
   guidance::Guidance* guidance;
   motion::StepExecutor* motion;  //!< configured by the board; the scheduler runs it every tick
+  //! The scratch region `frame` lies in (scratch.hpp), or null when the frame has its own memory:
+  //! the frame is written and mapped only while no stage holds the region.
+  const platform::ScratchOwner* frame_region = nullptr;
 };
 
 class Sequencer final : public sched::BackgroundJob {
