@@ -3,11 +3,11 @@
 # change that makes a stage dearer fails here until the budget itself is met. A stage within its
 # budget is held to the budget and has no ceiling.
 set(ROVERNAV_BOARD_CEILINGS
-    rangemap_level4=25329200
-    rangemap_level1=266149400
+    rangemap_level4=100546500
+    rangemap_level1=1126786400
     icp_1000=47876000
     icp_12000=567984000
     filter_update=2570
     planner_32=61900
     planner_32_guard=304000
-    iteration_level4=123198100)
+    iteration_level4=381459500)

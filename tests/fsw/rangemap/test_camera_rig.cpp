@@ -189,8 +189,7 @@ TEST(CameraRig, FlightPipelineMapsARockThroughDistortedLenses) {
   // pixel of disparity (Z^2 0.5 / (f B): 3.3 cm at 0.7 m with f = 74 px and B = 0.1 m), for 85 %
   // of them; the others next to the rock's outline carry the rock's depth (its texture fills
   // their correlation window while the ground behind is flat): 98 % lie at the depth of a scene
-  // point inside their 7x7 window. Most are on the rock (the faint ground texture gives a few
-  // matches too: they count among the points on the surface), most refined to Level 4.
+  // point inside their 7x7 window. 90 % are on the rock, most refined to Level 4.
   CHECK(map.metric());
   std::size_t on_surface = 0;
   std::size_t in_window = 0;
@@ -229,6 +228,6 @@ TEST(CameraRig, FlightPipelineMapsARockThroughDistortedLenses) {
   CHECK(map.size() > 100);
   CHECK(on_surface * 100 >= map.size() * 85);
   CHECK(in_window * 100 >= map.size() * 98);
-  CHECK(on_rock * 100 >= map.size() * 80);
+  CHECK(on_rock * 100 >= map.size() * 90);
   CHECK(level4 > map.size() / 2);
 }

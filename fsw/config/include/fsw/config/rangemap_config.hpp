@@ -19,12 +19,8 @@ constexpr float kGroundBandK = 3.0F;  //!< interesting outside mean +- k * sprea
 
 // --- Correlation (section 2.1.2) ------------------------------------------------------------
 constexpr double kCorrelationThreshold = 0.8;  //!< accept a match when S exceeds this
-//! Rows searched either side of the epipolar line: the vertical disparity a calibrated pair
-//! keeps (calibration residual and mast flexure, about a pixel), with a pixel to spare.
-constexpr std::uint16_t kEpipolarRowBandPx = 2;
-//! Columns searched beyond the ends of the line (the range bounds): the subpixel fit and the
-//! border test need the neighbours of a best match at either end.
-constexpr std::uint16_t kEpipolarColBandPx = 2;
+constexpr std::uint16_t kEpipolarRowBandPx = 10;  //!< rows searched either side of the line
+constexpr std::uint16_t kEpipolarColBandPx = 8;   //!< columns searched either side of the line
 constexpr double kUniquenessRatio = 0.9;  //!< reject when the second peak reaches this * best
 constexpr std::uint16_t kUniquenessRadiusPx = 2;    //!< peaks nearer than this are the same peak
 constexpr std::uint16_t kLeftRightTolerancePx = 1;  //!< back-match must land this near the start
