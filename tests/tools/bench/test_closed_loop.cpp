@@ -13,9 +13,20 @@ using namespace rovernav::bench;
 namespace {
 
 constexpr std::uint32_t kIterations = 8;
-// The checks that do not measure accuracy run at Level 2, a quarter of the default Level 1's
-// range-map work, so that the group stays around a minute in the debug build.
+// The checks that do not measure the map's accuracy run at Level 2, a quarter of the default
+// Level 1's range-map work, so that the group stays short in the debug build.
 constexpr std::uint8_t kQuickLevelPx = 2;
+// The landmark checks are built so that any seed shows what they test; these are the ones run.
+// One seed in the suite; the construction does not depend on it (checked on seeds 1-7).
+constexpr std::uint64_t kWallSeed = 1;
+constexpr std::uint32_t kWallIterations = 3;
+// One seed in the suite; the construction does not depend on it (checked on seeds 1-7).
+constexpr std::uint64_t kRockSeed = 1;
+constexpr std::uint32_t kRockIterations = 3;
+
+double heading_error_rad(const TrialRecord& r) {
+  return std::fabs(rovernav::geometry::wrap_angle_rad(r.filter.theta_rad - r.truth.theta_rad));
+}
 
 TrialResult run_roam(std::uint64_t seed, bool slip,
                      std::uint8_t level_px = TrialOptions{}.level_px) {
@@ -51,29 +62,40 @@ TEST(BenchClosedLoop, TheRoverMovesTheFilterBeatsDeadReckoningNothingCollides) {
 }
 
 TEST(BenchClosedLoop, TheRoamFixesItsPoseOnAWall) {
-  // GIVEN the reactive roam of seed 22 at Level 1 with the pit's walls as line landmarks (the
-  // default; it sights the south wall at iteration 3, after a registration at iteration 2 left
-  // its heading 0.1 rad off), and the same roam without landmarks
+  // GIVEN a reactive roam at Level 2 in view of the south wall (Y = 0) alone, with the pit's
+  // walls as line landmarks (the default), and the same roam without landmarks: no random rocks;
+  // the rover 1.6 m from the wall, facing it 0.67 rad off its normal. A wall's point fixes the
+  // heading only through its lever arm: seen aslant, the point lies to one side of the heading
+  // (0.5 m across the wall per radian of heading here); seen face-on it fixes the position across
+  // the wall alone. The filter starts 0.15 rad off the true heading and knows it (P0 0.15 rad,
+  // 0.03 m per axis); the reactive avoider steers by the range map, so both roams take one path.
   TrialOptions options;
-  options.seed = 22;
-  options.iterations = 4;
-  options.level_px = 1;
-  const TrialSetup setup = make_trial(Scenario::kReactive, options);
+  options.seed = kWallSeed;
+  options.iterations = kWallIterations;
+  options.level_px = kQuickLevelPx;
+  TrialSetup setup = make_trial(Scenario::kReactive, options);
   CHECK(setup.walls.size() == 4U);
   CHECK(setup.rows.empty());
-  options.landmark_sightings = 0;
+  setup.sim.world.random_rock_count = 0;
+  setup.start = rovernav::geometry::Pose2{3.0, 1.6, -0.9};
+  setup.sim.rover.start = setup.start;
+  setup.filter_start_error = rovernav::geometry::Pose2{0.0, 0.0, 0.15};
+  setup.filter.p0_diag = rovernav::estimation::Vector3(9e-4, 9e-4, 0.0225);
+  TrialSetup no_landmarks = setup;
+  no_landmarks.landmark_sightings = 0;
   TrialResult with;
   TrialResult without;
   std::string error;
   CHECK_TEXT(run_trial(setup, nullptr, &with, &error), error.c_str());
-  CHECK_TEXT(run_trial(make_trial(Scenario::kReactive, options), nullptr, &without, &error),
-             error.c_str());
+  CHECK_TEXT(run_trial(no_landmarks, nullptr, &without, &error), error.c_str());
   // THEN a wall is fused, every fix a line's (the roam has no designated rocks), none without
   CHECK(with.localisation.line_fixes >= 1U);
   LONGS_EQUAL(0, with.localisation.landmark_fixes);
   LONGS_EQUAL(0, without.localisation.line_fixes);
-  // AND at each fix the heading is nearer the truth than without it (measured 0.086 against
-  // 0.091 rad) and the position no farther (5 mm: both are within 3 mm of the truth there)
+  // AND each fix takes out more than a quarter of the heading error the roam without it has: the
+  // filter's 0.15 rad sigma moves the point it predicts 0.075 m across the wall, above the
+  // point's own sigma (0.06 m at 1.7 m), so the update takes out about half; a quarter leaves
+  // room for the point's own error. The position moves by less than its own sigma (0.03 m).
   LONGS_EQUAL(without.records.size(), with.records.size());
   int fixes = 0;
   for (std::size_t i = 0; i < with.records.size(); ++i) {
@@ -81,9 +103,8 @@ TEST(BenchClosedLoop, TheRoamFixesItsPoseOnAWall) {
     if (r.landmark_fixes > 0) {
       const TrialRecord& o = without.records[i];
       fixes += r.landmark_fixes;
-      CHECK(std::fabs(rovernav::geometry::wrap_angle_rad(r.filter.theta_rad - r.truth.theta_rad)) <
-            std::fabs(rovernav::geometry::wrap_angle_rad(o.filter.theta_rad - o.truth.theta_rad)));
-      CHECK(position_error_m(r.filter, r.truth) < position_error_m(o.filter, o.truth) + 0.005);
+      CHECK(heading_error_rad(r) < 0.75 * heading_error_rad(o));
+      CHECK(position_error_m(r.filter, r.truth) < position_error_m(o.filter, o.truth) + 0.03);
     }
   }
   LONGS_EQUAL(with.localisation.line_fixes, fixes);
@@ -111,32 +132,49 @@ TEST(BenchClosedLoop, WithoutSlipDeadReckoningFollowsTheTruth) {
 }
 
 TEST(BenchClosedLoop, AGoalTrialFixesItsPoseOnTheDesignatedRocks) {
-  // GIVEN the unobstructed goal trial of seed 1, its designated rocks given as landmarks
+  // GIVEN the unobstructed goal trial at Level 2 with two designated rocks alone in view of the
+  // start (no random rocks, and not the walls as line landmarks, so that every fix is a rock's):
+  // 0.25 m rocks 1.3 and 1.6 m ahead, 0.8 m either side, within the 1.5 m or so where a rock's
+  // sighting is good to 5 cm (kLandmarkSigmaM). The filter starts 0.14 m off the true position
+  // and knows it (P0 0.1 m per axis, 0.01 rad)
   TrialOptions options;
-  options.seed = 1;
-  options.iterations = 8;  // seed 1 sights two rocks at the start and one at iteration 7
+  options.seed = kRockSeed;
+  options.iterations = kRockIterations;
   options.level_px = kQuickLevelPx;
   options.landmark_sightings = 1;
+  TrialSetup setup = make_trial(Scenario::kUnobstructed, options);
+  setup.walls.clear();
+  setup.sim.world.random_rock_count = 0;
+  for (const rovernav::geometry::Pose2& at :
+       {rovernav::geometry::Pose2{1.3, 0.8, 0.0}, rovernav::geometry::Pose2{1.6, -0.8, 0.0}}) {
+    const rovernav::geometry::Pose2 rock = rovernav::geometry::compose_pose(setup.start, at);
+    setup.sim.world.placed_rocks.push_back(rovernav::sim::Rock{rock.x_m, rock.y_m, 0.25, 0.2});
+  }
+  setup.filter_start_error = rovernav::geometry::Pose2{0.1, -0.1, 0.0};
+  setup.filter.p0_diag = rovernav::estimation::Vector3(0.01, 0.01, 1e-4);
+  TrialSetup no_landmarks = setup;
+  no_landmarks.landmark_sightings = 0;
   TrialResult with;
+  TrialResult without;
   std::string error;
-  CHECK_TEXT(run_trial(make_trial(Scenario::kUnobstructed, options), nullptr, &with, &error),
-             error.c_str());
-  // THEN rocks are sighted and fused, and each fix leaves the filter near the truth
+  CHECK_TEXT(run_trial(setup, nullptr, &with, &error), error.c_str());
+  CHECK_TEXT(run_trial(no_landmarks, nullptr, &without, &error), error.c_str());
+  // THEN both rocks are sighted and fused, and each fix leaves the filter within a sighting's
+  // sigma of the true position (0.05 m) and within 0.03 rad of the true heading, where the same
+  // iteration without landmarks (the paper's setup: no fix) is still more than 0.1 m off
+  LONGS_EQUAL(without.records.size(), with.records.size());
   int fixes = 0;
-  for (const TrialRecord& r : with.records) {
+  for (std::size_t i = 0; i < with.records.size(); ++i) {
+    const TrialRecord& r = with.records[i];
     if (r.landmark_fixes > 0) {
       fixes += r.landmark_fixes;
       CHECK(position_error_m(r.filter, r.truth) < 0.05);
-      CHECK(std::fabs(rovernav::geometry::wrap_angle_rad(r.filter.theta_rad - r.truth.theta_rad)) <
-            0.03);
+      CHECK(heading_error_rad(r) < 0.03);
+      const TrialRecord& o = without.records[i];
+      CHECK(position_error_m(o.filter, o.truth) > 0.1);
     }
   }
   CHECK(fixes >= 2);
   LONGS_EQUAL(fixes, with.localisation.landmark_fixes);
-  // AND without landmarks (the paper's setup) there is no fix
-  options.landmark_sightings = 0;
-  TrialResult without;
-  CHECK_TEXT(run_trial(make_trial(Scenario::kUnobstructed, options), nullptr, &without, &error),
-             error.c_str());
   LONGS_EQUAL(0, without.localisation.landmark_fixes);
 }

@@ -313,7 +313,10 @@ bool run_trial(const TrialSetup& setup, const ProgressFn& progress, TrialResult*
   mission.range_map.level_px = setup.level_px;
   mission.filter = setup.filter;
   mission.registration.noise_reference_matches = kVisionNoiseReferenceMatches;
-  mission.filter.initial_pose = setup.start;
+  mission.filter.initial_pose =
+      geometry::Pose2{setup.start.x_m + setup.filter_start_error.x_m,
+                      setup.start.y_m + setup.filter_start_error.y_m,
+                      setup.start.theta_rad + setup.filter_start_error.theta_rad};
   if (setup.landmark_sightings > 0U) {
     mission.landmarks.min_sightings = setup.landmark_sightings;
   }

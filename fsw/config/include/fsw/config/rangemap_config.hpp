@@ -18,7 +18,7 @@ constexpr std::int16_t kWaveletNoiseThreshold = 3;  //!< |W| below this counts a
 constexpr float kGroundBandK = 3.0F;  //!< interesting outside mean +- k * spread, per channel
 
 // --- Correlation (section 2.1.2) ------------------------------------------------------------
-constexpr double kCorrelationThreshold = 0.8;  //!< accept a match when S exceeds this
+constexpr double kCorrelationThreshold = 0.8;     //!< accept a match when S exceeds this
 constexpr std::uint16_t kEpipolarRowBandPx = 10;  //!< rows searched either side of the line
 constexpr std::uint16_t kEpipolarColBandPx = 8;   //!< columns searched either side of the line
 constexpr double kUniquenessRatio = 0.9;  //!< reject when the second peak reaches this * best

@@ -53,7 +53,11 @@ struct TrialSetup {
   //! Goal trials: where the rover centre may go, the pit less the radius the footprint sweeps
   //! turning in place (the walls stop a rover whose footprint touches them).
   planning::Workspace workspace;
-  estimation::FilterConfig filter;   //!< the operator's tuning (initial pose = start)
+  estimation::FilterConfig filter;  //!< the operator's tuning (initial pose = start)
+  //! The filter's initial pose less the true start (world frame: m, m, rad); zero on the bench.
+  //! Tests set it to start with a filter that is lost on purpose: sure of a wrong pose
+  //! (filter.p0_diag), as a misled registration leaves it. Dead reckoning starts there too.
+  geometry::Pose2 filter_start_error{0.0, 0.0, 0.0};
   std::uint32_t landmark_sightings;  //!< TrialOptions::landmark_sightings
   //! Rows of rocks the operator designates as line landmarks (fused with landmark_sightings > 0).
   std::vector<localisation::LineLandmark> rows;
