@@ -17,10 +17,8 @@ constexpr std::uint32_t kIterations = 8;
 // Level 1's range-map work, so that the group stays short in the debug build.
 constexpr std::uint8_t kQuickLevelPx = 2;
 // The landmark checks are built so that any seed shows what they test; these are the ones run.
-// One seed in the suite; the construction does not depend on it (checked on seeds 1-7).
 constexpr std::uint64_t kWallSeed = 1;
 constexpr std::uint32_t kWallIterations = 3;
-// One seed in the suite; the construction does not depend on it (checked on seeds 1-7).
 constexpr std::uint64_t kRockSeed = 1;
 constexpr std::uint32_t kRockIterations = 3;
 
@@ -66,9 +64,11 @@ TEST(BenchClosedLoop, TheRoamFixesItsPoseOnAWall) {
   // walls as line landmarks (the default), and the same roam without landmarks: no random rocks;
   // the rover 1.6 m from the wall, facing it 0.67 rad off its normal. A wall's point fixes the
   // heading only through its lever arm: seen aslant, the point lies to one side of the heading
-  // (0.5 m across the wall per radian of heading here); seen face-on it fixes the position across
-  // the wall alone. The filter starts 0.15 rad off the true heading and knows it (P0 0.15 rad,
-  // 0.03 m per axis); the reactive avoider steers by the range map, so both roams take one path.
+  // (from here about 0.5 m across the wall per radian of heading); seen face-on it fixes the
+  // position across the wall alone. The filter starts 0.15 rad off the true heading and knows it
+  // (P0 0.15 rad, 0.03 m per axis).
+  // WHEN the flight software runs 3 iterations of each: the reactive avoider steers by the range
+  // map, so both roams take one path
   TrialOptions options;
   options.seed = kWallSeed;
   options.iterations = kWallIterations;
@@ -136,7 +136,8 @@ TEST(BenchClosedLoop, AGoalTrialFixesItsPoseOnTheDesignatedRocks) {
   // start (no random rocks, and not the walls as line landmarks, so that every fix is a rock's):
   // 0.25 m rocks 1.3 and 1.6 m ahead, 0.8 m either side, within the 1.5 m or so where a rock's
   // sighting is good to 5 cm (kLandmarkSigmaM). The filter starts 0.14 m off the true position
-  // and knows it (P0 0.1 m per axis, 0.01 rad)
+  // and knows it (P0 0.1 m per axis, 0.01 rad); and the same trial without landmarks.
+  // WHEN the flight software runs 3 iterations of each
   TrialOptions options;
   options.seed = kRockSeed;
   options.iterations = kRockIterations;
@@ -159,16 +160,17 @@ TEST(BenchClosedLoop, AGoalTrialFixesItsPoseOnTheDesignatedRocks) {
   std::string error;
   CHECK_TEXT(run_trial(setup, nullptr, &with, &error), error.c_str());
   CHECK_TEXT(run_trial(no_landmarks, nullptr, &without, &error), error.c_str());
-  // THEN both rocks are sighted and fused, and each fix leaves the filter within a sighting's
-  // sigma of the true position (0.05 m) and within 0.03 rad of the true heading, where the same
-  // iteration without landmarks (the paper's setup: no fix) is still more than 0.1 m off
+  // THEN both rocks are sighted and fused, and each fix leaves the filter within 0.07 m of the
+  // true position, twice the sigma per axis that two sightings of 5-6 cm leave of the filter's
+  // 0.1 m, where the same iteration without landmarks (the paper's setup: no fix) is still more
+  // than 0.1 m off; and within 0.03 rad of the true heading, three times the sigma it started with
   LONGS_EQUAL(without.records.size(), with.records.size());
   int fixes = 0;
   for (std::size_t i = 0; i < with.records.size(); ++i) {
     const TrialRecord& r = with.records[i];
     if (r.landmark_fixes > 0) {
       fixes += r.landmark_fixes;
-      CHECK(position_error_m(r.filter, r.truth) < 0.05);
+      CHECK(position_error_m(r.filter, r.truth) < 0.07);
       CHECK(heading_error_rad(r) < 0.03);
       const TrialRecord& o = without.records[i];
       CHECK(position_error_m(o.filter, o.truth) > 0.1);

@@ -14,16 +14,15 @@ using namespace rovernav::bench;
 
 namespace {
 
-// One seed in the suite; the construction does not depend on it (checked on seeds 1-7).
 constexpr std::uint64_t kSeed = 1;
 constexpr std::uint32_t kIterations = 6;
 
 // The unobstructed goal trial made into a view of the south wall (Y = 0) alone, at Level 2 (the
 // wall is one long cluster at any level): no random rocks; the rover 1.8 m from the wall, facing
-// it, where the wall is a cluster metres long within the 2.5 m a lost wall is looked for
-// (kLandmarkMaxRangeM); the goal along the wall, so that the first steps are turns in place
-// toward it, which keep the wall in view and add no error along it (a wall fixes the pose
-// across it and the heading, never along it). The filter starts at the true start plus
+// it, where the wall in view is a cluster metres long whose centroid lies within the 2.5 m a lost
+// wall is looked for (kLandmarkMaxRangeM); the goal along the wall, so that the first steps are
+// turns in place toward it, which keep the wall in view and add no error along it (a wall fixes
+// the pose across it and the heading, never along it). The filter starts at the true start plus
 // `filter_error`, sure of it: the bench's P0 is zero.
 TrialSetup wall_in_view(const geometry::Pose2& filter_error) {
   TrialOptions options;
@@ -62,6 +61,7 @@ TEST(BenchRelocalisation, ALostFilterFixesItsPoseOnAWallTwoMapsInARowConfirm) {
   // 1.8 m x (1 - cos 0.3) = 0.08 m), about 0.38 m from where it expects it: beyond its gate, which
   // for a filter this sure is sqrt(kLineGateChi2) x the point's sigma, 0.07 m at 1.8 m: 0.23 m.
   // So it is lost: the wall it plainly sees is no sighting.
+  // WHEN the flight software runs 6 iterations
   const TrialResult lost = run_in_view(wall_in_view(geometry::Pose2{0.0, 0.3, 0.3}));
   // THEN it relocalises once, and not on the first map that shows it lost: two maps in a row must
   // agree. The wall is in view from the start, so the first three maps suffice.
@@ -83,7 +83,8 @@ TEST(BenchRelocalisation, ALostFilterFixesItsPoseOnAWallTwoMapsInARowConfirm) {
   const TrialRecord& fixed = lost.records[fix];
   CHECK(position_error_m(fixed.filter, fixed.truth) < 0.1);
   CHECK(heading_error_rad(fixed) < 0.05);
-  // AND a filter started at the true pose, in the same view, is never taken for lost
+  // AND a filter started at the true pose, in the same view and the same 6 iterations, is never
+  // taken for lost
   const TrialResult sure = run_in_view(wall_in_view(geometry::Pose2{0.0, 0.0, 0.0}));
   LONGS_EQUAL(0, sure.localisation.lost_wall_maps);
   LONGS_EQUAL(0, sure.localisation.relocalisations);

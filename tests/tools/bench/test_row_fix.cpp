@@ -14,7 +14,6 @@ using namespace rovernav::bench;
 
 namespace {
 
-// One seed in the suite; the construction does not depend on it (checked on seeds 1-7).
 constexpr std::uint64_t kSeed = 1;
 constexpr std::uint32_t kIterations = 6;
 constexpr double kRowXM = 4.5;  // the row's line across the pit (make_trial)
@@ -42,6 +41,7 @@ TEST(BenchRowFix, TheObstructedTrialFixesItsPoseOnTheRow) {
   // place toward a way round the row, each of which cuts it elsewhere. The filter starts 0.15 m
   // off across the row and knows it (P0 0.1 m per axis, 0.01 rad): a filter that starts at the
   // true pose has no error across the row for the row to take out.
+  // WHEN the flight software runs 6 iterations with the row designated, and without it
   TrialOptions options;
   options.seed = kSeed;
   options.iterations = kIterations;

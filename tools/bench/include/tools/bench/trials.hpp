@@ -53,10 +53,12 @@ struct TrialSetup {
   //! Goal trials: where the rover centre may go, the pit less the radius the footprint sweeps
   //! turning in place (the walls stop a rover whose footprint touches them).
   planning::Workspace workspace;
-  estimation::FilterConfig filter;  //!< the operator's tuning (initial pose = start)
+  //! The operator's tuning; run_trial sets its initial pose to start + filter_start_error.
+  estimation::FilterConfig filter;
   //! The filter's initial pose less the true start (world frame: m, m, rad); zero on the bench.
-  //! Tests set it to start with a filter that is lost on purpose: sure of a wrong pose
-  //! (filter.p0_diag), as a misled registration leaves it. Dead reckoning starts there too.
+  //! Tests set it to start the filter off the truth on purpose, sure of its pose (filter.p0_diag
+  //! zero, as after a misled registration: lost) or knowing its error. Dead reckoning starts
+  //! there too.
   geometry::Pose2 filter_start_error{0.0, 0.0, 0.0};
   std::uint32_t landmark_sightings;  //!< TrialOptions::landmark_sightings
   //! Rows of rocks the operator designates as line landmarks (fused with landmark_sightings > 0).
