@@ -73,9 +73,9 @@ bool RouteGrid::build(const Workspace& w, double clearance_m, const ObstacleMap&
   y0_m_ = w.y_min_m + clearance_m;
   const std::size_t cells = nx_ * ny_;
   for (std::size_t i = 0; i < cells; ++i) {
-    blocked_[i] = 0U;
     cost_[i] = kUnreached;
   }
+  blocked_.fill(0U);
   bucket_head_.fill(kNotQueued);
   queued_ = 0;
 
@@ -101,8 +101,8 @@ bool RouteGrid::build(const Workspace& w, double clearance_m, const ObstacleMap&
     for (std::int32_t iy = iy0; iy <= iy1; ++iy) {
       for (std::int32_t ix = ix0; ix <= ix1; ++ix) {
         const std::size_t i = static_cast<std::size_t>(iy) * nx_ + static_cast<std::size_t>(ix);
-        if (blocked_[i] == 0U && contains(o, x0_m_ + ix * cell_m_, y0_m_ + iy * cell_m_)) {
-          blocked_[i] = 1U;
+        if (!blocked_at(i) && contains(o, x0_m_ + ix * cell_m_, y0_m_ + iy * cell_m_)) {
+          blocked_[i >> 5U] |= 1U << (i & 31U);
         }
       }
     }
@@ -146,12 +146,12 @@ void RouteGrid::measure_berth() {
     return berth_[static_cast<std::size_t>(iy * nx + ix)];
   };
   for (std::size_t i = 0; i < nx_ * ny_; ++i) {
-    berth_[i] = blocked_[i] != 0U ? 0U : 0xFFFFU;
+    berth_[i] = blocked_at(i) ? 0U : kBerthCap;
   }
   const auto update = [this, nx](std::int32_t ix, std::int32_t iy, std::uint32_t d) {
-    std::uint16_t& cell = berth_[static_cast<std::size_t>(iy * nx + ix)];
+    std::uint8_t& cell = berth_[static_cast<std::size_t>(iy * nx + ix)];
     if (d < cell) {
-      cell = static_cast<std::uint16_t>(d);
+      cell = static_cast<std::uint8_t>(d);
     }
   };
   for (std::int32_t iy = 0; iy < ny; ++iy) {
@@ -207,7 +207,7 @@ bool RouteGrid::same_inputs(const Workspace& w, double clearance_m, const Obstac
 bool RouteGrid::free_cell(std::int32_t ix, std::int32_t iy) const {
   return ix >= 0 && iy >= 0 && ix < static_cast<std::int32_t>(nx_) &&
          iy < static_cast<std::int32_t>(ny_) &&
-         blocked_[static_cast<std::size_t>(iy) * nx_ + static_cast<std::size_t>(ix)] == 0U;
+         !blocked_at(static_cast<std::size_t>(iy) * nx_ + static_cast<std::size_t>(ix));
 }
 
 std::uint32_t RouteGrid::allowed_moves(std::int32_t cell) const {
@@ -314,7 +314,7 @@ double RouteGrid::y_m(std::int32_t cell) const {
 
 bool RouteGrid::blocked(std::int32_t cell) const {
   RN_ASSERT(cell >= 0 && static_cast<std::size_t>(cell) < nx_ * ny_);
-  return blocked_[static_cast<std::size_t>(cell)] != 0U;
+  return blocked_at(static_cast<std::size_t>(cell));
 }
 
 // --- The queue (Dial's buckets): a move costs at most kMaxMoveCost, so every queued cell costs

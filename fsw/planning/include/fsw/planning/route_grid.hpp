@@ -29,6 +29,10 @@ class RouteGrid {
   static constexpr std::uint32_t kUnreached = 0xFFFF'FFFFU;
   //! Buckets of the wavefront's queue, one per cost modulo this: more than the dearest move.
   static constexpr std::uint32_t kQueueBuckets = 16U;
+  //! Largest clearance_units() kept (51 cells): the berth only looks config::kRouteBerthM out.
+  static constexpr std::uint8_t kBerthCap = 0xFFU;
+  static_assert(5.0 * config::kRouteBerthM / config::kRouteCellM < kBerthCap,
+                "the berth lies within the clearances kept");
 
   RouteGrid() = default;
 
@@ -54,7 +58,7 @@ class RouteGrid {
   //! grid's edge.
   double distance_m(std::int32_t cell) const;
   //! Chamfer distance from a cell to the nearest blocked cell or beyond the grid's edge, in
-  //! fifths of a cell (5 per side, 7 per diagonal).
+  //! fifths of a cell (5 per side, 7 per diagonal), at most kBerthCap.
   std::uint32_t clearance_units(std::int32_t cell) const;
   //! Centre of a cell, world frame.
   double x_m(std::int32_t cell) const;
@@ -76,6 +80,7 @@ class RouteGrid {
   void measure_berth();
   std::uint32_t berth_cost(std::int32_t cell) const;
   bool free_cell(std::int32_t ix, std::int32_t iy) const;
+  bool blocked_at(std::size_t i) const { return ((blocked_[i >> 5U] >> (i & 31U)) & 1U) != 0U; }
   //! The moves (bit k: the k-th of the eight) from a cell that end in a free cell and, diagonally,
   //! have both cells beside them free.
   std::uint32_t allowed_moves(std::int32_t cell) const;
@@ -104,9 +109,9 @@ class RouteGrid {
   std::size_t queued_ = 0;
   std::uint32_t bucket_cost_ = 0;  // the cost of the cheapest queued cells (or below it)
   std::array<std::uint16_t, kQueueBuckets> bucket_head_{};  // first cell of each bucket
-  std::array<std::uint8_t, config::kRouteMaxCells> blocked_{};
+  std::array<std::uint32_t, (config::kRouteMaxCells + 31U) / 32U> blocked_{};  // a bit per cell
   std::uint32_t berth_units_ = 0;
-  std::array<std::uint16_t, config::kRouteMaxCells> berth_{};  // clearance_units() of each cell
+  std::array<std::uint8_t, config::kRouteMaxCells> berth_{};  // clearance_units() of each cell
   std::array<std::uint32_t, config::kRouteMaxCells> cost_{};
   std::array<std::uint16_t, config::kRouteMaxCells> queue_next_{};  // the next cell in its bucket
   std::array<std::uint16_t, config::kRouteMaxCells> queue_prev_{};  // the one before it
