@@ -6,6 +6,7 @@
 #include <cstdint>
 
 #include "platform/board_hooks.hpp"
+#include "platform/console.hpp"
 
 namespace rovernav::bsp {
 namespace {
@@ -210,6 +211,14 @@ std::uint32_t stack_used_bytes() {
   }
   return static_cast<std::uint32_t>(reinterpret_cast<std::uintptr_t>(&__stack_top) -
                                     reinterpret_cast<std::uintptr_t>(p));
+}
+
+void print_stack_use() {
+  platform::console_print("STACK used_bytes=");
+  platform::console_print_uint(stack_used_bytes());
+  platform::console_print(" size_bytes=");
+  platform::console_print_uint(stack_size_bytes());
+  platform::console_print("\n");
 }
 
 std::uint32_t stack_size_bytes() {

@@ -33,5 +33,7 @@ constexpr std::uint32_t kStackPaint = 0x5AC5A5C5U;
 std::uint32_t stack_used_bytes();
 //! Bytes of the stack (the linker script's STACK_SIZE).
 std::uint32_t stack_size_bytes();
+//! Prints "STACK used_bytes=U size_bytes=S" on the console (tests/flight/check_stack.cmake).
+void print_stack_use();
 
 }  // namespace rovernav::bsp

@@ -75,11 +75,7 @@ int main() {
   platform::console_print(" forwards=");
   platform::console_print_uint(nav.forwards);
   platform::console_print("\n");
-  platform::console_print("STACK used_bytes=");
-  platform::console_print_uint(bsp::stack_used_bytes());
-  platform::console_print(" size_bytes=");
-  platform::console_print_uint(bsp::stack_size_bytes());
-  platform::console_print("\n");
+  bsp::print_stack_use();
   platform::console_print("BOOT OK ticks=");
   platform::console_print_uint(topology::scheduler.stats().ticks);
   platform::console_print("\n");

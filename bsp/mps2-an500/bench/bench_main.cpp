@@ -360,11 +360,7 @@ int main() {
   bench_filter();
   bench_planner();
   bench_iteration();
-  platform::console_print("STACK used_bytes=");
-  platform::console_print_uint(bsp::stack_used_bytes());
-  platform::console_print(" size_bytes=");
-  platform::console_print_uint(bsp::stack_size_bytes());
-  platform::console_print("\n");
+  bsp::print_stack_use();
   platform::console_print(all_ran ? "BENCH OK\n" : "BENCH FAILED: a stage did not run\n");
   board_halt(all_ran ? 0 : 1);
 }

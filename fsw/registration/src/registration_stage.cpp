@@ -15,10 +15,18 @@ Eigen::Isometry3d planar_isometry(const geometry::Pose2& motion) {
 namespace {
 constexpr const char* kScratchHolder = "registration";
 
-std::size_t indexable(const rangemap::RangeMap& map) {
-  return map.size() < config::kRangeMapCapacityPoints
-             ? map.size()
-             : std::size_t{config::kRangeMapCapacityPoints};
+// Calls visit(i) for each point of `map` (up to the index's capacity) within `max_range_m`.
+template <class Visit>
+void for_each_near(const rangemap::RangeMap& map, double max_range_m, Visit visit) {
+  const float max_sq = static_cast<float>(max_range_m * max_range_m);
+  const std::size_t n = map.size() < config::kRangeMapCapacityPoints
+                            ? map.size()
+                            : std::size_t{config::kRangeMapCapacityPoints};
+  for (std::size_t i = 0; i < n; ++i) {
+    if (map.point(i).squaredNorm() <= max_sq) {
+      visit(i);
+    }
+  }
 }
 }  // namespace
 
@@ -27,25 +35,13 @@ void NearPoints::select(const rangemap::RangeMap& map, double max_range_m, std::
   map_ = &map;
   index_ = index;
   count_ = 0;
-  const float max_sq = static_cast<float>(max_range_m * max_range_m);
-  const std::size_t n = indexable(map);
-  for (std::size_t i = 0; i < n; ++i) {
-    const Eigen::Vector3f p = map.point(i);
-    if (p.squaredNorm() <= max_sq) {
-      index[count_++] = static_cast<std::uint16_t>(i);
-    }
-  }
+  for_each_near(map, max_range_m,
+                [&](std::size_t i) { index[count_++] = static_cast<std::uint16_t>(i); });
 }
 
 std::size_t NearPoints::count(const rangemap::RangeMap& map, double max_range_m) {
-  const float max_sq = static_cast<float>(max_range_m * max_range_m);
-  const std::size_t n = indexable(map);
   std::size_t count = 0;
-  for (std::size_t i = 0; i < n; ++i) {
-    if (map.point(i).squaredNorm() <= max_sq) {
-      ++count;
-    }
-  }
+  for_each_near(map, max_range_m, [&count](std::size_t) { ++count; });
   return count;
 }
 
