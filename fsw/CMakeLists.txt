@@ -6,7 +6,8 @@ set(ROVERNAV_FSW_COMPONENTS
     registration
     estimation
     planning motion reactive
-    localisation guidance navigation)
+    localisation guidance navigation
+    telemetry commanding)
 foreach(component IN LISTS ROVERNAV_FSW_COMPONENTS)
   if(NOT EXISTS ${CMAKE_CURRENT_SOURCE_DIR}/${component}/CMakeLists.txt)
     message(FATAL_ERROR "fsw/CMakeLists.txt lists the component '${component}', but "

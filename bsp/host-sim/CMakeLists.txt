@@ -11,7 +11,7 @@ target_compile_options(host_sim_devices PRIVATE -O2)
 
 add_library(host_sim_topology STATIC topology.cpp)
 target_include_directories(host_sim_topology PUBLIC ${CMAKE_CURRENT_SOURCE_DIR})
-target_link_libraries(host_sim_topology PUBLIC fsw_navigation fsw_guidance fsw_localisation
+target_link_libraries(host_sim_topology PUBLIC fsw_commanding fsw_telemetry fsw_navigation fsw_guidance fsw_localisation
                       fsw_motion fsw_heartbeat fsw_sched fsw_events host_sim_devices platform)
 
 add_executable(rovernav-host-sim main.cpp)

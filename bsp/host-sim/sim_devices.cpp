@@ -88,4 +88,42 @@ hal::Status SimWheelEncoders::read(hal::EncoderSample* sample) {
   return hal::Status::kOk;
 }
 
+std::size_t SimSerialLink::Pipe::put(const std::uint8_t* data, std::size_t length) {
+  std::size_t n = 0;
+  for (; n < length && size < kPipeBytes; ++n, ++size) {
+    bytes[(head + size) % kPipeBytes] = data[n];
+  }
+  return n;
+}
+
+std::size_t SimSerialLink::Pipe::take(std::uint8_t* data, std::size_t capacity) {
+  std::size_t n = 0;
+  for (; n < capacity && size > 0U; ++n, --size) {
+    data[n] = bytes[head];
+    head = (head + 1U) % kPipeBytes;
+  }
+  return n;
+}
+
+std::size_t SimSerialLink::write(const std::uint8_t* data, std::size_t length) {
+  return down_.put(data, length);
+}
+
+std::size_t SimSerialLink::read(std::uint8_t* data, std::size_t capacity) {
+  return up_.take(data, capacity);
+}
+
+std::size_t SimSerialLink::ground_write(const std::uint8_t* data, std::size_t length) {
+  return up_.put(data, length);
+}
+
+std::size_t SimSerialLink::ground_read(std::uint8_t* data, std::size_t capacity) {
+  return down_.take(data, capacity);
+}
+
+void SimSerialLink::reset() {
+  up_ = Pipe{};
+  down_ = Pipe{};
+}
+
 }  // namespace rovernav::hostsim

@@ -7,6 +7,7 @@ namespace rovernav::topology {
 hostsim::SimFrameGrabber cameras;
 hostsim::SimMotorDrive motors;
 hostsim::SimWheelEncoders encoders;
+hostsim::SimSerialLink link;
 
 rangemap::FlightRangeMap range_maps[2];
 navigation::PipelineScratch pipeline_scratch;
@@ -24,12 +25,21 @@ reactive::ReactiveAvoider reactive_avoider;
 guidance::Guidance guidance;
 localisation::Localiser localiser;
 navigation::Sequencer sequencer;
+commanding::KeyTable command_keys;
+commanding::CommandQueue command_queue;
+commanding::CommandIngest command_ingest;
+commanding::CommandDispatcher command_dispatcher;
+commanding::Housekeeper housekeeper;
+telemetry::TelemetryQueue telemetry_queue;
+telemetry::Downlink downlink;
 
 namespace {
 // Rate divisors count board ticks (config::kTickPeriodNs); budgets are in ns of the scheduler's
 // clock (host time, or the bench's simulated time).
+// The ingest runs before motion so that a stop turns the motors off in the tick it arrives.
 const sched::TaskEntry kSchedule[] = {
-    {"motion", &step_executor, 1, 200'000},
+    {"uplink", &command_ingest, 1, 500'000},    {"motion", &step_executor, 1, 200'000},
+    {"housekeeping", &housekeeper, 1, 100'000}, {"downlink", &downlink, 1, 500'000},
     {"heartbeat", &heartbeat, 100, 20'000},
 };
 }  // namespace
@@ -55,10 +65,20 @@ bool configure(sim::Simulator* world, sched::ClockFn clock) {
                  &step_executor,
                  &pipeline_scratch_owner,
              });
+  ok = ok && command_ingest.connect(commanding::IngestPorts{&link, &command_keys, &command_queue,
+                                                            &telemetry_queue, &step_executor,
+                                                            &sequencer, &guidance});
+  ok = ok && command_dispatcher.connect(commanding::DispatcherPorts{
+                 &sequencer, &guidance, &estimator, &localiser, &range_map_stage,
+                 &registration_stage, &command_ingest, &command_queue, &telemetry_queue});
+  telemetry_queue.clear();
+  ok = ok && downlink.connect(&link, &telemetry_queue);
+  ok = ok && housekeeper.connect(commanding::HousekeeperPorts{
+                 &command_dispatcher, &command_ingest, &scheduler, &downlink, &telemetry_queue});
   ok = ok && heartbeat.configure(heartbeat::Config{1});
   ok = ok && step_executor.configure(motion::default_motion_config(&motors, &encoders));
   ok = ok && scheduler.configure(sched::Config{kSchedule, sizeof(kSchedule) / sizeof(kSchedule[0]),
-                                               config::kTickPeriodNs, clock, &sequencer});
+                                               config::kTickPeriodNs, clock, &command_dispatcher});
   return ok;
 }
 
@@ -66,6 +86,7 @@ void detach() {
   cameras.attach(nullptr);
   motors.attach(nullptr);
   encoders.attach(nullptr);
+  link.reset();
 }
 
 }  // namespace rovernav::topology

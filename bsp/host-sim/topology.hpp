@@ -2,6 +2,9 @@
 // The host-sim topology: the flight components as one host process, every instance static, on
 // the HAL backends of the simulated hardware (host_sim/sim_devices.hpp). The simulated world
 // itself is outside the board: whoever runs it (the bench) attaches it with configure().
+#include "fsw/commanding/command.hpp"
+#include "fsw/commanding/dispatcher.hpp"
+#include "fsw/commanding/ingest.hpp"
 #include "fsw/estimation/estimator.hpp"
 #include "fsw/guidance/guidance.hpp"
 #include "fsw/heartbeat/heartbeat.hpp"
@@ -16,6 +19,7 @@
 #include "fsw/reactive/reactive.hpp"
 #include "fsw/registration/registration_stage.hpp"
 #include "fsw/sched/scheduler.hpp"
+#include "fsw/telemetry/downlink.hpp"
 #include "host_sim/sim/simulator.hpp"
 #include "host_sim/sim_devices.hpp"
 
@@ -25,6 +29,7 @@ namespace rovernav::topology {
 extern hostsim::SimFrameGrabber cameras;
 extern hostsim::SimMotorDrive motors;
 extern hostsim::SimWheelEncoders encoders;
+extern hostsim::SimSerialLink link;  //!< commands in, telemetry out: the ground is in-process
 
 // Buffers the stages share.
 extern rangemap::FlightRangeMap range_maps[2];  //!< the latest map and the vision reference
@@ -44,7 +49,15 @@ extern planning::ObstacleExtractor obstacle_extractor;
 extern reactive::ReactiveAvoider reactive_avoider;
 extern guidance::Guidance guidance;
 extern localisation::Localiser localiser;
-extern navigation::Sequencer sequencer;  //!< the iteration's state machine: the background job
+extern navigation::Sequencer sequencer;  //!< the iteration's state machine
+// The link: commands in, telemetry out (fsw/commanding, fsw/telemetry).
+extern commanding::KeyTable command_keys;  //!< loaded by whoever runs the board
+extern commanding::CommandQueue command_queue;
+extern commanding::CommandIngest command_ingest;
+extern commanding::CommandDispatcher command_dispatcher;  //!< the background job
+extern commanding::Housekeeper housekeeper;
+extern telemetry::TelemetryQueue telemetry_queue;
+extern telemetry::Downlink downlink;
 
 //! Attaches the devices to `world` (null: none, the hardware is absent), connects every
 //! component and configures the tick components and the schedule, measured with `clock`. The
@@ -52,6 +65,7 @@ extern navigation::Sequencer sequencer;  //!< the iteration's state machine: the
 bool configure(sim::Simulator* world, sched::ClockFn clock);
 
 //! Detaches the devices from the world (before the world goes).
+//! The link is emptied too.
 void detach();
 
 }  // namespace rovernav::topology

@@ -22,7 +22,8 @@ target_compile_options(bench-sim-check PRIVATE -O2)
 # --- rovernav-bench (the trial runner) goes here -------------------------------------------
 add_library(bench_trials STATIC src/trials.cpp)
 target_include_directories(bench_trials PUBLIC ${CMAKE_CURRENT_SOURCE_DIR}/include)
-target_link_libraries(bench_trials PUBLIC bench_support host_sim_devices host_sim_topology)
+target_link_libraries(bench_trials PUBLIC bench_support host_sim_devices host_sim_topology
+                      ground_station)
 add_executable(rovernav-bench src/bench_main.cpp)
 target_link_libraries(rovernav-bench PRIVATE bench_trials tools_common)
 

@@ -239,6 +239,25 @@ const char* config_status_name(ConfigStatus status) {
   return "unknown";
 }
 
+bool Estimator::retune(const FilterConfig& config) {
+  FilterConfig tuned = config;
+  tuned.initial_pose = config_.initial_pose;
+  tuned.p0_diag = config_.p0_diag;
+  if (!configured_ || check_config(tuned) != ConfigStatus::kOk) {
+    return false;
+  }
+  config_ = tuned;
+  r_diag_ = measurement_noise_of(tuned);
+  return true;
+}
+
+bool Estimator::reset_pose(const geometry::Pose2& pose, const Vector3& p0_diag) {
+  FilterConfig restarted = config_;
+  restarted.initial_pose = pose;
+  restarted.p0_diag = p0_diag;
+  return configured_ && configure(restarted);
+}
+
 bool Estimator::configure(const FilterConfig& config) {
   if (check_config(config) != ConfigStatus::kOk) {
     return false;

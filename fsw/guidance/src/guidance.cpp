@@ -56,6 +56,29 @@ bool Guidance::configure(const GuidanceConfig& config) {
   return true;
 }
 
+bool Guidance::set_goal(double x_m, double y_m) {
+  if (!configured_ || !ports_.planner->set_goal(x_m, y_m)) {
+    return false;
+  }
+  config_.goal_x_m = x_m;
+  config_.goal_y_m = y_m;
+  return true;
+}
+
+bool Guidance::set_mode(Mode mode) {
+  if (!configured_ || (mode == Mode::kGoToGoal && !ports_.planner->has_goal())) {
+    return false;
+  }
+  config_.mode = mode;
+  return true;
+}
+
+void Guidance::clear_obstacles() {
+  if (configured_) {
+    ports_.planner->obstacles().clear();
+  }
+}
+
 bool Guidance::add_obstacle(const planning::Obstacle& obstacle, const geometry::Pose2& rover) {
   RN_ASSERT(configured_);
   return ports_.planner->obstacles().add_commanded(obstacle, rover) == planning::MapStatus::kAdded;

@@ -19,6 +19,22 @@ bool Localiser::configure(const LandmarkConfig& config, estimation::Estimator* e
   return true;
 }
 
+void Localiser::clear_landmarks() {
+  landmark_count_ = 0;
+  line_count_ = 0;
+  lost_track_ = LostWallTrack{};
+}
+
+bool Localiser::set_min_sightings(std::uint32_t min_sightings) {
+  LandmarkConfig changed = config_;
+  changed.min_sightings = min_sightings;
+  if (estimator_ == nullptr || !landmark_config_valid(changed)) {
+    return false;
+  }
+  config_ = changed;
+  return true;
+}
+
 bool Localiser::add_landmark(const Landmark& landmark) {
   RN_ASSERT(estimator_ != nullptr);
   if (landmark_count_ >= config::kMaxLandmarks || !std::isfinite(landmark.x_m) ||

@@ -7,6 +7,24 @@ namespace {
 using platform::Severity;
 }  // namespace
 
+const char* phase_name(Phase phase) {
+  switch (phase) {
+    case Phase::kAcquire:
+      return "acquire";
+    case Phase::kRangeMap:
+      return "range_map";
+    case Phase::kRegister:
+      return "register";
+    case Phase::kPlan:
+      return "plan";
+    case Phase::kMoving:
+      return "moving";
+    case Phase::kIdle:
+      return "idle";
+  }
+  return "?";
+}
+
 bool Sequencer::connect(const SequencerPorts& ports) {
   connected_ = ports.grabber != nullptr && ports.frame != nullptr && ports.maps[0] != nullptr &&
                ports.maps[1] != nullptr && ports.maps[0] != ports.maps[1] &&
@@ -15,13 +33,13 @@ bool Sequencer::connect(const SequencerPorts& ports) {
                ports.guidance != nullptr && ports.motion != nullptr;
   ports_ = connected_ ? ports : SequencerPorts{};
   configured_ = false;  // a new connection needs a mission configured on it
-  state_ = State::kFinished;
+  state_ = State::kIdle;
   return connected_;
 }
 
 bool Sequencer::configure(const MissionConfig& mission) {
   configured_ = false;
-  state_ = State::kFinished;
+  state_ = State::kIdle;
   // The parts with a validator are checked before any component is touched.
   if (!connected_ || mission.max_iterations == 0U ||
       mission.max_iterations > config::kMaxNavigationIterations ||
@@ -35,6 +53,31 @@ bool Sequencer::configure(const MissionConfig& mission) {
     return false;
   }
   mission_ = mission;
+  begin_mission();
+  state_ = (mission.guidance.mode == Mode::kIdle) ? State::kIdle : State::kAcquire;
+  configured_ = true;
+  return true;
+}
+
+bool Sequencer::start(Mode mode, std::uint32_t max_iterations) {
+  if (!configured_ || state_ != State::kIdle || mode == Mode::kIdle || max_iterations == 0U ||
+      max_iterations > config::kMaxNavigationIterations || !ports_.guidance->set_mode(mode)) {
+    return false;
+  }
+  mission_.max_iterations = max_iterations;
+  mission_.guidance.mode = mode;
+  begin_mission();
+  state_ = State::kAcquire;
+  return true;
+}
+
+void Sequencer::request_stop() {
+  if (state_ != State::kIdle) {
+    stop_requested_ = true;
+  }
+}
+
+void Sequencer::begin_mission() {
   iteration_ = 0;
   records_ = 0;
   goal_reached_ = false;
@@ -45,13 +88,15 @@ bool Sequencer::configure(const MissionConfig& mission) {
   reference_iteration_ = 0;
   record_ = IterationRecord{};
   stats_ = NavigationStats{};
-  state_ = (mission.guidance.mode == Mode::kIdle) ? State::kFinished : State::kAcquire;
-  configured_ = true;
-  return true;
+  stop_requested_ = false;
 }
 
 bool Sequencer::step() {
   if (!configured_) {
+    return false;
+  }
+  if (stop_requested_ && state_ != State::kMoving && state_ != State::kIdle) {
+    end_mission();
     return false;
   }
   switch (state_) {
@@ -66,14 +111,18 @@ bool Sequencer::step() {
       return true;
     case State::kPlan:
       plan_and_move();
-      return state_ != State::kFinished;
+      return state_ != State::kIdle;
     case State::kMoving:
       if (ports_.motion->busy()) {
         return false;
       }
       finish_step();
+      if (stop_requested_) {
+        end_mission();
+        return false;
+      }
       return true;
-    case State::kFinished:
+    case State::kIdle:
       return false;
   }
   return false;
@@ -112,6 +161,7 @@ void Sequencer::make_range_map() {
     status = ports_.range_map->generate(left, right, &map);
   }
   record_.range_points = static_cast<std::uint32_t>(map.size());
+  record_.level_px = ports_.range_map->level_px();
   if (status != rangemap::GenerateStatus::kOk) {
     fail_vision(VisionFailure::kRangeMap);
     state_ = State::kPlan;
@@ -170,6 +220,7 @@ void Sequencer::fuse_vision(const registration::Measurement& measured) {
     const StageTimer timer(&record_.costs, Stage::kFilter);
     outcome = ports_.estimator->update_vision(measured.motion, measured.noise_scale);
   }
+  record_.mahalanobis_sq = outcome.mahalanobis_sq;
   if (outcome.status == estimation::VisionStatus::kUsed) {
     record_.vision = VisionStatus::kUsed;
     ++stats_.vision_used;
@@ -256,6 +307,7 @@ void Sequencer::record_iteration(motion::StepKind step) {
   record_.p_tt_rad2 = p(2, 2);
   record_.dead_reckoned = ports_.estimator->dead_reckoning();
   record_.step = step;
+  record_.time_ns = platform::monotonic_ns();
   ++records_;
   ++stats_.iterations;
   events::raise(kEventIteration, Severity::kDebug, static_cast<std::int32_t>(iteration_),
@@ -297,7 +349,8 @@ void Sequencer::finish_step() {
 }
 
 void Sequencer::end_mission() {
-  state_ = State::kFinished;
+  state_ = State::kIdle;
+  stop_requested_ = false;
   events::raise(kEventMissionEnded, Severity::kInfo, static_cast<std::int32_t>(records_),
                 goal_reached_ ? 1 : 0);
 }

@@ -35,8 +35,19 @@ bool RangeMapStage::configure(const RangeMapStageConfig& config) {
       !generator_.configure(generator)) {
     return false;
   }
+  config_ = config;
   configured_ = true;
   return true;
+}
+
+bool RangeMapStage::set_refinement(std::uint8_t level_px, double danger_distance_m) {
+  if (!configured_ || !level_valid(level_px) || !(danger_distance_m > 0.0)) {
+    return false;
+  }
+  RangeMapStageConfig changed = config_;
+  changed.level_px = level_px;
+  changed.danger_distance_m = danger_distance_m;
+  return configure(changed);
 }
 
 GenerateStatus RangeMapStage::generate(const imaging::GreyView& left,

@@ -75,6 +75,14 @@ bool RegistrationStage::connect(RegistrationScratch* scratch, platform::ScratchO
   return true;
 }
 
+bool RegistrationStage::set_noise_reference_matches(std::uint32_t matches) {
+  if (!configured_) {
+    return false;
+  }
+  config_.noise_reference_matches = matches;
+  return true;
+}
+
 bool RegistrationStage::configure(const RegistrationStageConfig& config) {
   configured_ = false;
   if (scratch_ == nullptr || config.min_points < 3U || !(config.range_m > 0.0) ||

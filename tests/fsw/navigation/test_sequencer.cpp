@@ -39,8 +39,10 @@ class FakeGrabber final : public hal::FrameGrabber {
 class FakeRangeMap final : public rangemap::RangeMapPort {
  public:
   bool configure(const rangemap::RangeMapStageConfig& config) override {
+    level = config.level_px;
     return rangemap::level_valid(config.level_px);
   }
+  std::uint8_t level_px() const override { return level; }
   rangemap::GenerateStatus generate(const imaging::GreyView&, const imaging::GreyView&,
                                     rangemap::RangeMap* map) override {
     ++calls;
@@ -60,6 +62,7 @@ class FakeRangeMap final : public rangemap::RangeMapPort {
     return rangemap::GenerateStatus::kOk;
   }
   rangemap::GenerateStatus status = rangemap::GenerateStatus::kOk;
+  std::uint8_t level = 0;
   std::uint32_t points = 500;
   std::uint32_t calls = 0;
 };

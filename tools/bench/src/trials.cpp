@@ -2,7 +2,11 @@
 
 #include <cmath>
 
+#include "fsw/commanding/command.hpp"
+#include "fsw/config/navigation_config.hpp"
 #include "fsw/config/planning_config.hpp"
+#include "fsw/telemetry/packets.hpp"
+#include "tools/ground/ground_station.hpp"
 #include "topology.hpp"
 
 namespace rovernav::bench {
@@ -15,41 +19,9 @@ std::uint64_t sim_now_ns() {
   return g_sim_time_ns;
 }
 
-std::string vision_text(const navigation::IterationRecord& r) {
-  if (r.vision == navigation::VisionStatus::kFailed) {
-    return std::string("failed_") + navigation::vision_failure_name(r.failure);
-  }
-  return navigation::vision_status_name(r.vision);
-}
-
 //! The radius the footprint sweeps turning in place about its centre.
 double swept_radius_m(const sim::RoverConfig& rover) {
   return std::hypot(rover.half_length_m, rover.half_width_m);
-}
-
-TrialRecord to_trial_record(const navigation::IterationRecord& r, const sim::Simulator& sim,
-                            const std::vector<geometry::Pose2>& truth_by_iteration) {
-  TrialRecord rec;
-  rec.iteration = static_cast<int>(r.iteration);
-  rec.truth = sim.rover().true_pose2();
-  rec.filter = r.filtered;
-  rec.dead_reckoned = r.dead_reckoned;
-  rec.p_xx_m2 = r.p_xx_m2;
-  rec.p_yy_m2 = r.p_yy_m2;
-  rec.p_tt_rad2 = r.p_tt_rad2;
-  rec.step = motion::step_name(r.step);
-  rec.vision = vision_text(r);
-  if (r.motion_measured && r.reference_iteration < truth_by_iteration.size()) {
-    rec.motion_measured = true;
-    rec.vision_motion = r.vision_motion;
-    rec.wheel_motion = r.wheel_motion;
-    rec.true_motion = geometry::relative_pose(truth_by_iteration[r.reference_iteration], rec.truth);
-    rec.registration_matches = r.icp_matches;
-    rec.vision_noise_scale = r.vision_noise_scale;
-  }
-  rec.landmark_fixes = r.landmark_fixes;
-  rec.relocalised = r.relocalised;
-  return rec;
 }
 
 }  // namespace
@@ -293,113 +265,287 @@ planning::Obstacle planner_obstacle(const ObstacleEllipse& e) {
                             e.tilt_rad};
 }
 
+namespace {
+
+//! The ground's end of the host-sim board's link, as a byte link for the ground station.
+class GroundEnd final : public hal::SerialLink {
+ public:
+  std::size_t write(const std::uint8_t* data, std::size_t length) override {
+    return topology::link.ground_write(data, length);
+  }
+  std::size_t read(std::uint8_t* data, std::size_t capacity) override {
+    return topology::link.ground_read(data, capacity);
+  }
+};
+
+commanding::Command filter_command(const estimation::FilterConfig& f,
+                                   std::uint32_t noise_reference_matches) {
+  commanding::Command c = commanding::make_command(commanding::Function::kSetFilter);
+  commanding::FilterArgs& a = c.filter;
+  for (int i = 0; i < 3; ++i) {
+    a.q_per_psi[i] = f.q_per_psi[i];
+    a.q_turn_per_psi[i] = f.q_turn_per_psi[i];
+    a.r_diag[i] = f.r_diag[i];
+    a.gains[i] = f.gains[i];
+  }
+  a.turn_noise_separate = f.turn_noise_separate;
+  a.r_from_gains = f.r_spec == estimation::MeasurementNoiseSpec::kGains;
+  a.drive_slip = f.drive_slip;
+  a.turn_slip = f.turn_slip;
+  a.veer_rad_per_m = f.veer_rad_per_m;
+  a.gate_enabled = f.gate_enabled;
+  a.gate_chi2 = f.gate_chi2;
+  a.noise_reference_matches = noise_reference_matches;
+  return c;
+}
+
+commanding::Command values_command(commanding::Function function,
+                                   std::initializer_list<double> values) {
+  commanding::Command c = commanding::make_command(function);
+  int i = 0;
+  for (double v : values) {
+    c.values[i++] = v;
+  }
+  return c;
+}
+
+//! The commands that set a trial up, in the order an operator sends them, the mode last.
+std::vector<commanding::Command> trial_commands(const TrialSetup& setup, const sim::World& world,
+                                                const std::vector<ObstacleEllipse>& obstacles) {
+  using commanding::Function;
+  std::vector<commanding::Command> out;
+  out.push_back(filter_command(setup.filter, kVisionNoiseReferenceMatches));
+  const geometry::Pose2 start{setup.start.x_m + setup.filter_start_error.x_m,
+                              setup.start.y_m + setup.filter_start_error.y_m,
+                              setup.start.theta_rad + setup.filter_start_error.theta_rad};
+  out.push_back(values_command(Function::kSetPose,
+                               {start.x_m, start.y_m, start.theta_rad, setup.filter.p0_diag[0],
+                                setup.filter.p0_diag[1], setup.filter.p0_diag[2]}));
+  commanding::Command level = values_command(Function::kSetRangeMap, {config::kRefineDistanceM});
+  level.level_px = setup.level_px;
+  out.push_back(level);
+  if (setup.landmark_sightings > 0U) {
+    commanding::Command sightings = commanding::make_command(Function::kSetLandmarks);
+    sightings.count = setup.landmark_sightings;
+    out.push_back(sightings);
+  }
+  if (setup.mode == navigation::Mode::kGoToGoal) {
+    out.push_back(values_command(Function::kSetGoal, {setup.goal_x_m, setup.goal_y_m}));
+    const planning::Workspace& w = setup.workspace;
+    out.push_back(
+        values_command(Function::kSetWorkspace, {w.x_min_m, w.y_min_m, w.x_max_m, w.y_max_m}));
+    for (const ObstacleEllipse& e : obstacles) {
+      const planning::Obstacle o = planner_obstacle(e);
+      commanding::Command add =
+          values_command(Function::kAddObstacle, {o.x_m, o.y_m, o.a_m, o.b_m, o.tilt_rad});
+      add.obstacle_kind = o.kind == planning::ObstacleKind::kCylinder ? 0U : 1U;
+      out.push_back(add);
+    }
+    if (setup.landmark_sightings > 0U) {
+      // The operator's designated rocks, at their true place (as surveyed from above); the
+      // localiser fuses only the large ones, the rest keep their clusters from being taken for
+      // a large one.
+      for (const sim::Rock& rock : world.rocks()) {
+        if (rock.height_m > world.config().rock_clearance_m) {
+          out.push_back(
+              values_command(Function::kAddLandmark, {rock.x_m, rock.y_m, rock.radius_m}));
+        }
+      }
+      for (const localisation::LineLandmark& row : setup.rows) {
+        out.push_back(values_command(Function::kAddLineLandmark,
+                                     {row.x0_m, row.y0_m, row.x1_m, row.y1_m, row.radius_m}));
+      }
+    }
+  }
+  if (setup.landmark_sightings > 0U) {
+    for (const localisation::LineLandmark& wall : setup.walls) {
+      out.push_back(values_command(Function::kAddLineLandmark,
+                                   {wall.x0_m, wall.y0_m, wall.x1_m, wall.y1_m, wall.radius_m}));
+    }
+  }
+  commanding::Command mode = commanding::make_command(Function::kSetMode);
+  mode.mode = static_cast<std::uint8_t>(setup.mode);
+  mode.count = setup.max_iterations;
+  out.push_back(mode);
+  return out;
+}
+
+TrialRecord to_trial_record(const telemetry::NavigationRecord& r, const sim::Simulator& sim,
+                            const std::vector<geometry::Pose2>& truth_by_iteration) {
+  TrialRecord rec;
+  rec.iteration = static_cast<int>(r.iteration);
+  rec.truth = sim.rover().true_pose2();
+  rec.filter = {r.filtered_x_m, r.filtered_y_m, r.filtered_theta_rad};
+  rec.dead_reckoned = {r.dead_reckoned_x_m, r.dead_reckoned_y_m, r.dead_reckoned_theta_rad};
+  rec.p_xx_m2 = r.p_xx_m2;
+  rec.p_yy_m2 = r.p_yy_m2;
+  rec.p_tt_rad2 = r.p_tt_rad2;
+  rec.step = motion::step_name(static_cast<motion::StepKind>(r.step));
+  const auto vision = static_cast<navigation::VisionStatus>(r.vision);
+  rec.vision = vision == navigation::VisionStatus::kFailed
+                   ? std::string("failed_") + navigation::vision_failure_name(
+                                                  static_cast<navigation::VisionFailure>(r.failure))
+                   : std::string(navigation::vision_status_name(vision));
+  if (r.motion_measured != 0U && r.reference_iteration < truth_by_iteration.size()) {
+    rec.motion_measured = true;
+    rec.vision_motion = {r.vision_dx_m, r.vision_dy_m, r.vision_dtheta_rad};
+    rec.wheel_motion = {r.wheel_dx_m, r.wheel_dy_m, r.wheel_dtheta_rad};
+    rec.true_motion = geometry::relative_pose(truth_by_iteration[r.reference_iteration], rec.truth);
+    rec.registration_matches = r.icp_matches;
+    rec.vision_noise_scale = r.vision_noise_scale;
+  }
+  rec.landmark_fixes = r.landmark_fixes;
+  rec.relocalised = r.relocalised != 0U;
+  return rec;
+}
+
+void take_final_counts(const telemetry::Housekeeping& h, TrialResult* result) {
+  navigation::NavigationStats& n = result->stats;
+  n.iterations = h.records;
+  n.vision_used = h.vision_used;
+  n.vision_rejected = h.vision_rejected;
+  using F = navigation::VisionFailure;
+  n.vision_failed[static_cast<std::size_t>(F::kAcquire)] = h.vision_failed_acquire;
+  n.vision_failed[static_cast<std::size_t>(F::kRangeMap)] = h.vision_failed_range_map;
+  n.vision_failed[static_cast<std::size_t>(F::kThinMap)] = h.vision_failed_thin_map;
+  n.vision_failed[static_cast<std::size_t>(F::kRegistration)] = h.vision_failed_registration;
+  n.vision_failed[static_cast<std::size_t>(F::kImplausible)] = h.vision_failed_implausible;
+  n.turns_left = h.turns_left;
+  n.turns_right = h.turns_right;
+  n.forwards = h.forwards;
+  n.steps_stalled = h.steps_stalled;
+  localisation::LocaliserStats& l = result->localisation;
+  l.landmark_fixes = h.landmark_fixes;
+  l.landmark_rejected = h.landmark_rejected;
+  l.landmark_inconsistent = h.landmark_inconsistent;
+  l.landmark_lone_far = h.landmark_lone_far;
+  l.landmark_lone_unseen = h.landmark_lone_unseen;
+  l.line_fixes = h.line_fixes;
+  l.line_rejected = h.line_rejected;
+  l.lost_wall_maps = h.lost_wall_maps;
+  l.relocalisations = h.relocalisations;
+  result->goal_declared = h.goal_reached != 0U;
+}
+
+}  // namespace
+
 bool run_trial(const TrialSetup& setup, const ProgressFn& progress, TrialResult* result,
                std::string* error) {
+  return run_trial(setup, progress, TrialLink{}, result, error);
+}
+
+bool run_trial(const TrialSetup& setup, const ProgressFn& progress, const TrialLink& link,
+               TrialResult* result, std::string* error) {
+  std::uint8_t key[config::kAuthKeyBytes];
+  if (!ground::read_key_file(
+          link.key_path.empty() ? ground::default_test_key_path() : link.key_path, key, error)) {
+    return false;
+  }
   sim::Simulator sim(setup.sim);
   // The board's devices are attached to this world for the trial, and detached before it goes.
   struct Detach {
     ~Detach() { topology::detach(); }
   } const detach_at_exit;
   g_sim_time_ns = 0;
-  if (!topology::configure(&sim, sim_now_ns)) {
+  if (!topology::configure(&sim, sim_now_ns) || !topology::command_keys.load(kKeyId, key)) {
     *error = "the host-sim topology refused its configuration";
     return false;
   }
-  navigation::MissionConfig mission = navigation::default_mission_config(
-      sim.rig().left_model(), sim.rig().right_model(), setup.mode, setup.start);
-  mission.guidance.goal_x_m = setup.goal_x_m;
-  mission.guidance.goal_y_m = setup.goal_y_m;
-  mission.max_iterations = setup.max_iterations;
-  mission.range_map.level_px = setup.level_px;
-  mission.filter = setup.filter;
-  mission.registration.noise_reference_matches = kVisionNoiseReferenceMatches;
-  mission.filter.initial_pose =
-      geometry::Pose2{setup.start.x_m + setup.filter_start_error.x_m,
-                      setup.start.y_m + setup.filter_start_error.y_m,
-                      setup.start.theta_rad + setup.filter_start_error.theta_rad};
-  if (setup.landmark_sightings > 0U) {
-    mission.landmarks.min_sightings = setup.landmark_sightings;
-  }
-  if (!topology::sequencer.configure(mission)) {
-    *error = "the navigation sequencer refused the mission";
+  // The board boots idle with its calibration (the rig's camera models) and flight defaults;
+  // everything the trial sets goes up as commands.
+  const navigation::MissionConfig boot = navigation::default_mission_config(
+      sim.rig().left_model(), sim.rig().right_model(), navigation::Mode::kIdle, setup.start);
+  if (!topology::sequencer.configure(boot)) {
+    *error = "the navigation sequencer refused its boot configuration";
     return false;
   }
   const std::vector<ObstacleEllipse> obstacles = designated_obstacles(setup, sim.world());
-  if (setup.mode == navigation::Mode::kGoToGoal) {
-    if (!topology::guidance.set_workspace(setup.workspace)) {
-      *error = "the planner refused the pit as its workspace";
-      return false;
-    }
-    for (const ObstacleEllipse& e : obstacles) {
-      if (!topology::guidance.add_obstacle(planner_obstacle(e), topology::estimator.state())) {
-        *error = "the planner refused an obstacle (list full?)";
-        return false;
-      }
-    }
-    if (setup.landmark_sightings > 0U) {
-      // The operator's designated rocks, at their true place (as surveyed from above); the
-      // localiser fuses only the large ones, the rest keep their clusters from being taken for
-      // a large one.
-      for (const sim::Rock& rock : sim.world().rocks()) {
-        if (rock.height_m > sim.world().config().rock_clearance_m &&
-            !topology::localiser.add_landmark({rock.x_m, rock.y_m, rock.radius_m})) {
-          *error = "the localiser refused a landmark (list full?)";
-          return false;
-        }
-      }
-      for (const localisation::LineLandmark& row : setup.rows) {
-        if (!topology::localiser.add_line_landmark(row)) {
-          *error = "the localiser refused a row of rocks as a line landmark (list full?)";
-          return false;
-        }
-      }
-    }
-  }
-  if (setup.landmark_sightings > 0U) {
-    for (const localisation::LineLandmark& wall : setup.walls) {
-      if (!topology::localiser.add_line_landmark(wall)) {
-        *error = "the localiser refused a wall as a line landmark (list full?)";
-        return false;
-      }
-    }
-  }
   result->rocks = sim.world().rocks();
   if (setup.mode == navigation::Mode::kGoToGoal) {
     result->obstacles = obstacles;
   }
+  GroundEnd ground_end;
+  ground::GroundStation station(&ground_end, key, kKeyId);
+  if (link.tap) {
+    station.set_tap(link.tap);
+  }
+  const std::vector<commanding::Command> commands = trial_commands(setup, sim.world(), obstacles);
+  int mode_sequence = -1;
+  for (const commanding::Command& c : commands) {
+    mode_sequence = station.send(c, g_sim_time_ns);
+    if (mode_sequence < 0) {
+      *error = std::string("the uplink could not take the ") +
+               commanding::function_name(c.function) + " command";
+      return false;
+    }
+  }
 
-  const std::uint64_t max_ticks = std::uint64_t{setup.max_iterations} * 2000U;
-  std::uint32_t seen = 0;
+  // Setup commands take a few ticks to go up; the mission is bounded as before from there.
+  const std::uint64_t max_ticks = std::uint64_t{setup.max_iterations} * 2000U + 1000U;
+  bool started = false;
+  bool finished = false;
   std::uint64_t tick = 0;
   std::vector<geometry::Pose2> truth_by_iteration;  // the true pose each record was taken at
-  for (; tick < max_ticks && !topology::sequencer.finished(); ++tick) {
+  for (; tick < max_ticks && !finished; ++tick) {
     topology::scheduler.on_tick();
     // The background job runs until it waits for the step executor (each call is one stage).
     for (int slice = 0; slice < 64; ++slice) {
-      const bool more = topology::scheduler.run_background();
-      if (topology::sequencer.records() != seen) {
-        // Recorded after the filter update, before the next step starts: the rover stands still.
-        seen = topology::sequencer.records();
-        const navigation::IterationRecord& last = topology::sequencer.last_record();
-        truth_by_iteration.resize(last.iteration + 1U, sim.rover().true_pose2());
-        truth_by_iteration[last.iteration] = sim.rover().true_pose2();
-        result->records.push_back(to_trial_record(last, sim, truth_by_iteration));
-        if (progress) {
-          progress(result->records.back(), setup.max_iterations);
-        }
-      }
-      if (!more) {
+      if (!topology::scheduler.run_background()) {
         break;
       }
+    }
+    for (const ground::Telemetry& t : station.poll(g_sim_time_ns)) {
+      switch (t.kind) {
+        case ground::Telemetry::Kind::kAck: {
+          const auto outcome = static_cast<telemetry::AckOutcome>(t.ack.outcome);
+          if (outcome == telemetry::AckOutcome::kRejected ||
+              outcome == telemetry::AckOutcome::kFailed) {
+            *error =
+                std::string("the flight software ") + telemetry::ack_outcome_name(outcome) +
+                " the " +
+                commanding::function_name(static_cast<commanding::Function>(t.ack.function_code)) +
+                " command (packet " + std::to_string(t.ack.command_sequence) +
+                "): " + commanding::reason_name(static_cast<commanding::Reason>(t.ack.reason));
+            return false;
+          }
+          started = started || (outcome == telemetry::AckOutcome::kCompleted &&
+                                t.ack.command_sequence == mode_sequence);
+          break;
+        }
+        case ground::Telemetry::Kind::kNavigation: {
+          // A record reaches the ground the tick after it was taken, before the rover has moved
+          // (its step starts at that tick and the world advances after it): the pose now is the
+          // pose it was taken at.
+          const telemetry::NavigationRecord& r = t.navigation;
+          truth_by_iteration.resize(r.iteration + 1U, sim.rover().true_pose2());
+          truth_by_iteration[r.iteration] = sim.rover().true_pose2();
+          result->records.push_back(to_trial_record(r, sim, truth_by_iteration));
+          if (progress) {
+            progress(result->records.back(), setup.max_iterations);
+          }
+          break;
+        }
+        case ground::Telemetry::Kind::kHousekeeping:
+          if (started &&
+              t.housekeeping.phase == static_cast<std::uint8_t>(navigation::Phase::kIdle)) {
+            take_final_counts(t.housekeeping, result);
+            finished = true;
+          }
+          break;
+        case ground::Telemetry::Kind::kEvent:
+        case ground::Telemetry::Kind::kObstacle:
+        case ground::Telemetry::Kind::kRangeMap:
+          break;
+      }
+    }
+    if (finished) {
+      break;
     }
     sim.advance(kTickS);
     g_sim_time_ns += config::kTickPeriodNs;
   }
   result->ticks = tick;
   result->sim_time_s = static_cast<double>(tick) * kTickS;
-  result->stats = topology::sequencer.stats();
-  result->localisation = topology::localiser.stats();
-  result->goal_declared = topology::sequencer.goal_reached();
   result->wall_contacts = sim.rover().wall_contacts();
   const geometry::Pose2 truth = sim.rover().true_pose2();
   result->true_goal_distance_m = std::hypot(truth.x_m - setup.goal_x_m, truth.y_m - setup.goal_y_m);

@@ -6,6 +6,7 @@
 
 #include "hal/frame_grabber.hpp"
 #include "hal/motor_drive.hpp"
+#include "hal/serial_link.hpp"
 #include "hal/wheel_encoders.hpp"
 #include "host_sim/sim/random.hpp"
 #include "host_sim/sim/simulator.hpp"
@@ -90,6 +91,35 @@ class SimWheelEncoders final : public hal::WheelEncoders {
  private:
   sim::Simulator* sim_;
   std::uint32_t timeouts_pending_ = 0;
+};
+
+//! The software-in-the-loop link: an in-process byte pipe each way, bounded like a UART's
+//! buffers. The flight software sees a hal::SerialLink; the ground side (the bench or the ground
+//! tool, in the same process) writes uplink bytes and reads downlink bytes.
+class SimSerialLink final : public hal::SerialLink {
+ public:
+  //! Bytes each direction holds: a second of a 115,200 baud link and more than a frame.
+  static constexpr std::size_t kPipeBytes = 16384;
+
+  std::size_t write(const std::uint8_t* data, std::size_t length) override;  // rover -> ground
+  std::size_t read(std::uint8_t* data, std::size_t capacity) override;       // ground -> rover
+  //! The ground's end: queues uplink bytes; returns how many fit.
+  std::size_t ground_write(const std::uint8_t* data, std::size_t length);
+  //! The ground's end: takes downlink bytes; returns how many.
+  std::size_t ground_read(std::uint8_t* data, std::size_t capacity);
+  //! Empties both directions.
+  void reset();
+
+ private:
+  struct Pipe {
+    std::uint8_t bytes[kPipeBytes];
+    std::size_t head = 0;
+    std::size_t size = 0;
+    std::size_t put(const std::uint8_t* data, std::size_t length);
+    std::size_t take(std::uint8_t* data, std::size_t capacity);
+  };
+  Pipe up_{};
+  Pipe down_{};
 };
 
 }  // namespace rovernav::hostsim

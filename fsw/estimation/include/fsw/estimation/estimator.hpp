@@ -243,6 +243,13 @@ class Estimator {
   //! Applies a configuration and resets everything; false (nothing changed) if check_config()
   //! refuses.
   bool configure(const FilterConfig& config);
+  //! Takes the noise, slip and gate of `config` (an operator's retuning) and keeps the state,
+  //! covariance, dead reckoning and reference; false (nothing changes) when it is invalid or the
+  //! filter is unconfigured.
+  bool retune(const FilterConfig& config);
+  //! Restarts the filter at `pose` with covariance diag `p0_diag` (and dead reckoning with it);
+  //! false (nothing changes) when either is invalid or the filter is unconfigured.
+  bool reset_pose(const geometry::Pose2& pose, const Vector3& p0_diag);
 
   //! Integrates the wheel rotations since the last call (mean per side, rad, forward positive).
   void propagate(double dphi_left_rad, double dphi_right_rad);
@@ -281,6 +288,8 @@ class Estimator {
 
   //! True once configure() succeeded.
   bool configured() const { return configured_; }
+  //! The configuration in use (its initial pose is the last restart's).
+  const FilterConfig& config() const { return config_; }
   //! The filtered pose.
   geometry::Pose2 state() const { return to_pose(x_); }
   //! The filtered state [X, Y, theta].

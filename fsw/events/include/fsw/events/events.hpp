@@ -31,6 +31,7 @@ enum Base : std::uint16_t {
   kMotionBase = 0x0800,
   kNavigationBase = 0x0900,
   kCommandBase = 0x0A00,
+  kTelemetryBase = 0x0B00,
 };
 
 }  // namespace rovernav::events

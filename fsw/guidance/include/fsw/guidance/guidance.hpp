@@ -69,6 +69,15 @@ class Guidance {
   bool add_obstacle(const planning::Obstacle& obstacle, const geometry::Pose2& rover);
   //! Bounds the go-to-goal steps to a workspace; false when the rectangle is not valid.
   bool set_workspace(const planning::Workspace& workspace);
+  //! Sets the go-to-goal goal (world); false (nothing changes) when invalid or unconfigured.
+  bool set_goal(double x_m, double y_m);
+  //! Changes the mode; go-to-goal needs a goal. False (nothing changes) when refused.
+  bool set_mode(Mode mode);
+  Mode mode() const { return config_.mode; }
+  //! Forgets every obstacle the planner holds (designated and mapped).
+  void clear_obstacles();
+  //! The obstacles the planner holds (world frame).
+  const planning::ObstacleMap& obstacles() const { return ports_.planner->obstacles(); }
 
   //! True when the range maps' obstacles go into the planner's list.
   bool maps_obstacles() const { return config_.mode == Mode::kGoToGoal && config_.map_obstacles; }

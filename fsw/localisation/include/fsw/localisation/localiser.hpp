@@ -58,6 +58,11 @@ class Localiser {
   //! Adds a designated row of rocks or wall face; false when it is invalid or
   //! config::kMaxLineLandmarks are held.
   bool add_line_landmark(const LineLandmark& line);
+  //! Forgets every landmark (rocks and lines) and the lost-wall track.
+  void clear_landmarks();
+  //! Agreeing sightings one map must hold to fuse; false (nothing changes) when invalid.
+  bool set_min_sightings(std::uint32_t min_sightings);
+  std::uint32_t min_sightings() const { return config_.min_sightings; }
   //! True when any landmark is designated (the clusters of each map are then looked at).
   bool active() const { return landmark_count_ > 0U || line_count_ > 0U; }
   //! Fuses the landmarks sighted among `clusters` (the latest map's, rover frame).

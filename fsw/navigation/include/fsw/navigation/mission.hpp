@@ -85,6 +85,7 @@ class StageTimer {
 //! Telemetry of one iteration, taken after the filter update while the rover stands still.
 struct IterationRecord {
   std::uint32_t iteration;  //!< from 0
+  std::uint64_t time_ns;    //!< the board clock when the record was taken
   geometry::Pose2 filtered;
   double p_xx_m2;
   double p_yy_m2;
@@ -99,11 +100,13 @@ struct IterationRecord {
   geometry::Pose2 wheel_motion;
   std::uint32_t reference_iteration;  //!< the iteration whose map was the reference
   std::uint32_t range_points;
+  std::uint8_t level_px;  //!< the range map's finest level (0: no map)
   std::uint32_t icp_iterations;
   double icp_matched_fraction;
   double icp_mu_m;
   std::uint32_t icp_matches;    //!< pairs of the registration's last iteration
   double vision_noise_scale;    //!< the scale on R given to the filter (1 when none was fused)
+  double mahalanobis_sq;        //!< the vision update's innovation distance squared (0: none)
   std::uint8_t landmark_fixes;  //!< designated rocks, rows and walls fused this iteration
   bool relocalised;             //!< a lost filter fixed its pose on a wall (counted above)
   motion::StepKind step;        //!< the step chosen after this record (kNone at the end)

@@ -45,6 +45,19 @@ struct SequencerPorts {
   const platform::ScratchOwner* frame_region = nullptr;
 };
 
+//! Where the sequencer is in its iteration.
+enum class Phase : std::uint8_t {
+  kAcquire = 0,
+  kRangeMap = 1,
+  kRegister = 2,
+  kPlan = 3,
+  kMoving = 4,
+  kIdle = 5,  //!< no mission: idle mode, or the mission ended or was stopped
+};
+
+//! "acquire", "range_map", "register", "plan", "moving", "idle".
+const char* phase_name(Phase phase);
+
 class Sequencer final : public sched::BackgroundJob {
  public:
   Sequencer() = default;
@@ -57,20 +70,37 @@ class Sequencer final : public sched::BackgroundJob {
   //! landmarks. False (nothing runs) when any part is refused.
   bool configure(const MissionConfig& mission);
 
+  //! Starts a mission in `mode` (reactive or go-to-goal) of at most `max_iterations` from the
+  //! filter's present pose, with the components as they are now configured; counters and the
+  //! vision reference start afresh. False (nothing changes) unless idle, or when guidance
+  //! refuses the mode (go-to-goal without a goal).
+  bool start(Mode mode, std::uint32_t max_iterations);
+  //! Ends the mission at the next stage boundary; a step under way is finished first (its
+  //! wheel rotations still propagate the filter). The caller stops the motors for a stop.
+  void request_stop();
+
   //! One stage of the iteration; true while there is more to do before the next tick, false
   //! while waiting for the step executor, and once the mission has ended.
   bool step() override;
 
-  //! True once the iteration bound or the goal ended the mission (or in idle mode).
-  bool finished() const { return state_ == State::kFinished; }
+  //! True once the iteration bound, the goal or a stop ended the mission (or in idle mode).
+  bool finished() const { return state_ == State::kIdle; }
+  Phase phase() const { return state_; }
+  //! The iteration in progress (the next record's).
+  std::uint32_t iteration() const { return iteration_; }
   bool goal_reached() const { return goal_reached_; }
   //! Iterations recorded so far; last_record() is the newest.
   std::uint32_t records() const { return records_; }
   const IterationRecord& last_record() const { return record_; }
+  //! The range map of the newest record's iteration (null when it made none); it stays put
+  //! until the next iteration maps.
+  const rangemap::RangeMap* latest_map() const {
+    return record_.range_points > 0U ? ports_.maps[latest_] : nullptr;
+  }
   const NavigationStats& stats() const { return stats_; }
 
  private:
-  enum class State : std::uint8_t { kAcquire, kRangeMap, kRegister, kPlan, kMoving, kFinished };
+  using State = Phase;
 
   void acquire();
   void make_range_map();
@@ -86,12 +116,14 @@ class Sequencer final : public sched::BackgroundJob {
   void take_reference();
   void keep_or_renew_reference();
   void end_mission();
+  void begin_mission();
 
   SequencerPorts ports_{};
   bool connected_ = false;
   bool configured_ = false;
   MissionConfig mission_{};
-  State state_ = State::kFinished;
+  State state_ = State::kIdle;
+  bool stop_requested_ = false;
   std::uint32_t iteration_ = 0;
   std::uint32_t records_ = 0;
   bool goal_reached_ = false;

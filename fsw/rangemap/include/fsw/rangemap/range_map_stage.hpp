@@ -32,6 +32,8 @@ class RangeMapPort {
   //! The range map of one pair into `map` (left empty unless kOk).
   virtual GenerateStatus generate(const imaging::GreyView& left, const imaging::GreyView& right,
                                   RangeMap* map) = 0;
+  //! The finest level the next map is refined to (0 unconfigured).
+  virtual std::uint8_t level_px() const = 0;
 
  protected:
   ~RangeMapPort() = default;
@@ -49,6 +51,10 @@ class RangeMapStage final : public RangeMapPort {
   bool configure(const RangeMapStageConfig& config) override;
   GenerateStatus generate(const imaging::GreyView& left, const imaging::GreyView& right,
                           RangeMap* map) override;
+  std::uint8_t level_px() const override { return configured_ ? config_.level_px : 0U; }
+  //! Changes the finest level and the danger distance of the next maps; false (nothing
+  //! changes) when unconfigured or either is invalid.
+  bool set_refinement(std::uint8_t level_px, double danger_distance_m);
   //! Built-in test of the generator on a synthetic pair rendered into `left` and `right`
   //! (width x height bytes each), mapped into `map`, which is left empty; leaves the stage
   //! unconfigured.
@@ -57,6 +63,7 @@ class RangeMapStage final : public RangeMapPort {
 
  private:
   bool configured_ = false;
+  RangeMapStageConfig config_{};
   CameraRig rig_;
   platform::ScratchOwner* owner_ = nullptr;
   LentBuffersRangeMapGenerator generator_;

@@ -106,6 +106,8 @@ class RegistrationStage final : public MotionMeasurementPort {
   //! Gives the stage its working arrays, which it claims from `owner` for each call.
   bool connect(RegistrationScratch* scratch, platform::ScratchOwner* owner);
   bool configure(const RegistrationStageConfig& config) override;
+  //! N_ref of the scale on R (0: R as configured); false when unconfigured.
+  bool set_noise_reference_matches(std::uint32_t matches);
   bool select(std::uint8_t slot, const rangemap::RangeMap& map) override;
   Measurement measure(std::uint8_t latest, std::uint8_t reference, const geometry::Pose2& predicted,
                       std::uint32_t steps) override;

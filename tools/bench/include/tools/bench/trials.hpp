@@ -11,6 +11,7 @@
 #include "fsw/navigation/mission.hpp"
 #include "host_sim/sim/simulator.hpp"
 #include "tools/bench/trial_output.hpp"
+#include "tools/ground/ground_station.hpp"
 
 namespace rovernav::bench {
 
@@ -102,7 +103,21 @@ struct TrialResult {
 //! Called after every iteration with the newest record.
 using ProgressFn = std::function<void(const TrialRecord& record, std::uint32_t max_iterations)>;
 
-//! Runs a trial; false (with a message) when the flight software refuses its configuration.
+//! How the bench's ground talks to the board: the command key and a tap on every packet.
+struct TrialLink {
+  std::string key_path;  //!< empty: the build's test key (ground::default_test_key_path())
+  ground::WireTap tap;   //!< may be empty
+};
+
+//! The key id the bench signs its commands with.
+constexpr std::uint16_t kKeyId = 0;
+
+//! Runs a trial through the board's command and telemetry link: the setup goes up as commands,
+//! the records come down as telemetry. False (with a message) when the flight software refuses
+//! a command, or the key cannot be read.
+bool run_trial(const TrialSetup& setup, const ProgressFn& progress, const TrialLink& link,
+               TrialResult* result, std::string* error);
+//! run_trial with the build's test key and no tap.
 bool run_trial(const TrialSetup& setup, const ProgressFn& progress, TrialResult* result,
                std::string* error);
 
