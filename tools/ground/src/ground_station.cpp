@@ -4,6 +4,8 @@
 #include <fstream>
 #include <iterator>
 
+#include "fsw/auth/hmac_sha256.hpp"
+#include "fsw/ccsds/crc16.hpp"
 #include "fsw/ccsds/wire.hpp"
 
 namespace rovernav::ground {
@@ -27,14 +29,27 @@ GroundStation::GroundStation(hal::SerialLink* link, const std::uint8_t* key, std
   std::memcpy(key_, key, sizeof key_);
 }
 
-std::vector<std::uint8_t> GroundStation::build(commanding::Command command) {
+std::vector<std::uint8_t> GroundStation::build(commanding::Command command,
+                                                bool reuse_last_auth) {
   command.key_id = key_id_;
-  command.auth_sequence = auth_sequence_;
+  command.auth_sequence = reuse_last_auth ? auth_sequence_ - 1U : auth_sequence_;
   std::vector<std::uint8_t> packet(config::kMaxPacketBytes);
   const std::size_t size = commanding::encode_command(command, packet_sequence_, cuc_of(0), key_,
                                                       packet.data(), packet.size());
   packet.resize(size);
   return packet;
+}
+
+void GroundStation::resign(std::vector<std::uint8_t>* packet) const {
+  std::vector<std::uint8_t>& p = *packet;
+  if (p.size() < ccsds::kPacketOverheadBytes + config::kAuthTagBytes) {
+    return;
+  }
+  const std::size_t mac_at = p.size() - config::kPacketCrcBytes - config::kAuthTagBytes;
+  auth::hmac_sha256_128(key_, config::kAuthKeyBytes, p.data(), mac_at, p.data() + mac_at);
+  const std::uint16_t crc = ccsds::crc16_ccitt(p.data(), p.size() - config::kPacketCrcBytes);
+  p[p.size() - 2] = static_cast<std::uint8_t>(crc >> 8U);
+  p[p.size() - 1] = static_cast<std::uint8_t>(crc & 0xFFU);
 }
 
 int GroundStation::send(commanding::Command command, std::uint64_t now_ns) {
