@@ -1,5 +1,5 @@
-# Host-only helpers shared by the tools (file formats, CSV, argument parsing). Each source in src/
-# belongs to the library; headers are under include/tools/common/.
+# Host-only helpers shared by the tools (file formats, CSV, argument parsing, link captures). Each
+# source in src/ belongs to the library; headers are under include/tools/common/.
 file(GLOB tool_common_sources CONFIGURE_DEPENDS ${CMAKE_CURRENT_SOURCE_DIR}/src/*.cpp)
 if(tool_common_sources)
   add_library(tools_common STATIC ${tool_common_sources})
