@@ -83,6 +83,11 @@ bool configure(sim::Simulator* world, sched::ClockFn clock) {
 }
 
 void detach() {
+  // A step under way ends now, motors off, so that the next configure() finds the board idle.
+  step_executor.abort();
+  for (std::uint32_t tick = scheduler.stats().ticks; step_executor.busy(); ++tick) {
+    step_executor.run(tick);  // motors off, then the settle ticks (config::kStepSettleTicks)
+  }
   cameras.attach(nullptr);
   motors.attach(nullptr);
   encoders.attach(nullptr);

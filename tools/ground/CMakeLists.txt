@@ -20,3 +20,11 @@ add_library(ground_station STATIC src/ground_station.cpp)
 target_include_directories(ground_station PUBLIC ${CMAKE_CURRENT_SOURCE_DIR}/include)
 target_link_libraries(ground_station PUBLIC fsw_commanding fsw_telemetry fsw_ccsds hal)
 target_compile_definitions(ground_station PRIVATE ROVERNAV_TEST_KEY_PATH="${ROVERNAV_TEST_KEY}")
+
+# A session on the software-in-the-loop board: the bench's worlds, driven by a command script.
+add_library(ground_session STATIC src/script.cpp src/session.cpp)
+target_include_directories(ground_session PUBLIC ${CMAKE_CURRENT_SOURCE_DIR}/include)
+target_link_libraries(ground_session PUBLIC ground_station bench_trials tools_common)
+
+add_executable(rovernav-ground src/ground_main.cpp)
+target_link_libraries(rovernav-ground PRIVATE ground_session tools_common)

@@ -365,9 +365,11 @@ const std::uint8_t* KeyTable::key(std::uint16_t key_id) const {
 DecodeResult decode_command(const std::uint8_t* bytes, std::size_t size, const KeyTable& keys,
                             auth::ReplayWindow& replay, Command& command) {
   DecodeResult result;
-  ccsds::PrimaryHeader header;
-  if (ccsds::decode_primary_header(bytes, size, header) == ccsds::Status::kOk) {
-    result.packet_sequence = header.sequence_count;
+  if (size >= config::kPrimaryHeaderBytes) {
+    // The sequence count as sent, even in a packet refused for its length (the acknowledgement's
+    // reference).
+    result.packet_sequence =
+        static_cast<std::uint16_t>(((bytes[2] & 0x3FU) << 8U) | bytes[3]);
   }
   ccsds::ParsedPacket packet;
   if (ccsds::parse_packet(bytes, size, packet) != ccsds::Status::kOk) {

@@ -45,6 +45,9 @@ bool CommandDispatcher::connect(const DispatcherPorts& ports) {
   map_ = nullptr;
   was_idle_ = true;
   housekeeping_due_ = false;
+  if (connected_) {
+    publish_snapshot();  // housekeeping before the first background step reports the boot state
+  }
   return connected_;
 }
 

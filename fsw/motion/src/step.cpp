@@ -204,8 +204,15 @@ std::int32_t StepExecutor::side_progress(const hal::EncoderSample& now, std::siz
 
 void StepExecutor::drive(std::uint32_t tick) {
   if (abort_requested_) {
+    // Motors off now; the wheels' rotation so far is measured once they have settled, so that
+    // the filter still propagates the part of the step that was made.
     stop_all();
-    finish(StepOutcome::kAborted, tick, nullptr);
+    settle_outcome_ = StepOutcome::kAborted;
+    settle_count_ = 0;
+    state_ = State::kSettling;
+    if (config_.settle_ticks == 0U) {
+      settle(tick);
+    }
     return;
   }
   hal::EncoderSample now{};
@@ -244,6 +251,7 @@ void StepExecutor::drive(std::uint32_t tick) {
     if (config_.settle_ticks == 0U) {
       finish(StepOutcome::kDone, tick, &now);
     } else {
+      settle_outcome_ = StepOutcome::kDone;
       settle_count_ = 0;
       state_ = State::kSettling;
     }
@@ -273,7 +281,7 @@ void StepExecutor::settle(std::uint32_t tick) {
     finish(StepOutcome::kEncoderFault, tick, nullptr);
     return;
   }
-  finish(StepOutcome::kDone, tick, &now);
+  finish(settle_outcome_, tick, &now);
 }
 
 void StepExecutor::stop_all() {

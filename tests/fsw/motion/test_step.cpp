@@ -253,15 +253,33 @@ TEST(StepExecutor, MotorFaultEndsTheStep) {
   CHECK(events::log().count_of(kEventMotorFault) >= 1U);
 }
 
-TEST(StepExecutor, AbortStopsTheMotors) {
+TEST(StepExecutor, AbortStopsTheMotorsAndMeasuresThePartMade) {
   CHECK(exec.start(StepKind::kForward));
   exec.run(0);
   exec.run(1);
   exec.abort();
   exec.run(2);
+  // Off in the tick of the abort; the step ends once the wheels have settled.
+  CHECK(rover.drive(hal::Side::kLeft) == hal::Drive::kOff);
+  CHECK(rover.drive(hal::Side::kRight) == hal::Drive::kOff);
+  run_until_idle(exec, 3, 100);
+  CHECK(exec.last_step().outcome == StepOutcome::kAborted);
+  // The wheels turned before the abort: the filter gets that rotation, less than a whole step.
+  const StepRecord aborted = exec.last_step();
+  CHECK(aborted.left_wheel_rad > 0.0);
+  CHECK(aborted.right_wheel_rad > 0.0);
+  CHECK(aborted.left_wheel_rad < exec.targets(StepKind::kForward).counts * 2.0 * 3.14159265 /
+                                     static_cast<double>(default_motion_config(&rover, &rover)
+                                                             .counts_per_rev));
+}
+
+TEST(StepExecutor, AbortBeforeTheStepBeginsEndsItWithNoRotation) {
+  CHECK(exec.start(StepKind::kForward));
+  exec.abort();
+  exec.run(0);
   CHECK_FALSE(exec.busy());
   CHECK(exec.last_step().outcome == StepOutcome::kAborted);
-  CHECK(rover.drive(hal::Side::kLeft) == hal::Drive::kOff);
+  DOUBLES_EQUAL(0.0, exec.last_step().left_wheel_rad, 0.0);
 }
 
 TEST(StepExecutor, RejectsBadConfigurations) {

@@ -39,3 +39,11 @@ add_test(NAME tools_bench_refilter_cli
                  -DDATA=${PROJECT_SOURCE_DIR}/tests/data/bench -DWORK=${CMAKE_CURRENT_BINARY_DIR}
                  -P ${CMAKE_CURRENT_SOURCE_DIR}/check_refilter_cli.cmake)
 set_tests_properties(tools_bench_refilter_cli PROPERTIES LABELS tools TIMEOUT 60)
+# A short trial's command and telemetry link, captured, decodes in tshark as sent.
+find_program(TSHARK tshark)
+add_test(NAME tools_bench_pcap_tshark
+         COMMAND ${CMAKE_COMMAND} -DEXE=$<TARGET_FILE:rovernav-bench>
+                 -DCHECK=${PROJECT_SOURCE_DIR}/tests/tools/check_pcap_tshark.cmake
+                 -DWORK=${CMAKE_CURRENT_BINARY_DIR} -DTSHARK=${TSHARK}
+                 -P ${CMAKE_CURRENT_SOURCE_DIR}/check_bench_pcap.cmake)
+set_tests_properties(tools_bench_pcap_tshark PROPERTIES LABELS "tools;bench" TIMEOUT 300)

@@ -15,6 +15,7 @@
 #include "fsw/config/planning_config.hpp"
 #include "tools/bench/trials.hpp"
 #include "tools/common/file_io.hpp"
+#include "tools/common/pcap_writer.hpp"
 
 namespace {
 
@@ -23,7 +24,7 @@ using namespace rovernav::bench;
 constexpr const char* kUsage =
     "usage: rovernav-bench [--scenario reactive|unobstructed|obstructed|all] [--seed N]\n"
     "                      [--level 16|8|4|2|1] [--iterations N] [--seeds COUNT] [--no-slip]\n"
-    "                      [--landmarks N] [--out DIR]\n"
+    "                      [--landmarks N] [--out DIR] [--pcap FILE]\n"
     "\n"
     "Runs the paper's section-5 trials: the flight software, as built for the host-sim board,\n"
     "drives a simulated six-wheel rover in a simulated 9.1 x 4.5 m sand pit with wheel slip,\n"
@@ -43,6 +44,11 @@ constexpr const char* kUsage =
     "                 trial's row of rocks as a line (default 1); 0: none, vision motions\n"
     "                 and wheels alone as in the paper\n"
     "  --out DIR      output folder (default: a new bench-YYYYmmdd-HHMMSS in the current one)\n"
+    "  --pcap FILE    also capture the command and telemetry link of every trial, in order, as\n"
+    "                 one pcap file (each space packet a UDP datagram: telemetry to port 50000,\n"
+    "                 commands to 50001; tshark -r FILE -d udp.port==50000,ccsds\n"
+    "                 -d udp.port==50001,ccsds -o ccsds.global_pref_checkword:no), and list\n"
+    "                 each trial's packets in <trial>_link.csv\n"
     "\n"
     "Writes per trial <trial>.csv (truth, filter, dead reckoning, covariance, step, vision per\n"
     "iteration; the motion since the vision reference that registration measured, the\n"
@@ -96,6 +102,16 @@ struct Options {
   TrialOptions trial;
   unsigned long long seeds = 1;
   std::string out_dir;
+  std::string pcap_path;
+};
+
+//! The link capture of a run: one pcap for every trial, each trial's times after the last's.
+struct LinkCapture {
+  rovernav::tools::PcapWriter pcap;
+  std::uint64_t offset_ns = 0;  // where this trial's board time 0 falls in the capture
+  std::uint64_t last_ns = 0;
+  std::string listing;  // this trial's <trial>_link.csv
+  std::string error;    // the first write failure
 };
 
 int parse(int argc, char** argv, Options* o) {
@@ -140,6 +156,8 @@ int parse(int argc, char** argv, Options* o) {
       o->trial.landmark_sightings = static_cast<std::uint32_t>(v);
     } else if (arg == "--out") {
       o->out_dir = value;
+    } else if (arg == "--pcap") {
+      o->pcap_path = value;
     } else {
       std::fprintf(stderr, "rovernav-bench: bad %s '%s' (see --help)\n", arg.c_str(), value);
       return 2;
@@ -163,7 +181,7 @@ void progress_line(const std::string& name, std::uint64_t seed, const TrialRecor
 
 // Runs every scenario for one seed into dir; appends the table rows.
 bool run_seed(const Options& o, std::uint64_t seed, const std::string& dir,
-              std::vector<TableRow>* rows, std::string* error) {
+              std::vector<TableRow>* rows, LinkCapture* capture, std::string* error) {
   if (!make_dir(dir, error)) {
     return false;
   }
@@ -177,8 +195,45 @@ bool run_seed(const Options& o, std::uint64_t seed, const std::string& dir,
     const auto progress = [&](const TrialRecord& r, std::uint32_t max_iterations) {
       progress_line(setup.name, seed, r, max_iterations);
     };
-    if (!run_trial(setup, progress, &result, error)) {
+    TrialLink link;
+    if (capture->pcap.is_open()) {
+      capture->listing = "board_time_s,direction,apid,sequence_count,packet_bytes\n";
+      link.tap = [capture](rovernav::ground::Direction d, std::uint64_t now_ns,
+                           const std::uint8_t* packet, std::size_t size) {
+        const std::uint64_t t_ns = capture->offset_ns + now_ns;
+        capture->last_ns = std::max(capture->last_ns, t_ns);
+        const bool up = d == rovernav::ground::Direction::kUplink;
+        if (capture->error.empty() &&
+            !capture->pcap.write_packet(up ? rovernav::tools::LinkDirection::kTelecommand
+                                           : rovernav::tools::LinkDirection::kTelemetry,
+                                        t_ns, packet, size, &capture->error)) {
+          return;
+        }
+        if (size >= 6) {
+          char line[96];
+          std::snprintf(line, sizeof line, "%llu.%09llu,%s,%u,%u,%zu\n",
+                        static_cast<unsigned long long>(t_ns / 1000000000ULL),
+                        static_cast<unsigned long long>(t_ns % 1000000000ULL), up ? "tc" : "tm",
+                        ((packet[0] & 0x07U) << 8U) | packet[1],
+                        ((packet[2] & 0x3FU) << 8U) | packet[3], size);
+          capture->listing += line;
+        }
+      };
+    }
+    if (!run_trial(setup, progress, link, &result, error)) {
       return false;
+    }
+    if (capture->pcap.is_open()) {
+      if (!capture->error.empty()) {
+        *error = capture->error;
+        return false;
+      }
+      // The next trial's link starts a second after this one's last packet.
+      capture->offset_ns = capture->last_ns + 1000000000ULL;
+      if (!rovernav::tools::write_file_atomically(dir + "/" + setup.name + "_link.csv",
+                                                  capture->listing, error)) {
+        return false;
+      }
     }
     std::fprintf(stderr, "\n");
     const std::string base = dir + "/" + setup.name;
@@ -356,17 +411,23 @@ int main(int argc, char** argv) {
     std::fprintf(stderr, "rovernav-bench: %s\n", error.c_str());
     return 1;
   }
+  LinkCapture capture;
+  if (!o.pcap_path.empty() && !capture.pcap.open(o.pcap_path, &error)) {
+    std::fprintf(stderr, "rovernav-bench: %s\n", error.c_str());
+    return 1;
+  }
   std::vector<TableRow> rows;
   for (unsigned long long k = 0; k < o.seeds; ++k) {
     const std::uint64_t seed = o.trial.seed + k;
     const std::string dir =
         (o.seeds == 1) ? o.out_dir : o.out_dir + "/seed-" + std::to_string(seed);
-    if (!run_seed(o, seed, dir, &rows, &error)) {
+    if (!run_seed(o, seed, dir, &rows, &capture, &error)) {
       std::fprintf(stderr, "\nrovernav-bench: %s\n", error.c_str());
       return 1;
     }
   }
-  if (o.seeds > 1 && !write_spread(o.out_dir, o.trial.seed, rows, &error)) {
+  if ((o.seeds > 1 && !write_spread(o.out_dir, o.trial.seed, rows, &error)) ||
+      (capture.pcap.is_open() && !capture.pcap.close(&error))) {
     std::fprintf(stderr, "rovernav-bench: %s\n", error.c_str());
     return 1;
   }

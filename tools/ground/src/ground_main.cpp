@@ -14,6 +14,7 @@
 #include <vector>
 
 #include "fsw/navigation/sequencer.hpp"
+#include "tools/common/pcap_writer.hpp"
 #include "tools/ground/session.hpp"
 
 namespace {
@@ -38,7 +39,8 @@ const char* const kUsage =
     "  --out DIR      output folder (default: a new ground-YYYYmmdd-HHMMSS in the current one)\n"
     "  --pcap FILE    also write the link both ways as a capture: each space packet one UDP\n"
     "                 datagram, telemetry to port 50000, commands to port 50001; decode with\n"
-    "                 tshark -r FILE -d udp.port==50000,ccsds -d udp.port==50001,ccsds -V\n"
+    "                 tshark -r FILE -d udp.port==50000,ccsds -d udp.port==50001,ccsds\n"
+    "                 -o ccsds.global_pref_checkword:no -V (our secondary header is a CUC time)\n"
     "  --key FILE     the 32-byte command key (default: the build's generated test key)\n"
     "  --quiet        no live line\n"
     "\n"
@@ -168,7 +170,7 @@ int main(int argc, char** argv) {
   if (!make_dir(out_dir, &error)) {
     return fail(error);
   }
-  ground::PcapCapture capture;
+  tools::PcapWriter capture;
   if (!pcap_path.empty() && !capture.open(pcap_path, &error)) {
     return fail(error);
   }
@@ -181,7 +183,9 @@ int main(int argc, char** argv) {
       const telemetry::Ack& a = t.ack;
       std::fprintf(stderr, "%s%8.2f s  ack  %-18s packet %5u  %s%s%s\n", tty ? "\r\033[K" : "",
                    now_s,
-                   commanding::function_name(static_cast<commanding::Function>(a.function_code)),
+                   a.function_code == 0U
+                       ? "(unread)"
+                       : commanding::function_name(static_cast<commanding::Function>(a.function_code)),
                    a.command_sequence,
                    telemetry::ack_outcome_name(static_cast<telemetry::AckOutcome>(a.outcome)),
                    a.reason != 0U ? ": " : "",
@@ -204,8 +208,11 @@ int main(int argc, char** argv) {
   ground::SessionLog log;
   const ground::WireTap tap = [&](ground::Direction d, std::uint64_t now_ns,
                                   const std::uint8_t* packet, std::size_t size) {
-    if (capture.is_open()) {
-      capture.write(d, now_ns, packet, size);
+    if (capture.is_open() &&
+        !capture.write_packet(d == ground::Direction::kUplink ? tools::LinkDirection::kTelecommand
+                                                              : tools::LinkDirection::kTelemetry,
+                              now_ns, packet, size, &error)) {
+      std::fprintf(stderr, "rovernav-ground: %s\n", error.c_str());
     }
   };
   if (!ground::run_session(options, script, observer, tap, &log, &error)) {

@@ -30,9 +30,9 @@ GroundStation::GroundStation(hal::SerialLink* link, const std::uint8_t* key, std
 }
 
 std::vector<std::uint8_t> GroundStation::build(commanding::Command command,
-                                                bool reuse_last_auth) {
+                                                std::uint32_t auth_sequence) {
   command.key_id = key_id_;
-  command.auth_sequence = reuse_last_auth ? auth_sequence_ - 1U : auth_sequence_;
+  command.auth_sequence = auth_sequence;
   std::vector<std::uint8_t> packet(config::kMaxPacketBytes);
   const std::size_t size = commanding::encode_command(command, packet_sequence_, cuc_of(0), key_,
                                                       packet.data(), packet.size());

@@ -5,6 +5,7 @@
 #include <cstdio>
 #include <cstring>
 
+#include "fsw/ccsds/crc16.hpp"
 #include "fsw/config/config.hpp"
 #include "fsw/navigation/mission.hpp"
 #include "tools/common/file_io.hpp"
@@ -30,12 +31,19 @@ class GroundEnd final : public hal::SerialLink {
   }
 };
 
-// Sends one scripted command, spoiled as the script says; the packet's sequence count, or -1.
-int send_scripted(GroundStation& station, const ScriptedCommand& s, std::uint64_t now_ns) {
+// Sends one scripted command, spoiled as the script says; the packet's sequence count, -1 for
+// garbage, -2 when the link refused it. `last_good_auth` is the anti-replay number of the last
+// command sent unspoiled (what a replay repeats).
+int send_scripted(GroundStation& station, const ScriptedCommand& s, std::uint64_t now_ns,
+                  std::uint32_t* last_good_auth) {
   constexpr std::size_t kFunctionAt = 6 + 6 + 6;  // primary + secondary + security header
   switch (s.fault) {
-    case Fault::kNone:
-      return station.send(s.command, now_ns);
+    case Fault::kNone: {
+      const std::uint32_t auth = station.next_auth_sequence();
+      const int sequence = station.send(s.command, now_ns);
+      *last_good_auth = sequence >= 0 ? auth : *last_good_auth;
+      return sequence < 0 ? -2 : sequence;
+    }
     case Fault::kGarbage: {
       std::uint8_t bytes[41];
       std::uint32_t lcg = 0x2545F491U;
@@ -49,7 +57,8 @@ int send_scripted(GroundStation& station, const ScriptedCommand& s, std::uint64_
     default:
       break;
   }
-  std::vector<std::uint8_t> p = station.build(s.command, s.fault == Fault::kReplay);
+  std::vector<std::uint8_t> p = station.build(
+      s.command, s.fault == Fault::kReplay ? *last_good_auth : station.next_auth_sequence());
   if (p.empty()) {
     return -2;
   }
@@ -189,11 +198,12 @@ bool run_session(const SessionOptions& options, const std::vector<ScriptedComman
     }
   });
   std::size_t next = 0;
+  std::uint32_t last_good_auth = 0;
   const auto ticks = static_cast<std::uint64_t>(std::ceil(options.duration_s / kTickS));
   for (std::uint64_t tick = 0; tick <= ticks; ++tick) {
     const double now_s = static_cast<double>(g_session_ns) * 1e-9;
     for (; next < script.size() && script[next].time_s <= now_s + 1e-12; ++next) {
-      const int sequence = send_scripted(station, script[next], g_session_ns);
+      const int sequence = send_scripted(station, script[next], g_session_ns, &last_good_auth);
       if (sequence == -2) {
         *error = "the uplink could not take line " + std::to_string(script[next].line) + " (" +
                  script[next].text + ")";
@@ -281,7 +291,9 @@ bool write_session_csvs(const SessionLog& log, const std::string& dir, std::stri
   }
   std::string link = "board_time_s,direction,apid,sequence_count,packet_bytes\n";
   for (const SessionLog::Crossing& c : log.link) {
-    link += number(c.board_time_s) + "," + (c.direction == Direction::kUplink ? "tc" : "tm") +
+    char time_text[32];
+    std::snprintf(time_text, sizeof time_text, "%.6f", c.board_time_s);
+    link += std::string(time_text) + "," + (c.direction == Direction::kUplink ? "tc" : "tm") +
             "," + std::to_string(c.apid) + "," + std::to_string(c.sequence_count) + "," +
             std::to_string(c.bytes) + "\n";
   }

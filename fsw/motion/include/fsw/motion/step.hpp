@@ -103,7 +103,8 @@ class StepExecutor final : public sched::Task {
   bool configure(const MotionConfig& config);
   //! Requests a step, begun at the next run(); false when busy or kind is kNone.
   bool start(StepKind kind);
-  //! Stops the motors at the next run() and ends the step as kAborted.
+  //! Stops the motors at the next run() and ends the step as kAborted once the wheels have
+  //! settled, with the rotation they made (a step not yet begun ends at once, with none).
   void abort();
   //! True from start() until the step has ended.
   bool busy() const;
@@ -127,6 +128,7 @@ class StepExecutor final : public sched::Task {
   void finish(StepOutcome outcome, std::uint32_t tick, const hal::EncoderSample* last);
   std::int32_t side_progress(const hal::EncoderSample& now, std::size_t first_wheel,
                              hal::Drive drive) const;
+  StepOutcome settle_outcome_ = StepOutcome::kDone;  // what the step ends as once settled
 
   MotionConfig config_{};
   bool configured_ = false;

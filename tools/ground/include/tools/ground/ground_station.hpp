@@ -71,9 +71,9 @@ class GroundStation {
   bool send_packet(const std::uint8_t* packet, std::size_t size, std::uint64_t now_ns);
   //! Sends raw bytes, unframed (garbage on the link).
   bool send_bytes(const std::uint8_t* bytes, std::size_t size);
-  //! The packet send() would build now for `command`, without sending it (for tampering);
-  //! `reuse_last_auth` signs it with the last number sent instead (a replay).
-  std::vector<std::uint8_t> build(commanding::Command command, bool reuse_last_auth = false);
+  //! The packet send() would build now for `command` under anti-replay number
+  //! `auth_sequence`, without sending it (for tampering and replays).
+  std::vector<std::uint8_t> build(commanding::Command command, std::uint32_t auth_sequence);
   //! Recomputes a tampered command packet's MAC and CRC with the station's key, so that only
   //! the tampering is wrong with it.
   void resign(std::vector<std::uint8_t>* packet) const;
