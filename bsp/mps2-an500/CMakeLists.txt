@@ -6,7 +6,7 @@ set(MPS2_AN500_RAM_BUDGET_BYTES 1048576)
 add_executable(rovernav_flight startup.cpp board.cpp topology.cpp main.cpp)
 set_target_properties(rovernav_flight PROPERTIES SUFFIX ".elf")
 target_include_directories(rovernav_flight PRIVATE ${CMAKE_CURRENT_SOURCE_DIR})
-target_link_libraries(rovernav_flight PRIVATE fsw_navigation fsw_heartbeat fsw_sched fsw_events
+target_link_libraries(rovernav_flight PRIVATE fsw_commanding fsw_telemetry fsw_navigation fsw_heartbeat fsw_sched fsw_events
                       hal_null hal_loopback platform)
 target_link_options(rovernav_flight PRIVATE -T${CMAKE_CURRENT_SOURCE_DIR}/mps2_an500.ld
                     -Wl,--defsym=RAM_BUDGET=${MPS2_AN500_RAM_BUDGET_BYTES}

@@ -13,8 +13,8 @@ namespace {
 
 struct CmsdkUart {
   volatile std::uint32_t data;
-  volatile std::uint32_t state;  // bit 0: TX buffer full
-  volatile std::uint32_t ctrl;   // bit 0: TX enable
+  volatile std::uint32_t state;  // bit 0: TX buffer full, bit 1: RX buffer full
+  volatile std::uint32_t ctrl;   // bit 0: TX enable, bit 1: RX enable
   volatile std::uint32_t intstatus;
   volatile std::uint32_t bauddiv;
 };
@@ -29,6 +29,11 @@ struct SysTick {
 CmsdkUart& uart0() {
   return *reinterpret_cast<CmsdkUart*>(kUart0Base);
 }
+CmsdkUart& uart1() {
+  return *reinterpret_cast<CmsdkUart*>(kUart1Base);
+}
+constexpr std::uint32_t kUartTxFull = 0x1U;
+constexpr std::uint32_t kUartRxFull = 0x2U;
 SysTick& systick() {
   return *reinterpret_cast<SysTick*>(kSysTickBase);
 }
@@ -107,6 +112,27 @@ void timer_init() {
 void uart_init() {
   uart0().bauddiv = 16;  // smallest legal divisor; QEMU ignores the rate
   uart0().ctrl = 0x1;    // TX enable
+}
+
+void Uart1Link::init() {
+  uart1().bauddiv = 16;  // smallest legal divisor; QEMU ignores the rate
+  uart1().ctrl = 0x3;    // TX and RX enable
+}
+
+std::size_t Uart1Link::write(const std::uint8_t* data, std::size_t length) {
+  std::size_t n = 0;
+  for (; n < length && (uart1().state & kUartTxFull) == 0U; ++n) {
+    uart1().data = data[n];
+  }
+  return n;
+}
+
+std::size_t Uart1Link::read(std::uint8_t* data, std::size_t capacity) {
+  std::size_t n = 0;
+  for (; n < capacity && (uart1().state & kUartRxFull) != 0U; ++n) {
+    data[n] = static_cast<std::uint8_t>(uart1().data);
+  }
+  return n;
 }
 
 void uart_put(char c) {

@@ -1,13 +1,17 @@
 #pragma once
 // mps2-an500 board support: registers and constants of the peripherals the image uses.
+#include <cstddef>
 #include <cstdint>
+
+#include "hal/serial_link.hpp"
 
 namespace rovernav::bsp {
 
 constexpr std::uint32_t kSysClockHz = 25'000'000;  //!< SYSCLK of the AN500 FPGA image
 
-// CMSDK APB UART0.
+// CMSDK APB UART0 (console) and UART1 (the command and telemetry link).
 constexpr std::uintptr_t kUart0Base = 0x40004000;
+constexpr std::uintptr_t kUart1Base = 0x40005000;
 // CMSDK APB TIMER0, the free-running time base.
 constexpr std::uintptr_t kTimer0Base = 0x40000000;
 // Cortex-M SysTick and system control.
@@ -22,6 +26,16 @@ std::uint32_t systick_clock_hz();
 void uart_init();
 //! Writes one byte, waiting while the transmit buffer is full.
 void uart_put(char c);
+
+//! The command and telemetry link on UART1, polled: a read takes the bytes the receive buffer
+//! holds now, a write the bytes the transmit buffer takes now.
+class Uart1Link final : public hal::SerialLink {
+ public:
+  //! Enables the transmitter and receiver.
+  void init();
+  std::size_t write(const std::uint8_t* data, std::size_t length) override;
+  std::size_t read(std::uint8_t* data, std::size_t capacity) override;
+};
 
 //! The semihosting command line (empty when none); used to select the boot test mode.
 const char* semihosting_cmdline();

@@ -29,14 +29,26 @@ reactive::ReactiveAvoider reactive_avoider;
 guidance::Guidance guidance;
 localisation::Localiser localiser;
 navigation::Sequencer sequencer;
+bsp::Uart1Link link;
+commanding::KeyTable command_keys;
+commanding::CommandQueue command_queue;
+commanding::CommandIngest command_ingest;
+commanding::CommandDispatcher command_dispatcher;
+commanding::Housekeeper housekeeper;
+telemetry::TelemetryQueue telemetry_queue;
+telemetry::Downlink downlink;
 camera::Cahvor left_camera;
 camera::Cahvor right_camera;
 
 namespace {
 // Rate divisors count board ticks (config::kTickPeriodNs); budgets are in ns, which under
 // `-icount shift=0` are instructions.
+// The ingest runs before motion so that a stop turns the motors off in the tick it arrives.
 const sched::TaskEntry kSchedule[] = {
+    {"uplink", &command_ingest, 1, 50'000},
     {"motion", &step_executor, 1, 20'000},
+    {"housekeeping", &housekeeper, 1, 20'000},
+    {"downlink", &downlink, 1, 50'000},
     {"heartbeat", &heartbeat, 10, 20'000},
 };
 
@@ -77,13 +89,23 @@ bool connect() {
              &guidance,
              &step_executor,
              &pipeline_scratch_owner,
-         });
+         }) &&
+         command_ingest.connect(commanding::IngestPorts{&link, &command_keys, &command_queue,
+                                                        &telemetry_queue, &step_executor,
+                                                        &sequencer, &guidance}) &&
+         command_dispatcher.connect(commanding::DispatcherPorts{
+             &sequencer, &guidance, &estimator, &localiser, &range_map_stage, &registration_stage,
+             &command_ingest, &command_queue, &telemetry_queue}) &&
+         downlink.connect(&link, &telemetry_queue) &&
+         housekeeper.connect(commanding::HousekeeperPorts{&command_dispatcher, &command_ingest,
+                                                          &scheduler, &downlink, &telemetry_queue});
 }
 
 }  // namespace
 
 bool configure() {
   camera::nominal_stereo_pair(&left_camera, &right_camera);
+  link.init();
   bool ok = report(connect(), "connections");
   ok = ok && report(built_in_test(), "built-in test");
   ok = ok && report(heartbeat.configure(heartbeat::Config{1}), "heartbeat");
@@ -95,7 +117,8 @@ bool configure() {
   ok = ok && report(sequencer.configure(mission), "navigation sequencer");
   ok = ok && report(scheduler.configure(
                         sched::Config{kSchedule, sizeof(kSchedule) / sizeof(kSchedule[0]),
-                                      config::kTickPeriodNs, platform::monotonic_ns, &sequencer}),
+                                      config::kTickPeriodNs, platform::monotonic_ns,
+                                      &command_dispatcher}),
                     "scheduler");
   return ok;
 }

@@ -1,6 +1,10 @@
 #pragma once
 // The mps2-an500 topology: every component instance of the image, static, in one place.
+#include "board.hpp"
 #include "fsw/camera/cahvor.hpp"
+#include "fsw/commanding/command.hpp"
+#include "fsw/commanding/dispatcher.hpp"
+#include "fsw/commanding/ingest.hpp"
 #include "fsw/estimation/estimator.hpp"
 #include "fsw/guidance/guidance.hpp"
 #include "fsw/heartbeat/heartbeat.hpp"
@@ -15,6 +19,7 @@
 #include "fsw/reactive/reactive.hpp"
 #include "fsw/registration/registration_stage.hpp"
 #include "fsw/sched/scheduler.hpp"
+#include "fsw/telemetry/downlink.hpp"
 
 namespace rovernav::topology {
 
@@ -36,7 +41,16 @@ extern planning::ObstacleExtractor obstacle_extractor;
 extern reactive::ReactiveAvoider reactive_avoider;
 extern guidance::Guidance guidance;
 extern localisation::Localiser localiser;
-extern navigation::Sequencer sequencer;  //!< the iteration's state machine: the background job
+extern navigation::Sequencer sequencer;  //!< the iteration's state machine
+// The link on UART1: commands in, telemetry out (fsw/commanding, fsw/telemetry).
+extern bsp::Uart1Link link;
+extern commanding::KeyTable command_keys;  //!< empty until a key is provisioned
+extern commanding::CommandQueue command_queue;
+extern commanding::CommandIngest command_ingest;
+extern commanding::CommandDispatcher command_dispatcher;  //!< the background job
+extern commanding::Housekeeper housekeeper;
+extern telemetry::TelemetryQueue telemetry_queue;
+extern telemetry::Downlink downlink;
 extern camera::Cahvor left_camera;       //!< the stereo pair's models (nominal until calibrated)
 extern camera::Cahvor right_camera;
 
