@@ -45,10 +45,8 @@ namespace {
 // `-icount shift=0` are instructions.
 // The ingest runs before motion so that a stop turns the motors off in the tick it arrives.
 const sched::TaskEntry kSchedule[] = {
-    {"uplink", &command_ingest, 1, 50'000},
-    {"motion", &step_executor, 1, 20'000},
-    {"housekeeping", &housekeeper, 1, 20'000},
-    {"downlink", &downlink, 1, 50'000},
+    {"uplink", &command_ingest, 1, 50'000},    {"motion", &step_executor, 1, 20'000},
+    {"housekeeping", &housekeeper, 1, 20'000}, {"downlink", &downlink, 1, 50'000},
     {"heartbeat", &heartbeat, 10, 20'000},
 };
 
@@ -115,10 +113,9 @@ bool configure() {
       left_camera, right_camera, navigation::Mode::kReactive, geometry::Pose2{0.0, 0.0, 0.0});
   mission.max_iterations = config::kMaxNavigationIterations;
   ok = ok && report(sequencer.configure(mission), "navigation sequencer");
-  ok = ok && report(scheduler.configure(
-                        sched::Config{kSchedule, sizeof(kSchedule) / sizeof(kSchedule[0]),
-                                      config::kTickPeriodNs, platform::monotonic_ns,
-                                      &command_dispatcher}),
+  ok = ok && report(scheduler.configure(sched::Config{
+                        kSchedule, sizeof(kSchedule) / sizeof(kSchedule[0]), config::kTickPeriodNs,
+                        platform::monotonic_ns, &command_dispatcher}),
                     "scheduler");
   return ok;
 }

@@ -51,7 +51,7 @@ extern commanding::CommandDispatcher command_dispatcher;  //!< the background jo
 extern commanding::Housekeeper housekeeper;
 extern telemetry::TelemetryQueue telemetry_queue;
 extern telemetry::Downlink downlink;
-extern camera::Cahvor left_camera;       //!< the stereo pair's models (nominal until calibrated)
+extern camera::Cahvor left_camera;  //!< the stereo pair's models (nominal until calibrated)
 extern camera::Cahvor right_camera;
 
 //! Runs the built-in tests, then connects and configures every component and the schedule for

@@ -368,8 +368,7 @@ DecodeResult decode_command(const std::uint8_t* bytes, std::size_t size, const K
   if (size >= config::kPrimaryHeaderBytes) {
     // The sequence count as sent, even in a packet refused for its length (the acknowledgement's
     // reference).
-    result.packet_sequence =
-        static_cast<std::uint16_t>(((bytes[2] & 0x3FU) << 8U) | bytes[3]);
+    result.packet_sequence = static_cast<std::uint16_t>(((bytes[2] & 0x3FU) << 8U) | bytes[3]);
   }
   ccsds::ParsedPacket packet;
   if (ccsds::parse_packet(bytes, size, packet) != ccsds::Status::kOk) {

@@ -268,9 +268,9 @@ TEST(StepExecutor, AbortStopsTheMotorsAndMeasuresThePartMade) {
   const StepRecord aborted = exec.last_step();
   CHECK(aborted.left_wheel_rad > 0.0);
   CHECK(aborted.right_wheel_rad > 0.0);
-  CHECK(aborted.left_wheel_rad < exec.targets(StepKind::kForward).counts * 2.0 * 3.14159265 /
-                                     static_cast<double>(default_motion_config(&rover, &rover)
-                                                             .counts_per_rev));
+  CHECK(aborted.left_wheel_rad <
+        exec.targets(StepKind::kForward).counts * 2.0 * 3.14159265 /
+            static_cast<double>(default_motion_config(&rover, &rover).counts_per_rev));
 }
 
 TEST(StepExecutor, AbortBeforeTheStepBeginsEndsItWithNoRotation) {

@@ -12,8 +12,7 @@ using commanding::Function;
 
 namespace {
 
-bool parse(const std::string& text, std::vector<ground::ScriptedCommand>* out,
-           std::string* error) {
+bool parse(const std::string& text, std::vector<ground::ScriptedCommand>* out, std::string* error) {
   return ground::parse_script_text(text, "s.txt", out, error);
 }
 

@@ -38,8 +38,7 @@ ground::SessionLog run_script(const std::string& script) {
   ground::SessionOptions options;
   options.duration_s = kDurationS;
   ground::SessionLog log;
-  CHECK_TEXT(ground::run_session(options, commands, nullptr, nullptr, &log, &error),
-             error.c_str());
+  CHECK_TEXT(ground::run_session(options, commands, nullptr, nullptr, &log, &error), error.c_str());
   return log;
 }
 
@@ -65,7 +64,8 @@ int sequence_of_line(const ground::SessionLog& log, int line) {
 }
 
 bool moved(const geometry::Pose2& a, const geometry::Pose2& b) {
-  return std::hypot(a.x_m - b.x_m, a.y_m - b.y_m) > 1e-6 || std::fabs(a.theta_rad - b.theta_rad) > 1e-6;
+  return std::hypot(a.x_m - b.x_m, a.y_m - b.y_m) > 1e-6 ||
+         std::fabs(a.theta_rad - b.theta_rad) > 1e-6;
 }
 
 }  // namespace
@@ -130,26 +130,25 @@ TEST(GroundSession, StopInTheMiddleOfAStepTurnsTheMotorsOffAndEndsTheMission) {
 
 TEST(GroundSession, MalformedCommandsAreRefusedWithTheirReasonAndChangeNothing) {
   const std::string script = std::string(kSetup) +
-                             "0.2 malformed bad_crc set_goal 1 1\n"          // line 7
-                             "0.2 malformed bad_mac set_goal 1 1\n"          // 8
-                             "0.2 malformed replay set_goal 1 1\n"           // 9
-                             "0.2 malformed unknown_function\n"              // 10
-                             "0.2 malformed wrong_apid set_goal 1 1\n"       // 11
-                             "0.2 malformed truncated set_goal 1 1\n"        // 12
-                             "0.2 set_goal nan 1\n"                          // 13
-                             "0.2 add_obstacle cylinder 3 3 -0.5\n"          // 14
-                             "0.2 set_pose 2 2 0\n"                          // 15: mid-mission
-                             "0.2 malformed garbage\n"                       // 16
-                             "0.3 list_obstacles\n";                         // 17
+                             "0.2 malformed bad_crc set_goal 1 1\n"     // line 7
+                             "0.2 malformed bad_mac set_goal 1 1\n"     // 8
+                             "0.2 malformed replay set_goal 1 1\n"      // 9
+                             "0.2 malformed unknown_function\n"         // 10
+                             "0.2 malformed wrong_apid set_goal 1 1\n"  // 11
+                             "0.2 malformed truncated set_goal 1 1\n"   // 12
+                             "0.2 set_goal nan 1\n"                     // 13
+                             "0.2 add_obstacle cylinder 3 3 -0.5\n"     // 14
+                             "0.2 set_pose 2 2 0\n"                     // 15: mid-mission
+                             "0.2 malformed garbage\n"                  // 16
+                             "0.3 list_obstacles\n";                    // 17
   const ground::SessionLog log = run_script(script);
   const struct {
     int line;
     Reason reason;
-  } refused[] = {{7, Reason::kBadPacket},      {8, Reason::kBadMac},
-                 {9, Reason::kReplayed},       {10, Reason::kUnknownFunction},
-                 {11, Reason::kWrongApid},     {12, Reason::kBadPacket},
-                 {13, Reason::kNotFinite},     {14, Reason::kOutOfRange},
-                 {15, Reason::kWrongMode}};
+  } refused[] = {
+      {7, Reason::kBadPacket},        {8, Reason::kBadMac},      {9, Reason::kReplayed},
+      {10, Reason::kUnknownFunction}, {11, Reason::kWrongApid},  {12, Reason::kBadPacket},
+      {13, Reason::kNotFinite},       {14, Reason::kOutOfRange}, {15, Reason::kWrongMode}};
   for (const auto& r : refused) {
     const std::vector<telemetry::Ack> acks = acks_of(log, sequence_of_line(log, r.line));
     LONGS_EQUAL_TEXT(1, acks.size(), ("line " + std::to_string(r.line)).c_str());

@@ -27,7 +27,8 @@ const char* const kUsage =
     "                       [--out DIR] [--pcap FILE] [--key FILE] [--quiet]\n"
     "\n"
     "Runs the flight software on the software-in-the-loop board (the host-sim topology on a\n"
-    "simulated rover in a simulated 9.1 x 4.5 m sand pit, one of the bench's worlds) and drives it\n"
+    "simulated rover in a simulated 9.1 x 4.5 m sand pit, one of the bench's worlds) and drives "
+    "it\n"
     "only through authenticated CCSDS telecommands over its link, watching it only through\n"
     "telemetry. The board boots idle at the world's start pose.\n"
     "\n"
@@ -181,16 +182,15 @@ int main(int argc, char** argv) {
     }
     if (t.kind == ground::Telemetry::Kind::kAck) {
       const telemetry::Ack& a = t.ack;
-      std::fprintf(stderr, "%s%8.2f s  ack  %-18s packet %5u  %s%s%s\n", tty ? "\r\033[K" : "",
-                   now_s,
-                   a.function_code == 0U
-                       ? "(unread)"
-                       : commanding::function_name(static_cast<commanding::Function>(a.function_code)),
-                   a.command_sequence,
-                   telemetry::ack_outcome_name(static_cast<telemetry::AckOutcome>(a.outcome)),
-                   a.reason != 0U ? ": " : "",
-                   a.reason != 0U ? commanding::reason_name(static_cast<commanding::Reason>(a.reason))
-                                  : "");
+      std::fprintf(
+          stderr, "%s%8.2f s  ack  %-18s packet %5u  %s%s%s\n", tty ? "\r\033[K" : "", now_s,
+          a.function_code == 0U
+              ? "(unread)"
+              : commanding::function_name(static_cast<commanding::Function>(a.function_code)),
+          a.command_sequence,
+          telemetry::ack_outcome_name(static_cast<telemetry::AckOutcome>(a.outcome)),
+          a.reason != 0U ? ": " : "",
+          a.reason != 0U ? commanding::reason_name(static_cast<commanding::Reason>(a.reason)) : "");
     } else if (t.kind == ground::Telemetry::Kind::kHousekeeping) {
       const telemetry::Housekeeping& h = t.housekeeping;
       const bool every_ten_s = std::fmod(now_s + 1e-6, 10.0) < 1.0;

@@ -30,7 +30,7 @@ GroundStation::GroundStation(hal::SerialLink* link, const std::uint8_t* key, std
 }
 
 std::vector<std::uint8_t> GroundStation::build(commanding::Command command,
-                                                std::uint32_t auth_sequence) {
+                                               std::uint32_t auth_sequence) {
   command.key_id = key_id_;
   command.auth_sequence = auth_sequence;
   std::vector<std::uint8_t> packet(config::kMaxPacketBytes);

@@ -44,7 +44,8 @@ struct Usage {
 constexpr Usage kUsage[] = {
     {Function::kNoOp, "no_op"},
     {Function::kSetGoal, "set_goal X_M Y_M"},
-    {Function::kAddObstacle, "add_obstacle cylinder X_M Y_M RADIUS_M | ellipse X_M Y_M A_M B_M TILT_RAD"},
+    {Function::kAddObstacle,
+     "add_obstacle cylinder X_M Y_M RADIUS_M | ellipse X_M Y_M A_M B_M TILT_RAD"},
     {Function::kClearObstacles, "clear_obstacles"},
     {Function::kListObstacles, "list_obstacles"},
     {Function::kSetMode, "set_mode idle|reactive|go_to_goal [MAX_ITERATIONS]"},
@@ -199,8 +200,9 @@ bool parse_command_words(const std::vector<std::string>& words, ScriptedCommand*
   out->fault = Fault::kNone;
   if (!w.empty() && w[0] == "malformed") {
     if (w.size() < 2 || !parse_fault(w[1], &out->fault)) {
-      *error = "malformed: say how (bad_crc, bad_mac, replay, truncated, unknown_function, "
-               "wrong_apid, garbage), then the command";
+      *error =
+          "malformed: say how (bad_crc, bad_mac, replay, truncated, unknown_function, "
+          "wrong_apid, garbage), then the command";
       return false;
     }
     w.erase(w.begin(), w.begin() + 2);

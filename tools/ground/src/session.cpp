@@ -186,17 +186,17 @@ bool run_session(const SessionOptions& options, const std::vector<ScriptedComman
   }
   GroundEnd end;
   GroundStation station(&end, key, bench::kKeyId);
-  station.set_tap([&](Direction d, std::uint64_t now_ns, const std::uint8_t* packet,
-                      std::size_t size) {
-    if (size >= config::kPrimaryHeaderBytes) {
-      const auto apid = static_cast<std::uint16_t>(((packet[0] & 0x07U) << 8U) | packet[1]);
-      const auto count = static_cast<std::uint16_t>(((packet[2] & 0x3FU) << 8U) | packet[3]);
-      log->link.push_back({static_cast<double>(now_ns) * 1e-9, d, apid, count, size});
-    }
-    if (tap) {
-      tap(d, now_ns, packet, size);
-    }
-  });
+  station.set_tap(
+      [&](Direction d, std::uint64_t now_ns, const std::uint8_t* packet, std::size_t size) {
+        if (size >= config::kPrimaryHeaderBytes) {
+          const auto apid = static_cast<std::uint16_t>(((packet[0] & 0x07U) << 8U) | packet[1]);
+          const auto count = static_cast<std::uint16_t>(((packet[2] & 0x3FU) << 8U) | packet[3]);
+          log->link.push_back({static_cast<double>(now_ns) * 1e-9, d, apid, count, size});
+        }
+        if (tap) {
+          tap(d, now_ns, packet, size);
+        }
+      });
   std::size_t next = 0;
   std::uint32_t last_good_auth = 0;
   const auto ticks = static_cast<std::uint64_t>(std::ceil(options.duration_s / kTickS));
@@ -263,14 +263,13 @@ bool write_session_csvs(const SessionLog& log, const std::string& dir, std::stri
             "," + telemetry::ack_outcome_name(static_cast<telemetry::AckOutcome>(a.ack.outcome)) +
             "," + commanding::reason_name(static_cast<commanding::Reason>(a.ack.reason)) + "\n";
   }
-  std::string hk = "ground_time_s,true_x_m,true_y_m,true_theta_rad" +
-                   header_of<telemetry::Housekeeping>("");
+  std::string hk =
+      "ground_time_s,true_x_m,true_y_m,true_theta_rad" + header_of<telemetry::Housekeeping>("");
   for (std::size_t i = 0; i < log.housekeeping.size(); ++i) {
     hk += number(log.housekeeping[i].first) + "," + pose_columns(log.housekeeping_truth[i]) +
           row_of(log.housekeeping[i].second) + "\n";
   }
-  std::string nav = "true_x_m,true_y_m,true_theta_rad" +
-                    header_of<telemetry::NavigationRecord>("");
+  std::string nav = "true_x_m,true_y_m,true_theta_rad" + header_of<telemetry::NavigationRecord>("");
   for (std::size_t i = 0; i < log.navigation.size(); ++i) {
     nav += pose_columns(log.navigation_truth[i]) + row_of(log.navigation[i]) + "\n";
   }
@@ -293,8 +292,8 @@ bool write_session_csvs(const SessionLog& log, const std::string& dir, std::stri
   for (const SessionLog::Crossing& c : log.link) {
     char time_text[32];
     std::snprintf(time_text, sizeof time_text, "%.6f", c.board_time_s);
-    link += std::string(time_text) + "," + (c.direction == Direction::kUplink ? "tc" : "tm") +
-            "," + std::to_string(c.apid) + "," + std::to_string(c.sequence_count) + "," +
+    link += std::string(time_text) + "," + (c.direction == Direction::kUplink ? "tc" : "tm") + "," +
+            std::to_string(c.apid) + "," + std::to_string(c.sequence_count) + "," +
             std::to_string(c.bytes) + "\n";
   }
   std::string sent = "ground_time_s,script_line,packet_sequence,command\n";
@@ -307,9 +306,9 @@ bool write_session_csvs(const SessionLog& log, const std::string& dir, std::stri
             std::to_string(s.packet_sequence) + "," + text + "\n";
   }
   const std::pair<const char*, const std::string*> files[] = {
-      {"acks.csv", &acks},         {"housekeeping.csv", &hk}, {"navigation.csv", &nav},
-      {"events.csv", &events},     {"obstacles.csv", &obstacles}, {"range_map.csv", &map},
-      {"link.csv", &link},         {"commands.csv", &sent}};
+      {"acks.csv", &acks},     {"housekeeping.csv", &hk},     {"navigation.csv", &nav},
+      {"events.csv", &events}, {"obstacles.csv", &obstacles}, {"range_map.csv", &map},
+      {"link.csv", &link},     {"commands.csv", &sent}};
   for (const auto& f : files) {
     if (!tools::write_file_atomically(dir + "/" + f.first, *f.second, error)) {
       return false;
