@@ -54,7 +54,8 @@ const char* const kOutputs =
     "navigation.csv (one record per iteration), events.csv, obstacles.csv (answers to\n"
     "list_obstacles), range_map.csv (answers to request_range_map), link.csv (every packet both\n"
     "ways: board_time_s, direction tc|tm, apid, sequence_count, packet_bytes) and commands.csv\n"
-    "(what was sent, with its packet sequence count). Exit status: 0 when the session ran, 1 on\n"
+    "(what was sent, with its packet sequence count), and trajectory.png (truth, filter and dead\n"
+    "reckoning at each record over the pit). Exit status: 0 when the session ran, 1 on\n"
     "a bad option, script or key, or when an output cannot be written.\n";
 
 bool make_dir(const std::string& path, std::string* error) {

@@ -8,6 +8,7 @@
 #include "fsw/ccsds/crc16.hpp"
 #include "fsw/config/config.hpp"
 #include "fsw/navigation/mission.hpp"
+#include "tools/bench/trial_output.hpp"
 #include "tools/common/file_io.hpp"
 #include "topology.hpp"
 
@@ -250,6 +251,7 @@ bool run_session(const SessionOptions& options, const std::vector<ScriptedComman
     g_session_ns += config::kTickPeriodNs;
   }
   log->ground = station.stats();
+  log->rocks = sim.world().rocks();
   return true;
 }
 
@@ -314,7 +316,23 @@ bool write_session_csvs(const SessionLog& log, const std::string& dir, std::stri
       return false;
     }
   }
-  return true;
+  if (log.navigation.empty()) {
+    return true;
+  }
+  std::vector<bench::TrialRecord> records;
+  for (std::size_t i = 0; i < log.navigation.size(); ++i) {
+    const telemetry::NavigationRecord& r = log.navigation[i];
+    bench::TrialRecord rec;
+    rec.iteration = static_cast<int>(r.iteration);
+    rec.truth = log.navigation_truth[i];
+    rec.filter = {r.filtered_x_m, r.filtered_y_m, r.filtered_theta_rad};
+    rec.dead_reckoned = {r.dead_reckoned_x_m, r.dead_reckoned_y_m, r.dead_reckoned_theta_rad};
+    records.push_back(rec);
+  }
+  bench::TrajectoryPlot plot;
+  plot.title = "ground session";
+  plot.rocks = log.rocks;
+  return bench::plot_trajectories(dir + "/trajectory.png", records, plot, error);
 }
 
 }  // namespace rovernav::ground

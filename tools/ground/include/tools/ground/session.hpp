@@ -52,6 +52,7 @@ struct SessionLog {
   };
   std::vector<Sent> sent;
   std::vector<geometry::Pose2> truth;  //!< the true pose every tick
+  std::vector<sim::Rock> rocks;        //!< the world's, for the plot
   GroundStats ground{};
 };
 
@@ -64,7 +65,9 @@ bool run_session(const SessionOptions& options, const std::vector<ScriptedComman
                  std::string* error);
 
 //! Writes the log's CSVs into `dir` (acks, housekeeping, navigation, events, obstacles,
-//! range_map, link, commands), each whole or not at all; false with "<file>: <problem>".
+//! range_map, link, commands), each whole or not at all, and trajectory.png (truth, filter and
+//! dead reckoning at each navigation record over the pit) when records came down; false with
+//! "<file>: <problem>".
 bool write_session_csvs(const SessionLog& log, const std::string& dir, std::string* error);
 
 }  // namespace rovernav::ground
