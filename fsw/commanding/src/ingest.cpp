@@ -8,7 +8,7 @@ using telemetry::AckOutcome;
 
 bool CommandQueue::push(const Command& command) {
   const std::size_t tail = tail_.load(std::memory_order_relaxed);
-  const std::size_t next = (tail + 1U) % config::kCommandQueueCapacity;
+  const std::size_t next = (tail + 1U) % kSlots;
   if (next == head_.load(std::memory_order_acquire)) {
     return false;
   }
@@ -23,14 +23,14 @@ bool CommandQueue::pop(Command* command) {
     return false;
   }
   *command = ring_[head];
-  head_.store((head + 1U) % config::kCommandQueueCapacity, std::memory_order_release);
+  head_.store((head + 1U) % kSlots, std::memory_order_release);
   return true;
 }
 
 std::size_t CommandQueue::size() const {
   const std::size_t head = head_.load(std::memory_order_acquire);
   const std::size_t tail = tail_.load(std::memory_order_acquire);
-  return (tail + config::kCommandQueueCapacity - head) % config::kCommandQueueCapacity;
+  return (tail + kSlots - head) % kSlots;
 }
 
 void acknowledge(telemetry::TelemetryQueue* telemetry, const Command& command, AckOutcome outcome,

@@ -50,7 +50,9 @@ class CommandQueue {
   std::size_t size() const;
 
  private:
-  Command ring_[config::kCommandQueueCapacity] = {};
+  // One slot more than the capacity: the ring tells full from empty by one slot left free.
+  static constexpr std::size_t kSlots = config::kCommandQueueCapacity + 1U;
+  Command ring_[kSlots] = {};
   std::atomic<std::size_t> head_{0};  // next to pop; written by the consumer
   std::atomic<std::size_t> tail_{0};  // next to push; written by the producer
 };
