@@ -132,7 +132,11 @@ void CommandIngest::handle_packet(const std::uint8_t* bytes, std::size_t size) {
     reject(result, nullptr);
     return;
   }
-  result.reason = mode_check(command, *ports_.sequencer, *ports_.guidance);
+  // Commands still queued may change what the mode allows (a goal before go-to-goal); the
+  // dispatcher checks again when it executes, so only an empty queue lets the ingest refuse.
+  if (ports_.queue->size() == 0U) {
+    result.reason = mode_check(command, *ports_.sequencer, *ports_.guidance);
+  }
   if (result.reason == Reason::kNone && command.function != Function::kStop &&
       !ports_.queue->push(command)) {
     result.reason = Reason::kQueueFull;
