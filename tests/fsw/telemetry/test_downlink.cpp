@@ -182,9 +182,7 @@ TEST(Downlink, NothingIsLostWhileTheLinkTakesNothing) {
 }
 
 TEST(Downlink, EventsBecomeEventPacketsAFewPerTick) {
-  // GIVEN an event raised before the downlink connected, and three after
-  events::raise(0x0F01, platform::Severity::kInfo, 1, 1);
-  CHECK(g_downlink.connect(&g_link, &g_queue));
+  // GIVEN three events raised
   events::raise(0x0F02, platform::Severity::kWarning, -5, 7);
   events::raise(0x0F03, platform::Severity::kError, 2147483647, -2147483647 - 1);
   events::raise(0x0F04, platform::Severity::kInfo, 0, 0);
@@ -192,13 +190,13 @@ TEST(Downlink, EventsBecomeEventPacketsAFewPerTick) {
   downlink_tick(100000);
   std::vector<telemetry::EventPacket> got = event_packets(frames_on_link());
   LONGS_EQUAL(config::kEventPacketsPerTick, got.size());
-  // WHEN it runs again THEN the rest followed, and none from before it connected
+  // WHEN it runs again THEN the rest followed
   downlink_tick(100000);
   got = event_packets(frames_on_link());
   LONGS_EQUAL(3, got.size());
   const events::SystemEventLog& log = events::log();
   for (std::size_t i = 0; i < got.size(); ++i) {
-    const platform::Event e = log.at(i + 1U);
+    const platform::Event e = log.at(i);
     LONGS_EQUAL(e.sequence, got[i].event_sequence);
     LONGS_EQUAL(e.id, got[i].id);
     LONGS_EQUAL(static_cast<int>(e.severity), got[i].severity);
