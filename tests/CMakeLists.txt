@@ -20,4 +20,6 @@ foreach(area IN ITEMS bsp tools)
     add_subdirectory(${area})
   endif()
 endforeach()
+# The libFuzzer harness of the frame and command decoder (clang, when installed).
+add_subdirectory(fuzz)
 add_subdirectory(format)
