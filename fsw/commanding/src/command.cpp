@@ -390,6 +390,8 @@ DecodeResult decode_command(const std::uint8_t* bytes, std::size_t size, const K
   ccsds::WireReader security(packet.user_data, kSecurityHeaderBytes);
   const std::uint16_t key_id = security.u16();
   const std::uint32_t auth_sequence = security.u32();
+  result.key_id = key_id;
+  result.auth_sequence = auth_sequence;
   const std::uint8_t* key = keys.key(key_id);
   if (key == nullptr) {
     result.reason = Reason::kUnknownKey;

@@ -111,8 +111,8 @@ void CommandIngest::reject(const DecodeResult& result, const Command* command) {
   ++stats_.rejected;
   ++stats_.rejected_by[static_cast<std::size_t>(result.reason)];
   telemetry::Ack ack{result.packet_sequence,
-                     command != nullptr ? command->key_id : std::uint16_t{0},
-                     command != nullptr ? command->auth_sequence : 0U,
+                     command != nullptr ? command->key_id : result.key_id,
+                     command != nullptr ? command->auth_sequence : result.auth_sequence,
                      result.function_code,
                      static_cast<std::uint8_t>(AckOutcome::kRejected),
                      static_cast<std::uint8_t>(result.reason),

@@ -80,12 +80,17 @@ void Guidance::clear_obstacles() {
 }
 
 bool Guidance::add_obstacle(const planning::Obstacle& obstacle, const geometry::Pose2& rover) {
-  RN_ASSERT(configured_);
+  // A command may arrive before any mission configured guidance: refused, not fatal.
+  if (!configured_) {
+    return false;
+  }
   return ports_.planner->obstacles().add_commanded(obstacle, rover) == planning::MapStatus::kAdded;
 }
 
 bool Guidance::set_workspace(const planning::Workspace& workspace) {
-  RN_ASSERT(configured_);
+  if (!configured_) {
+    return false;
+  }
   return ports_.planner->set_workspace(workspace);
 }
 

@@ -36,9 +36,9 @@ bool Localiser::set_min_sightings(std::uint32_t min_sightings) {
 }
 
 bool Localiser::add_landmark(const Landmark& landmark) {
-  RN_ASSERT(estimator_ != nullptr);
-  if (landmark_count_ >= config::kMaxLandmarks || !std::isfinite(landmark.x_m) ||
-      !std::isfinite(landmark.y_m) || !(landmark.radius_m > 0.0) ||
+  // A command may arrive before any mission configured the localiser: refused, not fatal.
+  if (estimator_ == nullptr || landmark_count_ >= config::kMaxLandmarks ||
+      !std::isfinite(landmark.x_m) || !std::isfinite(landmark.y_m) || !(landmark.radius_m > 0.0) ||
       !std::isfinite(landmark.radius_m)) {
     return false;
   }
@@ -49,8 +49,8 @@ bool Localiser::add_landmark(const Landmark& landmark) {
 }
 
 bool Localiser::add_line_landmark(const LineLandmark& line) {
-  RN_ASSERT(estimator_ != nullptr);
-  if (line_count_ >= config::kMaxLineLandmarks || !line_landmark_valid(line)) {
+  if (estimator_ == nullptr || line_count_ >= config::kMaxLineLandmarks ||
+      !line_landmark_valid(line)) {
     return false;
   }
   lines_[line_count_] = line;

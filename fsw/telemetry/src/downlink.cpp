@@ -52,8 +52,12 @@ bool TelemetryQueue::push(PacketClass cls, std::uint16_t apid, const std::uint8_
         }
       }
       if (victim == count_) {
-        ++stats_.refused;
         refused = true;
+        // An event waits in the log and is retried next tick (its loss, if the log overwrites it,
+        // is counted there): only other packets count as refused, and raise the event.
+        if (cls != PacketClass::kEvent) {
+          ++stats_.refused;
+        }
         refusals = stats_.refused;
       } else {
         ++stats_.dropped[static_cast<std::size_t>(slots_[order_[victim]].cls)];
@@ -91,7 +95,7 @@ bool TelemetryQueue::push(PacketClass cls, std::uint16_t apid, const std::uint8_
       ++stats_.queued;
     }
   }
-  if (refused) {
+  if (refused && cls != PacketClass::kEvent) {
     events::raise(kEventTelemetryRefused, platform::Severity::kWarning,
                   static_cast<std::int32_t>(cls), static_cast<std::int32_t>(refusals));
   }
@@ -138,13 +142,14 @@ void TelemetryQueue::remove_at(std::size_t position) {
 }
 
 bool Downlink::connect(hal::SerialLink* link, TelemetryQueue* queue) {
-  link_ = link;
-  queue_ = queue;
+  const bool ok = link != nullptr && queue != nullptr;
+  link_ = ok ? link : nullptr;
+  queue_ = ok ? queue : nullptr;
   frame_bytes_ = 0;
   frame_sent_ = 0;
   events_lost_ = 0;
   next_event_ = events::log().raised();
-  return link_ != nullptr && queue_ != nullptr;
+  return ok;
 }
 
 void Downlink::packetise_events() {

@@ -31,6 +31,16 @@ TEST(Guidance, ConnectRefusesAMissingInstance) {
   CHECK_FALSE(g.configure(mission(guidance::Mode::kReactive, 0.0, 0.0)));
 }
 
+TEST(Guidance, UnconfiguredGuidanceRefusesObstaclesAndWorkspacesWithoutStopping) {
+  // A command can arrive before any mission: refused, never a fatal assertion.
+  guidance::Guidance g;
+  CHECK(g.connect(guidance::GuidancePorts{&g_planner, &g_extractor, &g_reactive}));
+  CHECK_FALSE(g.add_obstacle(planning::make_cylinder(1.0, 0.0, 0.2), geometry::Pose2{0, 0, 0}));
+  CHECK_FALSE(g.set_workspace(planning::Workspace{0.0, 0.0, 5.0, 5.0}));
+  CHECK_FALSE(g.set_goal(1.0, 1.0));
+  CHECK_FALSE(g.set_mode(guidance::Mode::kReactive));
+}
+
 TEST(Guidance, BuiltInTestPasses) {
   CHECK(g_guidance.self_check());
 }

@@ -31,6 +31,13 @@ TEST(Localiser, RefusesABadConfigurationOrNoFilter) {
   CHECK_FALSE(g_localiser.configure(localisation::default_landmark_config(), nullptr));
 }
 
+TEST(Localiser, AnUnconfiguredLocaliserRefusesLandmarksWithoutStopping) {
+  localisation::Localiser unconfigured;
+  CHECK_FALSE(unconfigured.add_landmark(localisation::Landmark{1.0, 1.0, 0.2}));
+  CHECK_FALSE(unconfigured.add_line_landmark(localisation::LineLandmark{0.0, 0.0, 1.0, 0.0, 0.0}));
+  CHECK_FALSE(unconfigured.set_min_sightings(1));
+}
+
 TEST(Localiser, LandmarksAreValidatedBoundedAndForgottenByTheNextMission) {
   CHECK_FALSE(g_localiser.active());
   // THEN a rock without a positive, finite radius or position is refused

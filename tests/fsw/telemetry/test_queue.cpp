@@ -82,7 +82,8 @@ struct Model {
         }
       }
       if (best == items.size()) {
-        ++refused;
+        // an event waits in the system log for the next tick: not a refusal
+        refused += item.cls == PacketClass::kEvent ? 0U : 1U;
         return false;
       }
       ++dropped[static_cast<std::size_t>(items[best].cls)];
@@ -177,10 +178,10 @@ TEST(TelemetryQueue, AQueueFullOfAcksAndEventsRefusesTheNewPacketAndCountsIt) {
   for (std::uint8_t tag = 0; tag < kSlots; ++tag) {
     CHECK(push(tag % 2U == 0U ? PacketClass::kAck : PacketClass::kEvent, tag));
   }
-  // WHEN one more of each class arrives THEN each is refused, counted, and raised
-  const PacketClass classes[] = {PacketClass::kAck,        PacketClass::kEvent,
-                                 PacketClass::kNavigation, PacketClass::kObstacle,
-                                 PacketClass::kRangeMap,   PacketClass::kHousekeeping};
+  // WHEN one more of each class but events arrives THEN each is refused, counted, and raised
+  const PacketClass classes[] = {PacketClass::kAck, PacketClass::kNavigation,
+                                 PacketClass::kObstacle, PacketClass::kRangeMap,
+                                 PacketClass::kHousekeeping};
   std::uint32_t refused = 0;
   for (PacketClass cls : classes) {
     CHECK_FALSE(push(cls, 0xEE));
@@ -190,6 +191,12 @@ TEST(TelemetryQueue, AQueueFullOfAcksAndEventsRefusesTheNewPacketAndCountsIt) {
     LONGS_EQUAL(static_cast<int>(cls), e.arg0);
     LONGS_EQUAL(refused, e.arg1);
   }
+  // AND an event packet is turned away without a refusal or an event of its own (it waits in
+  // the log, which counts its loss if it is overwritten)
+  const std::size_t events_before = events::log().size();
+  CHECK_FALSE(push(PacketClass::kEvent, 0xEE));
+  LONGS_EQUAL(refused, g_queue.stats().refused);
+  LONGS_EQUAL(events_before, events::log().size());
   // AND nothing was dropped: the acks and events are all there, in order
   const std::vector<Popped> got = pop_all();
   LONGS_EQUAL(kSlots, got.size());

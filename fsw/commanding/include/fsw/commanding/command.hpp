@@ -122,6 +122,8 @@ struct DecodeResult {
   //! The packet's sequence count and function code as far as they could be read (for the
   //! acknowledgement of a refusal); function 0 when unread.
   std::uint16_t packet_sequence = 0;
+  std::uint16_t key_id = 0;         //!< once the security header was read
+  std::uint32_t auth_sequence = 0;  //!< once the security header was read
   std::uint8_t function_code = 0;
   std::uint8_t argument_index = 0;  //!< kNotFinite / kOutOfRange: which argument, from 0
 };

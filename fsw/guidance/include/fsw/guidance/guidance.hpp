@@ -64,8 +64,8 @@ class Guidance {
   //! Validates and applies a mission: the planner, extractor and avoider configured, the
   //! obstacle list and the workspace emptied, the goal set in go-to-goal.
   bool configure(const GuidanceConfig& config);
-  //! Adds a user-designated obstacle (world frame) seen from `rover`; false when it is invalid
-  //! or the list is full.
+  //! Adds a user-designated obstacle (world frame) seen from `rover`; false when it is invalid,
+  //! the list is full or guidance is unconfigured.
   bool add_obstacle(const planning::Obstacle& obstacle, const geometry::Pose2& rover);
   //! Bounds the go-to-goal steps to a workspace; false when the rectangle is not valid.
   bool set_workspace(const planning::Workspace& workspace);
