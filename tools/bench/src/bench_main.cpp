@@ -1,6 +1,5 @@
 // rovernav-bench: the paper's trials (section 5, Table 1) with the flight software closed in a
 // loop with the simulated rover in the simulated sand pit.
-#include <sys/stat.h>
 
 #include <algorithm>
 #include <cerrno>
@@ -8,7 +7,6 @@
 #include <cstdio>
 #include <cstdlib>
 #include <cstring>
-#include <ctime>
 #include <string>
 #include <vector>
 
@@ -76,24 +74,6 @@ bool parse_uint(const char* text, unsigned long long max, unsigned long long* va
   }
   *value = v;
   return true;
-}
-
-bool make_dir(const std::string& path, std::string* error) {
-  if (mkdir(path.c_str(), 0755) == 0 || errno == EEXIST) {
-    struct stat st {};
-    if (stat(path.c_str(), &st) == 0 && S_ISDIR(st.st_mode)) {
-      return true;
-    }
-  }
-  *error = path + ": cannot create the output folder (" + std::strerror(errno) + ")";
-  return false;
-}
-
-std::string default_out_dir() {
-  char stamp[32];
-  const std::time_t now = std::time(nullptr);
-  std::strftime(stamp, sizeof(stamp), "bench-%Y%m%d-%H%M%S", std::localtime(&now));
-  return stamp;
 }
 
 struct Options {
@@ -182,7 +162,7 @@ void progress_line(const std::string& name, std::uint64_t seed, const TrialRecor
 // Runs every scenario for one seed into dir; appends the table rows.
 bool run_seed(const Options& o, std::uint64_t seed, const std::string& dir,
               std::vector<TableRow>* rows, LinkCapture* capture, std::string* error) {
-  if (!make_dir(dir, error)) {
+  if (!rovernav::tools::make_output_dir(dir, error)) {
     return false;
   }
   TrialOptions trial = o.trial;
@@ -404,10 +384,10 @@ int main(int argc, char** argv) {
     return parsed;
   }
   if (o.out_dir.empty()) {
-    o.out_dir = default_out_dir();
+    o.out_dir = rovernav::tools::timestamped_dir_name("bench");
   }
   std::string error;
-  if (!make_dir(o.out_dir, &error)) {
+  if (!rovernav::tools::make_output_dir(o.out_dir, &error)) {
     std::fprintf(stderr, "rovernav-bench: %s\n", error.c_str());
     return 1;
   }

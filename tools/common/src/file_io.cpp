@@ -1,4 +1,4 @@
-// Whole-file reading and atomic writing (POSIX: mkstemp, fsync, rename).
+// Whole-file reading, atomic writing and output folders (POSIX: mkstemp, fsync, rename, mkdir).
 #include "tools/common/file_io.hpp"
 
 #include <fcntl.h>
@@ -8,6 +8,7 @@
 #include <cerrno>
 #include <cstdio>
 #include <cstring>
+#include <ctime>
 #include <fstream>
 #include <vector>
 
@@ -74,6 +75,24 @@ bool write_file_atomically(const std::string& path, const std::string& contents,
   *error = path + ": cannot write: " + std::strerror(ok ? errno : saved_errno);
   ::unlink(temp.c_str());
   return false;
+}
+
+bool make_output_dir(const std::string& path, std::string* error) {
+  if (mkdir(path.c_str(), 0755) == 0 || errno == EEXIST) {
+    struct stat st {};
+    if (stat(path.c_str(), &st) == 0 && S_ISDIR(st.st_mode)) {
+      return true;
+    }
+  }
+  *error = path + ": cannot create the output folder (" + std::strerror(errno) + ")";
+  return false;
+}
+
+std::string timestamped_dir_name(const std::string& prefix) {
+  char stamp[32];
+  const std::time_t now = std::time(nullptr);
+  std::strftime(stamp, sizeof(stamp), "-%Y%m%d-%H%M%S", std::localtime(&now));
+  return prefix + stamp;
 }
 
 }  // namespace rovernav::tools

@@ -1,19 +1,17 @@
 // rovernav-ground: the ground tool. Drives the software-in-the-loop board through commands and
 // decodes its telemetry (see --help).
-#include <sys/stat.h>
 #include <unistd.h>
 
-#include <cerrno>
 #include <cmath>
 #include <cstdio>
 #include <cstdlib>
 #include <cstring>
-#include <ctime>
 #include <sstream>
 #include <string>
 #include <vector>
 
 #include "fsw/navigation/sequencer.hpp"
+#include "tools/common/file_io.hpp"
 #include "tools/common/pcap_writer.hpp"
 #include "tools/ground/session.hpp"
 
@@ -57,24 +55,6 @@ const char* const kOutputs =
     "(what was sent, with its packet sequence count), and trajectory.png (truth, filter and dead\n"
     "reckoning at each record over the pit). Exit status: 0 when the session ran, 1 on\n"
     "a bad option, script or key, or when an output cannot be written.\n";
-
-bool make_dir(const std::string& path, std::string* error) {
-  if (mkdir(path.c_str(), 0755) == 0 || errno == EEXIST) {
-    struct stat st {};
-    if (stat(path.c_str(), &st) == 0 && S_ISDIR(st.st_mode)) {
-      return true;
-    }
-  }
-  *error = path + ": cannot create the output folder (" + std::strerror(errno) + ")";
-  return false;
-}
-
-std::string default_out_dir() {
-  char stamp[32];
-  const std::time_t now = std::time(nullptr);
-  std::strftime(stamp, sizeof(stamp), "ground-%Y%m%d-%H%M%S", std::localtime(&now));
-  return stamp;
-}
 
 const char* mode_word(std::uint8_t mode) {
   return guidance::mode_name(static_cast<guidance::Mode>(mode));
@@ -167,9 +147,9 @@ int main(int argc, char** argv) {
     return fail("nothing to send: give --script FILE or --command 'WORDS' (see --help)");
   }
   if (out_dir.empty()) {
-    out_dir = default_out_dir();
+    out_dir = rovernav::tools::timestamped_dir_name("ground");
   }
-  if (!make_dir(out_dir, &error)) {
+  if (!rovernav::tools::make_output_dir(out_dir, &error)) {
     return fail(error);
   }
   tools::PcapWriter capture;

@@ -1,6 +1,6 @@
 #pragma once
-// Whole-file reading and atomic writing for the host tools: an output file either appears
-// complete or not at all (written to a temporary file beside it, then renamed).
+// Whole-file reading, atomic writing and output folders for the host tools: an output file either
+// appears complete or not at all (written to a temporary file beside it, then renamed).
 #include <cstddef>
 #include <string>
 
@@ -14,5 +14,12 @@ bool read_file(const std::string& path, std::string* contents, std::string* erro
 //! failure nothing is left behind and *error = "<path>: <problem>".
 bool write_file_atomically(const std::string& path, const std::string& contents,
                            std::string* error);
+
+//! Creates the folder `path` unless it already is one; on failure *error =
+//! "<path>: cannot create the output folder (<why>)".
+bool make_output_dir(const std::string& path, std::string* error);
+
+//! "<prefix>-YYYYmmdd-HHMMSS" in local time now: the default name of a new output folder.
+std::string timestamped_dir_name(const std::string& prefix);
 
 }  // namespace rovernav::tools
