@@ -7,7 +7,6 @@ set(ROVERNAV_BOARD_CEILINGS
     rangemap_level1=1126786400
     icp_1000=47876000
     icp_12000=567984000
-    filter_update=2570
     planner_32=61900
     planner_32_guard=304000
     iteration_level4=381459500)

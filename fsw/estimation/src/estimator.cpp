@@ -109,25 +109,13 @@ bool cholesky3(const Matrix3& s, Matrix3* l) {
   return true;
 }
 
-// x = S^-1 b from the Cholesky factor of S.
-Vector3 cholesky3_solve(const Matrix3& l, const Vector3& b) {
+// y = L^-1 b for a lower-triangular L (the first half of a Cholesky solve).
+Vector3 forward_substitute(const Matrix3& l, const Vector3& b) {
   Vector3 y;
-  for (int i = 0; i < 3; ++i) {
-    double v = b(i);
-    for (int k = 0; k < i; ++k) {
-      v -= l(i, k) * y(k);
-    }
-    y(i) = v / l(i, i);
-  }
-  Vector3 x;
-  for (int i = 2; i >= 0; --i) {
-    double v = y(i);
-    for (int k = i + 1; k < 3; ++k) {
-      v -= l(k, i) * x(k);
-    }
-    x(i) = v / l(i, i);
-  }
-  return x;
+  y(0) = b(0) / l(0, 0);
+  y(1) = (b(1) - l(1, 0) * y(0)) / l(1, 1);
+  y(2) = (b(2) - l(2, 0) * y(0) - l(2, 1) * y(1)) / l(2, 2);
+  return y;
 }
 
 }  // namespace
@@ -373,31 +361,43 @@ VisionOutcome Estimator::update_vision(const geometry::Pose2& motion_in_referenc
                   static_cast<std::int32_t>(counters_.vision_invalid));
     return {VisionStatus::kInvalidInput, 0.0};
   }
-  // eq. (14): the reference moved by the vision motion, rotated into the world frame.
+  // eq. (14) less h(x) = x (H = I): the reference moved by the vision motion, rotated into the
+  // world frame, minus the state; the heading wrapped once.
   const double c = std::cos(ref_(kTheta));
   const double s = std::sin(ref_(kTheta));
   const double step_x_m = c * m(kX) - s * m(kY);
   const double step_y_m = s * m(kX) + c * m(kY);
-  const Vector3 z(ref_(kX) + step_x_m, ref_(kY) + step_y_m,
-                  wrap_angle_rad(ref_(kTheta) + m(kTheta)));
-  Vector3 innovation = z - x_;  // H = I, so h(x) = x
-  innovation(kTheta) = wrap_angle_rad(innovation(kTheta));
+  const Vector3 innovation(ref_(kX) + step_x_m - x_(kX), ref_(kY) + step_y_m - x_(kY),
+                           wrap_angle_rad(ref_(kTheta) + m(kTheta) - x_(kTheta)));
 
-  Matrix3 rot = Matrix3::Identity();  // d z / d motion
-  rot(0, 0) = c;
-  rot(0, 1) = -s;
-  rot(1, 0) = s;
-  rot(1, 1) = c;
-  const Matrix3 r_world = noise_scale * (rot * r_diag_.asDiagonal() * rot.transpose());
-  Matrix3 j = Matrix3::Identity();  // d z / d reference
-  j(kX, kTheta) = -step_y_m;
-  j(kY, kTheta) = step_x_m;
-
-  // Innovation covariance of z - x with H = I for the state and -J for the reference; with the
-  // reference exact (kPaper: c_ref_ = p_ref_ = 0) it is P + R of eq. (16).
-  const Matrix3 p_cross = p_ - c_ref_ * j.transpose();  // cov(state error, innovation error)
-  const Matrix3 innovation_cov =
-      symmetric_part(p_cross - j * c_ref_.transpose() + j * p_ref_ * j.transpose() + r_world);
+  // The innovation's error is J e_ref + rot v - e_x with J = d z / d reference = I + u e2^T,
+  // u = (-step_y, step_x, 0), and v the vision motion's noise (R, rover frame). Its covariance S
+  // and the cross-covariance P_cross = cov(e_x, -innovation error) = P - C J^T, written out
+  // (J's one non-trivial column, R's 2 x 2 block): with the reference exact (kPaper: C = P_ref
+  // = 0) S is P + R of eq. (16).
+  const double u[3] = {-step_y_m, step_x_m, 0.0};
+  const double rx = noise_scale * r_diag_(kX);
+  const double ry = noise_scale * r_diag_(kY);
+  const double r_world[3][3] = {{rx * c * c + ry * s * s, (rx - ry) * c * s, 0.0},
+                                {(rx - ry) * c * s, rx * s * s + ry * c * c, 0.0},
+                                {0.0, 0.0, noise_scale * r_diag_(kTheta)}};
+  Matrix3 p_cross;
+  for (int i = 0; i < 3; ++i) {
+    for (int k = 0; k < 3; ++k) {
+      p_cross(i, k) = p_(i, k) - c_ref_(i, k) - c_ref_(i, 2) * u[k];
+    }
+  }
+  Matrix3 innovation_cov;
+  for (int i = 0; i < 3; ++i) {
+    for (int k = i; k < 3; ++k) {
+      // P - C J^T - J C^T + J P_ref J^T + R, entry (i, k), i <= k.
+      const double jpj =
+          p_ref_(i, k) + u[i] * p_ref_(2, k) + p_ref_(i, 2) * u[k] + p_ref_(2, 2) * u[i] * u[k];
+      innovation_cov(i, k) =
+          p_cross(i, k) - c_ref_(k, i) - c_ref_(k, 2) * u[i] + jpj + r_world[i][k];
+      innovation_cov(k, i) = innovation_cov(i, k);
+    }
+  }
   Matrix3 chol;
   if (!cholesky3(innovation_cov, &chol)) {
     ++counters_.vision_invalid;
@@ -405,7 +405,9 @@ VisionOutcome Estimator::update_vision(const geometry::Pose2& motion_in_referenc
                   static_cast<std::int32_t>(counters_.vision_invalid));
     return {VisionStatus::kInvalidInput, 0.0};
   }
-  const double d2 = innovation.dot(cholesky3_solve(chol, innovation));
+  // With S = L L^T: the whitened innovation y = L^-1 innovation gives d2 = |y|^2.
+  const Vector3 whitened = forward_substitute(chol, innovation);
+  const double d2 = whitened.squaredNorm();
   if (!std::isfinite(d2)) {
     ++counters_.vision_invalid;
     events::raise(kEventBadVisionInput, platform::Severity::kWarning,
@@ -422,20 +424,21 @@ VisionOutcome Estimator::update_vision(const geometry::Pose2& motion_in_referenc
     return {VisionStatus::kRejected, d2};
   }
 
-  // eq. (16): K = P H^T (H P H^T + R)^-1, here with the reference's cross-covariance.
-  Matrix3 gain;
-  for (int row = 0; row < 3; ++row) {  // row i of K solves S k_i = (row i of p_cross)^T
-    gain.row(row) = cholesky3_solve(chol, p_cross.row(row).transpose()).transpose();
+  // eqs. (15)-(17) in square-root form: with W = P_cross L^-T, the gain of eq. (16) is
+  // K = P_cross S^-1 = W L^-1, so x += K innovation = W y, and P -= K S K^T = W W^T, which is
+  // what the Joseph form gives for this optimal gain, symmetric by construction.
+  Matrix3 w;
+  for (int row = 0; row < 3; ++row) {  // row i of W solves L w_i = (row i of P_cross)^T
+    w.row(row) = forward_substitute(chol, p_cross.row(row).transpose()).transpose();
   }
-  // eq. (15).
-  x_ += gain * innovation;
+  x_ += w * whitened;
   x_(kTheta) = wrap_angle_rad(x_(kTheta));
-  // eq. (17) in Joseph form: the updated error is (I - K) e_x + K J e_ref + K rot v.
-  const Matrix3 keep = Matrix3::Identity() - gain;
-  const Matrix3 kj = gain * j;
-  const Matrix3 cross = keep * c_ref_ * kj.transpose();
-  p_ = symmetric_part(keep * p_ * keep.transpose() + cross + cross.transpose() +
-                      kj * p_ref_ * kj.transpose() + gain * r_world * gain.transpose());
+  for (int i = 0; i < 3; ++i) {
+    for (int k = i; k < 3; ++k) {
+      p_(i, k) -= w.row(i).dot(w.row(k));
+      p_(k, i) = p_(i, k);
+    }
+  }
 
   ++counters_.vision_used;
   counters_.rejections_in_a_row = 0;
