@@ -180,6 +180,8 @@ class Icp {
   using Index = typename Tree::Index;
   using Storage = IcpStorage<Capacity>;
   static constexpr Index kNoMatch = static_cast<Index>(~static_cast<Index>(0));
+  //! A normal's first component until its tangent plane is fitted (fitted ones are within +-127).
+  static constexpr std::int8_t kNormalPending = -128;
 
   Icp() = default;
 
@@ -230,6 +232,17 @@ class Icp {
   const Tree& tree() const { return tree_; }
 
  private:
+  static constexpr std::int8_t kNoNormal[3] = {0, 0, 0};
+
+  //! The tangent-plane normal of target point j, fitted on first use.
+  template <class Target>
+  const std::int8_t* normal_of(const Target& target, std::size_t j) {
+    if (normal_[j][0] == kNormalPending) {
+      detail::tangent_plane_normal(tree_, target, j, normal_[j]);
+    }
+    return normal_[j];
+  }
+
   Config config_{};
   bool configured_ = false;
   double resolution_m_ = 0.0;
@@ -298,10 +311,10 @@ Status Icp<Capacity>::set_target(const Target& target) {
     return Status::kBadInput;
   }
   resolution_m_ = resolution_m;
-  if (config_.surface == Surface::kTangentPlanes) {
-    for (std::size_t j = 0; j < n; ++j) {
-      detail::tangent_plane_normal(tree_, target, j, normal_[j]);
-    }
+  // Tangent planes are fitted when a pair first needs one (target points outside the overlap
+  // never do), once per target.
+  for (std::size_t j = 0; j < n; ++j) {
+    normal_[j][0] = kNormalPending;
   }
   target_points_ = n;
   return Status::kOk;
@@ -383,7 +396,11 @@ Result Icp<Capacity>::register_source(const Source& source, const Target& target
     for (std::size_t i = 0; i < m; ++i) {
       const Eigen::Vector3f x = r_f * source.point(i) + t_f;
       Neighbour neighbour{};
-      if (tree_.nearest(target, x, max_f, &neighbour)) {
+      // The previous match bounds the search: the motion changes little per iteration.
+      const bool found = iteration > 1U && match_[i] != kNoMatch
+                             ? tree_.nearest_from(target, x, max_f, match_[i], &neighbour)
+                             : tree_.nearest(target, x, max_f, &neighbour);
+      if (found) {
         match_[i] = static_cast<Index>(neighbour.index);
         const double d = std::sqrt(static_cast<double>(neighbour.squared_distance_m2));
         sum_m += d;
@@ -436,7 +453,8 @@ Result Icp<Capacity>::register_source(const Source& source, const Target& target
         const Eigen::Vector3f y = target.point(match_[i]);
         const double d2 = static_cast<double>((moved - y).squaredNorm());
         if (d2 < next_m2) {
-          const std::int8_t* q = normal_[match_[i]];
+          const std::int8_t* q =
+              config_.surface == Surface::kTangentPlanes ? normal_of(target, match_[i]) : kNoNormal;
           if (config_.surface == Surface::kTangentPlanes && (q[0] != 0 || q[1] != 0 || q[2] != 0)) {
             // The foot of the perpendicular from the moved point on y's tangent plane.
             const Eigen::Vector3f normal = Eigen::Vector3f(q[0], q[1], q[2]).normalized();
