@@ -5,8 +5,8 @@
 set(ROVERNAV_BOARD_CEILINGS
     rangemap_level4=100546500
     rangemap_level1=1126786400
-    icp_1000=47483000
-    icp_12000=554978000
+    icp_1000=34028000
+    icp_12000=527777000
     planner_32=61900
     planner_32_guard=304000
     iteration_level4=381459500)

@@ -5,6 +5,7 @@
 #include <random>
 #include <vector>
 
+#include "fsw/config/registration_config.hpp"
 #include "fsw/registration/kd_tree.hpp"
 #include "fsw/registration/point_cloud.hpp"
 
@@ -145,53 +146,50 @@ TEST(KdTree, HandlesPlanarAndCollinearClouds) {
   check_against_brute_force(plane, queries, std::numeric_limits<float>::infinity());
 }
 
-TEST(KdTree, NearestFromAHintIsExactlyNearest) {
-  // GIVEN a random cloud, the same cloud tripled (equal distances to distinct indices) and a
-  // regular grid (ties everywhere), with hints near, at and far from each query's nearest point
-  std::mt19937 rng(4321);
-  std::vector<Eigen::Vector3f> random = random_points(rng, 1000, 1.0F);
-  std::vector<Eigen::Vector3f> tripled = random_points(rng, 300, 1.0F);
-  const std::vector<Eigen::Vector3f> copy = tripled;
-  tripled.insert(tripled.end(), copy.begin(), copy.end());
-  tripled.insert(tripled.end(), copy.begin(), copy.end());
+TEST(KdTree, AMatchHoldsWhileTheQueryMovesLessThanHalfTheGap) {
+  // GIVEN a random cloud and a regular grid, and queries whose two nearest points are known
+  // (ICP keeps a match without a search on this property: icp.hpp, KEPT MATCHES)
+  std::mt19937 rng(777);
   std::vector<Eigen::Vector3f> grid;
   for (int i = 0; i < 30; ++i) {
     for (int j = 0; j < 30; ++j) {
-      grid.emplace_back(0.1F * static_cast<float>(i), 0.1F * static_cast<float>(j), 0.0F);
+      grid.emplace_back(0.05F * static_cast<float>(i), 0.05F * static_cast<float>(j), 0.0F);
     }
   }
-  for (const std::vector<Eigen::Vector3f>* points : {&random, &tripled, &grid}) {
+  std::vector<Eigen::Vector3f> random = random_points(rng, 2000, 1.0F);
+  std::uniform_real_distribution<float> unit(-1.0F, 1.0F);
+  std::uint32_t moved_far = 0;
+  for (const std::vector<Eigen::Vector3f>* points : {&random, &grid}) {
     const PointArrayView cloud(points->data(), points->size());
     CHECK_TRUE(tree.build(cloud));
-    std::vector<Eigen::Vector3f> queries = random_points(rng, 80, 1.5F);
-    for (int k = 0; k < 20; ++k) {  // queries on points and on grid midpoints: exact ties
-      queries.push_back((*points)[static_cast<std::size_t>(k) * 37U % points->size()]);
-      queries.emplace_back(0.05F + 0.1F * static_cast<float>(k % 7), 0.1F * (k / 7), 0.0F);
-    }
-    std::uniform_int_distribution<std::uint32_t> any(0,
-                                                     static_cast<std::uint32_t>(cloud.size()) - 1U);
-    for (const Eigen::Vector3f& q : queries) {
-      for (const float max_m : {std::numeric_limits<float>::infinity(), 0.05F, 0.3F}) {
-        Neighbour plain{};
-        const bool expected = tree.nearest(cloud, q, max_m, &plain);
-        Neighbour near{};
-        const bool near_found =
-            tree.nearest(cloud, q, std::numeric_limits<float>::infinity(), &near);
-        CHECK_TRUE(near_found);
-        for (const std::uint32_t hint : {near.index, any(rng), any(rng), 0U}) {
-          // WHEN the search starts from the hint
-          Neighbour got{};
-          const bool found = tree.nearest_from(cloud, q, max_m, hint, &got);
-          // THEN it finds what nearest() finds: the same index (ties included), the same distance
-          CHECK_EQUAL(expected, found);
-          if (expected) {
-            LONGS_EQUAL(plain.index, got.index);
-            CHECK_EQUAL(plain.squared_distance_m2, got.squared_distance_m2);
-          }
-        }
+    for (const Eigen::Vector3f& q : random_points(rng, 200, 1.0F)) {
+      Neighbour two[2];
+      LONGS_EQUAL(2, tree.nearest_k(cloud, q, 2, std::numeric_limits<float>::infinity(), two));
+      const double gap_m = std::sqrt(static_cast<double>(two[1].squared_distance_m2)) -
+                           std::sqrt(static_cast<double>(two[0].squared_distance_m2));
+      const double slack_m = 0.5 * gap_m - rovernav::config::kIcpKeptMatchMarginM;
+      if (!(slack_m > 0.0)) {
+        continue;
+      }
+      for (int k = 0; k < 10; ++k) {
+        // WHEN the query moves by just under the slack, in a random direction
+        const Eigen::Vector3f direction =
+            Eigen::Vector3f(unit(rng), unit(rng), unit(rng)).normalized();
+        const Eigen::Vector3f moved = q + static_cast<float>(0.999 * slack_m) * direction;
+        // THEN its nearest point is the same one
+        Neighbour got{};
+        CHECK_TRUE(tree.nearest(cloud, moved, std::numeric_limits<float>::infinity(), &got));
+        LONGS_EQUAL(two[0].index, got.index);
+        // AND moving by the whole gap towards the second point can change it (the bound is tight)
+        const Eigen::Vector3f towards = (*points)[two[1].index] - q;
+        const Eigen::Vector3f beyond = q + static_cast<float>(gap_m) * towards.normalized();
+        Neighbour far{};
+        CHECK_TRUE(tree.nearest(cloud, beyond, std::numeric_limits<float>::infinity(), &far));
+        moved_far += far.index != two[0].index ? 1U : 0U;
       }
     }
   }
+  CHECK_TRUE(moved_far > 0U);
 }
 
 TEST(KdTree, KNearestEqualsBruteForce) {

@@ -28,6 +28,10 @@ constexpr float kIcpMinPlanarity = 0.01F;
 constexpr double kIcpMaxExtrapolationSteps = 10.0;
 //! Accelerated ICP: successive steps count as aligned within this angle (cosine of 10 degrees).
 constexpr double kIcpAlignedStepsCosine = 0.98480775301220802;
+//! Kept matches: the slack of a match is reduced by this (m) against float rounding. A moved
+//! source point carries about 4 ulp of error per coordinate (below 5 um within the Q3.12 range of
+//! +-8 m), and the moved points of two iterations are compared: 30 um is well above both.
+constexpr double kIcpKeptMatchMarginM = 3.0e-5;
 //! Target points sampled to estimate the data resolution D (median nearest-neighbour spacing).
 constexpr std::size_t kIcpResolutionSamples = 255;
 

@@ -23,7 +23,17 @@
 //
 // Clouds are read through adaptors (point_cloud.hpp) and never copied. Memory per instance:
 // Capacity * (2 index + 1 axis) bytes for the tree, Capacity * 1 index for the matches (an index
-// is 2 bytes up to 65,534 points) and Capacity * 3 bytes of quantised target normals.
+// is 2 bytes up to 65,534 points), Capacity * 4 bytes of match slack and Capacity * 3 bytes of
+// quantised target normals.
+//
+// KEPT MATCHES. A search for the closest target point also finds the second closest (or that none
+// lies within the bound); half the gap between them, less a rounding margin, is how far the moved
+// source point may travel before another target point can be closer (triangle inequality). A
+// step from (R, T) to (R', T') moves source point x by at most a |x - c| + b, with c the source's
+// centroid, a = |R' - R|_2 = 2 sin(angle / 2) and b = |(R' - R) c + T' - T|. While a point's
+// travel since its search (the sums of a and b over the steps since) is below its slack, its
+// match is kept without a search. The match is the one the search would return, so
+// registrations are unchanged; only the searches go.
 #include <cmath>
 #include <cstddef>
 #include <cstdint>
@@ -167,6 +177,8 @@ template <std::size_t Capacity>
 struct IcpStorage {
   KdTreeStorage<Capacity> tree;
   KdIndex<Capacity> match[Capacity];  // closest target point per source point, or kNoMatch
+  // Per source point with a match: its slack (m) plus its travel bound when it was searched.
+  float slack_m[Capacity];
   // Unit normal of each target point's tangent plane times 127; all zero when it has none.
   std::int8_t normal[Capacity][3];
 };
@@ -190,6 +202,7 @@ class Icp {
     RN_ASSERT(storage != nullptr);
     tree_.attach(&storage->tree);
     match_ = storage->match;
+    slack_m_ = storage->slack_m;
     normal_ = storage->normal;
     target_points_ = 0;
     resolution_m_ = 0.0;
@@ -234,6 +247,26 @@ class Icp {
  private:
   static constexpr std::int8_t kNoNormal[3] = {0, 0, 0};
 
+  //! The closest target point to x strictly within max_m (as KdTree::nearest() finds it) and the
+  //! slack of the match (see KEPT MATCHES), offset by the travel so far.
+  template <class Target>
+  bool search_match(const Target& target, const Eigen::Vector3f& x, float max_m, double travel_m,
+                    Neighbour* match, float* slack_m) const {
+    Neighbour two[2];
+    const std::size_t found = tree_.nearest_k(target, x, 2U, max_m, two);
+    if (found == 0U) {
+      return false;
+    }
+    *match = two[0];
+    const double first_m = std::sqrt(static_cast<double>(two[0].squared_distance_m2));
+    const double second_m =
+        found == 2U ? std::sqrt(static_cast<double>(two[1].squared_distance_m2)) : max_m;
+    // Float rounding of the moved points and of the distances, well above its size.
+    const double margin_m = config::kIcpKeptMatchMarginM + 1.0e-5 * second_m;
+    *slack_m = static_cast<float>(0.5 * (second_m - first_m) - margin_m + travel_m);
+    return true;
+  }
+
   //! The tangent-plane normal of target point j, fitted on first use.
   template <class Target>
   const std::int8_t* normal_of(const Target& target, std::size_t j) {
@@ -250,6 +283,7 @@ class Icp {
   Eigen::Vector3d target_centroid_ = Eigen::Vector3d::Zero();
   Tree tree_;
   Index* match_ = nullptr;
+  float* slack_m_ = nullptr;
   std::int8_t (*normal_)[3] = nullptr;
 };
 
@@ -384,22 +418,51 @@ Result Icp<Capacity>::register_source(const Source& source, const Target& target
   Eigen::Vector3d translation = initial_translation;
   RigidMotionAccumulator pairs;
 
+  Eigen::Matrix3d previous_rotation = Eigen::Matrix3d::Identity();
+  Eigen::Matrix3f previous_r_f = Eigen::Matrix3f::Identity();
+  Eigen::Vector3f previous_t_f = Eigen::Vector3f::Zero();
+  // Travel bounds since the first iteration: per metre from the source's centroid, and common.
+  double travel_per_m = 0.0;
+  double travel_m = 0.0;
+  const Eigen::Vector3f centroid_f = source_centroid.cast<float>();
   for (std::uint32_t iteration = 1; iteration <= config_.max_iterations; ++iteration) {
     result.iterations = iteration;
     const Eigen::Matrix3f r_f = rotation.cast<float>();
     const Eigen::Vector3f t_f = translation.cast<float>();
     const float max_f = static_cast<float>(max_distance_m);
     // Closest points, eq. (7), closer than D_max of the previous iteration.
+    if (iteration > 1U) {
+      // |R' - R|_2 = 2 sin(angle / 2) for rotations, plus the float casts' rounding.
+      const double angle_rad = rotation_angle_rad(rotation * previous_rotation.transpose());
+      travel_per_m += 2.0 * std::sin(0.5 * angle_rad) * (1.0 + 1.0e-6) + 1.0e-6;
+      const Eigen::Matrix3d turn = r_f.cast<double>() - previous_r_f.cast<double>();
+      travel_m +=
+          (turn * source_centroid + (t_f.cast<double>() - previous_t_f.cast<double>())).norm() *
+          (1.0 + 1.0e-6);
+    }
+    previous_rotation = rotation;
+    previous_r_f = r_f;
+    previous_t_f = t_f;
+    const float max2_f = Tree::bound_m2_of(max_f);
     std::uint32_t matched = 0;
     double sum_m = 0.0;
     double sum_m2 = 0.0;
     for (std::size_t i = 0; i < m; ++i) {
-      const Eigen::Vector3f x = r_f * source.point(i) + t_f;
+      const Eigen::Vector3f x_source = source.point(i);
+      const Eigen::Vector3f x = r_f * x_source + t_f;
+      // The point's travel bound since the first iteration, its radius about c rounded up.
+      const double radius_m = (x_source - centroid_f).norm() * (1.0F + 1.0e-5F) + 1.0e-6F;
+      const double travel_i_m = travel_per_m * radius_m + travel_m;
       Neighbour neighbour{};
-      // The previous match bounds the search: the motion changes little per iteration.
-      const bool found = iteration > 1U && match_[i] != kNoMatch
-                             ? tree_.nearest_from(target, x, max_f, match_[i], &neighbour)
-                             : tree_.nearest(target, x, max_f, &neighbour);
+      bool found = false;
+      if (iteration > 1U && match_[i] != kNoMatch &&
+          static_cast<double>(slack_m_[i]) > travel_i_m) {
+        // Still the closest point (see KEPT MATCHES); within D_max as the search would judge.
+        neighbour = Neighbour{match_[i], Tree::squared_distance_m2(target.point(match_[i]), x)};
+        found = neighbour.squared_distance_m2 < max2_f;
+      } else {
+        found = search_match(target, x, max_f, travel_i_m, &neighbour, &slack_m_[i]);
+      }
       if (found) {
         match_[i] = static_cast<Index>(neighbour.index);
         const double d = std::sqrt(static_cast<double>(neighbour.squared_distance_m2));

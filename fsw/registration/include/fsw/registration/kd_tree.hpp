@@ -11,7 +11,6 @@
 //
 // Build: O(n log n) expected (introselect per level; a heap-sort fallback bounds each selection
 // at O(m log m)). Query: the nearest point closer than a caller's maximum distance.
-#include <cmath>
 #include <cstddef>
 #include <cstdint>
 #include <limits>
@@ -106,32 +105,6 @@ class KdTree {
     return nearest_impl(cloud, query, max_distance_m, false, result);
   }
 
-  //! As nearest(), given a candidate `hint` (a point of the cloud, e.g. the query's previous
-  //! match): the search starts bounded just above the hint's distance, so most of the tree is
-  //! skipped. The result is exactly nearest()'s: the nearest point is at most as far as the
-  //! hint, and no subtree holding a point nearer than the bound is skipped before it is found.
-  template <class Cloud>
-  bool nearest_from(const Cloud& cloud, const Eigen::Vector3f& query, float max_distance_m,
-                    std::uint32_t hint, Neighbour* result) const {
-    RN_ASSERT(result != nullptr && hint < count_);
-    if (!(max_distance_m > 0.0F)) {
-      return false;
-    }
-    const float q[3] = {query.x(), query.y(), query.z()};
-    const float hint_m2 = squared_distance(cloud.point(hint), q);
-    float bound_m2 = bound_from(max_distance_m);
-    if (hint_m2 < bound_m2) {
-      bound_m2 = std::nextafter(hint_m2, std::numeric_limits<float>::infinity());
-    }
-    NearestResult best{bound_m2, 0xFFFFFFFFU, false};
-    search(cloud, query, &best);
-    if (best.best == 0xFFFFFFFFU) {
-      return false;
-    }
-    *result = Neighbour{best.best, best.best_m2};
-    return true;
-  }
-
   //! As nearest(), but ignoring points at distance zero (the query itself and its duplicates).
   template <class Cloud>
   bool nearest_other(const Cloud& cloud, const Eigen::Vector3f& query, float max_distance_m,
@@ -155,6 +128,14 @@ class KdTree {
 
   //! Number of points indexed (0 before a successful build).
   std::size_t size() const { return count_; }
+
+  //! The squared distance of p to `query` exactly as the queries compute it (same rounding).
+  static float squared_distance_m2(const Eigen::Vector3f& p, const Eigen::Vector3f& query) {
+    const float q[3] = {query.x(), query.y(), query.z()};
+    return squared_distance(p, q);
+  }
+  //! The squared bound below which the queries accept a point `max_distance_m` away.
+  static float bound_m2_of(float max_distance_m) { return bound_from(max_distance_m); }
 
  private:
   struct Range {
