@@ -3,10 +3,9 @@
 # change that makes a stage dearer fails here until the budget itself is met. A stage within its
 # budget is held to the budget and has no ceiling.
 set(ROVERNAV_BOARD_CEILINGS
-    rangemap_level4=100546500
-    rangemap_level1=1126786400
+    rangemap_level1=170106664
     icp_1000=34028000
     icp_12000=527777000
     planner_32=61900
     planner_32_guard=304000
-    iteration_level4=381459500)
+    iteration_level4=108201600)

@@ -1,7 +1,7 @@
 // Instructions per stage of the range-map pipeline (paper section 2.1) on a flight-size pair:
 // Motorcycle (tests/data/stereo) averaged 2x2 and cropped to 256 x 243, its CAHVOR models
-// transformed alike, searched with the flight defaults (10 rows, 8 columns around the epipolar
-// line, threshold 0.8, all checks). Level 16, 8, 4 and 1 maps; points nearer than 3.5 m (the
+// transformed alike, searched with the flight defaults (the band around the epipolar curve,
+// threshold 0.8, all checks). Level 16, 8, 4 and 1 maps; points nearer than 3.5 m (the
 // nearer part of the scene, 2.2-5 m away) are refined.
 //
 // Each map runs once per stage; callgrind counts only that stage's calls (collection is toggled

@@ -26,48 +26,47 @@ bool CameraRig::configure(const CameraRigConfig& config) {
       !(config.max_range_m > config.min_range_m) || !(config.max_ray_gap_m > 0.0)) {
     return false;
   }
-  const Eigen::Matrix3d f = camera::fundamental_matrix(config.left, config.right);
-  if (!f.allFinite() || f.norm() == 0.0) {
-    return false;
-  }
   config_ = config;
-  fundamental_ = f;
   configured_ = true;
   return true;
 }
 
 bool CameraRig::region(const camera::Cahvor& from, const camera::Cahvor& to,
-                       const Eigen::Vector3d& line, const Eigen::Vector2d& px,
-                       stereo::SearchRegion* region) const {
+                       const Eigen::Vector2d& px, stereo::SearchRegion* region) const {
   Eigen::Vector3d origin;
   Eigen::Vector3d direction;
   if (!camera::unproject(from, px, &origin, &direction)) {
     return false;
   }
-  // Ranges are measured from the left camera; for the way back the right ray's distances
-  // stand in for them (they differ by at most the baseline).
-  Eigen::Vector2d near_px;
-  Eigen::Vector2d far_px;
-  if (!camera::project(to, origin + config_.min_range_m * direction, &near_px) ||
-      !camera::project(to, origin + config_.max_range_m * direction, &far_px)) {
-    return false;
+  // The ray's points between the range bounds, evenly in inverse range (so evenly in
+  // disparity), projected through the other camera's lens: the epipolar curve. Ranges are
+  // measured from the left camera; for the way back the right ray's distances stand in for them
+  // (they differ by at most the baseline).
+  constexpr std::size_t kLast = config::kEpipolarCurveVertices - 1;
+  const double inv_near = 1.0 / config_.min_range_m;
+  const double inv_far = 1.0 / config_.max_range_m;
+  stereo::SearchRegion r{};
+  for (std::size_t k = 0; k <= kLast; ++k) {
+    const double inv_range = inv_near + (inv_far - inv_near) * static_cast<double>(k) / kLast;
+    if (!camera::project(to, origin + direction / inv_range, &r.vertex_px[k])) {
+      return false;
+    }
   }
-  if (!(line.x() * line.x() + line.y() * line.y() > 0.0)) {
-    return false;
-  }
-  *region = stereo::region_on_line(line, near_px, far_px, config_.row_band_px, config_.col_band_px);
+  r.vertex_count = config::kEpipolarCurveVertices;
+  r.row_band_px = config_.row_band_px;
+  r.col_band_px = config_.col_band_px;
+  *region = r;
   return true;
 }
 
 bool CameraRig::right_region(const Eigen::Vector2d& left_px, stereo::SearchRegion* out) const {
   RN_ASSERT(configured_);
-  return region(config_.left, config_.right, fundamental_ * left_px.homogeneous(), left_px, out);
+  return region(config_.left, config_.right, left_px, out);
 }
 
 bool CameraRig::left_region(const Eigen::Vector2d& right_px, stereo::SearchRegion* out) const {
   RN_ASSERT(configured_);
-  return region(config_.right, config_.left, fundamental_.transpose() * right_px.homogeneous(),
-                right_px, out);
+  return region(config_.right, config_.left, right_px, out);
 }
 
 bool CameraRig::triangulate(const Eigen::Vector2d& left_px, const Eigen::Vector2d& right_px,

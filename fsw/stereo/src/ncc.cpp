@@ -13,25 +13,19 @@ static_assert(kSide * kSide == static_cast<int>(kWindowPixels), "7x7 window");
 static_assert(std::uint64_t{kWindowPixels} * kWindowPixels * 255U * 255U < (std::uint64_t{1} << 31),
               "scaled NCC terms must fit 32 bits");
 
-// 64 x 32 -> 96-bit product as (high 64, low 32).
-struct Wide {
-  std::uint64_t high;
-  std::uint32_t low;
-};
+using detail::multiply;
+using detail::Wide;
 
-Wide multiply(std::uint64_t a, std::uint32_t b) {
-  const std::uint64_t lo = (a & 0xFFFFFFFFULL) * b;
-  const std::uint64_t hi = (a >> 32U) * b;
-  return Wide{hi + (lo >> 32U), static_cast<std::uint32_t>(lo & 0xFFFFFFFFULL)};
-}
-// Sums of two paired samples and of their squares and products (64 bits: exact for any window).
+// Sums of at most a window of paired samples, a in 0..255 and b in 0..510 (an interpolated
+// sample counts twice), and of their squares and products: 49 * 510^2 < 2^24, so 32 bits are
+// exact; the variances and covariance are formed in 64 bits.
 struct PairSums {
-  std::int64_t sa = 0;
-  std::int64_t sb = 0;
-  std::int64_t saa = 0;
-  std::int64_t sbb = 0;
-  std::int64_t sab = 0;
-  void add(std::int64_t va, std::int64_t vb) {
+  std::uint32_t sa = 0;
+  std::uint32_t sb = 0;
+  std::uint32_t saa = 0;
+  std::uint32_t sbb = 0;
+  std::uint32_t sab = 0;
+  void add(std::uint32_t va, std::uint32_t vb) {
     sa += va;
     sb += vb;
     saa += va * va;
@@ -39,8 +33,12 @@ struct PairSums {
     sab += va * vb;
   }
   // n^2 times each sample's variance, over n pairs.
-  double var_a(std::int64_t n) const { return static_cast<double>(n * saa - sa * sa); }
-  double var_b(std::int64_t n) const { return static_cast<double>(n * sbb - sb * sb); }
+  double var_a(std::int64_t n) const {
+    return static_cast<double>(n * saa - std::int64_t{sa} * sa);
+  }
+  double var_b(std::int64_t n) const {
+    return static_cast<double>(n * sbb - std::int64_t{sb} * sb);
+  }
   // The correlation coefficient, or `flat` when either side has no variance.
   double correlation(std::int64_t n, double flat) const {
     const double va = var_a(n);
@@ -48,9 +46,11 @@ struct PairSums {
     if (!(va > 0.0) || !(vb > 0.0)) {
       return flat;
     }
-    return static_cast<double>(n * sab - sa * sb) / std::sqrt(va * vb);
+    return static_cast<double>(n * sab - std::int64_t{sa} * sb) / std::sqrt(va * vb);
   }
 };
+static_assert(std::uint64_t{kWindowPixels} * 510U * 510U < (std::uint64_t{1} << 32U),
+              "a window's pair sums fit 32 bits");
 }  // namespace
 
 WindowSums window_sums(const imaging::GreyView& image, int x, int y) {
@@ -98,32 +98,9 @@ PackedWindow pack_window(const imaging::GreyView& image, int x, int y) {
   return packed;
 }
 
-std::uint32_t scaled_variance(const WindowSums& sums) {
-  return kWindowPixels * sums.sum_sq - sums.sum * sums.sum;
-}
-
-NccTerms ncc_terms(const WindowSums& ref, const WindowSums& cand, std::uint32_t cross) {
-  const std::int64_t cov = static_cast<std::int64_t>(kWindowPixels) * cross -
-                           static_cast<std::int64_t>(ref.sum) * cand.sum;
-  return NccTerms{static_cast<std::int32_t>(cov), scaled_variance(ref), scaled_variance(cand)};
-}
-
 std::uint32_t threshold_sq_q13(double threshold) {
   RN_ASSERT(threshold >= 0.0 && threshold <= 1.0);
   return static_cast<std::uint32_t>(threshold * threshold * (1U << kThresholdFractionBits) + 0.5);
-}
-
-bool exceeds(const NccTerms& terms, std::uint32_t threshold_sq_q13) {
-  if (terms.covariance <= 0) {
-    return false;
-  }
-  const std::uint64_t cov = static_cast<std::uint64_t>(terms.covariance);
-  const std::uint64_t lhs = (cov * cov) << kThresholdFractionBits;
-  const std::uint64_t vv = std::uint64_t{terms.variance_ref} * terms.variance_cand;
-  // vv < 2^52 and t^2_q13 <= 2^13: compare in 96 bits to be exact for any threshold.
-  const Wide rhs = multiply(vv, threshold_sq_q13);
-  return rhs.high < (lhs >> 32U) ||
-         (rhs.high == (lhs >> 32U) && rhs.low < static_cast<std::uint32_t>(lhs & 0xFFFFFFFFULL));
 }
 
 bool scores_higher(const NccTerms& a, const NccTerms& b) {
@@ -150,8 +127,10 @@ double sub_window_score(const imaging::GreyView& a, int xa, int ya, const imagin
   RN_ASSERT(part.dy0 >= -kWindowRadiusPx && part.dy1 <= kWindowRadiusPx && part.dy0 <= part.dy1);
   PairSums sums;
   for (int j = part.dy0; j <= part.dy1; ++j) {
+    const std::uint8_t* ra = &a.pixels[static_cast<std::size_t>(ya + j) * a.width_px + xa];
+    const std::uint8_t* rb = &b.pixels[static_cast<std::size_t>(yb + j) * b.width_px + xb];
     for (int i = part.dx0; i <= part.dx1; ++i) {
-      sums.add(a.at(xa + i, ya + j), b.at(xb + i, yb + j));
+      sums.add(ra[i], rb[i]);
     }
   }
   const std::int64_t n = (part.dx1 - part.dx0 + 1) * (part.dy1 - part.dy0 + 1);
@@ -172,9 +151,12 @@ double half_sample_score(const imaging::GreyView& a, int xa, int ya, const imagi
   // Twice the interpolated grey value, 0..510: NCC does not see the factor.
   PairSums sums;
   for (int j = -kWindowRadiusPx; j <= kWindowRadiusPx; ++j) {
+    const std::uint8_t* ra = &a.pixels[static_cast<std::size_t>(ya + j) * a.width_px + xa];
+    const std::uint8_t* rb = &b.pixels[static_cast<std::size_t>(yb + j) * b.width_px + xb];
+    const std::uint8_t* rs =
+        &b.pixels[static_cast<std::size_t>(yb + step_y + j) * b.width_px + xb + step_x];
     for (int i = -kWindowRadiusPx; i <= kWindowRadiusPx; ++i) {
-      sums.add(a.at(xa + i, ya + j),
-               std::int64_t{b.at(xb + i, yb + j)} + b.at(xb + step_x + i, yb + step_y + j));
+      sums.add(ra[i], std::uint32_t{rb[i]} + rs[i]);
     }
   }
   return sums.correlation(kWindowPixels, 0.0);

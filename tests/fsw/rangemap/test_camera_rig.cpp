@@ -1,14 +1,17 @@
 // The calibrated path end to end: the rover's nominal pair (120-degree lenses with barrel
 // distortion), a ray-cast scene of a textured rock on mildly textured ground, the flight search
-// band (10 rows, 8 columns around the epipolar line of F) and triangulation through CAHVOR.
+// band around the epipolar curve projected through the models, and triangulation through CAHVOR.
+#include <algorithm>
 #include <cmath>
 #include <cstdint>
+#include <string>
 #include <vector>
 
 #include <Eigen/Geometry>
 
 #include "fsw/camera/cahvor.hpp"
 #include "fsw/config/camera_config.hpp"
+#include "fsw/config/rangemap_config.hpp"
 #include "fsw/rangemap/camera_rig.hpp"
 #include "fsw/rangemap/generator.hpp"
 
@@ -152,6 +155,43 @@ TEST(CameraRig, RegionsHoldTheTrueMatchAndTriangulationReturnsThePoint) {
   CHECK(checked > 15);
 }
 
+// Distance (px) from p to the polyline of a region.
+double distance_to_curve(const stereo::SearchRegion& r, const Eigen::Vector2d& p) {
+  double best = 1e9;
+  for (std::size_t k = 0; k + 1 < r.vertex_count; ++k) {
+    const Eigen::Vector2d a = r.vertex_px[k];
+    const Eigen::Vector2d d = r.vertex_px[k + 1] - a;
+    const double t = std::clamp((p - a).dot(d) / d.squaredNorm(), 0.0, 1.0);
+    best = std::min(best, (a + t * d - p).norm());
+  }
+  return best;
+}
+
+TEST(CameraRig, CurveFollowsTheDistortedEpipolarCurveInTheCorners) {
+  // GIVEN left pixels at the centre and 8 px in from each corner, where the lenses bend most
+  const double w = left.width_px - 1.0;
+  const double h = left.height_px - 1.0;
+  const Eigen::Vector2d pixels[] = {{w / 2, h / 2}, {8, 8}, {w - 8, 8}, {8, h - 8}, {w - 8, h - 8}};
+  double worst_px = 0.0;
+  for (const Eigen::Vector2d& pl : pixels) {
+    stereo::SearchRegion r{};
+    CHECK(rig.right_region(pl, &r));
+    Eigen::Vector3d origin;
+    Eigen::Vector3d direction;
+    CHECK(camera::unproject(left, pl, &origin, &direction));
+    // WHEN the ray is projected densely between the range bounds
+    for (int k = 0; k <= 400; ++k) {
+      const double range_m =
+          config::kMinRangeM + (config::kMaxRangeM - config::kMinRangeM) * k / 400;
+      Eigen::Vector2d pr;
+      CHECK(camera::project(right, origin + range_m * direction, &pr));
+      worst_px = std::max(worst_px, distance_to_curve(r, pr));
+    }
+  }
+  // THEN no projected point is farther from the sampled curve than a tenth of a pixel
+  CHECK_TEXT(worst_px < 0.1, std::to_string(worst_px).c_str());
+}
+
 TEST(CameraRig, RefusesBadPairsAndBounds) {
   CameraRigConfig c = default_camera_rig_config(left, left);  // one centre
   CHECK_FALSE(rig.configure(c));
@@ -189,7 +229,8 @@ TEST(CameraRig, FlightPipelineMapsARockThroughDistortedLenses) {
   // pixel of disparity (Z^2 0.5 / (f B): 3.3 cm at 0.7 m with f = 74 px and B = 0.1 m), for 85 %
   // of them; the others next to the rock's outline carry the rock's depth (its texture fills
   // their correlation window while the ground behind is flat): 98 % lie at the depth of a scene
-  // point inside their 7x7 window. 90 % are on the rock, most refined to Level 4.
+  // point inside their 7x7 window. Most (80 %) are on the rock, most refined to Level 4; the
+  // ground's faint texture gives the rest where it correlates along the narrow band.
   CHECK(map.metric());
   std::size_t on_surface = 0;
   std::size_t in_window = 0;
@@ -228,6 +269,6 @@ TEST(CameraRig, FlightPipelineMapsARockThroughDistortedLenses) {
   CHECK(map.size() > 100);
   CHECK(on_surface * 100 >= map.size() * 85);
   CHECK(in_window * 100 >= map.size() * 98);
-  CHECK(on_rock * 100 >= map.size() * 90);
+  CHECK(on_rock * 100 >= map.size() * 80);
   CHECK(level4 > map.size() / 2);
 }

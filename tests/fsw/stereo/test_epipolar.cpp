@@ -11,7 +11,7 @@ TEST_GROUP(Epipolar){};
 
 TEST(Epipolar, HorizontalSegmentRowsAndSpans) {
   // GIVEN a row segment from x = 10 to 20 on row 5 with 2 rows and 3 columns of tolerance
-  const SearchRegion r{Eigen::Vector2d(10, 5), Eigen::Vector2d(20, 5), 2, 3};
+  const SearchRegion r = segment_region(Eigen::Vector2d(10, 5), Eigen::Vector2d(20, 5), 2, 3);
   int y0 = 0;
   int y1 = 0;
   region_rows(r, &y0, &y1);
@@ -27,7 +27,7 @@ TEST(Epipolar, HorizontalSegmentRowsAndSpans) {
 
 TEST(Epipolar, SubpixelRowRoundsToTheNearestRow) {
   // GIVEN a row segment at y = 5.3 and no row tolerance  THEN only row 5 is searched
-  const SearchRegion r{Eigen::Vector2d(10, 5.3), Eigen::Vector2d(20, 5.3), 0, 0};
+  const SearchRegion r = segment_region(Eigen::Vector2d(10, 5.3), Eigen::Vector2d(20, 5.3), 0, 0);
   int y0 = 0;
   int y1 = 0;
   region_rows(r, &y0, &y1);
@@ -39,7 +39,7 @@ TEST(Epipolar, SubpixelRowRoundsToTheNearestRow) {
 
 TEST(Epipolar, SlantedSegmentSpansFollowTheLine) {
   // GIVEN a segment from (0, 0) to (40, 20) (slope 1/2) with 1 row and no column tolerance
-  const SearchRegion r{Eigen::Vector2d(0, 0), Eigen::Vector2d(40, 20), 1, 0};
+  const SearchRegion r = segment_region(Eigen::Vector2d(0, 0), Eigen::Vector2d(40, 20), 1, 0);
   // THEN row 10 holds the line's points with y in [8.5, 11.5]: x in [17, 23]
   const RowSpan s = region_span(r, 10);
   LONGS_EQUAL(17, s.x_first);
@@ -50,16 +50,25 @@ TEST(Epipolar, SlantedSegmentSpansFollowTheLine) {
   LONGS_EQUAL(40, end.x_last);
 }
 
-TEST(Epipolar, RegionOnLineProjectsTheEndsOntoTheLine) {
-  // GIVEN the line y = 7 (0 x + 1 y - 7 = 0) and ends off the line
-  const SearchRegion r = region_on_line(Eigen::Vector3d(0, 2, -14), Eigen::Vector2d(3, 9),
-                                        Eigen::Vector2d(30, 4), 10, 8);
-  DOUBLES_EQUAL(3.0, r.end_a_px.x(), 1e-12);
-  DOUBLES_EQUAL(7.0, r.end_a_px.y(), 1e-12);
-  DOUBLES_EQUAL(30.0, r.end_b_px.x(), 1e-12);
-  DOUBLES_EQUAL(7.0, r.end_b_px.y(), 1e-12);
-  LONGS_EQUAL(10, r.row_band_px);
-  LONGS_EQUAL(8, r.col_band_px);
+TEST(Epipolar, CurveSpansAreTheHullOfItsSegments) {
+  // GIVEN a bent polyline (0, 0) - (20, 10) - (40, 10) with 1 row and no column tolerance
+  SearchRegion r = segment_region(Eigen::Vector2d(0, 0), Eigen::Vector2d(20, 10), 1, 0);
+  r.vertex_px[2] = Eigen::Vector2d(40, 10);
+  r.vertex_count = 3;
+  int y0 = 0;
+  int y1 = 0;
+  region_rows(r, &y0, &y1);
+  LONGS_EQUAL(-1, y0);
+  LONGS_EQUAL(11, y1);
+  // THEN row 10 reaches from the slanted segment's x = 17 to the flat one's end
+  const RowSpan s = region_span(r, 10);
+  LONGS_EQUAL(17, s.x_first);
+  LONGS_EQUAL(40, s.x_last);
+  // AND row 5 follows the slanted segment only: y in [3.5, 6.5], x in [7, 13]
+  const RowSpan mid = region_span(r, 5);
+  LONGS_EQUAL(7, mid.x_first);
+  LONGS_EQUAL(13, mid.x_last);
+  CHECK(region_span(r, 12).x_first > region_span(r, 12).x_last);
 }
 
 TEST(Epipolar, RectifiedAndFundamentalAgreeForARectifiedPair) {
@@ -76,14 +85,14 @@ TEST(Epipolar, RectifiedAndFundamentalAgreeForARectifiedPair) {
   CHECK(rect.right_region(Eigen::Vector2d(100, 50), &a));
   CHECK(fund.right_region(Eigen::Vector2d(100, 50), &b));
   // THEN both run along row 50 from x = 70 to 96, and back from 84 to 110
-  CHECK(a.end_a_px.isApprox(Eigen::Vector2d(70, 50)) &&
-        a.end_b_px.isApprox(Eigen::Vector2d(96, 50)));
-  CHECK(b.end_a_px.isApprox(a.end_a_px) && b.end_b_px.isApprox(a.end_b_px));
+  CHECK(a.vertex_px[0].isApprox(Eigen::Vector2d(70, 50)) &&
+        a.vertex_px[1].isApprox(Eigen::Vector2d(96, 50)));
+  CHECK(b.vertex_px[0].isApprox(a.vertex_px[0]) && b.vertex_px[1].isApprox(a.vertex_px[1]));
   CHECK(rect.left_region(Eigen::Vector2d(80, 50), &a));
   CHECK(fund.left_region(Eigen::Vector2d(80, 50), &b));
-  CHECK(a.end_a_px.isApprox(Eigen::Vector2d(84, 50)) &&
-        a.end_b_px.isApprox(Eigen::Vector2d(110, 50)));
-  CHECK(b.end_a_px.isApprox(a.end_a_px) && b.end_b_px.isApprox(a.end_b_px));
+  CHECK(a.vertex_px[0].isApprox(Eigen::Vector2d(84, 50)) &&
+        a.vertex_px[1].isApprox(Eigen::Vector2d(110, 50)));
+  CHECK(b.vertex_px[0].isApprox(a.vertex_px[0]) && b.vertex_px[1].isApprox(a.vertex_px[1]));
 }
 
 TEST(Epipolar, RejectsInvalidConfigurationsAndVerticalLines) {

@@ -33,7 +33,7 @@ class InconsistentGeometry final : public EpipolarGeometry {
   const RectifiedGeometry& inner_;
 };
 
-MatchConfig config(bool uniqueness, bool left_right) {
+MatchConfig match_config(bool uniqueness, bool left_right) {
   MatchConfig c = default_match_config();
   c.uniqueness_test = uniqueness;
   c.left_right_check = left_right;
@@ -208,9 +208,9 @@ TEST(Matcher, UniquenessTestRejectsRepetitiveTexture) {
   CHECK(geometry.configure(RectifiedConfig{0.0, 40.0, 0, 0}));
   Match m{};
   // WHEN matched with the uniqueness test  THEN not unique; without it, accepted
-  CHECK(matcher.configure(config(true, false)));
+  CHECK(matcher.configure(match_config(true, false)));
   CHECK(MatchOutcome::kNotUnique == matcher.match(v, v, geometry, 100, 40, &m));
-  CHECK(matcher.configure(config(false, false)));
+  CHECK(matcher.configure(match_config(false, false)));
   CHECK(MatchOutcome::kAccepted == matcher.match(v, v, geometry, 100, 40, &m));
 }
 
@@ -225,10 +225,10 @@ TEST(Matcher, LeftRightCheckRejectsAnInconsistentBackMatch) {
   const InconsistentGeometry bad(geometry);
   Match m{};
   // THEN the check rejects the match; without the check it is accepted at the right place
-  CHECK(matcher.configure(config(true, true)));
+  CHECK(matcher.configure(match_config(true, true)));
   CHECK(MatchOutcome::kLeftRightMismatch == matcher.match(l, r, bad, 80, 40, &m));
   CHECK(MatchOutcome::kAccepted == matcher.match(l, r, geometry, 80, 40, &m));
-  CHECK(matcher.configure(config(true, false)));
+  CHECK(matcher.configure(match_config(true, false)));
   CHECK(MatchOutcome::kAccepted == matcher.match(l, r, bad, 80, 40, &m));
   LONGS_EQUAL(70, m.right_x_px);
   DOUBLES_EQUAL(70.0, m.right_px.x(), 0.15);  // eq. (5) on one lopsided peak: see above
@@ -241,7 +241,7 @@ TEST(Matcher, DisparityOutsideTheRangeIsNotMatched) {
   const auto right = tex.render(kW, kH, 25.0, 0.0);
   const imaging::GreyView l{left.data(), kW, kH};
   const imaging::GreyView r{right.data(), kW, kH};
-  CHECK(matcher.configure(config(true, true)));
+  CHECK(matcher.configure(match_config(true, true)));
   int outcomes[2][static_cast<int>(MatchOutcome::kCount)] = {};
   int tried = 0;
   // WHEN searched with a range that stops at 20 px, and with one that holds 25 px
@@ -270,7 +270,7 @@ TEST(Matcher, PeakJustOutsideTheRangeIsOnTheBorder) {
   const auto right = tex.render(kW, kH, 20.7, 0.0);
   const imaging::GreyView l{left.data(), kW, kH};
   const imaging::GreyView r{right.data(), kW, kH};
-  CHECK(matcher.configure(config(true, true)));
+  CHECK(matcher.configure(match_config(true, true)));
   CHECK(geometry.configure(RectifiedConfig{0.0, 20.0, 0, 0}));
   int on_border = 0;
   int accepted = 0;

@@ -18,9 +18,15 @@ constexpr std::int16_t kWaveletNoiseThreshold = 3;  //!< |W| below this counts a
 constexpr float kGroundBandK = 3.0F;  //!< interesting outside mean +- k * spread, per channel
 
 // --- Correlation (section 2.1.2) ------------------------------------------------------------
-constexpr double kCorrelationThreshold = 0.8;     //!< accept a match when S exceeds this
-constexpr std::uint16_t kEpipolarRowBandPx = 10;  //!< rows searched either side of the line
-constexpr std::uint16_t kEpipolarColBandPx = 8;   //!< columns searched either side of the line
+constexpr double kCorrelationThreshold = 0.8;  //!< accept a match when S exceeds this
+//! Rows and columns searched either side of the epipolar curve: a calibrated pair's models place
+//! a point's image within a pixel, and the nearest whole pixel is half a pixel further.
+constexpr std::uint16_t kEpipolarRowBandPx = 1;
+constexpr std::uint16_t kEpipolarColBandPx = 1;
+//! Points of the epipolar curve a calibrated rig projects, evenly spaced in inverse range: each
+//! of the 4 chords spans a quarter of the disparity range, too short for the lens distortion to
+//! bow the curve a tenth of a pixel away from it.
+constexpr std::size_t kEpipolarCurveVertices = 5;
 constexpr double kUniquenessRatio = 0.9;  //!< reject when the second peak reaches this * best
 constexpr std::uint16_t kUniquenessRadiusPx = 2;    //!< peaks nearer than this are the same peak
 constexpr std::uint16_t kLeftRightTolerancePx = 1;  //!< back-match must land this near the start

@@ -1,7 +1,7 @@
 #pragma once
 // The calibrated stereo pair as the range map sees it: the search regions along the epipolar
-// line of F (from the two CAHVOR models) between the ranges of interest, and the triangulation
-// of a match (section 2.1.3).
+// curve (the other camera's image of a pixel's ray, through the CAHVOR models) between the ranges
+// of interest, and the triangulation of a match (section 2.1.3).
 #include <cstdint>
 
 #include <Eigen/Core>
@@ -32,26 +32,23 @@ class CameraRig final : public stereo::EpipolarGeometry, public Triangulator {
   CameraRig() = default;
   //! False (and unconfigured) unless the models form a valid pair and the bounds make sense.
   bool configure(const CameraRigConfig& config);
-  //! The segment of l = F m1 between the projections of the left ray's points at the range
-  //! bounds, widened by the bands; false when they do not project into the right camera.
+  //! The epipolar curve: the left ray's points between the range bounds projected into the right
+  //! camera, widened by the bands; false when one does not project into it.
   bool right_region(const Eigen::Vector2d& left_px, stereo::SearchRegion* region) const override;
-  //! The same from the right camera into the left one (l = F^T m2).
+  //! The same from the right camera into the left one.
   bool left_region(const Eigen::Vector2d& right_px, stereo::SearchRegion* region) const override;
   //! Midpoint of the rays' closest approach; false when the rays miss by more than
   //! max_ray_gap_m or meet behind a camera. range_m is the distance from the left camera.
   bool triangulate(const Eigen::Vector2d& left_px, const Eigen::Vector2d& right_px,
                    Eigen::Vector3d* point_m, double* range_m) const override;
-  //! The pair's fundamental matrix (right^T F left = 0).
-  const Eigen::Matrix3d& fundamental() const { return fundamental_; }
   //! The configuration in use.
   const CameraRigConfig& config() const { return config_; }
 
  private:
-  bool region(const camera::Cahvor& from, const camera::Cahvor& to, const Eigen::Vector3d& line,
-              const Eigen::Vector2d& px, stereo::SearchRegion* region) const;
+  bool region(const camera::Cahvor& from, const camera::Cahvor& to, const Eigen::Vector2d& px,
+              stereo::SearchRegion* region) const;
 
   CameraRigConfig config_{};
-  Eigen::Matrix3d fundamental_ = Eigen::Matrix3d::Zero();
   bool configured_ = false;
 };
 

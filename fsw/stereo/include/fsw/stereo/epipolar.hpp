@@ -1,22 +1,30 @@
 #pragma once
-// Where a match may lie: a segment of the epipolar line (section 2.1.2) widened by a row and a
-// column tolerance, and the geometries that produce it. The line comes from the fundamental
-// matrix (l = F m1 with m1 = [x y 1]^T, so that m2^T F m1 = 0); its ends from the disparity or
-// range bounds.
+// Where a match may lie: a piece of the epipolar curve (section 2.1.2) widened by a row and a
+// column tolerance, and the geometries that produce it. For an ideal pair the curve is the line
+// l = F m1 (m1 = [x y 1]^T, so that m2^T F m1 = 0) between the disparity or range bounds; through
+// distorting lenses it bends, and a calibrated rig gives it as a polyline of projected points.
+#include <cstddef>
 #include <cstdint>
 
 #include <Eigen/Core>
 
+#include "fsw/config/rangemap_config.hpp"
+
 namespace rovernav::stereo {
 
-//! Pixels (x, y) within row_band_px rows and col_band_px columns of a point of the segment
-//! end_a..end_b (each tolerance widened by half a pixel to reach the nearest integer pixel).
+//! Pixels (x, y) within row_band_px rows and col_band_px columns of a point of the polyline
+//! vertex_px[0] .. vertex_px[vertex_count - 1] (each tolerance widened by half a pixel to reach
+//! the nearest integer pixel).
 struct SearchRegion {
-  Eigen::Vector2d end_a_px;
-  Eigen::Vector2d end_b_px;
+  Eigen::Vector2d vertex_px[config::kEpipolarCurveVertices];
+  std::size_t vertex_count;  //!< 2 .. kEpipolarCurveVertices
   std::uint16_t row_band_px;
   std::uint16_t col_band_px;
 };
+
+//! The region around the straight segment a..b.
+SearchRegion segment_region(const Eigen::Vector2d& a_px, const Eigen::Vector2d& b_px,
+                            std::uint16_t row_band_px, std::uint16_t col_band_px);
 
 //! The columns [x_first, x_last] of one row inside a region (empty when x_first > x_last).
 struct RowSpan {
@@ -27,13 +35,9 @@ struct RowSpan {
 //! The rows the region touches, [*y_first, *y_last].
 void region_rows(const SearchRegion& region, int* y_first, int* y_last);
 
-//! The span of row y inside the region.
+//! The span of row y inside the region: the hull of each segment's span (a curve bends little
+//! within the rows of one band, so the hull adds few pixels).
 RowSpan region_span(const SearchRegion& region, int y);
-
-//! The region on line (a, b, c) (a x + b y + c = 0) between the feet of `near_px` and `far_px`.
-SearchRegion region_on_line(const Eigen::Vector3d& line, const Eigen::Vector2d& near_px,
-                            const Eigen::Vector2d& far_px, std::uint16_t row_band_px,
-                            std::uint16_t col_band_px);
 
 //! The stereo pair's search geometry, both ways (left to right for matching, right to left for
 //! the consistency check).

@@ -54,6 +54,16 @@ struct PackedWindow {
 //! The window centred on (x, y) of `image`, packed; the window fits.
 PackedWindow pack_window(const imaging::GreyView& image, int x, int y);
 
+#if defined(__ARM_FEATURE_DSP)
+//! Bytes 1 and 3 of v as two halfwords: UXTB16 with its built-in rotation, one instruction (GCC
+//! does not fold a rotate into the intrinsic).
+inline std::uint32_t uxtb16_ror8(std::uint32_t v) {
+  std::uint32_t r;
+  __asm__("uxtb16 %0, %1, ror #8" : "=r"(r) : "r"(v));
+  return r;
+}
+#endif
+
 //! sum(a b) of the packed window against the window whose top-left pixel is `top_left` in an
 //! image of row stride `stride_px`: the same integer as cross_sum(), in fewer instructions.
 inline std::uint32_t packed_cross_sum(const PackedWindow& ref, const std::uint8_t* top_left,
@@ -69,9 +79,9 @@ inline std::uint32_t packed_cross_sum(const PackedWindow& ref, const std::uint8_
     __builtin_memcpy(&b, row + 3, 4);
     std::int32_t acc = static_cast<std::int32_t>(sum);
     acc = __smlad(__uxtb16(a), w[0], acc);
-    acc = __smlad(__uxtb16((a >> 8U) | (a << 24U)), w[1], acc);
+    acc = __smlad(uxtb16_ror8(a), w[1], acc);
     acc = __smlad(__uxtb16(b), w[2], acc);
-    acc = __smlad(__uxtb16((b >> 8U) | (b << 24U)), w[3], acc);
+    acc = __smlad(uxtb16_ror8(b), w[3], acc);
     sum = static_cast<std::uint32_t>(acc);
 #else
     // The same lanes, one product at a time (the host has no SMLAD).
@@ -85,17 +95,49 @@ inline std::uint32_t packed_cross_sum(const PackedWindow& ref, const std::uint8_
   return sum;
 }
 
-//! The terms of eq. (2) from the sums.
-NccTerms ncc_terms(const WindowSums& ref, const WindowSums& cand, std::uint32_t cross);
-
 //! N^2 times the variance: N sum(a^2) - sum(a)^2.
-std::uint32_t scaled_variance(const WindowSums& sums);
+inline std::uint32_t scaled_variance(const WindowSums& sums) {
+  return kWindowPixels * sums.sum_sq - sums.sum * sums.sum;
+}
+
+//! The terms of eq. (2) from the sums.
+inline NccTerms ncc_terms(const WindowSums& ref, const WindowSums& cand, std::uint32_t cross) {
+  const std::int64_t cov = static_cast<std::int64_t>(kWindowPixels) * cross -
+                           static_cast<std::int64_t>(ref.sum) * cand.sum;
+  return NccTerms{static_cast<std::int32_t>(cov), scaled_variance(ref), scaled_variance(cand)};
+}
 
 //! round(threshold^2 * 2^13) for a threshold in [0, 1].
 std::uint32_t threshold_sq_q13(double threshold);
 
+namespace detail {
+//! A 64 x 32 -> 96-bit product as (high 64, low 32).
+struct Wide {
+  std::uint64_t high;
+  std::uint32_t low;
+};
+
+inline Wide multiply(std::uint64_t a, std::uint32_t b) {
+  const std::uint64_t lo = (a & 0xFFFFFFFFULL) * b;
+  const std::uint64_t hi = (a >> 32U) * b;
+  return Wide{hi + (lo >> 32U), static_cast<std::uint32_t>(lo & 0xFFFFFFFFULL)};
+}
+}  // namespace detail
+
 //! S > threshold, tested as cov > 0 and cov^2 2^13 > t^2_q13 var_ref var_cand (no division).
-bool exceeds(const NccTerms& terms, std::uint32_t threshold_sq_q13);
+//! Inline: it runs once per searched candidate.
+inline bool exceeds(const NccTerms& terms, std::uint32_t threshold_sq_q13) {
+  if (terms.covariance <= 0) {
+    return false;
+  }
+  const std::uint64_t cov = static_cast<std::uint64_t>(terms.covariance);
+  const std::uint64_t lhs = (cov * cov) << kThresholdFractionBits;
+  const std::uint64_t vv = std::uint64_t{terms.variance_ref} * terms.variance_cand;
+  // vv < 2^52 and t^2_q13 <= 2^13: compare in 96 bits to be exact for any threshold.
+  const detail::Wide rhs = detail::multiply(vv, threshold_sq_q13);
+  return rhs.high < (lhs >> 32U) ||
+         (rhs.high == (lhs >> 32U) && rhs.low < static_cast<std::uint32_t>(lhs & 0xFFFFFFFFULL));
+}
 
 //! S(a) > S(b) for two candidates against the same reference, both with cov > 0 and non-zero
 //! variances: cov_a^2 var_b > cov_b^2 var_a in exact 96-bit products.
