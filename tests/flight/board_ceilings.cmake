@@ -6,6 +6,4 @@ set(ROVERNAV_BOARD_CEILINGS
     rangemap_level1=170106664
     icp_1000=34028000
     icp_12000=527777000
-    planner_32=61900
-    planner_32_guard=304000
     iteration_level4=108201600)

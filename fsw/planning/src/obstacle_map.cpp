@@ -157,6 +157,11 @@ const Obstacle& ObstacleMap::at(std::size_t i) const {
   return obstacles_[i];
 }
 
+const Tilt& ObstacleMap::tilt(std::size_t i) const {
+  RN_ASSERT(i < size_);
+  return tilts_[i];
+}
+
 ObstacleSource ObstacleMap::source(std::size_t i) const {
   RN_ASSERT(i < size_);
   return sources_[i];
@@ -174,6 +179,7 @@ void ObstacleMap::remove(std::size_t i) {
   RN_ASSERT(i < size_);
   for (std::size_t j = i + 1; j < size_; ++j) {
     obstacles_[j - 1] = obstacles_[j];
+    tilts_[j - 1] = tilts_[j];
     sources_[j - 1] = sources_[j];
     weights_[j - 1] = weights_[j];
   }
@@ -185,6 +191,7 @@ void ObstacleMap::remove_source(ObstacleSource source) {
   for (std::size_t i = 0; i < size_; ++i) {
     if (sources_[i] != source) {
       obstacles_[kept] = obstacles_[i];
+      tilts_[kept] = tilts_[i];
       sources_[kept] = sources_[i];
       weights_[kept] = weights_[i];
       ++kept;
@@ -213,6 +220,7 @@ bool ObstacleMap::evict_farthest_mapped(const geometry::Pose2& rover, double nea
 void ObstacleMap::append(const Obstacle& obstacle, ObstacleSource source, std::uint32_t weight) {
   RN_ASSERT(size_ < capacity());
   obstacles_[size_] = obstacle;
+  tilts_[size_] = tilt_of(obstacle);
   sources_[size_] = source;
   weights_[size_] = weight;
   ++size_;

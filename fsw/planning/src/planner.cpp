@@ -113,11 +113,12 @@ std::size_t Planner::build_terms(double alpha_rad, const geometry::Pose2* rover)
   std::size_t n = 0;
   for (std::size_t i = 0; i < obstacles_.size(); ++i) {
     const Obstacle o = inflated(obstacles_.at(i), config_.flow_margin_m);
-    if (rover != nullptr && o.x_m * ex + o.y_m * ey + half_extent_along(o, ex, ey) <
+    const Tilt& tilt = obstacles_.tilt(i);
+    if (rover != nullptr && o.x_m * ex + o.y_m * ey + half_extent_along(o, tilt, ex, ey) <
                                 rover->x_m * ex + rover->y_m * ey) {
       continue;
     }
-    terms_[n] = make_term(o, 1.0, alpha_rad);
+    terms_[n] = make_term(o, tilt, 1.0, alpha_rad, Complex(ex, ey));
     ++n;
   }
   return n;
@@ -143,8 +144,8 @@ bool Planner::segment_clear(double x0_m, double y0_m, double x1_m, double y1_m) 
   // The guard works on the obstacles as the flow sees them (grown by the flow margin): inside
   // that margin the flow of a grown obstacle means nothing, so the rover must never get there.
   for (std::size_t i = 0; i < obstacles_.size(); ++i) {
-    if (step_blocked(inflated(obstacles_.at(i), config_.flow_margin_m), config_.clearance_m, x0_m,
-                     y0_m, x1_m, y1_m)) {
+    if (step_blocked(inflated(obstacles_.at(i), config_.flow_margin_m), obstacles_.tilt(i),
+                     config_.clearance_m, x0_m, y0_m, x1_m, y1_m)) {
       return false;
     }
   }
@@ -195,8 +196,8 @@ PlanResult Planner::plan(const geometry::Pose2& pose) {
   for (std::size_t i = 0; i < obstacles_.size(); ++i) {
     r.goal_in_obstacle =
         r.goal_in_obstacle ||
-        contains(inflated(obstacles_.at(i), config_.flow_margin_m + config_.clearance_m), goal_x_m_,
-                 goal_y_m_);
+        contains(inflated(obstacles_.at(i), config_.flow_margin_m + config_.clearance_m),
+                 obstacles_.tilt(i), goal_x_m_, goal_y_m_);
   }
   if (r.goal_distance_m <= config_.goal_radius_m) {
     r.status = PlanStatus::kGoalReached;

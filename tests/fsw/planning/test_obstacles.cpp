@@ -120,6 +120,26 @@ TEST(ObstacleMap, AFullListKeepsTheNearestMappedObstacles) {
   LONGS_EQUAL(1, static_cast<long>(events::log().count_of(kEventObstacleListFull)));
 }
 
+TEST(ObstacleMap, EveryEntryKeepsTheTiltOfItsObstacle) {
+  // GIVEN commanded and mapped ellipses of different tilts, two of the mapped ones merging
+  CHECK(map.add_commanded(make_ellipse(0.0, 0.0, 0.5, 0.2, 0.4), kOrigin) == MapStatus::kAdded);
+  CHECK(map.add_mapped(make_ellipse(2.0, 0.0, 0.5, 0.3, 0.2), 40, kOrigin) == MapStatus::kAdded);
+  CHECK(map.add_commanded(make_ellipse(0.0, 3.0, 0.6, 0.1, -1.3), kOrigin) == MapStatus::kAdded);
+  CHECK(map.add_mapped(make_ellipse(5.0, 1.0, 0.4, 0.2, 2.5), 10, kOrigin) == MapStatus::kAdded);
+  CHECK(map.add_mapped(make_ellipse(2.6, 0.3, 0.4, 0.3, -0.7), 20, kOrigin) == MapStatus::kMerged);
+  LONGS_EQUAL(4, static_cast<long>(map.size()));
+  // WHEN entries move (the merge removed one, forgetting a source removes more)  THEN each
+  // entry's cosine and sine are still those of its own tilt
+  for (int round = 0; round < 2; ++round) {
+    for (std::size_t i = 0; i < map.size(); ++i) {
+      DOUBLES_EQUAL(std::cos(map.at(i).tilt_rad), map.tilt(i).cos_tilt, 0.0);
+      DOUBLES_EQUAL(std::sin(map.at(i).tilt_rad), map.tilt(i).sin_tilt, 0.0);
+    }
+    map.clear_commanded();
+  }
+  LONGS_EQUAL(2, static_cast<long>(map.size()));
+}
+
 TEST_GROUP(GroundFit){};
 
 TEST(GroundFit, RecoversATiltedPlaneDespiteRocks) {

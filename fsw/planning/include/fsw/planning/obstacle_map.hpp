@@ -63,6 +63,8 @@ class ObstacleMap {
   std::size_t size() const { return size_; }
   //! Obstacle i (i < size()).
   const Obstacle& at(std::size_t i) const;
+  //! The cosine and sine of obstacle i's tilt, computed when it was stored (i < size()).
+  const Tilt& tilt(std::size_t i) const;
   //! Where obstacle i came from.
   ObstacleSource source(std::size_t i) const;
   //! Number of obstacles held from `source`.
@@ -79,6 +81,7 @@ class ObstacleMap {
   void append(const Obstacle& obstacle, ObstacleSource source, std::uint32_t weight);
 
   std::array<Obstacle, config::kMaxPlanningObstacles> obstacles_{};
+  std::array<Tilt, config::kMaxPlanningObstacles> tilts_{};
   std::array<ObstacleSource, config::kMaxPlanningObstacles> sources_{};
   std::array<std::uint32_t, config::kMaxPlanningObstacles> weights_{};
   std::size_t size_ = 0;

@@ -56,14 +56,29 @@ inline Obstacle make_ellipse(double x_m, double y_m, double a_m, double b_m, dou
   return Obstacle{ObstacleKind::kEllipse, x_m, y_m, a_m, b_m, tilt_rad};
 }
 
+//! The cosine and sine of an obstacle's tilt. Every geometry test and flow term rotates into the
+//! obstacle's frame, so the obstacle list computes them once, when it stores the obstacle.
+struct Tilt {
+  double cos_tilt;
+  double sin_tilt;
+};
+
+//! The tilt of o as its cosine and sine.
+inline Tilt tilt_of(const Obstacle& o) {
+  return Tilt{std::cos(o.tilt_rad), std::sin(o.tilt_rad)};
+}
+
 //! How far the obstacle reaches from its centre along the unit direction (ex, ey): half its width
 //! projected on that direction (along (1, 0) and (0, 1), the half extents of its bounding box).
-inline double half_extent_along(const Obstacle& o, double ex, double ey) {
-  const double c = std::cos(o.tilt_rad);
-  const double s = std::sin(o.tilt_rad);
-  const double major = c * ex + s * ey;
-  const double minor = -s * ex + c * ey;
+inline double half_extent_along(const Obstacle& o, const Tilt& tilt, double ex, double ey) {
+  const double major = tilt.cos_tilt * ex + tilt.sin_tilt * ey;
+  const double minor = -tilt.sin_tilt * ex + tilt.cos_tilt * ey;
   return std::sqrt(o.a_m * o.a_m * major * major + o.b_m * o.b_m * minor * minor);
+}
+
+//! half_extent_along() with the tilt's cosine and sine computed here.
+inline double half_extent_along(const Obstacle& o, double ex, double ey) {
+  return half_extent_along(o, tilt_of(o), ex, ey);
 }
 
 //! The obstacle grown by margin_m on both semi-axes (it contains the true offset curve).
@@ -74,20 +89,39 @@ inline Obstacle inflated(const Obstacle& o, double margin_m) {
   return g;
 }
 
-//! A point in the obstacle's own frame scaled to its unit circle: |q| < 1 is inside.
+//! A point in the obstacle's own frame scaled to its unit circle: |q| < 1 is inside. The rotation
+//! by e^{-i tilt} is written out term by term as the complex product rounds it.
+inline Complex unit_frame(const Obstacle& o, const Tilt& tilt, double x_m, double y_m) {
+  const double dx_m = x_m - o.x_m;
+  const double dy_m = y_m - o.y_m;
+  const double along_m = dx_m * tilt.cos_tilt + dy_m * tilt.sin_tilt;
+  const double across_m = dy_m * tilt.cos_tilt - dx_m * tilt.sin_tilt;
+  return Complex(along_m / o.a_m, across_m / o.b_m);
+}
+
+//! unit_frame() with the tilt's cosine and sine computed here.
 inline Complex unit_frame(const Obstacle& o, double x_m, double y_m) {
-  const Complex local = Complex(x_m - o.x_m, y_m - o.y_m) * std::polar(1.0, -o.tilt_rad);
-  return Complex(local.real() / o.a_m, local.imag() / o.b_m);
+  return unit_frame(o, tilt_of(o), x_m, y_m);
 }
 
 //! (x'/a)^2 + (y'/b)^2 of a point in the obstacle's frame: < 1 inside, 1 on the boundary.
+inline double normalized_radius_sq(const Obstacle& o, const Tilt& tilt, double x_m, double y_m) {
+  return std::norm(unit_frame(o, tilt, x_m, y_m));
+}
+
+//! normalized_radius_sq() with the tilt's cosine and sine computed here.
 inline double normalized_radius_sq(const Obstacle& o, double x_m, double y_m) {
-  return std::norm(unit_frame(o, x_m, y_m));
+  return normalized_radius_sq(o, tilt_of(o), x_m, y_m);
 }
 
 //! True when the point is strictly inside the obstacle.
+inline bool contains(const Obstacle& o, const Tilt& tilt, double x_m, double y_m) {
+  return normalized_radius_sq(o, tilt, x_m, y_m) < 1.0;
+}
+
+//! contains() with the tilt's cosine and sine computed here.
 inline bool contains(const Obstacle& o, double x_m, double y_m) {
-  return normalized_radius_sq(o, x_m, y_m) < 1.0;
+  return contains(o, tilt_of(o), x_m, y_m);
 }
 
 //! dw/dz of the uniform flow of speed U toward angle alpha, w = U z e^{-i alpha}: eq. (18), (23).
@@ -121,14 +155,16 @@ struct ObstacleTerm {
   bool ellipse;
 };
 
-//! The constants of obstacle o's disturbance in a uniform flow U toward alpha.
-inline ObstacleTerm make_term(const Obstacle& o, double speed, double alpha_rad) {
+//! The constants of obstacle o's disturbance in a uniform flow U toward alpha; `stream` is
+//! e^{i alpha}, the same for every obstacle of one iteration.
+inline ObstacleTerm make_term(const Obstacle& o, const Tilt& tilt, double speed, double alpha_rad,
+                              Complex stream) {
   ObstacleTerm t{};
   t.z0 = Complex(o.x_m, o.y_m);
   if (o.kind == ObstacleKind::kCylinder) {
     // eq. (19): w = U (z e^{-i alpha} + r^2 e^{i alpha} / (z - z0))
     t.rot = Complex(1.0, 0.0);
-    t.k = speed * o.a_m * o.a_m * std::polar(1.0, alpha_rad);
+    t.k = speed * o.a_m * o.a_m * stream;
     t.c2 = 0.0;
     t.ellipse = false;
     return t;
@@ -138,12 +174,17 @@ inline ObstacleTerm make_term(const Obstacle& o, double speed, double alpha_rad)
   // U (R^2 e^{i alpha'} - c^2/4 e^{-i alpha'}) / zeta, since zeta - z' = -c^2 / (4 zeta).
   const double r = 0.5 * (o.a_m + o.b_m);
   const double c2 = (o.a_m - o.b_m) * (o.a_m + o.b_m);
-  const double alpha_local = alpha_rad - o.tilt_rad;
-  t.rot = std::polar(1.0, -o.tilt_rad);
-  t.k = speed * (r * r * std::polar(1.0, alpha_local) - 0.25 * c2 * std::polar(1.0, -alpha_local));
+  const Complex local = std::polar(1.0, alpha_rad - o.tilt_rad);
+  t.rot = Complex(tilt.cos_tilt, -tilt.sin_tilt);
+  t.k = speed * (r * r * local - 0.25 * c2 * std::conj(local));
   t.c2 = c2;
   t.ellipse = true;
   return t;
+}
+
+//! make_term() with the tilt and the free stream's direction computed here.
+inline ObstacleTerm make_term(const Obstacle& o, double speed, double alpha_rad) {
+  return make_term(o, tilt_of(o), speed, alpha_rad, std::polar(1.0, alpha_rad));
 }
 
 //! The disturbance's potential w_i(z) (its imaginary part adds to the stream function).
