@@ -133,19 +133,56 @@ Velocity Planner::velocity_at(double x_m, double y_m, double alpha_rad,
 
 bool Planner::step_clear(double x_m, double y_m, double heading_rad) const {
   RN_ASSERT(configured_);
-  return segment_clear(x_m, y_m, x_m + config_.step_m * std::cos(heading_rad),
-                       y_m + config_.step_m * std::sin(heading_rad));
+  return step_clear(reach_from(x_m, y_m), heading_rad);
+}
+
+Planner::StepReach Planner::reach_from(double x_m, double y_m) const {
+  // A step of step_m ends within step_m of its start, so an obstacle whose bounding circle (its
+  // major semi-axis, grown as the step test grows it) is farther than that cannot block it.
+  StepReach reach{x_m, y_m, 0U, {}};
+  const double grow_m =
+      config_.flow_margin_m + config_.clearance_m + config_.step_m + config::kStepReachSlackM;
+  for (std::size_t i = 0; i < obstacles_.size(); ++i) {
+    const Obstacle& o = obstacles_.at(i);
+    const double dx_m = o.x_m - x_m;
+    const double dy_m = o.y_m - y_m;
+    const double reach_m = std::fmax(o.a_m, o.b_m) + grow_m;
+    if (dx_m * dx_m + dy_m * dy_m <= reach_m * reach_m) {
+      reach.index[reach.count] = static_cast<std::uint8_t>(i);
+      ++reach.count;
+    }
+  }
+  return reach;
+}
+
+bool Planner::obstacle_blocks(std::size_t i, double x0_m, double y0_m, double x1_m,
+                              double y1_m) const {
+  // The guard works on the obstacles as the flow sees them (grown by the flow margin): inside
+  // that margin the flow of a grown obstacle means nothing, so the rover must never get there.
+  return step_blocked(inflated(obstacles_.at(i), config_.flow_margin_m), obstacles_.tilt(i),
+                      config_.clearance_m, x0_m, y0_m, x1_m, y1_m);
+}
+
+bool Planner::step_clear(const StepReach& reach, double heading_rad) const {
+  const double x1_m = reach.x_m + config_.step_m * std::cos(heading_rad);
+  const double y1_m = reach.y_m + config_.step_m * std::sin(heading_rad);
+  if (step_leaves_workspace(reach.x_m, reach.y_m, x1_m, y1_m)) {
+    return false;
+  }
+  for (std::size_t j = 0; j < reach.count; ++j) {
+    if (obstacle_blocks(reach.index[j], reach.x_m, reach.y_m, x1_m, y1_m)) {
+      return false;
+    }
+  }
+  return true;
 }
 
 bool Planner::segment_clear(double x0_m, double y0_m, double x1_m, double y1_m) const {
   if (step_leaves_workspace(x0_m, y0_m, x1_m, y1_m)) {
     return false;
   }
-  // The guard works on the obstacles as the flow sees them (grown by the flow margin): inside
-  // that margin the flow of a grown obstacle means nothing, so the rover must never get there.
   for (std::size_t i = 0; i < obstacles_.size(); ++i) {
-    if (step_blocked(inflated(obstacles_.at(i), config_.flow_margin_m), obstacles_.tilt(i),
-                     config_.clearance_m, x0_m, y0_m, x1_m, y1_m)) {
+    if (obstacle_blocks(i, x0_m, y0_m, x1_m, y1_m)) {
       return false;
     }
   }
@@ -170,12 +207,12 @@ bool Planner::workspace_blocks(double x_m, double y_m, double heading_rad) const
   return false;
 }
 
-bool Planner::cone_clear(double x_m, double y_m, double heading_rad) const {
+bool Planner::cone_clear(const StepReach& reach, double heading_rad) const {
   // The step choice drives whenever the heading is within the tolerance, so every heading of
   // that cone must be safe (its edges and centre; the clearance covers the chords between).
-  return step_clear(x_m, y_m, heading_rad) &&
-         step_clear(x_m, y_m, heading_rad - config_.heading_tolerance_rad) &&
-         step_clear(x_m, y_m, heading_rad + config_.heading_tolerance_rad);
+  return step_clear(reach, heading_rad) &&
+         step_clear(reach, heading_rad - config_.heading_tolerance_rad) &&
+         step_clear(reach, heading_rad + config_.heading_tolerance_rad);
 }
 
 PlanResult Planner::plan(const geometry::Pose2& pose) {
@@ -184,7 +221,8 @@ PlanResult Planner::plan(const geometry::Pose2& pose) {
   PlanResult r{};
   r.streamline_rad = pose.theta_rad;
   r.heading_rad = pose.theta_rad;
-  r.forward_clear = step_clear(pose.x_m, pose.y_m, pose.theta_rad);
+  const StepReach reach = reach_from(pose.x_m, pose.y_m);
+  r.forward_clear = step_clear(reach, pose.theta_rad);
   r.aim_x_m = has_goal_ ? goal_x_m_ : pose.x_m;
   r.aim_y_m = has_goal_ ? goal_y_m_ : pose.y_m;
   if (!has_goal_) {
@@ -253,7 +291,7 @@ PlanResult Planner::plan(const geometry::Pose2& pose) {
   // the free stream by a large angle per step sideways, and an obstacle just behind the rover can
   // then hold it beside the goal in a limit cycle of the flow. The guard stands down (its best
   // hit point, the leave rule's memory, is kept).
-  if (r.goal_distance_m <= config_.final_approach_m && cone_clear(pose.x_m, pose.y_m, alpha_rad) &&
+  if (r.goal_distance_m <= config_.final_approach_m && cone_clear(reach, alpha_rad) &&
       segment_clear(pose.x_m, pose.y_m, goal_x_m_, goal_y_m_)) {
     r.final_approach = true;
     r.heading_rad = alpha_rad;
@@ -264,7 +302,7 @@ PlanResult Planner::plan(const geometry::Pose2& pose) {
   }
 
   if (r.routed) {
-    return steer_routed(pose, alpha_rad, r);
+    return steer_routed(pose, reach, alpha_rad, r);
   }
   if (guard_engaged_ && r.goal_distance_m < guard_release_distance_m_) {
     guard_engaged_ = false;
@@ -274,7 +312,7 @@ PlanResult Planner::plan(const geometry::Pose2& pose) {
     // obstacle, or the streamline leads away from the goal (for a lone cylinder the flow's
     // component along the free stream is U (1 - r^2 cos 2theta / d^2) >= 0 everywhere outside
     // it; superposed neighbours in tandem double-count their blockage and reverse it between).
-    const bool blocked = !cone_clear(pose.x_m, pose.y_m, r.streamline_rad);
+    const bool blocked = !cone_clear(reach, r.streamline_rad);
     const bool backward = std::cos(r.streamline_rad - alpha_rad) < 0.0;
     if (!blocked && !backward) {
       return r;  // the paper's planner: steer along the streamline
@@ -284,7 +322,7 @@ PlanResult Planner::plan(const geometry::Pose2& pose) {
       // head-on approach to a front stagnation point) goes left, deterministically.
       std::size_t left_k = 0;
       std::size_t right_k = 0;
-      search_sides(pose, r.streamline_rad, &left_k, &right_k);
+      search_sides(reach, r.streamline_rad, &left_k, &right_k);
       guard_side_ = (left_k != 0 && (right_k == 0 || left_k <= right_k)) ? 1 : -1;
     } else {
       // The side the streamline turns to from the goal direction.
@@ -334,8 +372,8 @@ PlanResult Planner::plan(const geometry::Pose2& pose) {
     ++stats_.guard_engagements;
   }
   std::size_t k = 0;
-  if (!first_clear(pose, alpha_rad, guard_side_, first_k, full_circle - 1U, &k) &&
-      !(first_k > 0U && first_clear(pose, alpha_rad, guard_side_, 0U, first_k - 1U, &k))) {
+  if (!first_clear(reach, alpha_rad, guard_side_, first_k, full_circle - 1U, &k) &&
+      !(first_k > 0U && first_clear(reach, alpha_rad, guard_side_, 0U, first_k - 1U, &k))) {
     return boxed_in(pose, guard_side_, r);
   }
   guard_k_ = k;
@@ -371,27 +409,28 @@ bool Planner::route_aim(const geometry::Pose2& pose, double* x_m, double* y_m) c
   return found;
 }
 
-PlanResult Planner::steer_routed(const geometry::Pose2& pose, double alpha_rad, PlanResult r) {
+PlanResult Planner::steer_routed(const geometry::Pose2& pose, const StepReach& reach,
+                                 double alpha_rad, PlanResult r) {
   // The route has chosen the way round, walls included, and its aim is in clear line: the guard's
   // side, memory and leave rule are for a flow that may lead into a pocket, and stand down. Where
   // the streamline is blocked or leads away from the aim, the heading is the safe one nearest the
   // aim's direction (a tie goes left).
   guard_engaged_ = false;
   guard_has_heading_ = false;
-  const bool blocked = !cone_clear(pose.x_m, pose.y_m, r.streamline_rad);
+  const bool blocked = !cone_clear(reach, r.streamline_rad);
   const bool backward = std::cos(r.streamline_rad - alpha_rad) < 0.0;
   if (!blocked && !backward) {
     return r;  // the paper's planner, aimed at the route
   }
   r.guarded = true;
   ++stats_.guarded;
-  if (cone_clear(pose.x_m, pose.y_m, alpha_rad)) {
+  if (cone_clear(reach, alpha_rad)) {
     r.heading_rad = alpha_rad;
     return r;
   }
   std::size_t left_k = 0;
   std::size_t right_k = 0;
-  search_sides(pose, alpha_rad, &left_k, &right_k);
+  search_sides(reach, alpha_rad, &left_k, &right_k);
   if (left_k == 0U && right_k == 0U) {
     return boxed_in(pose, 1, r);
   }
@@ -413,26 +452,26 @@ PlanResult Planner::boxed_in(const geometry::Pose2& pose, int side, PlanResult r
   return r;
 }
 
-void Planner::search_sides(const geometry::Pose2& pose, double heading_rad, std::size_t* left_k,
+void Planner::search_sides(const StepReach& reach, double heading_rad, std::size_t* left_k,
                            std::size_t* right_k) const {
   *left_k = 0;
   *right_k = 0;
   for (std::size_t k = 1; k <= config_.guard_steps && (*left_k == 0 || *right_k == 0); ++k) {
     const double turn_rad = static_cast<double>(k) * config_.guard_step_rad;
-    if (*left_k == 0 && cone_clear(pose.x_m, pose.y_m, heading_rad + turn_rad)) {
+    if (*left_k == 0 && cone_clear(reach, heading_rad + turn_rad)) {
       *left_k = k;
     }
-    if (*right_k == 0 && cone_clear(pose.x_m, pose.y_m, heading_rad - turn_rad)) {
+    if (*right_k == 0 && cone_clear(reach, heading_rad - turn_rad)) {
       *right_k = k;
     }
   }
 }
 
-bool Planner::first_clear(const geometry::Pose2& pose, double from_rad, int side,
-                          std::size_t first_k, std::size_t last_k, std::size_t* k) const {
+bool Planner::first_clear(const StepReach& reach, double from_rad, int side, std::size_t first_k,
+                          std::size_t last_k, std::size_t* k) const {
   for (std::size_t i = first_k; i <= last_k; ++i) {
     const double heading_rad = from_rad + side * static_cast<double>(i) * config_.guard_step_rad;
-    if (cone_clear(pose.x_m, pose.y_m, heading_rad)) {
+    if (cone_clear(reach, heading_rad)) {
       *k = i;
       return true;
     }

@@ -217,6 +217,48 @@ TEST(Planner, NoForwardStepEverEntersAnObstacle) {
   CHECK(forwards > 1000);  // the property was exercised
 }
 
+TEST(Planner, AStepIsClearExactlyWhenNoObstacleBlocksIt) {
+  // GIVEN cylinders and tilted ellipses of many sizes and elongations (seeded)
+  std::mt19937 rng(29);
+  std::uniform_real_distribution<double> u(0.0, 1.0);
+  Obstacle field[16];
+  for (int i = 0; i < 16; ++i) {
+    const double a_m = 0.1 + 1.4 * u(rng);
+    field[i] = (i % 2 == 0)
+                   ? make_cylinder(6.0 * u(rng), 6.0 * u(rng), a_m)
+                   : make_ellipse(6.0 * u(rng), 6.0 * u(rng), a_m, a_m * (0.1 + 0.9 * u(rng)),
+                                  geometry::kPi * (2.0 * u(rng) - 1.0));
+    CHECK(planner.obstacles().add_commanded(field[i], {0, 0, 0}) == MapStatus::kAdded);
+  }
+  const double grow_m = config::kFlowMarginM + config::kStepClearanceM;
+  int clear = 0;
+  int blocked = 0;
+  for (int n = 0; n < 4000; ++n) {
+    // WHEN a step starts about a step beyond the tip of an obstacle's major axis (as the guard
+    // grows it), heading back at the tip, or anywhere at random
+    const Obstacle& o = field[n % 16];
+    const double tip_m = o.a_m + grow_m + config::kForwardStepM * (0.98 + 0.04 * u(rng));
+    const double axis_rad = o.tilt_rad + ((n % 3 == 0) ? geometry::kPi : 0.0);
+    const bool at_tip = n % 4 != 0;
+    const double x_m = at_tip ? o.x_m + tip_m * std::cos(axis_rad) : 6.0 * u(rng);
+    const double y_m = at_tip ? o.y_m + tip_m * std::sin(axis_rad) : 6.0 * u(rng);
+    const double heading_rad =
+        at_tip ? axis_rad + geometry::kPi + 0.02 * (u(rng) - 0.5) : geometry::kPi * u(rng);
+    const double x1_m = x_m + config::kForwardStepM * std::cos(heading_rad);
+    const double y1_m = y_m + config::kForwardStepM * std::sin(heading_rad);
+    bool exact = true;
+    for (const Obstacle& f : field) {
+      exact = exact && !step_blocked(inflated(f, config::kFlowMarginM), config::kStepClearanceM,
+                                     x_m, y_m, x1_m, y1_m);
+    }
+    // THEN the planner's step test, which skips the obstacles out of reach, agrees with the
+    // exact test against every obstacle
+    CHECK_EQUAL(exact, planner.step_clear(x_m, y_m, heading_rad));
+    ++(exact ? clear : blocked);
+  }
+  CHECK(clear > 1000 && blocked > 1000);  // both answers near the reach's edge were exercised
+}
+
 namespace {
 
 //! Plans and steps an ideal rover until the goal or max_steps; false if a step enters `o` or

@@ -39,6 +39,10 @@ constexpr double kGuardReturnDistanceM = 0.10;
 //! the goal, so near the goal it swings by a large angle per step sideways, and with an obstacle
 //! close behind the rover its cross-flow can hold the rover in a limit cycle beside the goal.
 constexpr double kFinalApproachM = 1.0;
+//! A forward step's tests skip an obstacle whose bounding circle is farther from the rover than
+//! the step plus this: a millimetre is far above the exact test's rounding, so the skipped
+//! obstacles are only ones that test would have passed.
+constexpr double kStepReachSlackM = 1e-3;
 
 // --- Route (a wavefront over the workspace, route_grid.hpp) ---------------------------------
 //! When the goal is out of clear line the flow aims at the route's farthest point in clear line.

@@ -152,12 +152,25 @@ class Planner {
   //! The flow's terms (into terms_) and their count; with a rover, without the obstacles wholly
   //! behind it.
   std::size_t build_terms(double alpha_rad, const geometry::Pose2* rover) const;
-  bool cone_clear(double x_m, double y_m, double heading_rad) const;
+  //! The obstacles a forward step from (x_m, y_m) can reach (indices into the map); a step's tests
+  //! skip the rest.
+  struct StepReach {
+    double x_m;
+    double y_m;
+    std::size_t count;
+    std::array<std::uint8_t, config::kMaxPlanningObstacles> index;
+  };
+  static_assert(config::kMaxPlanningObstacles <= 256U, "obstacle indices fit a uint8");
+  StepReach reach_from(double x_m, double y_m) const;
+  //! True when obstacle i (as the guard sees it) blocks the move (x0, y0) -> (x1, y1).
+  bool obstacle_blocks(std::size_t i, double x0_m, double y0_m, double x1_m, double y1_m) const;
+  bool step_clear(const StepReach& reach, double heading_rad) const;
+  bool cone_clear(const StepReach& reach, double heading_rad) const;
   //! True when the straight move (x0, y0) -> (x1, y1) is safe: a step, or the final approach.
   bool segment_clear(double x0_m, double y0_m, double x1_m, double y1_m) const;
-  void search_sides(const geometry::Pose2& pose, double heading_rad, std::size_t* left_k,
+  void search_sides(const StepReach& reach, double heading_rad, std::size_t* left_k,
                     std::size_t* right_k) const;
-  bool first_clear(const geometry::Pose2& pose, double from_rad, int side, std::size_t first_k,
+  bool first_clear(const StepReach& reach, double from_rad, int side, std::size_t first_k,
                    std::size_t last_k, std::size_t* k) const;
   double outside_workspace_m(double x_m, double y_m) const;
   //! True when the step (x0, y0) -> (x1, y1) leaves the workspace (or, outside it, goes no nearer).
@@ -167,7 +180,8 @@ class Planner {
   //! The farthest point of the route in clear line (route_ built).
   bool route_aim(const geometry::Pose2& pose, double* x_m, double* y_m) const;
   //! The guard of a routed iteration: the safe heading nearest the route's aim.
-  PlanResult steer_routed(const geometry::Pose2& pose, double alpha_rad, PlanResult r);
+  PlanResult steer_routed(const geometry::Pose2& pose, const StepReach& reach, double alpha_rad,
+                          PlanResult r);
   //! No heading is safe: turn in place toward side (+1 left) and look again.
   PlanResult boxed_in(const geometry::Pose2& pose, int side, PlanResult r);
   void reset_guard();
