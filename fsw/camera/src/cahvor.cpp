@@ -205,33 +205,6 @@ bool triangulate(const Cahvor& left, const Cahvor& right, const Eigen::Vector2d&
   return true;
 }
 
-Eigen::Matrix3d fundamental_matrix(const Cahvor& left, const Cahvor& right) {
-  // A CAHV camera is the projection x_h ~ M (X - C) with the rows of M = H, V, A. Then
-  // F = [e_r]x M_r M_l^-1 with the right epipole e_r = M_r (C_l - C_r).
-  Eigen::Matrix3d m_left;
-  m_left.row(0) = left.h.transpose();
-  m_left.row(1) = left.v.transpose();
-  m_left.row(2) = left.a.transpose();
-  Eigen::Matrix3d m_right;
-  m_right.row(0) = right.h.transpose();
-  m_right.row(1) = right.v.transpose();
-  m_right.row(2) = right.a.transpose();
-  const double det = m_left.determinant();
-  const double scale = left.h.norm() * left.v.norm() * left.a.norm();
-  if (!(std::fabs(det) > config::kCahvorMinIndependence * scale)) {
-    return Eigen::Matrix3d::Zero();
-  }
-  const Eigen::Vector3d e = m_right * (left.c - right.c);
-  Eigen::Matrix3d e_cross;
-  e_cross << 0.0, -e.z(), e.y(), e.z(), 0.0, -e.x(), -e.y(), e.x(), 0.0;
-  const Eigen::Matrix3d f = e_cross * m_right * m_left.inverse();
-  const double norm = f.norm();
-  if (!(norm > 0.0)) {
-    return Eigen::Matrix3d::Zero();
-  }
-  return f / norm;
-}
-
 Cahvor cahvor_from_pinhole(const PinholeSpec& spec) {
   constexpr double kUnitTol = 1e-6;
   RN_ASSERT(std::fabs(spec.axis.norm() - 1.0) < kUnitTol);

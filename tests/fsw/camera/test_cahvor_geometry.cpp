@@ -48,12 +48,6 @@ Cahvor with_r(Cahvor m, double r0, double r1, double r2) {
   return m;
 }
 
-double epipolar_distance_px(const Eigen::Matrix3d& f, const Eigen::Vector2d& left_px,
-                            const Eigen::Vector2d& right_px) {
-  const Eigen::Vector3d line = f * left_px.homogeneous();
-  return std::fabs(right_px.homogeneous().dot(line)) / line.head<2>().norm();
-}
-
 }  // namespace
 
 TEST_GROUP(CahvorProjection){};
@@ -329,76 +323,6 @@ TEST(CahvorTriangulation, MotorcycleDepthIsMiddleburysFormula) {
     DOUBLES_EQUAL((400.0 - 311.193) * z_m / 994.978, q.x(), 1e-12);
     CHECK(gap_m < 1e-12);
   }
-}
-
-TEST_GROUP(FundamentalMatrix){};
-
-TEST(FundamentalMatrix, ProjectedPointsSatisfyTheEpipolarConstraint) {
-  // GIVEN a verged, rolled pair with different intrinsics, distortion-free
-  PinholeSpec s = wide_spec();
-  s.r1 = 0.0;
-  s.r2 = 0.0;
-  const Cahvor left = cahvor_from_pinhole(s);
-  const Eigen::Matrix3d turn = (Eigen::AngleAxisd(0.08, Eigen::Vector3d::UnitZ()) *
-                                Eigen::AngleAxisd(0.03, Eigen::Vector3d::UnitX()) *
-                                Eigen::AngleAxisd(-0.02, Eigen::Vector3d::UnitY()))
-                                   .toRotationMatrix();
-  s.centre_m += Eigen::Vector3d(0.01, -0.10, 0.02);
-  s.axis = turn * s.axis;
-  s.right = turn * s.right;
-  s.down = turn * s.down;
-  s.fx_px = 80.0;
-  s.fy_px = 78.0;
-  s.cx_px = 130.0;
-  s.cy_px = 118.0;
-  const Cahvor right = cahvor_from_pinhole(s);
-  const Eigen::Matrix3d f = fundamental_matrix(left, right);
-  DOUBLES_EQUAL(1.0, f.norm(), 1e-12);
-  Lcg rng(5);
-  int seen = 0;
-  double unrelated_max_px = 0.0;
-  for (int i = 0; i < 1000; ++i) {
-    const Eigen::Vector3d p =
-        left.c +
-        Eigen::Vector3d(rng.uniform(0.3, 8.0), rng.uniform(-3.0, 3.0), rng.uniform(-3.0, 3.0));
-    Eigen::Vector2d lp;
-    Eigen::Vector2d rp;
-    if (!project(left, p, &lp) || !project(right, p, &rp)) {
-      continue;
-    }
-    ++seen;
-    // WHEN the pixels of one point are checked THEN the right one lies on the left's epipolar line
-    CHECK(epipolar_distance_px(f, lp, rp) < 1e-9);
-    // AND a pixel 3 rows off does not (the test can fail)
-    unrelated_max_px =
-        std::fmax(unrelated_max_px, epipolar_distance_px(f, lp, rp + Eigen::Vector2d(0.0, 3.0)));
-    CHECK(epipolar_distance_px(f, lp, rp + Eigen::Vector2d(0.0, 3.0)) > 1.0);
-  }
-  CHECK(seen > 300);
-}
-
-TEST(FundamentalMatrix, RectifiedMotorcyclePairHasRowEpipolarLines) {
-  // GIVEN the rectified Motorcycle pair
-  const std::string dir = ROVERNAV_TEST_DATA_DIR "/stereo/motorcycle/";
-  Cahvor left;
-  Cahvor right;
-  std::uint32_t line = 0;
-  const std::string lt = read_text(dir + "left.cahvor");
-  const std::string rt = read_text(dir + "right.cahvor");
-  CHECK(parse_cahvor(lt.data(), lt.size(), &left, &line) == ParseStatus::kOk);
-  CHECK(parse_cahvor(rt.data(), rt.size(), &right, &line) == ParseStatus::kOk);
-  const Eigen::Matrix3d f = fundamental_matrix(left, right);
-  // WHEN the epipolar line of a left pixel is taken THEN it is that pixel's row
-  const Eigen::Vector3d l = f * Eigen::Vector3d(400.0, 123.0, 1.0);
-  DOUBLES_EQUAL(0.0, l.x(), 1e-12);
-  DOUBLES_EQUAL(123.0, -l.z() / l.y(), 1e-9);
-}
-
-TEST(FundamentalMatrix, DegenerateModelGivesZero) {
-  Cahvor left = wide_camera();
-  Cahvor right = wide_camera();
-  left.v = left.h;  // H and V dependent
-  CHECK(fundamental_matrix(left, right).isZero(0.0));
 }
 
 TEST_GROUP(StereoPair){};

@@ -1,7 +1,7 @@
 #pragma once
 // CAHVOR camera model (Gennery 1993): projection, unprojection with radial distortion removed
-// iteratively, triangulation of a stereo match, the pair's fundamental matrix, and the JPL text
-// format. Pure functions on fixed-size Eigen types: no heap, no state, every loop bounded.
+// iteratively, triangulation of a stereo match, and the JPL text format. Pure functions on
+// fixed-size Eigen types: no heap, no state, every loop bounded.
 //
 // Pixel coordinates: x = column (right), y = row (down); integer values are pixel centres, (0, 0)
 // is the centre of the top-left pixel. Models are in the rover frame (metres), so points are too.
@@ -67,10 +67,6 @@ bool unproject(const Cahvor& m, const Eigen::Vector2d& pixel, Eigen::Vector3d* o
 //! *ray_gap_m = closest distance between the rays.
 bool triangulate(const Cahvor& left, const Cahvor& right, const Eigen::Vector2d& left_px,
                  const Eigen::Vector2d& right_px, Eigen::Vector3d* point, double* ray_gap_m);
-
-//! Fundamental matrix of the pair from the linear (CAHV) parts, scaled to unit Frobenius norm:
-//! right_px_h^T F left_px_h = 0 for homogeneous pixels [x y 1]; zero when a model is degenerate.
-Eigen::Matrix3d fundamental_matrix(const Cahvor& left, const Cahvor& right);
 
 //! Pinhole intrinsics and pose, all axes unit and in the rover/world frame.
 struct PinholeSpec {
