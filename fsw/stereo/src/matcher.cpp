@@ -121,6 +121,56 @@ bool in_region(const SearchRegion& region, int x, int y) {
   return x >= span.x_first && x <= span.x_last;
 }
 
+// The window sums sliding along a row, pass by pass (packed_pass_pair): each pass's last columns
+// enter, and leave 7 columns on, as the second column of the pass 4 back or the first of the
+// pass 3 back, so the last 4 passes' columns are kept.
+class SlidingSums {
+ public:
+  // Before the first pass, at x: the sums of the window centred on x less its last column, and
+  // the columns from x - 4 (counted zero) to x + 2 laid out as the last 4 passes' columns.
+  void start(int x, const std::uint8_t* top, int stride) {
+    sums_ = WindowSums{0, 0};
+    kept_[0][1] = WindowSums{0, 0};
+    for (int c = x - kWindowRadiusPx; c < x + kWindowRadiusPx; ++c) {
+      std::uint32_t sum = 0;
+      std::uint32_t sum_sq = 0;
+      for (int j = 0; j < kSide; ++j) {
+        const std::uint32_t v = top[static_cast<std::ptrdiff_t>(j) * stride + c];
+        sum += v;
+        sum_sq += v * v;
+      }
+      const int k = c - (x - kWindowRadiusPx);  // 0..5: passes 1..3 back, two columns each
+      kept_[1 + k / 2][k % 2] = WindowSums{sum, sum_sq};
+      sums_.sum += sum;
+      sums_.sum_sq += sum_sq;
+    }
+    oldest_ = 0;
+  }
+  // The sums of the pass's first window.
+  const WindowSums& first(const CandidatePass& pass) {
+    step(pass.last_column[0], kept_[oldest_][1]);
+    return sums_;
+  }
+  // The sums of the pass's second window (after first()).
+  const WindowSums& second(const CandidatePass& pass) {
+    step(pass.last_column[1], kept_[(oldest_ + 1U) % kPasses][0]);
+    kept_[oldest_][0] = pass.last_column[0];
+    kept_[oldest_][1] = pass.last_column[1];
+    oldest_ = (oldest_ + 1U) % kPasses;
+    return sums_;
+  }
+
+ private:
+  static constexpr unsigned kPasses = 4;
+  void step(const WindowSums& entering, const WindowSums& leaving) {
+    sums_.sum = sums_.sum + entering.sum - leaving.sum;
+    sums_.sum_sq = sums_.sum_sq + entering.sum_sq - leaving.sum_sq;
+  }
+  WindowSums sums_;
+  WindowSums kept_[kPasses][2];
+  unsigned oldest_;
+};
+
 }  // namespace
 
 MatchConfig default_match_config() {
@@ -196,6 +246,23 @@ void Matcher::search(const imaging::GreyView& ref, int x, int y, const imaging::
   y_first = clamp_int(y_first, kWindowRadiusPx, image.height_px - kWindowRadiusPx);
   y_last = clamp_int(y_last, kWindowRadiusPx - 1, image.height_px - 1 - kWindowRadiusPx);
   const int radius = config_.peak_radius_px;
+  const int stride = image.width_px;
+  const std::uint32_t ref_variance = scaled_variance(ref_sums);
+  const std::uint32_t min_variance = min_variance_;
+  const std::uint32_t track_q13 = track_q13_;
+  std::uint32_t candidates = 0;
+  // Scores one candidate from its window sums and cross sum.
+  const auto consider = [&](int xx, int yy, const WindowSums& sums, std::uint32_t cross) {
+    const std::uint32_t variance = scaled_variance(sums);
+    if (variance <= min_variance) {
+      return;
+    }
+    const NccTerms terms{scaled_covariance(ref_sums, sums, cross), ref_variance, variance};
+    if (exceeds(terms, track_q13)) {
+      add_candidate(result, Peak{xx, yy, terms}, radius);
+    }
+  };
+  SlidingSums sliding;
   for (int yy = y_first; yy <= y_last; ++yy) {
     const RowSpan span = region_span(region, yy);
     const int x_first = span.x_first < x_min ? x_min : span.x_first;
@@ -203,33 +270,24 @@ void Matcher::search(const imaging::GreyView& ref, int x, int y, const imaging::
     if (x_first > x_last) {
       continue;
     }
+    candidates += static_cast<std::uint32_t>(x_last - x_first + 1);
     const std::uint8_t* top =
         image.pixels + static_cast<std::size_t>(yy - kWindowRadiusPx) * image.width_px;
-    // Window sums slide along the row: add the entering column, drop the leaving one.
-    WindowSums sums = window_sums(image, x_first, yy);
-    for (int xx = x_first; xx <= x_last; ++xx) {
-      if (xx > x_first) {
-        const int in = xx + kWindowRadiusPx;
-        const int out = xx - kWindowRadiusPx - 1;
-        for (int j = 0; j < kSide; ++j) {
-          const std::uint32_t a = top[static_cast<std::size_t>(j) * image.width_px + in];
-          const std::uint32_t b = top[static_cast<std::size_t>(j) * image.width_px + out];
-          sums.sum = sums.sum + a - b;
-          sums.sum_sq = sums.sum_sq + a * a - b * b;
-        }
+    sliding.start(x_first, top, stride);
+    // Two neighbours per pass share its loads; an odd last one goes alone.
+    for (int xx = x_first; xx <= x_last; xx += 2) {
+      const std::uint8_t* top_left = top + (xx - kWindowRadiusPx);
+      if (xx == x_last) {
+        const CandidatePass pass = packed_pass_single(rw, top_left, stride);
+        consider(xx, yy, sliding.first(pass), pass.cross[0]);
+        break;
       }
-      const std::uint32_t cross =
-          packed_cross_sum(rw, top + (xx - kWindowRadiusPx), image.width_px);
-      ++result->candidates;
-      if (scaled_variance(sums) <= min_variance_) {
-        continue;
-      }
-      const NccTerms terms = ncc_terms(ref_sums, sums, cross);
-      if (exceeds(terms, track_q13_)) {
-        add_candidate(result, Peak{xx, yy, terms}, radius);
-      }
+      const CandidatePass pass = packed_pass_pair(rw, top_left, stride);
+      consider(xx, yy, sliding.first(pass), pass.cross[0]);
+      consider(xx + 1, yy, sliding.second(pass), pass.cross[1]);
     }
   }
+  result->candidates = candidates;
 }
 
 MatchOutcome Matcher::match(const imaging::GreyView& left, const imaging::GreyView& right,

@@ -83,21 +83,6 @@ std::uint32_t cross_sum(const imaging::GreyView& a, int xa, int ya, const imagin
   return sum;
 }
 
-PackedWindow pack_window(const imaging::GreyView& image, int x, int y) {
-  PackedWindow packed{};
-  for (int j = 0; j < kSide; ++j) {
-    const std::uint8_t* r =
-        &image.pixels[static_cast<std::size_t>(y - kWindowRadiusPx + j) * image.width_px +
-                      static_cast<std::size_t>(x - kWindowRadiusPx)];
-    const auto pair = [](std::uint32_t lo, std::uint32_t hi) { return lo | (hi << 16U); };
-    packed.lanes[j][0] = pair(r[0], r[2]);
-    packed.lanes[j][1] = pair(r[1], r[3]);
-    packed.lanes[j][2] = pair(0U, r[5]);  // pixel 3 is counted in the first load
-    packed.lanes[j][3] = pair(r[4], r[6]);
-  }
-  return packed;
-}
-
 std::uint32_t threshold_sq_q13(double threshold) {
   RN_ASSERT(threshold >= 0.0 && threshold <= 1.0);
   return static_cast<std::uint32_t>(threshold * threshold * (1U << kThresholdFractionBits) + 0.5);

@@ -58,6 +58,17 @@ double reference_score(const imaging::GreyView& a, int xa, int ya, const imaging
   return cov / std::sqrt(va * vb);
 }
 
+// The sums of column `c` over the 7 rows from `top`, by the plain loop.
+WindowSums plain_column(const imaging::GreyView& v, int c, int top) {
+  WindowSums s{0, 0};
+  for (int j = 0; j < 7; ++j) {
+    const std::uint32_t p = v.at(c, top + j);
+    s.sum += p;
+    s.sum_sq += p * p;
+  }
+  return s;
+}
+
 }  // namespace
 
 TEST_GROUP(Ncc){};
@@ -207,7 +218,7 @@ TEST(Ncc, SubWindowScores) {
   DOUBLES_EQUAL(1.0, sub_window_score(va, 30, 20, vf, 30, 20, SubWindow{-3, 3, -3, 0}, 2.0), 0.0);
 }
 
-TEST(Ncc, PackedCrossSumsAreThePlainOnes) {
+TEST(Ncc, PackedPassesGiveThePlainSums) {
   // GIVEN two noise images and one all-255 image (the largest products)
   const std::vector<std::uint8_t> a = noise_image(11);
   const std::vector<std::uint8_t> b = noise_image(12);
@@ -215,18 +226,35 @@ TEST(Ncc, PackedCrossSumsAreThePlainOnes) {
   const imaging::GreyView va{a.data(), kW, kH};
   const imaging::GreyView vb{b.data(), kW, kH};
   const imaging::GreyView vw{bright.data(), kW, kH};
-  // WHEN every reference window is packed and summed against windows across the other image
+  // WHEN every reference window is packed and passed over windows across the other image, one
+  // at a time and two neighbours at once
   for (int y = kWindowRadiusPx; y + kWindowRadiusPx < kH; y += 5) {
     for (int x = kWindowRadiusPx; x + kWindowRadiusPx < kW; x += 3) {
       const PackedWindow packed = pack_window(va, x, y);
       for (int xb = kWindowRadiusPx; xb + kWindowRadiusPx < kW; xb += 7) {
-        const std::uint8_t* top_left =
-            vb.pixels + (y - kWindowRadiusPx) * kW + (xb - kWindowRadiusPx);
-        // THEN the packed sum is the plain one, to the integer
-        LONGS_EQUAL(cross_sum(va, x, y, vb, xb, y), packed_cross_sum(packed, top_left, kW));
+        const int top = y - kWindowRadiusPx;
+        const std::uint8_t* top_left = vb.pixels + top * kW + (xb - kWindowRadiusPx);
+        // THEN the cross sums are the plain ones, to the integer, and so are the last columns'
+        const CandidatePass one = packed_pass_single(packed, top_left, kW);
+        LONGS_EQUAL(cross_sum(va, x, y, vb, xb, y), one.cross[0]);
+        LONGS_EQUAL(plain_column(vb, xb + 3, top).sum, one.last_column[0].sum);
+        LONGS_EQUAL(plain_column(vb, xb + 3, top).sum_sq, one.last_column[0].sum_sq);
+        if (xb + 1 + kWindowRadiusPx < kW) {
+          const CandidatePass two = packed_pass_pair(packed, top_left, kW);
+          for (int k = 0; k < 2; ++k) {
+            LONGS_EQUAL(cross_sum(va, x, y, vb, xb + k, y), two.cross[k]);
+            LONGS_EQUAL(plain_column(vb, xb + 3 + k, top).sum, two.last_column[k].sum);
+            LONGS_EQUAL(plain_column(vb, xb + 3 + k, top).sum_sq, two.last_column[k].sum_sq);
+          }
+        }
       }
     }
   }
   const PackedWindow white = pack_window(vw, kWindowRadiusPx, kWindowRadiusPx);
-  LONGS_EQUAL(49 * 255 * 255, packed_cross_sum(white, bright.data(), kW));
+  LONGS_EQUAL(49 * 255 * 255, packed_pass_single(white, bright.data(), kW).cross[0]);
+  const CandidatePass two = packed_pass_pair(white, bright.data(), kW);
+  LONGS_EQUAL(49 * 255 * 255, two.cross[0]);
+  LONGS_EQUAL(49 * 255 * 255, two.cross[1]);
+  LONGS_EQUAL(7 * 255, two.last_column[1].sum);
+  LONGS_EQUAL(7 * 255 * 255, two.last_column[1].sum_sq);
 }

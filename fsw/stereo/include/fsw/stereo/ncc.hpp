@@ -6,10 +6,6 @@
 #include <cstddef>
 #include <cstdint>
 
-#if defined(__ARM_FEATURE_DSP)
-#include <arm_acle.h>
-#endif
-
 #include "fsw/imaging/image.hpp"
 
 namespace rovernav::stereo {
@@ -44,67 +40,55 @@ WindowSums window_sums(const imaging::GreyView& image, int x, int y);
 std::uint32_t cross_sum(const imaging::GreyView& a, int xa, int ya, const imaging::GreyView& b,
                         int xb, int yb);
 
-//! A reference window laid out for dual 16-bit multiply-accumulates (the Cortex-M7's SMLAD):
-//! per row, the weights of pixels (0, 2), (1, 3), (-, 5) and (4, 6) as halfword pairs, so that a
-//! row is two 4-byte loads (pixels 0-3 and 3-6) and four instructions' worth of products.
+//! A reference window laid out for dual 16-bit multiply-accumulates (the Cortex-M7's SMLAD). A
+//! row of candidate pixels p0..p7, read as two 4-byte words, splits into the halfword pairs
+//! (p0, p2), (p1, p3), (p4, p6), (p5, p7). Per row the lanes hold the weight pairs (w0, w2),
+//! (w1, w3), (w4, w6), (w5, 0), (0, w1), (w3, w5): lanes 0-3 against those pairs give the window
+//! on p0..p6, lanes 0, 4, 5, 2 against (p1, p3), (p0, p2), (p4, p6), (p5, p7) the one on p1..p7,
+//! so that two neighbouring candidates share the loads and the weights.
 struct PackedWindow {
-  std::uint32_t lanes[2 * kWindowRadiusPx + 1][4];
+  std::uint32_t lanes[2 * kWindowRadiusPx + 1][6];
 };
 
 //! The window centred on (x, y) of `image`, packed; the window fits.
 PackedWindow pack_window(const imaging::GreyView& image, int x, int y);
 
-#if defined(__ARM_FEATURE_DSP)
-//! Bytes 1 and 3 of v as two halfwords: UXTB16 with its built-in rotation, one instruction (GCC
-//! does not fold a rotate into the intrinsic).
-inline std::uint32_t uxtb16_ror8(std::uint32_t v) {
-  std::uint32_t r;
-  __asm__("uxtb16 %0, %1, ror #8" : "=r"(r) : "r"(v));
-  return r;
-}
-#endif
+//! What one pass over the rows of a candidate window, or of two neighbouring ones, gives: the
+//! cross sums against the packed reference, and the sums of the last column of each window (the
+//! one that enters the window sums as they slide along the row).
+struct CandidatePass {
+  std::uint32_t cross[2];  //!< the windows whose top-left pixel is top_left and top_left + 1
+  WindowSums last_column[2];
+};
 
-//! sum(a b) of the packed window against the window whose top-left pixel is `top_left` in an
-//! image of row stride `stride_px`: the same integer as cross_sum(), in fewer instructions.
-inline std::uint32_t packed_cross_sum(const PackedWindow& ref, const std::uint8_t* top_left,
-                                      int stride_px) {
-  std::uint32_t sum = 0;
-  for (int j = 0; j < 2 * kWindowRadiusPx + 1; ++j) {
-    const std::uint8_t* row = top_left + static_cast<std::ptrdiff_t>(j) * stride_px;
-    const std::uint32_t* w = ref.lanes[j];
-#if defined(__ARM_FEATURE_DSP)
-    std::uint32_t a;
-    std::uint32_t b;
-    __builtin_memcpy(&a, row, 4);  // one unaligned load (the M7 allows it on normal memory)
-    __builtin_memcpy(&b, row + 3, 4);
-    std::int32_t acc = static_cast<std::int32_t>(sum);
-    acc = __smlad(__uxtb16(a), w[0], acc);
-    acc = __smlad(uxtb16_ror8(a), w[1], acc);
-    acc = __smlad(__uxtb16(b), w[2], acc);
-    acc = __smlad(uxtb16_ror8(b), w[3], acc);
-    sum = static_cast<std::uint32_t>(acc);
-#else
-    // The same lanes, one product at a time (the host has no SMLAD).
-    const std::uint32_t a[4] = {row[0], row[1], row[2], row[3]};
-    const std::uint32_t b[4] = {row[3], row[4], row[5], row[6]};
-    sum += a[0] * (w[0] & 0xFFFFU) + a[2] * (w[0] >> 16U) + a[1] * (w[1] & 0xFFFFU) +
-           a[3] * (w[1] >> 16U) + b[0] * (w[2] & 0xFFFFU) + b[2] * (w[2] >> 16U) +
-           b[1] * (w[3] & 0xFFFFU) + b[3] * (w[3] >> 16U);
-#endif
-  }
-  return sum;
-}
+//! The window whose top-left pixel is `top_left` in an image of row stride `stride_px`: cross[0]
+//! is the same integer as cross_sum() and last_column[0] the sums of its column 6; it reads no
+//! pixel outside the window.
+CandidatePass packed_pass_single(const PackedWindow& ref, const std::uint8_t* top_left,
+                                 int stride_px);
+
+//! packed_pass_single() at top_left and top_left + 1 at once: both windows read the same two
+//! words per row (pixels 0-7) and the same weights. Not inline: within the search loop GCC would
+//! keep a pointer per row, and the weights, in stack slots.
+CandidatePass packed_pass_pair(const PackedWindow& ref, const std::uint8_t* top_left,
+                               int stride_px);
 
 //! N^2 times the variance: N sum(a^2) - sum(a)^2.
 inline std::uint32_t scaled_variance(const WindowSums& sums) {
   return kWindowPixels * sums.sum_sq - sums.sum * sums.sum;
 }
 
+//! N^2 times the covariance: N sum(ab) - sum(a) sum(b). Both products stay below 49^2 255^2 <
+//! 2^31 (ncc.cpp asserts it), so 32 bits are exact.
+inline std::int32_t scaled_covariance(const WindowSums& ref, const WindowSums& cand,
+                                      std::uint32_t cross) {
+  return static_cast<std::int32_t>(kWindowPixels * cross) -
+         static_cast<std::int32_t>(ref.sum * cand.sum);
+}
+
 //! The terms of eq. (2) from the sums.
 inline NccTerms ncc_terms(const WindowSums& ref, const WindowSums& cand, std::uint32_t cross) {
-  const std::int64_t cov = static_cast<std::int64_t>(kWindowPixels) * cross -
-                           static_cast<std::int64_t>(ref.sum) * cand.sum;
-  return NccTerms{static_cast<std::int32_t>(cov), scaled_variance(ref), scaled_variance(cand)};
+  return NccTerms{scaled_covariance(ref, cand, cross), scaled_variance(ref), scaled_variance(cand)};
 }
 
 //! round(threshold^2 * 2^13) for a threshold in [0, 1].
