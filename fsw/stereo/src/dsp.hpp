@@ -42,6 +42,15 @@ inline std::uint32_t odd_bytes(std::uint32_t v) {
 #endif
 }
 
+//! acc + the sum of v's four bytes (USADA8 against zero).
+inline std::uint32_t byte_sum(std::uint32_t v, std::uint32_t acc) {
+#if defined(__ARM_FEATURE_DSP)
+  return __usada8(v, 0U, acc);
+#else
+  return acc + (v & 0xFFU) + ((v >> 8U) & 0xFFU) + ((v >> 16U) & 0xFFU) + (v >> 24U);
+#endif
+}
+
 //! acc + the products of the two halfword pairs (SMLAD; every lane here is below 2^15, so the
 //! signed and unsigned products agree).
 inline std::uint32_t dual_mac(std::uint32_t a, std::uint32_t b, std::uint32_t acc) {

@@ -2,6 +2,7 @@
 
 #include <cmath>
 
+#include "dsp.hpp"
 #include "platform/assert.hpp"
 
 namespace rovernav::stereo {
@@ -32,38 +33,72 @@ struct PairSums {
     sbb += vb * vb;
     sab += va * vb;
   }
-  // n^2 times each sample's variance, over n pairs.
-  double var_a(std::int64_t n) const {
-    return static_cast<double>(n * saa - std::int64_t{sa} * sa);
-  }
-  double var_b(std::int64_t n) const {
-    return static_cast<double>(n * sbb - std::int64_t{sb} * sb);
-  }
+  // n^2 times each sample's variance, over n <= 49 pairs: exact in 32 bits (asserted below), so
+  // that the conversion to double is one instruction.
+  double var_a(std::uint32_t n) const { return static_cast<double>(n * saa - sa * sa); }
+  double var_b(std::uint32_t n) const { return static_cast<double>(n * sbb - sb * sb); }
   // The correlation coefficient, or `flat` when either side has no variance.
-  double correlation(std::int64_t n, double flat) const {
+  double correlation(std::uint32_t n, double flat) const {
     const double va = var_a(n);
     const double vb = var_b(n);
     if (!(va > 0.0) || !(vb > 0.0)) {
       return flat;
     }
-    return static_cast<double>(n * sab - std::int64_t{sa} * sb) / std::sqrt(va * vb);
+    const std::int32_t cov =
+        static_cast<std::int32_t>(n * sab) - static_cast<std::int32_t>(sa * sb);
+    return static_cast<double>(cov) / std::sqrt(va * vb);
   }
 };
 static_assert(std::uint64_t{kWindowPixels} * 510U * 510U < (std::uint64_t{1} << 32U),
               "a window's pair sums fit 32 bits");
+static_assert(std::uint64_t{kWindowPixels} * kWindowPixels * 510U * 510U <
+                  (std::uint64_t{1} << 31U),
+              "n times a window's pair sums fits 31 bits");
+
+// The 7 pixels centre[-3..3] of a window row as halfword pairs (-3, -1), (-2, 0), (1, 3) and
+// (2, -): two 4-byte loads that stay inside the window.
+struct RowPairs {
+  std::uint32_t left;   // pixels -3..0
+  std::uint32_t right;  // pixels 1..3, the top byte zero
+  std::uint32_t pairs[4];
+};
+
+RowPairs row_pairs(const std::uint8_t* centre) {
+  RowPairs r{};
+  r.left = dsp::load_word(centre - kWindowRadiusPx);
+  r.right = dsp::load_word(centre) >> 8U;
+  r.pairs[0] = dsp::even_bytes(r.left);
+  r.pairs[1] = dsp::odd_bytes(r.left);
+  r.pairs[2] = dsp::even_bytes(r.right);
+  r.pairs[3] = dsp::odd_bytes(r.right);
+  return r;
+}
+
+// acc + the sum over the four pairs of the products of a's and b's halfwords.
+std::uint32_t row_products(const std::uint32_t (&a)[4], const std::uint32_t (&b)[4],
+                           std::uint32_t acc) {
+  acc = dsp::dual_mac(a[0], b[0], acc);
+  acc = dsp::dual_mac(a[1], b[1], acc);
+  acc = dsp::dual_mac(a[2], b[2], acc);
+  return dsp::dual_mac(a[3], b[3], acc);
+}
+
+// Pixel (x, y) of the image.
+const std::uint8_t* centre_of(const imaging::GreyView& image, int x, int y) {
+  return image.pixels + static_cast<std::size_t>(y) * image.width_px + static_cast<std::size_t>(x);
+}
+
 }  // namespace
 
 WindowSums window_sums(const imaging::GreyView& image, int x, int y) {
   std::uint32_t sum = 0;
   std::uint32_t sum_sq = 0;
-  for (int j = -kWindowRadiusPx; j <= kWindowRadiusPx; ++j) {
-    const std::uint8_t* row = &image.pixels[static_cast<std::size_t>(y + j) * image.width_px +
-                                            static_cast<std::size_t>(x - kWindowRadiusPx)];
-    for (int i = 0; i < kSide; ++i) {
-      const std::uint32_t v = row[i];
-      sum += v;
-      sum_sq += v * v;
-    }
+  const std::uint8_t* centre = centre_of(image, x, y - kWindowRadiusPx);
+  for (int j = 0; j < kSide; ++j) {
+    const RowPairs r = row_pairs(centre);
+    sum = dsp::byte_sum(r.right, dsp::byte_sum(r.left, sum));
+    sum_sq = row_products(r.pairs, r.pairs, sum_sq);
+    centre += image.width_px;
   }
   return WindowSums{sum, sum_sq};
 }
@@ -71,14 +106,12 @@ WindowSums window_sums(const imaging::GreyView& image, int x, int y) {
 std::uint32_t cross_sum(const imaging::GreyView& a, int xa, int ya, const imaging::GreyView& b,
                         int xb, int yb) {
   std::uint32_t sum = 0;
-  for (int j = -kWindowRadiusPx; j <= kWindowRadiusPx; ++j) {
-    const std::uint8_t* ra = &a.pixels[static_cast<std::size_t>(ya + j) * a.width_px +
-                                       static_cast<std::size_t>(xa - kWindowRadiusPx)];
-    const std::uint8_t* rb = &b.pixels[static_cast<std::size_t>(yb + j) * b.width_px +
-                                       static_cast<std::size_t>(xb - kWindowRadiusPx)];
-    for (int i = 0; i < kSide; ++i) {
-      sum += static_cast<std::uint32_t>(ra[i]) * rb[i];
-    }
+  const std::uint8_t* ca = centre_of(a, xa, ya - kWindowRadiusPx);
+  const std::uint8_t* cb = centre_of(b, xb, yb - kWindowRadiusPx);
+  for (int j = 0; j < kSide; ++j) {
+    sum = row_products(row_pairs(ca).pairs, row_pairs(cb).pairs, sum);
+    ca += a.width_px;
+    cb += b.width_px;
   }
   return sum;
 }
@@ -118,7 +151,7 @@ double sub_window_score(const imaging::GreyView& a, int xa, int ya, const imagin
       sums.add(ra[i], rb[i]);
     }
   }
-  const std::int64_t n = (part.dx1 - part.dx0 + 1) * (part.dy1 - part.dy0 + 1);
+  const auto n = static_cast<std::uint32_t>((part.dx1 - part.dx0 + 1) * (part.dy1 - part.dy0 + 1));
   const double floor = static_cast<double>(n * n) * min_stddev_grey * min_stddev_grey;
   if (sums.var_a(n) <= floor || sums.var_b(n) <= floor) {
     return 1.0;
@@ -133,16 +166,26 @@ double half_sample_score(const imaging::GreyView& a, int xa, int ya, const imagi
       !window_fits(b, xb + step_x, yb + step_y)) {
     return -2.0;
   }
-  // Twice the interpolated grey value, 0..510: NCC does not see the factor.
+  // Twice the interpolated grey value, 0..510 (a halfword lane): NCC does not see the factor.
   PairSums sums;
-  for (int j = -kWindowRadiusPx; j <= kWindowRadiusPx; ++j) {
-    const std::uint8_t* ra = &a.pixels[static_cast<std::size_t>(ya + j) * a.width_px + xa];
-    const std::uint8_t* rb = &b.pixels[static_cast<std::size_t>(yb + j) * b.width_px + xb];
-    const std::uint8_t* rs =
-        &b.pixels[static_cast<std::size_t>(yb + step_y + j) * b.width_px + xb + step_x];
-    for (int i = -kWindowRadiusPx; i <= kWindowRadiusPx; ++i) {
-      sums.add(ra[i], std::uint32_t{rb[i]} + rs[i]);
-    }
+  const std::uint8_t* ca = centre_of(a, xa, ya - kWindowRadiusPx);
+  const std::uint8_t* cb = centre_of(b, xb, yb - kWindowRadiusPx);
+  const std::uint8_t* cs = centre_of(b, xb + step_x, yb + step_y - kWindowRadiusPx);
+  for (int j = 0; j < kSide; ++j) {
+    const RowPairs ra = row_pairs(ca);
+    const RowPairs rb = row_pairs(cb);
+    const RowPairs rs = row_pairs(cs);
+    const std::uint32_t twice[4] = {rb.pairs[0] + rs.pairs[0], rb.pairs[1] + rs.pairs[1],
+                                    rb.pairs[2] + rs.pairs[2], rb.pairs[3] + rs.pairs[3]};
+    sums.sa = dsp::byte_sum(ra.right, dsp::byte_sum(ra.left, sums.sa));
+    sums.sb = dsp::byte_sum(rb.right, dsp::byte_sum(rb.left, sums.sb));
+    sums.sb = dsp::byte_sum(rs.right, dsp::byte_sum(rs.left, sums.sb));
+    sums.saa = row_products(ra.pairs, ra.pairs, sums.saa);
+    sums.sbb = row_products(twice, twice, sums.sbb);
+    sums.sab = row_products(ra.pairs, twice, sums.sab);
+    ca += a.width_px;
+    cb += b.width_px;
+    cs += b.width_px;
   }
   return sums.correlation(kWindowPixels, 0.0);
 }
