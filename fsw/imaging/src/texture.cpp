@@ -1,5 +1,11 @@
 #include "fsw/imaging/texture.hpp"
 
+#include <cstring>
+
+#if defined(__ARM_FEATURE_SIMD32)
+#include <arm_acle.h>
+#endif
+
 #include "platform/assert.hpp"
 
 namespace rovernav::imaging {
@@ -24,6 +30,33 @@ std::uint32_t isqrt(std::uint64_t v) {
     bit >>= 2;
   }
   return static_cast<std::uint32_t>(r);
+}
+
+// Sum of |w| over row[0, count) counting |w| below `threshold` (>= 0) as zero. On the Cortex-M7
+// two coefficients per word: SSUB16 sets each lane's flag for SEL, which picks |w| and then
+// drops it below the threshold; SMLAD adds the two lanes (|w| <= 510 here: no lane overflows).
+std::int32_t thresholded_abs_sum(const std::int16_t* row, std::int32_t count,
+                                 std::int16_t threshold) {
+  std::int32_t sum = 0;
+  std::int32_t i = 0;
+#if defined(__ARM_FEATURE_SIMD32)
+  const auto lanes =
+      static_cast<std::uint32_t>(static_cast<std::uint16_t>(threshold)) * 0x00010001U;
+  for (; i + 1 < count; i += 2) {
+    std::uint32_t w;
+    std::memcpy(&w, row + i, sizeof(w));  // one unaligned load (the M7 allows it)
+    const std::uint32_t negated = __ssub16(0U, w);
+    const std::uint32_t magnitude = __sel(negated, w);
+    (void)__ssub16(magnitude, lanes);
+    const std::uint32_t kept = __sel(magnitude, 0U);
+    sum = __smlad(kept, 0x00010001U, sum);
+  }
+#endif
+  for (; i < count; ++i) {
+    const std::int32_t v = row[i] < 0 ? -row[i] : row[i];
+    sum += v >= threshold ? v : 0;
+  }
+  return sum;
 }
 
 }  // namespace
@@ -55,7 +88,6 @@ Signature TextureAnalyser::signature(std::uint16_t x_px, std::uint16_t y_px) con
   RN_ASSERT(analysed_);
   RN_ASSERT(x_px < plane_.width_px && y_px < plane_.height_px);
   Signature out{{0, 0, 0}};
-  const std::int32_t threshold = config_.noise_threshold;
   for (std::size_t c = 0; c < kChannelCount; ++c) {
     std::int32_t total_q4 = 0;
     std::int32_t levels_used = 0;
@@ -79,10 +111,7 @@ Signature TextureAnalyser::signature(std::uint16_t x_px, std::uint16_t y_px) con
       for (std::int32_t j = j0; j < j1; ++j) {
         const std::int16_t* row =
             plane_.coeffs + static_cast<std::size_t>(band.y0 + j) * plane_.width_px + band.x0;
-        for (std::int32_t i = i0; i < i1; ++i) {
-          const std::int32_t v = row[i] < 0 ? -row[i] : row[i];
-          sum += v >= threshold ? v : 0;
-        }
+        sum += thresholded_abs_sum(row + i0, i1 - i0, config_.noise_threshold);
       }
       total_q4 += (sum * 16) / ((i1 - i0) * (j1 - j0));
       ++levels_used;
