@@ -5,4 +5,4 @@
 set(ROVERNAV_BOARD_CEILINGS
     icp_1000=34028000
     icp_12000=527777000
-    iteration_level4=96839452)
+    iteration_level4=92873244)
