@@ -78,12 +78,6 @@ std::uint32_t RangeMapStats::total_rejected() const {
   return total;
 }
 
-Eigen::Vector3f RangeMap::point(std::size_t i) const {
-  RN_ASSERT(i < size_);
-  const RangePoint& p = points_[i];
-  return Eigen::Vector3f(p.x.to_float(), p.y.to_float(), p.z.to_float());
-}
-
 const RangePoint& RangeMap::at(std::size_t i) const {
   RN_ASSERT(i < size_);
   return points_[i];

@@ -13,6 +13,7 @@
 #include <CppUTest/TestHarness.h>
 
 using rovernav::registration::KdTree;
+using rovernav::registration::KdTreeStorage;
 using rovernav::registration::Neighbour;
 using rovernav::registration::PointArrayView;
 using rovernav::registration::StaticKdTree;
@@ -76,6 +77,77 @@ std::vector<Eigen::Vector3f> random_points(std::mt19937& rng, std::size_t n, flo
   for (std::size_t i = 0; i < n; ++i) {
     points.emplace_back(u(rng), u(rng), scale_z * u(rng));
   }
+  return points;
+}
+
+// The search as first written, on the tree's own arrays: one squared axis offset bounds a far
+// side and the k best sit in a sorted array. A faster search must return exactly its neighbours,
+// indices and order of ties included (skip_zero: k = 1 ignoring distance zero).
+std::size_t reference_search(const KdTreeStorage<kCapacity>& storage,
+                             const std::vector<Eigen::Vector3f>& points, const Eigen::Vector3f& q,
+                             std::size_t k, float max_m, bool skip_zero, Neighbour* out) {
+  const float max_m2 = max_m == std::numeric_limits<float>::infinity() ? max_m : max_m * max_m;
+  std::size_t count = 0;
+  const auto bound = [&]() { return count == k ? out[k - 1U].squared_distance_m2 : max_m2; };
+  const auto offer = [&](std::uint32_t index, float d2) {
+    if (!(d2 < bound()) || (skip_zero && d2 == 0.0F)) {
+      return;
+    }
+    std::size_t i = count < k ? count : k - 1U;
+    while (i > 0U && out[i - 1U].squared_distance_m2 > d2) {
+      out[i] = out[i - 1U];
+      --i;
+    }
+    out[i] = Neighbour{index, d2};
+    count = count < k ? count + 1U : k;
+  };
+  struct Pending {
+    std::uint32_t lo;
+    std::uint32_t hi;
+    float bound_m2;
+  };
+  std::vector<Pending> stack{{0U, static_cast<std::uint32_t>(points.size()), 0.0F}};
+  while (!stack.empty()) {
+    Pending node = stack.back();
+    stack.pop_back();
+    if (!(node.bound_m2 < bound())) {
+      continue;
+    }
+    while (node.hi - node.lo > KdTree<kCapacity>::kLeafPoints) {
+      const std::uint32_t mid = node.lo + (node.hi - node.lo) / 2U;
+      const std::uint8_t axis = storage.split_axis[mid];
+      const Eigen::Vector3f& p = points[storage.index[mid]];
+      offer(storage.index[mid], squared_distance(p, q));
+      const float diff = q[axis] - p[axis];
+      Pending far{};
+      if (diff < 0.0F) {
+        far = Pending{mid + 1U, node.hi, diff * diff};
+        node.hi = mid;
+      } else {
+        far = Pending{node.lo, mid, diff * diff};
+        node.lo = mid + 1U;
+      }
+      if (far.bound_m2 < bound()) {
+        stack.push_back(far);
+      }
+    }
+    for (std::uint32_t i = node.lo; i < node.hi; ++i) {
+      offer(storage.index[i], squared_distance(points[storage.index[i]], q));
+    }
+  }
+  return count;
+}
+
+// Points on a coarse grid of exact binary steps, a third of them repeated: exact ties everywhere.
+std::vector<Eigen::Vector3f> tied_points(std::mt19937& rng, std::size_t n) {
+  std::uniform_int_distribution<int> cell(-6, 6);
+  std::vector<Eigen::Vector3f> points;
+  for (std::size_t i = 0; i < n; ++i) {
+    points.emplace_back(0.125F * static_cast<float>(cell(rng)),
+                        0.125F * static_cast<float>(cell(rng)),
+                        0.0625F * static_cast<float>(cell(rng)));
+  }
+  points.insert(points.end(), points.begin(), points.begin() + static_cast<long>(n / 3U));
   return points;
 }
 
@@ -224,6 +296,78 @@ TEST(KdTree, KNearestEqualsBruteForce) {
         for (std::size_t i = 0; i < found; ++i) {
           CHECK_EQUAL(all[i], got[i].squared_distance_m2);
           CHECK_EQUAL(all[i], squared_distance(points[got[i].index], q));
+        }
+      }
+    }
+  }
+}
+
+TEST(KdTree, SearchReturnsTheFirstWrittenSearchsNeighboursAndTieOrder) {
+  static KdTreeStorage<kCapacity> storage;  // static: too large for a test's stack
+  static KdTree<kCapacity> own;
+  own.attach(&storage);
+  std::mt19937 rng(29);
+  for (int cloud_kind = 0; cloud_kind < 3; ++cloud_kind) {
+    // GIVEN a tied grid cloud with duplicates, a random cloud, or random points plus the grid
+    std::vector<Eigen::Vector3f> points =
+        cloud_kind == 0 ? tied_points(rng, 1200) : random_points(rng, 1500, 0.5F);
+    if (cloud_kind == 2) {
+      const std::vector<Eigen::Vector3f> grid = tied_points(rng, 600);
+      points.insert(points.end(), grid.begin(), grid.end());
+    }
+    const PointArrayView cloud(points.data(), points.size());
+    CHECK_TRUE(own.build(cloud));
+    // AND queries on the grid, between grid points, on cloud points and at random
+    std::vector<Eigen::Vector3f> queries = tied_points(rng, 60);
+    for (Eigen::Vector3f& q : queries) {
+      if (q.x() > 0.0F) {
+        q += Eigen::Vector3f(0.0625F, 0.0625F, 0.03125F);  // equidistant from grid neighbours
+      }
+    }
+    queries.insert(queries.end(), points.begin(), points.begin() + 40);
+    const std::vector<Eigen::Vector3f> random_queries = random_points(rng, 40, 1.2F);
+    queries.insert(queries.end(), random_queries.begin(), random_queries.end());
+    for (const Eigen::Vector3f& q : queries) {
+      // Bounds: none, one that grid distances reach exactly (strictly closer only), a loose one.
+      for (const float max_m : {std::numeric_limits<float>::infinity(), 0.125F, 0.3F}) {
+        for (const std::size_t k : {std::size_t{1}, std::size_t{2}, std::size_t{3}, std::size_t{12},
+                                    KdTree<kCapacity>::kMaxNeighbours}) {
+          // WHEN the k nearest are asked for
+          Neighbour got[KdTree<kCapacity>::kMaxNeighbours];
+          Neighbour want[KdTree<kCapacity>::kMaxNeighbours];
+          const std::size_t found = own.nearest_k(cloud, q, k, max_m, got);
+          // THEN the same neighbours as the first search, in the same order, to the bit
+          LONGS_EQUAL(reference_search(storage, points, q, k, max_m, false, want), found);
+          for (std::size_t i = 0; i < found; ++i) {
+            LONGS_EQUAL(want[i].index, got[i].index);
+            CHECK_EQUAL(want[i].squared_distance_m2, got[i].squared_distance_m2);
+          }
+          // AND brute force's k smallest distances below the bound
+          std::vector<float> all;
+          for (const Eigen::Vector3f& p : points) {
+            const float d2 = squared_distance(p, q);
+            if (d2 < KdTree<kCapacity>::bound_m2_of(max_m)) {
+              all.push_back(d2);
+            }
+          }
+          std::sort(all.begin(), all.end());
+          LONGS_EQUAL(std::min(k, all.size()), found);
+          for (std::size_t i = 0; i < found; ++i) {
+            CHECK_EQUAL(all[i], got[i].squared_distance_m2);
+          }
+        }
+        // AND nearest and nearest_other return the first search's point
+        for (int skip = 0; skip < 2; ++skip) {
+          Neighbour got{};
+          Neighbour want{};
+          const bool found = skip == 1 ? own.nearest_other(cloud, q, max_m, &got)
+                                       : own.nearest(cloud, q, max_m, &got);
+          CHECK_EQUAL(reference_search(storage, points, q, 1U, max_m, skip == 1, &want) == 1U,
+                      found);
+          if (found) {
+            LONGS_EQUAL(want.index, got.index);
+            CHECK_EQUAL(want.squared_distance_m2, got.squared_distance_m2);
+          }
         }
       }
     }

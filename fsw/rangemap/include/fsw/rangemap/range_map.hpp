@@ -8,6 +8,7 @@
 
 #include "fsw/config/rangemap_config.hpp"
 #include "fsw/geometry/fixed_point.hpp"
+#include "platform/assert.hpp"
 
 namespace rovernav::rangemap {
 
@@ -89,8 +90,13 @@ class RangeMap {
 
   //! Number of points (nanoflann adaptor).
   std::size_t size() const { return size_; }
-  //! Point i in metres, rover frame (nanoflann adaptor); i < size().
-  Eigen::Vector3f point(std::size_t i) const;
+  //! Point i in metres, rover frame (nanoflann adaptor); i < size(). Inline: the k-d tree's
+  //! searches read it per visited point.
+  Eigen::Vector3f point(std::size_t i) const {
+    RN_ASSERT(i < size_);
+    const RangePoint& p = points_[i];
+    return Eigen::Vector3f(p.x.to_float(), p.y.to_float(), p.z.to_float());
+  }
   //! Point i with its provenance; i < size().
   const RangePoint& at(std::size_t i) const;
   //! The most points the map holds.

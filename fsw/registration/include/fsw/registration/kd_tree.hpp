@@ -121,7 +121,13 @@ class KdTree {
     if (!(max_distance_m > 0.0F)) {
       return 0U;
     }
-    KNearestResult results{out, k, 0U, bound_from(max_distance_m)};
+    const float max_m2 = bound_from(max_distance_m);
+    if (k == 2U) {  // the matches' query: both candidates in registers
+      TwoNearestResult two{max_m2, max_m2, 0U, 0U};
+      search(cloud, query, &two);
+      return two.copy_to(out, max_m2);
+    }
+    KNearestResult results{out, k, 0U, max_m2, max_m2};
     search(cloud, query, &results);
     return results.count;
   }
@@ -201,9 +207,10 @@ class KdTree {
     std::size_t k;
     std::size_t count;
     float max_m2;
-    float bound_m2() const { return count == k ? out[k - 1U].squared_distance_m2 : max_m2; }
+    float bound;  // out[k - 1]'s distance once full, else max_m2
+    float bound_m2() const { return bound; }
     void offer(std::uint32_t index, float d2) {
-      if (!(d2 < bound_m2())) {
+      if (!(d2 < bound)) {
         return;
       }
       std::size_t i = count < k ? count : k - 1U;  // the slot to fill, then bubble down
@@ -213,6 +220,38 @@ class KdTree {
       }
       out[i] = Neighbour{index, d2};
       count = count < k ? count + 1U : k;
+      if (count == k) {
+        bound = out[k - 1U].squared_distance_m2;
+      }
+    }
+  };
+
+  // KNearestResult for k = 2; an empty slot holds the bound, which no accepted point reaches.
+  struct TwoNearestResult {
+    float first_m2;
+    float second_m2;
+    std::uint32_t first;
+    std::uint32_t second;
+    float bound_m2() const { return second_m2; }
+    void offer(std::uint32_t index, float d2) {
+      if (!(d2 < second_m2)) {
+        return;
+      }
+      if (d2 < first_m2) {  // a tie stays behind the earlier point, as KNearestResult keeps it
+        second_m2 = first_m2;
+        second = first;
+        first_m2 = d2;
+        first = index;
+      } else {
+        second_m2 = d2;
+        second = index;
+      }
+    }
+    // Both slots written (an empty one past the count): nothing reads uninitialised entries.
+    std::size_t copy_to(Neighbour* out, float max_m2) const {
+      out[0] = Neighbour{first, first_m2};
+      out[1] = Neighbour{second, second_m2};
+      return (first_m2 < max_m2 ? 1U : 0U) + (second_m2 < max_m2 ? 1U : 0U);
     }
   };
 
@@ -394,6 +433,9 @@ void KdTree<Capacity>::search(const Cloud& cloud, const Eigen::Vector3f& query,
     return;
   }
   const float q[3] = {query.x(), query.y(), query.z()};
+  const Index* const index = index_;
+  const std::uint8_t* const split_axis = split_axis_;
+  Results r = *results;  // a local copy, so that the bound stays in registers
   Pending stack[kStackEntries];
   std::size_t top = 0;
   stack[top++] = Pending{0U, count_, 0.0F};
@@ -401,35 +443,43 @@ void KdTree<Capacity>::search(const Cloud& cloud, const Eigen::Vector3f& query,
   std::uint32_t visits = 0;
   while (top > 0U) {
     Pending node = stack[--top];
-    if (!(node.bound_m2 < results->bound_m2())) {
+    if (!(node.bound_m2 < r.bound_m2())) {
       continue;
     }
     // Descend to the leaf on the query's side, leaving the far sides on the stack.
     while (node.hi - node.lo > kLeafPoints && visits <= 2U * count_) {
       ++visits;
       const std::uint32_t mid = node.lo + (node.hi - node.lo) / 2U;
-      const std::uint8_t axis = split_axis_[mid];
-      const Eigen::Vector3f p = cloud.point(index_[mid]);
-      results->offer(index_[mid], squared_distance(p, q));
-      const float diff = q[axis] - p[axis];
-      const float far_m2 = diff * diff;
+      const std::uint32_t i = index[mid];
+      const Eigen::Vector3f p = cloud.point(i);
+      r.offer(i, squared_distance(p, q));
+      // p - q on the split axis, from values (a selected reference would keep p in memory); q[axis]
+      // from memory keeps the distance's products unshared, so that they contract as in a leaf.
+      const std::uint8_t axis = split_axis[mid];
+      const float px = p.x();
+      const float py = p.y();
+      const float pz = p.z();
+      const float above = (axis == 0U ? px : (axis == 1U ? py : pz)) - q[axis];
+      const float far_m2 = above * above;
       Pending far{};
-      if (diff < 0.0F) {
+      if (above > 0.0F) {
         far = Pending{mid + 1U, node.hi, far_m2};
         node.hi = mid;
       } else {
         far = Pending{node.lo, mid, far_m2};
         node.lo = mid + 1U;
       }
-      if (far_m2 < results->bound_m2()) {
+      if (far_m2 < r.bound_m2()) {
         RN_ASSERT(top < kStackEntries);  // one pending far side per level
         stack[top++] = far;
       }
     }
-    for (std::uint32_t i = node.lo; i < node.hi; ++i) {
-      results->offer(index_[i], squared_distance(cloud.point(index_[i]), q));
+    for (std::uint32_t j = node.lo; j < node.hi; ++j) {
+      const std::uint32_t i = index[j];
+      r.offer(i, squared_distance(cloud.point(i), q));
     }
   }
+  *results = r;
 }
 
 }  // namespace rovernav::registration
