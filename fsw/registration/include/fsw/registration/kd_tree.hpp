@@ -176,9 +176,12 @@ class KdTree {
   }
 
   static float squared_distance(const Eigen::Vector3f& p, const float* q) {
-    const float dx = p.x() - q[0];
-    const float dy = p.y() - q[1];
-    const float dz = p.z() - q[2];
+    return squared_distance(p.x(), p.y(), p.z(), q);
+  }
+  static float squared_distance(float px, float py, float pz, const float* q) {
+    const float dx = px - q[0];
+    const float dy = py - q[1];
+    const float dz = pz - q[2];
     return dx * dx + dy * dy + dz * dz;
   }
   static float bound_from(float max_distance_m) {
@@ -451,14 +454,14 @@ void KdTree<Capacity>::search(const Cloud& cloud, const Eigen::Vector3f& query,
       ++visits;
       const std::uint32_t mid = node.lo + (node.hi - node.lo) / 2U;
       const std::uint32_t i = index[mid];
-      const Eigen::Vector3f p = cloud.point(i);
-      r.offer(i, squared_distance(p, q));
-      // p - q on the split axis, from values (a selected reference would keep p in memory); q[axis]
-      // from memory keeps the distance's products unshared, so that they contract as in a leaf.
+      // The coordinates as values: a Vector3f kept across the offer would be copied to memory.
+      const float px = cloud.point(i).x();
+      const float py = cloud.point(i).y();
+      const float pz = cloud.point(i).z();
+      r.offer(i, squared_distance(px, py, pz, q));
+      // p - q on the split axis; q[axis] from memory keeps the distance's products unshared, so
+      // that the compiler contracts them into the same fused operations as in a leaf.
       const std::uint8_t axis = split_axis[mid];
-      const float px = p.x();
-      const float py = p.y();
-      const float pz = p.z();
       const float above = (axis == 0U ? px : (axis == 1U ? py : pz)) - q[axis];
       const float far_m2 = above * above;
       Pending far{};
