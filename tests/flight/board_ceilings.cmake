@@ -3,6 +3,6 @@
 # change that makes a stage dearer fails here until the budget itself is met. A stage within its
 # budget is held to the budget and has no ceiling.
 set(ROVERNAV_BOARD_CEILINGS
-    icp_1000=34028000
-    icp_12000=527777000
-    iteration_level4=92873244)
+    icp_1000=28627000
+    icp_12000=412641000
+    iteration_level4=80628022)
