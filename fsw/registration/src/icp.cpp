@@ -10,6 +10,7 @@ Config default_config() {
   Config config{};
   config.surface = Surface::kTangentPlanes;
   config.max_iterations = config::kIcpDefaultMaxIterations;
+  config.max_source_points = config::kIcpDefaultSourcePoints;
   config.data_resolution_m = 0.0;
   config.initial_max_distance_m = 0.0;
   config.min_max_distance_m = 0.0;
@@ -28,7 +29,9 @@ bool is_valid(const Config& config) {
   const auto positive = [](double v) { return std::isfinite(v) && v > 0.0; };
   const bool surface_ok =
       config.surface == Surface::kPoints || config.surface == Surface::kTangentPlanes;
-  return surface_ok && config.max_iterations >= 1U &&
+  const bool source_points_ok =
+      config.max_source_points == 0U || config.max_source_points >= config.min_matches;
+  return surface_ok && source_points_ok && config.max_iterations >= 1U &&
          config.max_iterations <= config::kIcpIterationLimit &&
          non_negative(config.data_resolution_m) && non_negative(config.initial_max_distance_m) &&
          non_negative(config.min_max_distance_m) && positive(config.convergence_translation_m) &&

@@ -120,6 +120,49 @@ TEST(Icp, ConfigureValidatesEveryField) {
   c = good;
   c.surface = static_cast<registration::Surface>(7);
   CHECK_FALSE(icp.configure(c));
+  c = good;
+  c.max_source_points = c.min_matches - 1U;
+  CHECK_FALSE(icp.configure(c));
+  c.max_source_points = 0;  // every point
+  CHECK_TRUE(icp.configure(c));
+}
+
+TEST(Icp, SourcePointsAreThinnedEvenlyToTheirBound) {
+  // GIVEN the rocky patch moved 5 cm and 2 degrees, registered with all 900 points
+  const std::vector<Eigen::Vector3f> previous = patch();
+  const Eigen::Isometry3d motion = planar_motion(0.05, 0.01, 2.0 * kRadPerDeg);
+  const std::vector<Eigen::Vector3f> current = seen_after(previous, motion);
+  Config c = registration::default_config();
+  c.max_iterations = config::kIcpIterationLimit;
+  c.max_source_points = 0;
+  CHECK_TRUE(icp.configure(c));
+  const Result all = icp.register_maps(PointArrayView(current.data(), current.size()),
+                                       PointArrayView(previous.data(), previous.size()),
+                                       Eigen::Isometry3d::Identity());
+  CHECK_TRUE(all.status == Status::kOk && all.converged);
+  LONGS_EQUAL(all.matches, 900U * all.matched_fraction + 0.5);
+  // WHEN capped at 899 and 450 points (every 2nd either way) and at 300 (every 3rd)
+  const std::uint32_t caps[3] = {899, 450, 300};
+  const std::uint32_t used[3] = {450, 450, 300};
+  for (int k = 0; k < 3; ++k) {
+    c.max_source_points = caps[k];
+    CHECK_TRUE(icp.configure(c));
+    const Result r = icp.register_maps(PointArrayView(current.data(), current.size()),
+                                       PointArrayView(previous.data(), previous.size()),
+                                       Eigen::Isometry3d::Identity());
+    // THEN only the thinned points pair, nearly all of them, and the motion is the one all the
+    // points give, to a fraction of the patch's own registration error
+    CHECK_TRUE(r.status == Status::kOk && r.converged);
+    CHECK_TRUE(r.matches <= used[k] && r.matches > used[k] * 9U / 10U);
+    DOUBLES_EQUAL(static_cast<double>(r.matches) / used[k], r.matched_fraction, 1e-12);
+    DOUBLES_EQUAL(all.dx_m, r.dx_m, 1e-3);
+    DOUBLES_EQUAL(all.dy_m, r.dy_m, 1e-3);
+    DOUBLES_EQUAL(all.dtheta_rad, r.dtheta_rad, 1e-3);
+  }
+  // AND all the points give the motion within the patch's accuracy from a 2-degree guess error
+  DOUBLES_EQUAL(0.05, all.dx_m, 3e-3);
+  DOUBLES_EQUAL(0.01, all.dy_m, 3e-3);
+  DOUBLES_EQUAL(2.0 * kRadPerDeg, all.dtheta_rad, 4e-3);
 }
 
 TEST(Icp, FrameConventionForwardAndLeftTurn) {

@@ -33,6 +33,7 @@ void usage(FILE* out) {
       "                          [--surface points|planes] [--range-m M] [--level L]\n"
       "                          [--turn-steps K] [--true-ranges WHAT] [--csv FILE]\n"
       "                          [--guess-yaw-error-rad E] [--max-iterations N]\n"
+      "                          [--source-points N]\n"
       "                          [--stops-on-low-rocks]\n"
       "  --seed N       first world seed (default 1)\n"
       "  --seeds N      number of worlds (default 3)\n"
@@ -52,6 +53,8 @@ void usage(FILE* out) {
       "                 unmodelled slip (a wheel on a rock) would, to measure\n"
       "                 registration's capture range (default 0)\n"
       "  --max-iterations N  ICP's iteration bound, 1..200 (default: the sequencer's)\n"
+      "  --source-points N  ICP moves at most N points of the second map, every k-th,\n"
+      "                 30..16384 (default: the sequencer's)\n"
       "  --stops-on-low-rocks  put a wheel of each stop's second pose on a rock 3-8 cm high\n"
       "                 (lower than those the rover must avoid), so that the two poses differ\n"
       "                 in pitch and roll as on a rock in the loop (default: stops anywhere)\n"
@@ -174,6 +177,7 @@ int main(int argc, char** argv) {
   std::string csv_path;
   double guess_yaw_error_rad = 0.0;
   int max_iterations = 0;  // otherwise the sequencer's
+  int source_points = 0;   // otherwise the sequencer's
   bool stops_on_low_rocks = false;
   TrueRanges true_ranges = TrueRanges::kNone;
   for (int i = 1; i < argc; ++i) {
@@ -261,6 +265,13 @@ int main(int argc, char** argv) {
                      config::kIcpIterationLimit);
         return 2;
       }
+    } else if (a == "--source-points" && has_value) {
+      if (!tools::parse_int(argv[++i], static_cast<int>(config::kIcpMinMatches),
+                            static_cast<int>(config::kRangeMapCapacityPoints), &source_points)) {
+        std::fprintf(stderr, "bench-registration: --source-points wants a whole number %u..%zu\n",
+                     config::kIcpMinMatches, config::kRangeMapCapacityPoints);
+        return 2;
+      }
     } else if (a == "--csv" && has_value) {
       csv_path = argv[++i];
     } else if (!has_value && a.size() > 2 && a[0] == '-' && a != "--help") {
@@ -310,6 +321,9 @@ int main(int argc, char** argv) {
     mission.registration.icp.max_iterations = static_cast<std::uint32_t>(max_iterations);
   }
   mission.range_map.level_px = static_cast<std::uint8_t>(level);
+  if (source_points > 0) {
+    mission.registration.icp.max_source_points = static_cast<std::uint32_t>(source_points);
+  }
   if (range_m > 0.0) {
     mission.registration.range_m = range_m;
   }
@@ -466,9 +480,11 @@ int main(int argc, char** argv) {
       seed + seeds - 1,
       mission.registration.icp.surface == registration::Surface::kPoints ? "points" : "planes");
   const char* const truth_names[] = {"none", "sand", "other", "all"};
-  std::printf("range %.2f m, level %d, true ranges %s, guess yaw error %.3f rad%s\n",
-              mission.registration.range_m, level, truth_names[static_cast<int>(true_ranges)],
-              guess_yaw_error_rad, stops_on_low_rocks ? ", stops on low rocks" : "");
+  std::printf(
+      "range %.2f m, source points %u, level %d, true ranges %s, guess yaw error %.3f rad%s\n",
+      mission.registration.range_m, mission.registration.icp.max_source_points, level,
+      truth_names[static_cast<int>(true_ranges)], guess_yaw_error_rad,
+      stops_on_low_rocks ? ", stops on low rocks" : "");
   std::printf("%-6s %-9s %4s  %8s %8s %9s   %8s %8s %9s  %3s\n", "motion", "start", "n", "rms_dx_m",
               "rms_dy_m", "rms_dth_rad", "mean_dx_m", "mean_dy_m", "mean_dth_rad", "failed");
   const char* from[3] = {"predicted", "truth", "wheels"};

@@ -78,6 +78,8 @@ enum class Surface : std::uint8_t {
 struct Config {
   Surface surface;                      //!< pairing; kTangentPlanes for range maps (see below)
   std::uint32_t max_iterations;         //!< 1 .. config::kIcpIterationLimit
+  std::uint32_t max_source_points;      //!< moves every k-th source point, at most this many
+                                        //!< (0: all; else at least min_matches)
   double data_resolution_m;             //!< D; 0 = estimate from the target (median NN spacing)
   double initial_max_distance_m;        //!< D_max^0; 0 = 20 D (Zhang)
   double min_max_distance_m;            //!< floor of D_max; 0 = 1 D
@@ -385,6 +387,10 @@ Result Icp<Capacity>::register_source(const Source& source, const Target& target
     detail::finish(Status::kBadInput, m, target.size(), &result);
     return result;
   }
+  // The source points moved: every stride-th, spread evenly through the cloud.
+  const std::size_t cap = config_.max_source_points;
+  const std::size_t stride = cap == 0U || m <= cap ? 1U : (m + cap - 1U) / cap;
+  const std::size_t used = (m + stride - 1U) / stride;
   Eigen::Vector3d source_sum = Eigen::Vector3d::Zero();
   double source_sum_m2 = 0.0;
   for (std::size_t i = 0; i < m; ++i) {
@@ -393,11 +399,14 @@ Result Icp<Capacity>::register_source(const Source& source, const Target& target
       detail::finish(Status::kBadInput, m, target.size(), &result);
       return result;
     }
-    source_sum += x.cast<double>();
-    source_sum_m2 += static_cast<double>(x.squaredNorm());
+    if (i % stride == 0U) {
+      source_sum += x.cast<double>();
+      source_sum_m2 += static_cast<double>(x.squaredNorm());
+    }
   }
-  const Eigen::Vector3d source_centroid = source_sum / static_cast<double>(m);
-  const double radius_m2 = source_sum_m2 / static_cast<double>(m) - source_centroid.squaredNorm();
+  const Eigen::Vector3d source_centroid = source_sum / static_cast<double>(used);
+  const double radius_m2 =
+      source_sum_m2 / static_cast<double>(used) - source_centroid.squaredNorm();
   detail::StepExtrapolator extrapolator;
   extrapolator.reset(radius_m2 > 0.0 ? std::sqrt(radius_m2) : 1.0);
 
@@ -447,7 +456,7 @@ Result Icp<Capacity>::register_source(const Source& source, const Target& target
     std::uint32_t matched = 0;
     double sum_m = 0.0;
     double sum_m2 = 0.0;
-    for (std::size_t i = 0; i < m; ++i) {
+    for (std::size_t i = 0; i < m; i += stride) {
       const Eigen::Vector3f x_source = source.point(i);
       const Eigen::Vector3f x = r_f * x_source + t_f;
       // The point's travel bound since the first iteration, its radius about c rounded up.
@@ -475,7 +484,7 @@ Result Icp<Capacity>::register_source(const Source& source, const Target& target
     }
     if (matched < needed) {
       result.matches = matched;
-      result.matched_fraction = static_cast<double>(matched) / static_cast<double>(m);
+      result.matched_fraction = static_cast<double>(matched) / static_cast<double>(used);
       detail::finish(Status::kTooFewMatches, m, target.size(), &result);
       return result;
     }
@@ -489,7 +498,7 @@ Result Icp<Capacity>::register_source(const Source& source, const Target& target
     if (which == ThresholdCase::kReallyBad) {
       std::uint32_t histogram[config::kIcpHistogramBins] = {};
       const double bin_width_m = max_distance_m / static_cast<double>(config::kIcpHistogramBins);
-      for (std::size_t i = 0; i < m; ++i) {
+      for (std::size_t i = 0; i < m; i += stride) {
         if (match_[i] != kNoMatch) {
           const Eigen::Vector3f x = r_f * source.point(i) + t_f;
           const double d = static_cast<double>((x - target.point(match_[i])).norm());
@@ -509,7 +518,7 @@ Result Icp<Capacity>::register_source(const Source& source, const Target& target
     const double next_m2 = next_m * next_m;
     double kept_sum_m = 0.0;
     double kept_sum_m2 = 0.0;
-    for (std::size_t i = 0; i < m; ++i) {
+    for (std::size_t i = 0; i < m; i += stride) {
       if (match_[i] != kNoMatch) {
         const Eigen::Vector3f x = source.point(i);
         const Eigen::Vector3f moved = r_f * x + t_f;
@@ -532,7 +541,7 @@ Result Icp<Capacity>::register_source(const Source& source, const Target& target
     }
     const std::uint32_t kept = pairs.count();
     result.matches = kept;
-    result.matched_fraction = static_cast<double>(kept) / static_cast<double>(m);
+    result.matched_fraction = static_cast<double>(kept) / static_cast<double>(used);
     result.max_distance_m = next_m;
     if (kept < needed) {
       detail::finish(Status::kTooFewMatches, m, target.size(), &result);
