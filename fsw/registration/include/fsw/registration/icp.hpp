@@ -394,15 +394,15 @@ Result Icp<Capacity>::register_source(const Source& source, const Target& target
   Eigen::Vector3d source_sum = Eigen::Vector3d::Zero();
   double source_sum_m2 = 0.0;
   for (std::size_t i = 0; i < m; ++i) {
-    const Eigen::Vector3f x = source.point(i);
-    if (!x.allFinite()) {
+    if (!source.point(i).allFinite()) {
       detail::finish(Status::kBadInput, m, target.size(), &result);
       return result;
     }
-    if (i % stride == 0U) {
-      source_sum += x.cast<double>();
-      source_sum_m2 += static_cast<double>(x.squaredNorm());
-    }
+  }
+  for (std::size_t i = 0; i < m; i += stride) {
+    const Eigen::Vector3f x = source.point(i);
+    source_sum += x.cast<double>();
+    source_sum_m2 += static_cast<double>(x.squaredNorm());
   }
   const Eigen::Vector3d source_centroid = source_sum / static_cast<double>(used);
   const double radius_m2 =
