@@ -13,7 +13,8 @@ ReactiveConfig default_reactive_config() {
       config::kReactiveObstacleHeightM,
       config::kReactiveSideWidthM,
       config::kReactiveTieM,
-      config::kReactiveMinBlockingPoints};
+      config::kReactiveMinBlockingPoints,
+      config::kReactiveClearMarginM};
 }
 
 bool reactive_config_valid(const ReactiveConfig& c) {
@@ -21,20 +22,29 @@ bool reactive_config_valid(const ReactiveConfig& c) {
   return planning::ground_fit_config_valid(c.ground) && positive(c.half_width_m) &&
          positive(c.danger_distance_m) && positive(c.obstacle_height_m) &&
          std::isfinite(c.side_width_m) && c.side_width_m >= 0.0 && std::isfinite(c.tie_m) &&
-         c.tie_m >= 0.0 && c.min_blocking_points >= 1U;
+         c.tie_m >= 0.0 && c.min_blocking_points >= 1U && std::isfinite(c.clear_margin_m) &&
+         c.clear_margin_m >= 0.0 && c.clear_margin_m <= c.side_width_m;
 }
 
 bool ReactiveAvoider::configure(const ReactiveConfig& config) {
   configured_ = reactive_config_valid(config);
+  committed_ = motion::StepKind::kNone;
   if (configured_) {
     config_ = config;
   }
   return configured_;
 }
 
-void ReactiveAvoider::choose(ReactiveDecision* d) const {
-  if (d->corridor_points < config_.min_blocking_points) {
+void ReactiveAvoider::choose(ReactiveDecision* d) {
+  const bool turning = committed_ != motion::StepKind::kNone;
+  const std::uint32_t blocking = d->corridor_points + (turning ? d->margin_points : 0U);
+  if (blocking < config_.min_blocking_points) {
     d->step = motion::StepKind::kForward;
+    committed_ = motion::StepKind::kNone;
+    return;
+  }
+  if (turning) {
+    d->step = committed_;
     return;
   }
   const double difference_m = d->left_clear_m - d->right_clear_m;
@@ -48,6 +58,7 @@ void ReactiveAvoider::choose(ReactiveDecision* d) const {
   } else {
     d->step = motion::StepKind::kTurnLeft;  // a full tie: deterministic
   }
+  committed_ = d->step;
 }
 
 }  // namespace rovernav::reactive

@@ -1,4 +1,6 @@
 // Reactive avoidance: a corridor the rover's width plus margins up to the danger distance.
+#include <cmath>
+
 #include "../support/synthetic_range_map.hpp"
 #include "fsw/reactive/reactive.hpp"
 
@@ -81,11 +83,13 @@ TEST(Reactive, BlockedInTheCentreTurnsTowardTheFreerSide) {
   const reactive::ReactiveDecision tie = avoider.decide(centre);
   CHECK(tie.step == motion::StepKind::kTurnLeft);
   LONGS_EQUAL(tie.left_points, tie.right_points);
-  // GIVEN the same rock and more rocks in the right window  THEN it turns left
+  // GIVEN the same rock and more rocks in the right window  THEN a fresh choice turns left
+  CHECK(avoider.configure(reactive::default_reactive_config()));  // forgets the turn
   SyntheticRangeMap right = centre;
   add_rock(&right, kGround, 0.7, 0.9, -0.70, -0.50, 0.15);
   CHECK(avoider.decide(right).step == motion::StepKind::kTurnLeft);
-  // GIVEN the same rock and a nearer rock in the left window  THEN it turns right
+  // GIVEN the same rock and a nearer rock in the left window  THEN a fresh choice turns right
+  CHECK(avoider.configure(reactive::default_reactive_config()));
   SyntheticRangeMap left = centre;
   add_rock(&left, kGround, 0.45, 0.55, 0.50, 0.70, 0.15);
   const reactive::ReactiveDecision d = avoider.decide(left);
@@ -137,4 +141,84 @@ TEST(Reactive, RejectsBadConfigurations) {
   c = reactive::default_reactive_config();
   c.min_blocking_points = 0;
   CHECK_FALSE(other.configure(c));
+  c = reactive::default_reactive_config();
+  c.clear_margin_m = c.side_width_m + 0.01;  // beyond what the side windows see
+  CHECK_FALSE(other.configure(c));
+  c.clear_margin_m = -0.01;
+  CHECK_FALSE(other.configure(c));
+}
+
+namespace {
+// Flat ground and one rock, fixed in the world, seen from a rover at the origin facing
+// heading_rad: the points in the rover frame.
+SyntheticRangeMap seen_at_heading(double heading_rad, double x0, double x1, double y0, double y1) {
+  SyntheticRangeMap world;
+  const Plane flat{0.0, 0.0, 0.0};
+  add_ground(&world, flat, -3.0, 3.0, -3.0, 3.0, 0.05);
+  add_rock(&world, flat, x0, x1, y0, y1, 0.15);
+  SyntheticRangeMap rover;
+  const double c = std::cos(heading_rad);
+  const double s = std::sin(heading_rad);
+  for (const Eigen::Vector3f& p : world.points) {
+    const double x = c * p.x() + s * p.y();
+    const double y = -s * p.x() + c * p.y();
+    if (x > 0.3 && x < 3.0 && std::fabs(y) < x) {  // the cameras' view ahead
+      rover.points.emplace_back(static_cast<float>(x), static_cast<float>(y), p.z());
+    }
+  }
+  return rover;
+}
+}  // namespace
+
+TEST(Reactive, ASingleRockAheadDoesNotMakeItTurnBackAndForth) {
+  // GIVEN one rock about 0.8 m ahead, a little left of centre, and turn steps that realise half
+  // of their 10 degrees in the sand
+  const double kRealisedTurnRad = 0.5 * 10.0 * 3.14159265358979 / 180.0;
+  double heading_rad = 0.0;
+  motion::StepKind first = motion::StepKind::kNone;
+  int turns = 0;
+  motion::StepKind step = motion::StepKind::kNone;
+  // WHEN it decides, turns as told, and looks again
+  for (int n = 0; n < 72; ++n) {
+    step = avoider.decide(seen_at_heading(heading_rad, 0.7, 0.9, -0.10, 0.20)).step;
+    if (step == motion::StepKind::kForward) {
+      break;
+    }
+    if (first == motion::StepKind::kNone) {
+      first = step;
+    }
+    // THEN every turn goes the way the first one went
+    CHECK(step == first);
+    CHECK(avoider.committed_turn() == first);
+    heading_rad += step == motion::StepKind::kTurnLeft ? kRealisedTurnRad : -kRealisedTurnRad;
+    ++turns;
+  }
+  // AND it turns away from the rock's larger part and then drives on, the corridor and its
+  // margin clear of the rock, the commitment ended
+  CHECK(first == motion::StepKind::kTurnRight);
+  CHECK(step == motion::StepKind::kForward);
+  CHECK(turns > 1);
+  CHECK(avoider.committed_turn() == motion::StepKind::kNone);
+  const SyntheticRangeMap last = seen_at_heading(heading_rad, 0.7, 0.9, -0.10, 0.20);
+  const reactive::ReactiveDecision clear = avoider.decide(last);
+  LONGS_EQUAL(0, clear.corridor_points + clear.margin_points);
+}
+
+TEST(Reactive, TurningItDrivesOnOnlyWhenTheMarginIsClearToo) {
+  // GIVEN a rock in the clear margin beside the corridor and nothing in the corridor
+  SyntheticRangeMap margin = ground_only();
+  add_rock(&margin, kGround, 0.6, 0.8, -0.53, -0.49, 0.15);
+  // WHEN not turning  THEN the corridor alone decides: forward
+  const reactive::ReactiveDecision fresh = avoider.decide(margin);
+  CHECK(fresh.step == motion::StepKind::kForward);
+  CHECK(fresh.margin_points > 0U);
+  // WHEN it has just turned left away from a rock ahead  THEN the rock in the margin keeps it
+  // turning left
+  SyntheticRangeMap ahead = ground_only();
+  add_rock(&ahead, kGround, 0.6, 0.8, -0.25, -0.05, 0.15);
+  CHECK(avoider.decide(ahead).step == motion::StepKind::kTurnLeft);
+  CHECK(avoider.decide(margin).step == motion::StepKind::kTurnLeft);
+  // AND once the margin is clear it drives forward and forgets the turn
+  CHECK(avoider.decide(ground_only()).step == motion::StepKind::kForward);
+  CHECK(avoider.committed_turn() == motion::StepKind::kNone);
 }

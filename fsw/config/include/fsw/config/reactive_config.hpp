@@ -17,5 +17,10 @@ constexpr double kReactiveSideWidthM = 0.50;  //!< width of each side window bes
 constexpr double kReactiveTieM = 0.05;        //!< side clearances closer than this count as equal
 //! Fewer obstacle points than this in the corridor are noise: the corridor counts as free.
 constexpr std::uint32_t kReactiveMinBlockingPoints = 2;
+//! Hysteresis (m): once turning away, the rover drives on only when the corridor widened by this
+//! on each side is free. A 10-degree turn step moves a point at half the danger distance by
+//! 0.5 m * sin(10 deg) = 0.09 m across the corridor's edge: less would let the same rock block
+//! again one step later.
+constexpr double kReactiveClearMarginM = 0.10;
 
 }  // namespace rovernav::config

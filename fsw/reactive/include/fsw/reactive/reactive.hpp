@@ -7,6 +7,11 @@
 // degrees toward the freer side: the side whose nearest obstacle point is farther (within a tie
 // band, the side with fewer obstacle points; a full tie turns left).
 //
+// COMMITMENT. Once it turns, the avoider keeps that direction until the corridor, widened by a
+// clear margin on each side, is free: each turn step shows the same rock from a new angle, and
+// choosing afresh would swing back toward it (left, right, left ... in place). Boxed in, it keeps
+// turning until a way out lies ahead.
+//
 // The range map is read through an adaptor (see ground_fit.hpp): points in the ROVER frame.
 #include <Eigen/Core>
 #include <cmath>
@@ -29,6 +34,7 @@ struct ReactiveConfig {
   double side_width_m;                //!< each side window reaches this far beyond the corridor
   double tie_m;                       //!< side clearances closer than this count as equal
   std::uint32_t min_blocking_points;  //!< fewer corridor points than this are noise
+  double clear_margin_m;              //!< turning, drive on only when this much wider is free
 };
 
 //! The defaults from fsw/config.
@@ -42,6 +48,7 @@ struct ReactiveDecision {
   motion::StepKind step;
   std::uint32_t points_read;
   std::uint32_t corridor_points;  //!< obstacle points in the corridor
+  std::uint32_t margin_points;    //!< obstacle points within the clear margin beside it
   std::uint32_t left_points;      //!< obstacle points ahead with y >= 0 (corridor and window)
   std::uint32_t right_points;     //!< obstacle points ahead with y < 0
   double nearest_m;      //!< nearest corridor obstacle point ahead (danger distance if none)
@@ -54,21 +61,25 @@ class ReactiveAvoider {
  public:
   ReactiveAvoider() = default;
 
-  //! Validates and stores; false (and unconfigured) on a bad value.
+  //! Validates and stores; false (and unconfigured) on a bad value. Forgets any turn.
   bool configure(const ReactiveConfig& config);
-  //! The step for this range map (at most config::kRangeMapCapacityPoints points are read).
+  //! The step for this range map (at most config::kRangeMapCapacityPoints points are read); a
+  //! turn commits to its direction until the way ahead is clear (see COMMITMENT).
   template <class RangeMap>
-  ReactiveDecision decide(const RangeMap& map) const;
+  ReactiveDecision decide(const RangeMap& map);
+  //! The turn it is committed to, or kNone.
+  motion::StepKind committed_turn() const { return committed_; }
 
  private:
-  void choose(ReactiveDecision* d) const;
+  void choose(ReactiveDecision* d);
 
   ReactiveConfig config_{};
   bool configured_ = false;
+  motion::StepKind committed_ = motion::StepKind::kNone;
 };
 
 template <class RangeMap>
-ReactiveDecision ReactiveAvoider::decide(const RangeMap& map) const {
+ReactiveDecision ReactiveAvoider::decide(const RangeMap& map) {
   RN_ASSERT(configured_);
   ReactiveDecision d{};
   const std::size_t n =
@@ -99,6 +110,8 @@ ReactiveDecision ReactiveAvoider::decide(const RangeMap& map) const {
     if (std::fabs(y) <= config_.half_width_m) {
       ++d.corridor_points;
       d.nearest_m = (x < d.nearest_m) ? x : d.nearest_m;
+    } else if (std::fabs(y) <= config_.half_width_m + config_.clear_margin_m) {
+      ++d.margin_points;
     }
   }
   choose(&d);
