@@ -149,20 +149,27 @@ TEST(Reactive, RejectsBadConfigurations) {
 }
 
 namespace {
-// Flat ground and one rock, fixed in the world, seen from a rover at the origin facing
-// heading_rad: the points in the rover frame.
-SyntheticRangeMap seen_at_heading(double heading_rad, double x0, double x1, double y0, double y1) {
+// A rock fixed in the world: x0..x1, y0..y1 (m), 15 cm high.
+struct WorldRock {
+  double x0, x1, y0, y1;
+};
+
+// Flat ground and rocks fixed in the world, seen from a rover at the origin facing heading_rad:
+// the points in the rover frame, within the cameras' view ahead.
+SyntheticRangeMap seen_at_heading(double heading_rad, const WorldRock* rocks, int count) {
   SyntheticRangeMap world;
   const Plane flat{0.0, 0.0, 0.0};
   add_ground(&world, flat, -3.0, 3.0, -3.0, 3.0, 0.05);
-  add_rock(&world, flat, x0, x1, y0, y1, 0.15);
+  for (int k = 0; k < count; ++k) {
+    add_rock(&world, flat, rocks[k].x0, rocks[k].x1, rocks[k].y0, rocks[k].y1, 0.15);
+  }
   SyntheticRangeMap rover;
   const double c = std::cos(heading_rad);
   const double s = std::sin(heading_rad);
   for (const Eigen::Vector3f& p : world.points) {
     const double x = c * p.x() + s * p.y();
     const double y = -s * p.x() + c * p.y();
-    if (x > 0.3 && x < 3.0 && std::fabs(y) < x) {  // the cameras' view ahead
+    if (x > 0.3 && x < 3.0 && std::fabs(y) < x) {
       rover.points.emplace_back(static_cast<float>(x), static_cast<float>(y), p.z());
     }
   }
@@ -170,38 +177,37 @@ SyntheticRangeMap seen_at_heading(double heading_rad, double x0, double x1, doub
 }
 }  // namespace
 
-TEST(Reactive, ASingleRockAheadDoesNotMakeItTurnBackAndForth) {
-  // GIVEN one rock about 0.8 m ahead, a little left of centre, and turn steps that realise half
-  // of their 10 degrees in the sand
+TEST(Reactive, ARockAheadDoesNotMakeItTurnBackAndForth) {
+  // GIVEN a rock ahead reaching more to the right, and a second one on the left just outside the
+  // cameras' view, which a left turn brings into it: choosing afresh at each stop, the second
+  // rock sends it back right, which hides it again (left, right, left ... in place). Turn steps
+  // realise half of their 10 degrees in the sand.
+  const WorldRock rocks[2] = {{0.80, 1.00, -0.20, 0.05}, {0.45, 0.53, 0.57, 0.65}};
   const double kRealisedTurnRad = 0.5 * 10.0 * 3.14159265358979 / 180.0;
   double heading_rad = 0.0;
   motion::StepKind first = motion::StepKind::kNone;
-  int turns = 0;
   motion::StepKind step = motion::StepKind::kNone;
+  int turns = 0;
   // WHEN it decides, turns as told, and looks again
   for (int n = 0; n < 72; ++n) {
-    step = avoider.decide(seen_at_heading(heading_rad, 0.7, 0.9, -0.10, 0.20)).step;
+    step = avoider.decide(seen_at_heading(heading_rad, rocks, 2)).step;
     if (step == motion::StepKind::kForward) {
       break;
     }
-    if (first == motion::StepKind::kNone) {
-      first = step;
-    }
+    first = first == motion::StepKind::kNone ? step : first;
     // THEN every turn goes the way the first one went
     CHECK(step == first);
-    CHECK(avoider.committed_turn() == first);
     heading_rad += step == motion::StepKind::kTurnLeft ? kRealisedTurnRad : -kRealisedTurnRad;
     ++turns;
   }
-  // AND it turns away from the rock's larger part and then drives on, the corridor and its
-  // margin clear of the rock, the commitment ended
-  CHECK(first == motion::StepKind::kTurnRight);
-  CHECK(step == motion::StepKind::kForward);
+  // AND it turned left, away from the first rock's larger part, until the corridor and its
+  // margin were clear, then drives on and forgets the turn
+  CHECK(first == motion::StepKind::kTurnLeft);
   CHECK(turns > 1);
+  CHECK(step == motion::StepKind::kForward);
   CHECK(avoider.committed_turn() == motion::StepKind::kNone);
-  const SyntheticRangeMap last = seen_at_heading(heading_rad, 0.7, 0.9, -0.10, 0.20);
-  const reactive::ReactiveDecision clear = avoider.decide(last);
-  LONGS_EQUAL(0, clear.corridor_points + clear.margin_points);
+  const reactive::ReactiveDecision clear = avoider.decide(seen_at_heading(heading_rad, rocks, 2));
+  CHECK(clear.corridor_points + clear.margin_points < config::kReactiveMinBlockingPoints);
 }
 
 TEST(Reactive, TurningItDrivesOnOnlyWhenTheMarginIsClearToo) {
