@@ -87,8 +87,8 @@ void CommandIngest::run(std::uint32_t /*tick*/) {
   if (!connected_) {
     return;
   }
-  std::uint8_t bytes[config::kUplinkBytesPerTick];
-  const std::size_t n = ports_.link->read(bytes, sizeof bytes);
+  std::uint8_t* const bytes = rx_bytes_;
+  const std::size_t n = ports_.link->read(bytes, sizeof rx_bytes_);
   stats_.bytes += static_cast<std::uint32_t>(n);
   for (std::size_t i = 0; i < n; ++i) {
     switch (decoder_.feed(bytes[i])) {

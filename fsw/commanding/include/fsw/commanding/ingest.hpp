@@ -12,6 +12,7 @@
 #include "fsw/auth/replay_window.hpp"
 #include "fsw/ccsds/cobs.hpp"
 #include "fsw/commanding/command.hpp"
+#include "fsw/config/link_config.hpp"
 #include "fsw/events/events.hpp"
 #include "fsw/motion/step.hpp"
 #include "fsw/navigation/sequencer.hpp"
@@ -101,6 +102,8 @@ class CommandIngest final : public sched::Task {
   IngestPorts ports_{};
   bool connected_ = false;
   ccsds::CobsDecoder decoder_;
+  // run()'s read buffer: a member, not a local, since run() runs in the tick interrupt.
+  std::uint8_t rx_bytes_[config::kUplinkBytesPerTick] = {};
   auth::ReplayWindow replay_;
   IngestStats stats_{};
   std::atomic<bool> stop_latched_{false};
