@@ -19,6 +19,8 @@ add_compile_options(-Wall -Wextra -Werror)
 add_compile_definitions(EIGEN_NO_MALLOC EIGEN_MPL2_ONLY)
 if(ROVERNAV_FLIGHT)
   add_compile_definitions(EIGEN_NO_DEBUG)
+  # Frame sizes and call graph per object, for the worst-case stack check (tools/stack).
+  add_compile_options($<$<COMPILE_LANGUAGE:C,CXX>:-fstack-usage> $<$<COMPILE_LANGUAGE:C,CXX>:-fcallgraph-info=su>)
 else()
   if(ROVERNAV_SANITIZE)
     add_compile_options(-fsanitize=address,undefined -fno-omit-frame-pointer -fno-sanitize-recover=all)

@@ -19,6 +19,11 @@ add_custom_command(TARGET rovernav_flight POST_BUILD
   VERBATIM)
 set(ROVERNAV_FLIGHT_ELF $<TARGET_FILE:rovernav_flight> PARENT_SCOPE)
 
+# Worst-case stack of each context against the budgets of stack.cfg (tools/stack).
+include(${PROJECT_SOURCE_DIR}/toolchains/stack_check.cmake)
+rovernav_stack_check(rovernav_flight CONFIGS ${CMAKE_CURRENT_SOURCE_DIR}/stack.cfg
+                     ${CMAKE_CURRENT_SOURCE_DIR}/stack_flight.cfg)
+
 # The board benchmark image: the same toolchain, flags, startup and board drivers, with each
 # flight stage run once on the bench's stereo pairs and camera models linked into flash
 # (tests/data/board). It is not flight software: its RAM holds a second set of stage buffers.
@@ -44,3 +49,5 @@ target_link_options(rovernav_board_bench PRIVATE -T${CMAKE_CURRENT_SOURCE_DIR}/m
                     -Wl,--defsym=RAM_BUDGET=${MPS2_AN500_BENCH_RAM_BYTES})
 set_target_properties(rovernav_board_bench PROPERTIES
                       LINK_DEPENDS ${CMAKE_CURRENT_SOURCE_DIR}/mps2_an500.ld)
+rovernav_stack_check(rovernav_board_bench CONFIGS ${CMAKE_CURRENT_SOURCE_DIR}/stack.cfg
+                     ${CMAKE_CURRENT_SOURCE_DIR}/bench/stack_bench.cfg)

@@ -8,7 +8,7 @@ execute_process(COMMAND ${QEMU} -M mps2-an500 -nographic -semihosting -icount sh
                 RESULT_VARIABLE rc OUTPUT_VARIABLE out ERROR_VARIABLE err TIMEOUT 600)
 message("${out}${err}")
 include(${CMAKE_CURRENT_LIST_DIR}/check_stack.cmake)
-rovernav_check_stack("${out}")
+rovernav_check_stack("${out}" "${STACK_REPORT}")
 if(NOT rc EQUAL 0)
   message(FATAL_ERROR "the board benchmark exited with ${rc}: a stage did not run (see above)")
 endif()

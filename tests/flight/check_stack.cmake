@@ -1,12 +1,25 @@
-# rovernav_check_stack(OUTPUT): fails unless the board's "STACK used_bytes=U size_bytes=S" line
-# shows the stack at most half used (the margin bsp/mps2-an500/mps2_an500.ld sizes it by).
+# rovernav_check_stack(OUTPUT [REPORT]): fails unless the board's "STACK used_bytes=U size_bytes=S"
+# line shows the stack at most half used (the margin bsp/mps2-an500/mps2_an500.ld sizes it by)
+# and, given the image's static stack report (tools/stack), the measured use within its bound.
 function(rovernav_check_stack out)
   string(REGEX MATCH "STACK used_bytes=([0-9]+) size_bytes=([0-9]+)" line "${out}")
   if(NOT line)
     message(FATAL_ERROR "the board did not report its stack use")
   endif()
+  set(used ${CMAKE_MATCH_1})
   math(EXPR twice "${CMAKE_MATCH_1} * 2")
   if(twice GREATER CMAKE_MATCH_2)
     message(FATAL_ERROR "stack ${CMAKE_MATCH_1} of ${CMAKE_MATCH_2} bytes used: over half")
+  endif()
+  if(ARGC GREATER 1 AND NOT ARGV1 STREQUAL "")
+    file(READ ${ARGV1} report)
+    if(NOT report MATCHES "STACK_NESTED bytes=([0-9]+)")
+      message(FATAL_ERROR "${ARGV1}: no STACK_NESTED line")
+    endif()
+    if(used GREATER CMAKE_MATCH_1)
+      message(FATAL_ERROR "stack ${used} bytes measured, above the static bound of "
+                          "${CMAKE_MATCH_1} (${ARGV1}): the call graph misses a path")
+    endif()
+    message("stack: ${used} bytes measured, static bound ${CMAKE_MATCH_1}")
   endif()
 endfunction()
