@@ -95,19 +95,6 @@ bool StepExecutor::configure(const MotionConfig& config) {
   return configured_;
 }
 
-bool StepExecutor::set_turn_slip(double turn_slip) {
-  if (!configured_ || !(turn_slip >= 0.0 && turn_slip < 1.0)) {
-    return false;
-  }
-  const double slip = turn_slip < config::kMaxTurnSlip ? turn_slip : config::kMaxTurnSlip;
-  const std::int32_t counts = counts_for_wheel_rad(
-      config_.half_wheel_base_m * config_.turn_step_rad / (config_.wheel_radius_m * (1.0 - slip)),
-      config_.counts_per_rev);
-  platform::CriticalSection lock;  // the tick reads it when a step begins
-  turn_counts_ = counts;
-  return true;
-}
-
 WheelTargets StepExecutor::targets(StepKind kind) const {
   RN_ASSERT(configured_);
   switch (kind) {

@@ -315,8 +315,6 @@ void Sequencer::record_iteration(motion::StepKind step) {
 }
 
 void Sequencer::start_step(motion::StepKind step) {
-  // Turns make up for the terrain's mean turn slip as the filter is calibrated now.
-  (void)ports_.motion->set_turn_slip(ports_.estimator->config().turn_slip);
   if (!ports_.motion->start(step)) {
     events::raise(kEventStepNotStarted, Severity::kError, static_cast<std::int32_t>(step),
                   static_cast<std::int32_t>(iteration_));

@@ -117,33 +117,6 @@ TEST(StepExecutor, EncoderTargetsOfTheNominalSteps) {
   CHECK(right.left == hal::Drive::kForward && right.right == hal::Drive::kReverse);
 }
 
-TEST(StepExecutor, TurnsMakeUpForTheTerrainsMeanTurnSlip) {
-  // GIVEN sand where a turn in place realises half of its wheels' rotation
-  CHECK(exec.set_turn_slip(0.5));
-  // THEN a 10 degree turn's wheels turn twice the nominal 0.53703 rad: 350.08 -> 350 counts
-  LONGS_EQUAL(350, exec.targets(StepKind::kTurnLeft).counts);
-  LONGS_EQUAL(350, exec.targets(StepKind::kTurnRight).counts);
-  // AND a drive is unchanged (a longer one would leave the ground the guard checked)
-  LONGS_EQUAL(1003, exec.targets(StepKind::kForward).counts);
-  // AND slip beyond what a turn makes up for counts as that much: 4 x 175.04 -> 700
-  CHECK(exec.set_turn_slip(0.9));
-  LONGS_EQUAL(700, exec.targets(StepKind::kTurnLeft).counts);
-  // AND out-of-range slip changes nothing
-  CHECK_FALSE(exec.set_turn_slip(1.0));
-  CHECK_FALSE(exec.set_turn_slip(-0.1));
-  CHECK_FALSE(exec.set_turn_slip(std::nan("")));
-  LONGS_EQUAL(700, exec.targets(StepKind::kTurnLeft).counts);
-  // AND none is the nominal turn; configuring again forgets the slip
-  CHECK(exec.set_turn_slip(0.0));
-  LONGS_EQUAL(175, exec.targets(StepKind::kTurnLeft).counts);
-  CHECK(exec.set_turn_slip(0.5));
-  CHECK(exec.configure(default_motion_config(&rover, &rover)));
-  LONGS_EQUAL(175, exec.targets(StepKind::kTurnLeft).counts);
-  // AND an unconfigured executor refuses
-  StepExecutor fresh;
-  CHECK_FALSE(fresh.set_turn_slip(0.5));
-}
-
 TEST(StepExecutor, ForwardStepRunsBothSidesUntilTheEncodersReportTheTarget) {
   // GIVEN wheels that turn 10 counts per tick
   CHECK(exec.start(StepKind::kForward));

@@ -11,10 +11,6 @@ namespace rovernav::config {
 constexpr std::uint32_t kForwardStepTimeoutTicks = 1000;  // 10 s at the 100 Hz tick
 //! A turn step that has not reached its encoder target after this many ticks has stalled.
 constexpr std::uint32_t kTurnStepTimeoutTicks = 500;  // 5 s
-//! The most turn slip a turn step makes up for: its wheels turn at most 4 times the nominal
-//! rotation, well within kTurnStepTimeoutTicks at the wheels' speed; sand that takes more than
-//! three quarters of a turn is no ground to turn on.
-constexpr double kMaxTurnSlip = 0.75;
 //! Ticks to wait after both sides are off before the final encoder reading (coasting).
 constexpr std::uint32_t kStepSettleTicks = 2;
 

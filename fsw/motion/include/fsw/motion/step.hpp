@@ -99,15 +99,8 @@ class StepExecutor final : public sched::Task {
  public:
   StepExecutor() = default;
 
-  //! Validates and stores; false (and unconfigured) on a null device or a bad number. The turn
-  //! slip is 0 until set.
+  //! Validates and stores; false (and unconfigured) on a null device or a bad number.
   bool configure(const MotionConfig& config);
-  //! The terrain's mean turn slip (the filter's calibration, [0, 1)): a turn in place realises
-  //! (1 - slip) of its wheels' rotation, so a turn step's wheels turn 1 / (1 - slip) times the
-  //! nominal rotation to realise the nominal angle (slip above config::kMaxTurnSlip counts as
-  //! that much). Takes effect at the next step; false (nothing changes) when unconfigured or out
-  //! of range.
-  bool set_turn_slip(double turn_slip);
   //! Requests a step, begun at the next run(); false when busy or kind is kNone.
   bool start(StepKind kind);
   //! Stops the motors at the next run() and ends the step as kAborted once the wheels have
@@ -144,7 +137,7 @@ class StepExecutor final : public sched::Task {
   StepKind kind_ = StepKind::kNone;
   WheelTargets targets_{hal::Drive::kOff, hal::Drive::kOff, 0};
   std::int32_t forward_counts_ = 0;
-  std::int32_t turn_counts_ = 0;  // the nominal turn's wheels, lengthened by the turn slip
+  std::int32_t turn_counts_ = 0;
   hal::EncoderSample start_{};
   std::uint32_t start_tick_ = 0;
   std::uint32_t settle_count_ = 0;
