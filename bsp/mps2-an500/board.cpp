@@ -48,6 +48,30 @@ CmsdkTimer& timer0() {
   return *reinterpret_cast<CmsdkTimer*>(kTimer0Base);
 }
 
+struct CmsdkWatchdog {
+  volatile std::uint32_t load;  // counts down from here at SYSCLK
+  volatile std::uint32_t value;
+  volatile std::uint32_t control;  // bit 0 interrupt (and counter) enable, bit 1 reset enable
+  volatile std::uint32_t intclr;   // any write clears the interrupt and reloads
+};
+CmsdkWatchdog& watchdog() {
+  return *reinterpret_cast<CmsdkWatchdog*>(kWatchdogBase);
+}
+volatile std::uint32_t& watchdog_lock() {
+  return *reinterpret_cast<volatile std::uint32_t*>(kWatchdogBase + 0xC00U);
+}
+constexpr std::uint32_t kWatchdogUnlock = 0x1ACCE551U;
+constexpr std::uint32_t kWatchdogIntEn = 0x1U;
+constexpr std::uint32_t kWatchdogResEn = 0x2U;
+
+// Survives a reset: the reset handler neither copies nor clears `.noinit`.
+struct ResetRecord {
+  std::uint32_t magic;  // tells a recorded reason from the power-on contents of RAM
+  std::uint32_t reason;
+};
+constexpr std::uint32_t kResetRecordMagic = 0x57444F47U;
+__attribute__((section(".noinit"))) volatile ResetRecord g_reset_record;
+
 // Time comes from TIMER0 running free (a 32-bit down-counter at SYSCLK, wrapping every 171 s),
 // extended to 64 bits on every read; the tick reads it every period, far more often than it wraps.
 // It is kept apart from SysTick so that reading time never depends on the tick's reload moment.
@@ -98,6 +122,39 @@ std::uint32_t systick_clock_hz() {
   // Round to 100 kHz: the window's edges are only known to a few counts.
   measured_hz = (systick_counts * 1000U + 50'000U) / 100'000U * 100'000U;
   return measured_hz;
+}
+
+ResetReason take_reset_reason() {
+  const bool recorded = g_reset_record.magic == kResetRecordMagic;
+  const std::uint32_t reason = g_reset_record.reason;
+  g_reset_record.magic = 0;
+  g_reset_record.reason = 0;
+  return recorded && reason == static_cast<std::uint32_t>(ResetReason::kWatchdog)
+             ? ResetReason::kWatchdog
+             : ResetReason::kPowerOn;
+}
+
+void watchdog_start(std::uint32_t timeout_ns) {
+  const std::uint64_t counts = std::uint64_t{timeout_ns} * kSysClockHz / 1'000'000'000ULL;
+  watchdog_lock() = kWatchdogUnlock;
+  watchdog().control = 0;
+  watchdog().load = static_cast<std::uint32_t>(counts);
+  watchdog().intclr = 1U;
+  // The interrupt on the first expiry, the reset on the second should the NMI not reset.
+  watchdog().control = kWatchdogIntEn | kWatchdogResEn;
+  watchdog_lock() = 0U;  // any other value locks
+}
+
+void watchdog_kick() {
+  watchdog_lock() = kWatchdogUnlock;
+  watchdog().intclr = 1U;
+  watchdog_lock() = 0U;
+}
+
+void watchdog_stop() {
+  watchdog_lock() = kWatchdogUnlock;
+  watchdog().control = 0;
+  watchdog_lock() = 0U;
 }
 
 void timer_init() {
@@ -215,6 +272,21 @@ void board_idle() {
 void board_tick_stop() {
   rovernav::bsp::systick().ctrl = 0;
   rovernav::bsp::g_tick_handler = nullptr;
+}
+
+// The watchdog expired: the kicks stopped. Record why, then reset the board into safe mode.
+[[noreturn]] void NMI_Handler() {
+  using namespace rovernav::bsp;
+  g_reset_record.reason = static_cast<std::uint32_t>(ResetReason::kWatchdog);
+  g_reset_record.magic = kResetRecordMagic;
+  rovernav::platform::console_print("WATCHDOG expired t_ns=");
+  rovernav::platform::console_print_uint(board_monotonic_ns());
+  rovernav::platform::console_print(", reset\n");
+  __asm volatile("dsb" ::: "memory");
+  *reinterpret_cast<volatile std::uint32_t*>(kAircr) = 0x05FA0004U;  // VECTKEY, SYSRESETREQ
+  __asm volatile("dsb" ::: "memory");
+  for (;;) {
+  }
 }
 
 void SysTick_Handler() {

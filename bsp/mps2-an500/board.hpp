@@ -14,9 +14,12 @@ constexpr std::uintptr_t kUart0Base = 0x40004000;
 constexpr std::uintptr_t kUart1Base = 0x40005000;
 // CMSDK APB TIMER0, the free-running time base.
 constexpr std::uintptr_t kTimer0Base = 0x40000000;
+// CMSDK APB watchdog; QEMU wires its interrupt to the NMI and counts it at SYSCLK.
+constexpr std::uintptr_t kWatchdogBase = 0x40008000;
 // Cortex-M SysTick and system control.
 constexpr std::uintptr_t kSysTickBase = 0xE000E010;
 constexpr std::uintptr_t kCpacr = 0xE000ED88;
+constexpr std::uintptr_t kAircr = 0xE000ED0C;
 
 //! Starts the free-running time base (monotonic time from 0).
 void timer_init();
@@ -36,6 +39,17 @@ class Uart1Link final : public hal::SerialLink {
   std::size_t write(const std::uint8_t* data, std::size_t length) override;
   std::size_t read(std::uint8_t* data, std::size_t capacity) override;
 };
+
+//! Why the board last reset, kept across the reset in `.noinit`, which startup leaves alone.
+enum class ResetReason : std::uint32_t { kPowerOn = 0, kWatchdog = 1 };
+//! The reason recorded before the last reset (kPowerOn when none), cleared for the next one.
+ResetReason take_reset_reason();
+//! Unlocks, loads `timeout_ns` and enables the watchdog's interrupt (the NMI) and reset.
+void watchdog_start(std::uint32_t timeout_ns);
+//! Reloads the watchdog's count.
+void watchdog_kick();
+//! Stops the watchdog (the end of a bounded run).
+void watchdog_stop();
 
 //! The semihosting command line (empty when none); used to select the boot test mode.
 const char* semihosting_cmdline();

@@ -5,6 +5,11 @@
 //   (none)        the demo run; exit status 0
 //   fail-assert   a deliberate programmer error (an unconfigured component is run); the fatal
 //                 handler reports it and the image exits non-zero
+//   hang-background  a background stage loops forever on purpose; the watchdog resets the board,
+//                 which boots into safe mode (navigation idle) and exits status 0
+//
+// After a watchdog reset the image runs in safe mode whatever the command line: the sequencer
+// stays idle (no iteration, motors off) while the tick still serves commands and telemetry.
 #include "board.hpp"
 #include "fsw/events/events.hpp"
 #include "platform/assert.hpp"
@@ -17,6 +22,13 @@ namespace {
 
 constexpr std::uint32_t kDemoTicks = 100;
 constexpr std::uint32_t kFailAssertAtTick = 5;
+constexpr std::uint32_t kHangAtTick = 5;
+// Longer than the longest legal background step, the densest range map at its board budget.
+constexpr std::uint32_t kBackgroundStallTicks = 200;
+// Several tick periods, so that a late tick now and then does not reset the board.
+constexpr std::uint32_t kWatchdogTimeoutNs = 10U * rovernav::config::kTickPeriodNs;
+// The board's own event block, after the components' (fsw/events).
+constexpr std::uint16_t kEventSafeMode = 0x0C01;  //!< arg0 the reset reason
 
 bool contains(const char* text, const char* word) {
   for (const char* start = text; *start != '\0'; ++start) {
@@ -33,8 +45,36 @@ bool contains(const char* text, const char* word) {
   return false;
 }
 
+// What the tick saw last period, to tell whether this one met its deadlines.
+std::uint32_t g_seen_slipped = 0;
+std::uint32_t g_seen_overruns = 0;
+std::uint32_t g_seen_background_steps = 0;
+std::uint32_t g_background_stall_ticks = 0;
+
+// Kicks the watchdog only while every rate group met its deadline and the background moves.
 void on_tick(void* context) {
-  static_cast<rovernav::sched::Scheduler*>(context)->on_tick();
+  auto* scheduler = static_cast<rovernav::sched::Scheduler*>(context);
+  scheduler->on_tick();
+  const rovernav::sched::SchedulerStats& st = scheduler->stats();
+  const bool deadlines_met =
+      st.slipped_ticks == g_seen_slipped && st.tick_overruns == g_seen_overruns;
+  g_seen_slipped = st.slipped_ticks;
+  g_seen_overruns = st.tick_overruns;
+  if (st.background_steps != g_seen_background_steps) {
+    g_seen_background_steps = st.background_steps;
+    g_background_stall_ticks = 0;
+  } else if (g_background_stall_ticks < kBackgroundStallTicks) {
+    ++g_background_stall_ticks;
+  }
+  if (deadlines_met && g_background_stall_ticks < kBackgroundStallTicks) {
+    rovernav::bsp::watchdog_kick();
+  }
+}
+
+// The hang-background mode's deliberate fault: a stage that never returns.
+[[noreturn]] void hang_stage() {
+  for (volatile std::uint32_t spin = 0;; spin = spin + 1U) {
+  }
 }
 
 }  // namespace
@@ -44,9 +84,21 @@ int main() {
   bsp::timer_init();
   bsp::uart_init();
   platform::console_print("rovernav flight image, board mps2-an500\n");
-  const bool fail_assert = contains(bsp::semihosting_cmdline(), "fail-assert");
+  const bsp::ResetReason reset_reason = bsp::take_reset_reason();
+  const bool safe_mode = reset_reason == bsp::ResetReason::kWatchdog;
+  const char* cmdline = bsp::semihosting_cmdline();
+  const bool fail_assert = !safe_mode && contains(cmdline, "fail-assert");
+  const bool hang_background = !safe_mode && contains(cmdline, "hang-background");
+  if (safe_mode) {
+    platform::console_print("SAFE MODE reason=watchdog\n");
+  }
 
-  RN_ASSERT(topology::configure());
+  RN_ASSERT(topology::configure(safe_mode ? navigation::Mode::kIdle : navigation::Mode::kReactive));
+  if (safe_mode) {
+    events::raise(kEventSafeMode, platform::Severity::kWarning,
+                  static_cast<std::int32_t>(reset_reason));
+  }
+  bsp::watchdog_start(kWatchdogTimeoutNs);
   RN_ASSERT(platform::tick_start(config::kTickPeriodNs, on_tick, &topology::scheduler));
 
   heartbeat::Heartbeat unconfigured;  // the fail-assert mode's deliberate error
@@ -54,11 +106,15 @@ int main() {
     if (fail_assert && topology::scheduler.stats().ticks >= kFailAssertAtTick) {
       unconfigured.run(0);
     }
+    if (hang_background && topology::scheduler.stats().ticks >= kHangAtTick) {
+      hang_stage();
+    }
     if (!topology::scheduler.run_background()) {
       platform::wait_for_interrupt();
     }
   }
   platform::tick_stop();
+  bsp::watchdog_stop();
 
   events::dump_to_console();
   sched::dump_to_console(topology::scheduler);

@@ -56,6 +56,13 @@ SECTIONS
     __bss_end = .;
   } > RAM
 
+  /* Neither copied nor cleared at reset: the reason of the last reset (board.cpp). */
+  .noinit (NOLOAD) : ALIGN(8)
+  {
+    *(.noinit*)
+    . = ALIGN(8);
+  } > RAM
+
   .stack (NOLOAD) : ALIGN(8)
   {
     __stack_limit = .;

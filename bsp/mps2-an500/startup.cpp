@@ -12,6 +12,7 @@ extern void (*__init_array_end[])();
 int main();
 void Reset_Handler();
 void SysTick_Handler();
+void NMI_Handler();
 }
 
 namespace {
@@ -29,7 +30,7 @@ using Vector = void (*)();
 __attribute__((section(".vectors"), used)) const Vector g_vectors[16] = {
     reinterpret_cast<Vector>(&__stack_top),
     Reset_Handler,
-    unexpected_exception,  // NMI
+    NMI_Handler,  // the watchdog
     HardFault_Handler,
     unexpected_exception,  // MemManage
     unexpected_exception,  // BusFault

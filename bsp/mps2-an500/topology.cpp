@@ -101,7 +101,7 @@ bool connect() {
 
 }  // namespace
 
-bool configure() {
+bool configure(navigation::Mode mode) {
   camera::nominal_stereo_pair(&left_camera, &right_camera);
   link.init();
   bool ok = report(connect(), "connections");
@@ -110,7 +110,7 @@ bool configure() {
   ok = ok && report(step_executor.configure(motion::default_motion_config(&wheels, &wheels)),
                     "step executor");
   navigation::MissionConfig mission = navigation::default_mission_config(
-      left_camera, right_camera, navigation::Mode::kReactive, geometry::Pose2{0.0, 0.0, 0.0});
+      left_camera, right_camera, mode, geometry::Pose2{0.0, 0.0, 0.0});
   mission.max_iterations = config::kMaxNavigationIterations;
   ok = ok && report(sequencer.configure(mission), "navigation sequencer");
   ok = ok && report(scheduler.configure(sched::Config{

@@ -55,7 +55,8 @@ extern camera::Cahvor left_camera;  //!< the stereo pair's models (nominal until
 extern camera::Cahvor right_camera;
 
 //! Runs the built-in tests, then connects and configures every component and the schedule for
-//! a reactive roam; false when a test fails or a configuration is rejected.
-bool configure();
+//! `mode` (a reactive roam; idle in safe mode); false when a test fails or a configuration is
+//! rejected.
+bool configure(navigation::Mode mode);
 
 }  // namespace rovernav::topology
