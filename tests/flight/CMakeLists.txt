@@ -10,7 +10,11 @@ add_test(NAME flight_boot_qemu
 add_test(NAME flight_fail_assert_qemu
          COMMAND ${CMAKE_COMMAND} -DQEMU=${QEMU_SYSTEM_ARM} -DELF=$<TARGET_FILE:rovernav_flight>
                  -DMODE=fail-assert -P ${CMAKE_CURRENT_SOURCE_DIR}/run_qemu.cmake)
-set_tests_properties(flight_no_heap flight_boot_qemu flight_fail_assert_qemu
+# A hung background stage: the watchdog resets the board into safe mode.
+add_test(NAME flight_watchdog_qemu
+         COMMAND ${CMAKE_COMMAND} -DQEMU=${QEMU_SYSTEM_ARM} -DELF=$<TARGET_FILE:rovernav_flight>
+                 -DMODE=hang-background -P ${CMAKE_CURRENT_SOURCE_DIR}/run_qemu.cmake)
+set_tests_properties(flight_no_heap flight_boot_qemu flight_fail_assert_qemu flight_watchdog_qemu
                      PROPERTIES LABELS "flight" TIMEOUT 120)
 # Each stage's instructions on the board against its budget (fsw/config/budget_config.hpp).
 add_test(NAME flight_board_budget
