@@ -69,6 +69,10 @@ DoubleDouble dd_div(DoubleDouble x, double y) {
 // Below this magnitude the splitter cannot overflow.
 constexpr double kDoubleDoubleLimit = 1e290;
 
+// Beyond this power of ten (either sign) a 19-digit mantissa's value may leave the range where
+// double-double scaling is exact enough.
+constexpr int kFarExp10 = 250;
+
 // x * 10^exp10 in chunks of exact powers (a bounded loop: |exp10| <= 9999 + 19, and the loop
 // stops once the value is zero or infinite).
 DoubleDouble scale_pow10(DoubleDouble x, int exp10) {
@@ -163,10 +167,18 @@ bool decimal_digits(double v, int precision, std::uint64_t* digits, int* exp10) 
   int e = static_cast<int>(std::floor(std::log10(v)));
   const std::uint64_t low = static_cast<std::uint64_t>(kExactPow10[precision - 1]);
   const std::uint64_t high = static_cast<std::uint64_t>(kExactPow10[precision]);
+  // Values past kDoubleDoubleLimit are scaled 2^512 lower and values below 1 / kDoubleDoubleLimit
+  // 2^512 higher, and moved back (exactly) after, so that the scaling keeps double-double's
+  // precision (parse_decimal does the same).
+  const double pre = v >= kDoubleDoubleLimit        ? 0x1p-512
+                     : v < 1.0 / kDoubleDoubleLimit ? 0x1p512
+                                                    : 1.0;
+  const double post = 1.0 / pre;
   // log10 may be off by one near powers of ten: two corrections at most.
   for (int attempt = 0; attempt < 3; ++attempt) {
     // The nearest integer to the exact-ish hi + lo (hi is integral once above 2^53).
-    const DoubleDouble scaled = scale_pow10(DoubleDouble{v, 0.0}, precision - 1 - e);
+    DoubleDouble scaled = scale_pow10(DoubleDouble{v * pre, 0.0}, precision - 1 - e);
+    scaled = DoubleDouble{scaled.hi * post, scaled.lo * post};
     const double whole = std::round(scaled.hi);
     const double fraction = (scaled.hi - whole) + scaled.lo;
     const std::uint64_t n = static_cast<std::uint64_t>(
@@ -423,8 +435,24 @@ bool parse_decimal(const char* text, std::size_t length, double* value, std::siz
     const std::uint64_t hi_int = static_cast<std::uint64_t>(hi);
     const double lo = (mantissa >= hi_int) ? static_cast<double>(mantissa - hi_int)
                                            : -static_cast<double>(hi_int - mantissa);
-    const DoubleDouble scaled = scale_pow10(DoubleDouble{hi, lo}, exp10);
-    result = scaled.hi + scaled.lo;
+    // Far from 1 the value is scaled in double-double 2^512 nearer (past kDoubleDoubleLimit the
+    // splitter would overflow, near the smallest normals the low part would lose bits) and moved
+    // back at the end: powers of two are exact there, so the result is rounded once, as strtod's.
+    // A subnormal result is scaled where it is (moving it back would round it twice).
+    const bool large = exp10 > kFarExp10;
+    const bool small = exp10 < -kFarExp10;
+    bool subnormal = false;
+    if (large || small) {
+      const double pre = large ? 0x1p-512 : 0x1p512;
+      const DoubleDouble scaled = scale_pow10(DoubleDouble{hi * pre, lo * pre}, exp10);
+      result = scaled.hi + scaled.lo;
+      subnormal = small && result < 0x1p-510;  // below 2^-1022 once moved back
+      result /= pre;
+    }
+    if (!(large || small) || subnormal) {
+      const DoubleDouble scaled = scale_pow10(DoubleDouble{hi, lo}, exp10);
+      result = scaled.hi + scaled.lo;
+    }
     if (!std::isfinite(result)) {
       return false;
     }

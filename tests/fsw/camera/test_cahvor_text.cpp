@@ -297,6 +297,45 @@ TEST(DecimalParse, AgreesWithTheCorrectlyRoundedStrtod) {
   }
 }
 
+namespace {
+
+// A double of the top binade (end 0), the smallest normal one (end 1) or a subnormal one (end 2),
+// from a step of the generator.
+double double_at_end(std::uint64_t* state, int end) {
+  *state = *state * 6364136223846793005ULL + 1442695040888963407ULL;
+  const std::uint64_t fraction = *state >> 12;
+  const std::uint64_t bits = end == 0   ? 0x7FE0000000000000ULL | fraction
+                             : end == 1 ? 0x0010000000000000ULL | fraction
+                                        : fraction | 1U;
+  double x = 0.0;
+  std::memcpy(&x, &bits, sizeof x);
+  return x;
+}
+
+}  // namespace
+
+TEST(DecimalParse, AgreesWithStrtodAtTheEndsOfTheRange) {
+  // GIVEN 6,000 doubles of the top binade, the smallest normal binade and the subnormals, printed
+  // with 17 to 19 digits (found by tests/fuzz/fuzz_cahvor: 1.79769301348623157e308 and 1e-307
+  // read one ulp off)
+  // WHEN parsed THEN each is strtod's correctly rounded result, bit for bit
+  std::uint64_t state = 2024;
+  for (int i = 0; i < 6000; ++i) {
+    const double x = double_at_end(&state, i % 3);
+    char text[48];
+    const int n = std::snprintf(text, sizeof(text), "%.*e", 16 + i % 3, x);
+    const double reference = std::strtod(text, nullptr);
+    double v = 0.0;
+    std::size_t used = 0;
+    CHECK_TEXT(parse_decimal(text, static_cast<std::size_t>(n), &v, &used), text);
+    CHECK_TEXT(std::memcmp(&v, &reference, sizeof v) == 0, text);
+  }
+  double v = 0.0;
+  std::size_t used = 0;
+  CHECK(parse_decimal("1e-307", 6, &v, &used));
+  CHECK(v == 1e-307);
+}
+
 TEST_GROUP(CahvorWrite){};
 
 TEST(CahvorWrite, RoundTripsThroughTheParserExactly) {
@@ -321,6 +360,27 @@ TEST(CahvorWrite, RoundTripsThroughTheParserExactly) {
                text);
     LONGS_EQUAL(m.width_px, back.width_px);
     LONGS_EQUAL(m.height_px, back.height_px);
+  }
+}
+
+TEST(CahvorWrite, RoundTripsTheEndsOfTheRange) {
+  // GIVEN models whose R holds doubles of the top binade, the smallest normal binade and the
+  // subnormals (found by tests/fuzz/fuzz_cahvor: R = 0x1.ffffdaab616b7p+1023 was written as
+  // 1.7976911348623156e308, which reads back one ulp lower)
+  std::uint64_t state = 77;
+  for (int i = 0; i < 1500; ++i) {
+    Cahvor m = wide_camera();
+    for (int k = 0; k < 3; ++k) {
+      m.r(k) = (k == 1 ? -1.0 : 1.0) * double_at_end(&state, i % 3);
+    }
+    // WHEN written and parsed back THEN R comes back exactly
+    char text[1024];
+    const std::size_t n = write_cahvor(m, text, sizeof(text));
+    CHECK(n > 0 && n < sizeof(text));
+    Cahvor back;
+    std::uint32_t line = 0;
+    CHECK_TEXT(ParseStatus::kOk == parse_cahvor(text, n, &back, &line), text);
+    CHECK_TEXT(back.r == m.r, text);
   }
 }
 
