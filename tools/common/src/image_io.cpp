@@ -119,6 +119,11 @@ bool read_pgm(const std::string& path, GreyImage* out, std::string* error) {
   if (!read_file(path, &data, error, kMaxImageFileBytes)) {
     return false;
   }
+  return parse_pgm(data, path, out, error);
+}
+
+bool parse_pgm(const std::string& data, const std::string& path, GreyImage* out,
+               std::string* error) {
   const std::string magic = data.substr(0, 2);
   if (magic == "P2") {
     return fail(error, path, "ASCII PGM (P2) is not supported; need binary PGM (P5)");
@@ -191,6 +196,11 @@ bool read_pfm(const std::string& path, FloatImage* out, std::string* error) {
   if (!read_file(path, &data, error, kMaxImageFileBytes)) {
     return false;
   }
+  return parse_pfm(data, path, out, error);
+}
+
+bool parse_pfm(const std::string& data, const std::string& path, FloatImage* out,
+               std::string* error) {
   const std::string magic = data.substr(0, 2);
   if (magic == "PF") {
     return fail(error, path, "colour PFM (PF) is not supported; need grey PFM (Pf)");

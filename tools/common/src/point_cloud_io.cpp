@@ -669,6 +669,12 @@ bool read_ply(const std::string& path, PointCloud* cloud, std::string* error) {
   if (!read_file(path, &bytes, error)) {
     return false;
   }
+  return parse_ply(bytes, path, cloud, error);
+}
+
+bool parse_ply(const std::string& bytes, const std::string& path, PointCloud* cloud,
+               std::string* error) {
+  cloud->points.clear();
   PlyFormat format = PlyFormat::kAscii;
   std::vector<PlyElement> elements;
   std::size_t body = 0;
@@ -697,6 +703,12 @@ bool read_pcd(const std::string& path, PointCloud* cloud, std::string* error) {
   if (!read_file(path, &bytes, error)) {
     return false;
   }
+  return parse_pcd(bytes, path, cloud, error);
+}
+
+bool parse_pcd(const std::string& bytes, const std::string& path, PointCloud* cloud,
+               std::string* error) {
+  cloud->points.clear();
   const bool ok = read_pcd_text(path, bytes, cloud, error);
   if (!ok) {
     cloud->points.clear();

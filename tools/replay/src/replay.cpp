@@ -2,8 +2,6 @@
 
 #include <unistd.h>
 
-#include <array>
-#include <cerrno>
 #include <cmath>
 #include <cstdio>
 #include <cstdlib>
@@ -16,6 +14,7 @@
 #include "fsw/config/config.hpp"
 #include "fsw/config/estimation_config.hpp"
 #include "fsw/estimation/estimator.hpp"
+#include "replay/steps_csv.hpp"
 #include "tools/common/csv.hpp"
 
 namespace rovernav::replay {
@@ -23,8 +22,7 @@ namespace rovernav::replay {
 namespace {
 
 constexpr const char* kProgram = "rovernav-replay";
-constexpr const char* kInputHeader =
-    "step,dphi_left_rad,dphi_right_rad,vision_dx_m,vision_dy_m,vision_dtheta_rad";
+constexpr const char* kInputHeader = kStepsHeader;
 constexpr const char* kOutputHeader =
     "step,x_m,y_m,theta_rad,p_xx,p_yy,p_tt,dr_x_m,dr_y_m,dr_theta_rad,vision";
 
@@ -110,20 +108,6 @@ std::optional<double> parse_number(const std::string& text) {
   return v;
 }
 
-std::optional<long long> parse_integer(const std::string& text) {
-  const std::string t = trim(text);
-  if (t.empty()) {
-    return std::nullopt;
-  }
-  errno = 0;
-  char* end = nullptr;
-  const long long v = std::strtoll(t.c_str(), &end, 10);
-  if (end != t.c_str() + t.size() || errno == ERANGE) {
-    return std::nullopt;
-  }
-  return v;
-}
-
 std::optional<estimation::Vector3> parse_triple(const std::string& text) {
   const std::vector<std::string> parts = tools::split_fields(text);
   if (parts.size() != 3) {
@@ -139,14 +123,6 @@ std::optional<estimation::Vector3> parse_triple(const std::string& text) {
   }
   return v;
 }
-
-struct Step {
-  long long step;
-  double dphi_left_rad;
-  double dphi_right_rad;
-  bool has_vision;
-  geometry::Pose2 vision;
-};
 
 struct Options {
   std::string input;
@@ -248,89 +224,6 @@ bool parse_options(int argc, const char* const* argv, Options* o, bool* help, st
   return true;
 }
 
-// Reads and checks every row; false (with a message naming file and line) on bad input.
-bool read_steps(const std::string& path, std::vector<Step>* steps, std::ostream& err) {
-  std::ifstream in(path);
-  if (!in) {
-    err << kProgram << ": " << path << ": cannot open for reading\n";
-    return false;
-  }
-  std::string line;
-  long long line_no = 0;
-  auto fail = [&](const std::string& what) {
-    err << kProgram << ": " << path << ":" << line_no << ": " << what << "\n";
-    return false;
-  };
-  if (!std::getline(in, line)) {
-    line_no = 1;
-    return fail("empty file; expected the header " + std::string(kInputHeader));
-  }
-  line_no = 1;
-  if (trim(line) != kInputHeader) {
-    return fail("header must be exactly " + std::string(kInputHeader) + ", got '" + trim(line) +
-                "'");
-  }
-  static const std::array<const char*, 6> kColumns = {
-      "step", "dphi_left_rad", "dphi_right_rad", "vision_dx_m", "vision_dy_m", "vision_dtheta_rad"};
-  const double limit_rad = config::kEstimationMaxWheelRotationPerCallRad;
-  while (std::getline(in, line)) {
-    ++line_no;
-    if (trim(line).empty()) {
-      continue;  // blank lines (e.g. at the end) carry nothing
-    }
-    const std::vector<std::string> cells = tools::split_fields(trim(line));
-    if (cells.size() != kColumns.size()) {
-      return fail("expected " + std::to_string(kColumns.size()) + " columns, found " +
-                  std::to_string(cells.size()));
-    }
-    Step s{};
-    const std::optional<long long> step = parse_integer(cells[0]);
-    if (!step) {
-      return fail("column step: not an integer: '" + trim(cells[0]) + "'");
-    }
-    if (!steps->empty() && *step <= steps->back().step) {
-      return fail("column step: " + std::to_string(*step) + " does not increase");
-    }
-    s.step = *step;
-    for (std::size_t c = 1; c <= 2; ++c) {
-      const std::optional<double> v = parse_number(cells[c]);
-      if (!v) {
-        return fail(std::string("column ") + kColumns[c] + ": not a number: '" + trim(cells[c]) +
-                    "'");
-      }
-      if (std::fabs(*v) > limit_rad) {
-        return fail(std::string("column ") + kColumns[c] + ": more than " +
-                    std::to_string(limit_rad) + " rad in one step");
-      }
-      (c == 1 ? s.dphi_left_rad : s.dphi_right_rad) = *v;
-    }
-    int empty = 0;
-    double vision[3] = {0.0, 0.0, 0.0};
-    for (std::size_t c = 3; c < 6; ++c) {
-      if (trim(cells[c]).empty()) {
-        ++empty;
-        continue;
-      }
-      const std::optional<double> v = parse_number(cells[c]);
-      if (!v) {
-        return fail(std::string("column ") + kColumns[c] + ": not a number: '" + trim(cells[c]) +
-                    "'");
-      }
-      vision[c - 3] = *v;
-    }
-    if (empty != 0 && empty != 3) {
-      return fail("the three vision cells must all be numbers or all be empty");
-    }
-    s.has_vision = empty == 0;
-    s.vision = geometry::Pose2{vision[0], vision[1], vision[2]};
-    steps->push_back(s);
-  }
-  if (in.bad()) {
-    return fail("read error");
-  }
-  return true;
-}
-
 std::string format_number(double v) {
   char buf[40];
   std::snprintf(buf, sizeof(buf), "%.10g", v == 0.0 ? 0.0 : v);  // no "-0"
@@ -376,7 +269,7 @@ int run(int argc, const char* const* argv, std::ostream& out, std::ostream& err)
     return kExitOk;
   }
   std::vector<Step> steps;
-  if (!read_steps(options.input, &steps, err)) {
+  if (!read_steps_file(options.input, &steps, err)) {
     return kExitBadInput;
   }
 

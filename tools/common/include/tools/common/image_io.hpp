@@ -41,12 +41,22 @@ constexpr int kMaxImageSidePx = 32768;
 //! are skipped; P2, P6, 16-bit, truncated or malformed files are refused.
 bool read_pgm(const std::string& path, GreyImage* out, std::string* error);
 
+//! read_pgm on a file's bytes, `name` standing for the path in messages (read_pgm calls it); on
+//! failure *out is unchanged.
+bool parse_pgm(const std::string& data, const std::string& name, GreyImage* out,
+               std::string* error);
+
 //! Writes a binary PGM (P5, maxval 255) atomically.
 bool write_pgm(const std::string& path, const GreyImage& image, std::string* error);
 
 //! Reads a grey PFM (Pf): the scale's sign gives the byte order (negative: little endian), rows
 //! are stored bottom to top and returned top to bottom; colour (PF) or truncated files are refused.
 bool read_pfm(const std::string& path, FloatImage* out, std::string* error);
+
+//! read_pfm on a file's bytes, `name` standing for the path in messages (read_pfm calls it); on
+//! failure *out is unchanged.
+bool parse_pfm(const std::string& data, const std::string& name, FloatImage* out,
+               std::string* error);
 
 //! Writes a grey PFM atomically (little endian, scale -1, rows bottom to top as the format says).
 bool write_pfm(const std::string& path, const FloatImage& image, std::string* error);

@@ -31,8 +31,16 @@ bool read_point_cloud(const std::string& path, PointCloud* cloud, std::string* e
 //! Reads an ASCII or binary-little-endian PLY file; false with `*error` set on failure.
 bool read_ply(const std::string& path, PointCloud* cloud, std::string* error);
 
+//! read_ply on a file's bytes, `name` standing for the path in messages (read_ply calls it); the
+//! cloud is empty after a failure.
+bool parse_ply(const std::string& bytes, const std::string& name, PointCloud* cloud,
+               std::string* error);
 //! Reads an ASCII PCD v0.7 file (0.5 and 0.6 headers too); false with `*error` set on failure.
 bool read_pcd(const std::string& path, PointCloud* cloud, std::string* error);
+//! read_pcd on a file's bytes, `name` standing for the path in messages (read_pcd calls it); the
+//! cloud is empty after a failure.
+bool parse_pcd(const std::string& bytes, const std::string& name, PointCloud* cloud,
+               std::string* error);
 
 //! The bytes of a binary-little-endian PLY file of `count` finite points (float x y z), with a
 //! comment line; for writers that commit several files together.
