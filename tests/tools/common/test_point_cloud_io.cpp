@@ -151,6 +151,23 @@ TEST(PointCloudIo, AsciiPlyPropertiesInAnyOrderAndElementsAround) {
   CHECK_TRUE(cloud.points[2] == Eigen::Vector3f(7.0F, 8.0F, 9.0F));
 }
 
+TEST(PointCloudIo, AsciiPlyElementWithoutPropertiesHoldsNoData) {
+  // GIVEN an element of no properties declaring 2^64 - 1 items (read item by item, it never
+  // ended: found by tests/fuzz/fuzz_ply) between the vertices and a face element
+  const std::string path =
+      write_file("empty_element.ply", std::string(kPlyHead) +
+                                          "element vertex 2\nproperty float x\nproperty float y\n"
+                                          "property float z\nelement marker 18446744073709551615\n"
+                                          "element face 1\nproperty list uchar int vertex_indices\n"
+                                          "end_header\n1 2 3\n4 5 6\n2 0 1\n");
+  PointCloud cloud;
+  std::string error;
+  // WHEN read THEN at once, the vertices and nothing else
+  CHECK_TRUE(rovernav::tools::read_ply(path, &cloud, &error));
+  LONGS_EQUAL(2, cloud.size());
+  CHECK_TRUE(cloud.points[1] == Eigen::Vector3f(4.0F, 5.0F, 6.0F));
+}
+
 TEST(PointCloudIo, BinaryLittleEndianPlyWithMixedTypesAndLists) {
   // GIVEN a binary file: a face list element first, then vertices as (short y, double z,
   // float x, uchar alpha)

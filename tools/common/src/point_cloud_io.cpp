@@ -349,6 +349,9 @@ bool read_ply_ascii(const std::string& path, const std::string& bytes, std::size
   bool too_long = false;
   for (const PlyElement& element : elements) {
     const bool is_vertex = element.name == "vertex";
+    if (element.properties.empty()) {
+      continue;  // its items hold no values (the vertex element has x, y, z)
+    }
     for (std::uint64_t item = 0; item < element.count; ++item) {
       float xyz[3] = {0.0F, 0.0F, 0.0F};
       for (const PlyProperty& property : element.properties) {
