@@ -70,6 +70,24 @@ TEST(ObstacleCsv, ParsesCylindersAndTiltedEllipses) {
   LONGS_EQUAL(5, rows[1].line);
 }
 
+TEST(ObstacleCsv, AnyFiniteTiltGivesAValidObstacle) {
+  // GIVEN tilts of many turns, up to the largest double (1e308 degrees overflowed to an infinite
+  // tilt in radians, an obstacle the planner cannot use)
+  std::vector<ObstacleRow> rows;
+  std::string error;
+  const std::string text = kHeader + "ellipse,0,0,1,0.5,1e308\nellipse,0,0,1,0.5,-1.7e308\n" +
+                           "ellipse,0,0,1,0.5,405\nellipse,0,0,1,0.5,-30\n";
+  // WHEN parsed THEN every obstacle is valid, a whole turn changes nothing, and tilts within a
+  // turn are as before
+  CHECK(parse_obstacles_csv(text, "obs.csv", &rows, &error));
+  LONGS_EQUAL(4, static_cast<long>(rows.size()));
+  for (const ObstacleRow& row : rows) {
+    CHECK(planning::obstacle_valid(row.obstacle));
+  }
+  DOUBLES_EQUAL(geometry::kPi / 4.0, rows[2].obstacle.tilt_rad, 1e-15);
+  DOUBLES_EQUAL(-30.0 * geometry::kPi / 180.0, rows[3].obstacle.tilt_rad, 0.0);
+}
+
 TEST(ObstacleCsv, NamesTheLineAndTheProblem) {
   CHECK(has(parse_error(kHeader + "box,1,1,1,1,0\n"), "obs.csv:2: unknown kind 'box'"));
   CHECK(has(parse_error(kHeader + "ellipse,1,1,0.3,0.5,0\n"), "obs.csv:2: b_m (0.5) > a_m (0.3)"));

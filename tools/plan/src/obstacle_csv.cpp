@@ -1,6 +1,7 @@
 #include "tools/plan/obstacle_csv.hpp"
 
 #include <cerrno>
+#include <cmath>
 #include <cstring>
 #include <fstream>
 #include <sstream>
@@ -84,7 +85,9 @@ bool parse_obstacles_csv(const std::string& text, const std::string& name,
         return fail("b_m (" + f[4] + ") > a_m (" + f[3] +
                     "): a_m is the semi-major axis, so a_m >= b_m");
       }
-      o = planning::make_ellipse(v[1], v[2], v[3], v[4], v[5] * geometry::kPi / 180.0);
+      // Whole turns dropped first (exact), so that no finite tilt overflows in radians.
+      const double tilt_deg = std::fmod(v[5], 360.0);
+      o = planning::make_ellipse(v[1], v[2], v[3], v[4], tilt_deg * geometry::kPi / 180.0);
     }
     rows->push_back(ObstacleRow{o, line_no});
   }
