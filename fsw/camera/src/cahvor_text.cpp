@@ -438,18 +438,23 @@ bool parse_decimal(const char* text, std::size_t length, double* value, std::siz
     // Far from 1 the value is scaled in double-double 2^512 nearer (past kDoubleDoubleLimit the
     // splitter would overflow, near the smallest normals the low part would lose bits) and moved
     // back at the end: powers of two are exact there, so the result is rounded once, as strtod's.
-    // A subnormal result is scaled where it is (moving it back would round it twice).
+    // A subnormal result is rounded once too, half to even on its grid of 2^-1074.
     const bool large = exp10 > kFarExp10;
     const bool small = exp10 < -kFarExp10;
-    bool subnormal = false;
     if (large || small) {
       const double pre = large ? 0x1p-512 : 0x1p512;
       const DoubleDouble scaled = scale_pow10(DoubleDouble{hi * pre, lo * pre}, exp10);
-      result = scaled.hi + scaled.lo;
-      subnormal = small && result < 0x1p-510;  // below 2^-1022 once moved back
-      result /= pre;
-    }
-    if (!(large || small) || subnormal) {
+      result = (scaled.hi + scaled.lo) / pre;
+      if (small && scaled.hi + scaled.lo < 0x1p-510) {  // below 2^-1022 once moved back
+        const double h = scaled.hi * 0x1p562;           // in units of 2^-1074, exactly
+        const double l = scaled.lo * 0x1p562;
+        const double whole = std::floor(h);
+        const double above_half = (h - whole) - 0.5;  // exact; |l| is below its spacing
+        const bool odd = std::fmod(whole, 2.0) != 0.0;
+        const bool up = above_half > 0.0 || (above_half == 0.0 && (l > 0.0 || (l == 0.0 && odd)));
+        result = (whole + (up ? 1.0 : 0.0)) * 0x1p-1074;
+      }
+    } else {
       const DoubleDouble scaled = scale_pow10(DoubleDouble{hi, lo}, exp10);
       result = scaled.hi + scaled.lo;
     }

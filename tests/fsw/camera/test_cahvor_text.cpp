@@ -334,6 +334,9 @@ TEST(DecimalParse, AgreesWithStrtodAtTheEndsOfTheRange) {
   std::size_t used = 0;
   CHECK(parse_decimal("1e-307", 6, &v, &used));
   CHECK(v == 1e-307);
+  const char* const subnormal = "9.76930738585072014e-314";  // read one subnormal ulp high
+  CHECK(parse_decimal(subnormal, std::strlen(subnormal), &v, &used));
+  CHECK(v == std::strtod(subnormal, nullptr));
 }
 
 TEST_GROUP(CahvorWrite){};
