@@ -4,5 +4,5 @@
 # budget is held to the budget and has no ceiling.
 set(ROVERNAV_BOARD_CEILINGS
     icp_1000=28627000
-    icp_12000=182211000
+    icp_12000=412641000
     iteration_level4=80628022)

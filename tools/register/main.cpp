@@ -43,9 +43,7 @@ void print_usage(std::FILE* out) {
       "                        identity); '#' lines are comments\n"
       "  --max-iterations N    ICP iteration bound, 1 to %u (default %u)\n"
       "  --max-points N        use at most N points of each cloud, 3 to %zu (default %zu, the\n"
-      "                        range-map capacity); larger clouds are subsampled evenly;\n"
-      "                        ICP then moves at most %u source points, every k-th (the\n"
-      "                        flight bound)\n"
+      "                        range-map capacity); larger clouds are subsampled evenly\n"
       "  --out FILE            write T there (same format as --init), atomically, on success\n"
       "  --help                this text\n"
       "\n"
@@ -57,8 +55,7 @@ void print_usage(std::FILE* out) {
       "Exit status: 0 registered (the output says whether it converged); 1 registration failed;\n"
       "2 bad usage or bad input (the message names the file and the problem).\n",
       config::kIcpIterationLimit, config::kIcpDefaultMaxIterations,
-      config::kRegistrationCapacityPoints, config::kRegistrationCapacityPoints,
-      config::kIcpDefaultSourcePoints);
+      config::kRegistrationCapacityPoints, config::kRegistrationCapacityPoints);
 }
 
 int usage_error(const std::string& message) {

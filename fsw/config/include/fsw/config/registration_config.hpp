@@ -37,11 +37,11 @@ constexpr std::size_t kIcpResolutionSamples = 255;
 
 // --- Defaults of the navigation sequencer ----------------------------------------------------
 constexpr std::uint32_t kIcpDefaultMaxIterations = 60;  //!< iterations per registration
-//! ICP moves every k-th source point, k the least that leaves at most this many. Neighbouring
-//! stereo points share most of their correlation window and so their range error: beyond a few
-//! thousand, more points cost searches without averaging more independent errors
-//! (`bench-registration --source-points`).
-constexpr std::uint32_t kIcpDefaultSourcePoints = 4096;
+//! ICP moves every k-th source point, k the least that leaves at most this many; 0: every point.
+//! Neighbouring stereo points share most of their correlation window and so their range error,
+//! but a bound is the default only once the closed-loop trials hold with it, not just one
+//! registration's error (`bench-registration --source-points`).
+constexpr std::uint32_t kIcpDefaultSourcePoints = 0;
 //! Zhang (1994): the first distance threshold D_max^0 is 20 data resolutions.
 constexpr double kIcpInitialMaxDistanceResolutions = 20.0;
 //! D_max never falls below this many data resolutions (noise-free data would drive it to 0).
