@@ -4,42 +4,21 @@
 // - an acceptance gives finite points, at most one per three input bytes (x, y and z take at
 //   least a byte or a character each), and bit for bit the same points again from the project's
 //   binary writer (ply_bytes) and from an ASCII file of them written in full precision.
-#include <cmath>
 #include <cstddef>
 #include <cstdint>
-#include <cstdio>
-#include <cstring>
 #include <string>
 
-#include "fuzz_require.hpp"
-#include "tools/common/point_cloud_io.hpp"
+#include "fuzz_point_cloud.hpp"
 
 namespace {
 
+using rovernav::fuzz::same_bits;
 using rovernav::tools::PointCloud;
-
-bool same_bits(const PointCloud& a, const PointCloud& b) {
-  if (a.size() != b.size()) {
-    return false;
-  }
-  for (std::size_t i = 0; i < a.size(); ++i) {
-    if (std::memcmp(a.points[i].data(), b.points[i].data(), 3 * sizeof(float)) != 0) {
-      return false;
-    }
-  }
-  return true;
-}
 
 std::string ascii_ply(const PointCloud& cloud) {
   std::string out = "ply\nformat ascii 1.0\nelement vertex " + std::to_string(cloud.size()) +
                     "\nproperty float x\nproperty float y\nproperty float z\nend_header\n";
-  char line[96];
-  for (const Eigen::Vector3f& p : cloud.points) {
-    std::snprintf(line, sizeof line, "%.17g %.17g %.17g\n", static_cast<double>(p.x()),
-                  static_cast<double>(p.y()), static_cast<double>(p.z()));
-    out += line;
-  }
-  return out;
+  return out + rovernav::fuzz::xyz_lines(cloud);
 }
 
 }  // namespace
@@ -49,15 +28,9 @@ extern "C" int LLVMFuzzerTestOneInput(const std::uint8_t* data, std::size_t size
   PointCloud cloud;
   cloud.points.assign(3, Eigen::Vector3f(1.0F, 2.0F, 3.0F));
   std::string error;
-  if (!rovernav::tools::parse_ply(bytes, "in.ply", &cloud, &error)) {
-    FUZZ_REQUIRE(error.size() > 8 && error.compare(0, 8, "in.ply: ") == 0);
-    FUZZ_REQUIRE(cloud.points.empty());
+  const bool accepted = rovernav::tools::parse_ply(bytes, "in.ply", &cloud, &error);
+  if (!rovernav::fuzz::check_read(accepted, error, "in.ply", cloud, size, 3)) {
     return 0;
-  }
-  FUZZ_REQUIRE(error.empty());
-  FUZZ_REQUIRE(3 * cloud.size() <= size);
-  for (const Eigen::Vector3f& p : cloud.points) {
-    FUZZ_REQUIRE(std::isfinite(p.x()) && std::isfinite(p.y()) && std::isfinite(p.z()));
   }
 
   PointCloud again;
