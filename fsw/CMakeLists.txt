@@ -5,7 +5,7 @@ set(ROVERNAV_FSW_COMPONENTS
     imaging stereo camera rangemap
     registration
     estimation
-    planning motion reactive
+    planning motion health reactive
     localisation guidance navigation
     telemetry commanding)
 foreach(component IN LISTS ROVERNAV_FSW_COMPONENTS)

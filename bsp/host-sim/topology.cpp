@@ -25,6 +25,7 @@ reactive::ReactiveAvoider reactive_avoider;
 guidance::Guidance guidance;
 localisation::Localiser localiser;
 navigation::Sequencer sequencer;
+health::FaultProtection fault_protection;
 commanding::KeyTable command_keys;
 commanding::CommandQueue command_queue;
 commanding::CommandIngest command_ingest;
@@ -49,6 +50,7 @@ bool configure(sim::Simulator* world, sched::ClockFn clock) {
   motors.attach(world);
   encoders.attach(world);
   bool ok =
+      fault_protection.connect(&step_executor) &&
       range_map_stage.connect(&pipeline_scratch.range_map.generator, &pipeline_scratch_owner) &&
       registration_stage.connect(&pipeline_scratch.registration, &pipeline_scratch_owner);
   ok = ok &&
@@ -63,11 +65,12 @@ bool configure(sim::Simulator* world, sched::ClockFn clock) {
                  &localiser,
                  &guidance,
                  &step_executor,
+                 &fault_protection,
                  &pipeline_scratch_owner,
              });
-  ok = ok && command_ingest.connect(commanding::IngestPorts{&link, &command_keys, &command_queue,
-                                                            &telemetry_queue, &step_executor,
-                                                            &sequencer, &guidance});
+  ok = ok && command_ingest.connect(
+                 commanding::IngestPorts{&link, &command_keys, &command_queue, &telemetry_queue,
+                                         &step_executor, &sequencer, &guidance, &fault_protection});
   ok = ok && command_dispatcher.connect(commanding::DispatcherPorts{
                  &sequencer, &guidance, &estimator, &localiser, &range_map_stage,
                  &registration_stage, &command_ingest, &command_queue, &telemetry_queue});

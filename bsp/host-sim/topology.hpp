@@ -7,6 +7,7 @@
 #include "fsw/commanding/ingest.hpp"
 #include "fsw/estimation/estimator.hpp"
 #include "fsw/guidance/guidance.hpp"
+#include "fsw/health/fault_protection.hpp"
 #include "fsw/heartbeat/heartbeat.hpp"
 #include "fsw/localisation/localiser.hpp"
 #include "fsw/motion/step.hpp"
@@ -49,7 +50,8 @@ extern planning::ObstacleExtractor obstacle_extractor;
 extern reactive::ReactiveAvoider reactive_avoider;
 extern guidance::Guidance guidance;
 extern localisation::Localiser localiser;
-extern navigation::Sequencer sequencer;  //!< the iteration's state machine
+extern navigation::Sequencer sequencer;           //!< the iteration's state machine
+extern health::FaultProtection fault_protection;  //!< the fault table and safe mode
 // The link: commands in, telemetry out (fsw/commanding, fsw/telemetry).
 extern commanding::KeyTable command_keys;  //!< loaded by whoever runs the board
 extern commanding::CommandQueue command_queue;

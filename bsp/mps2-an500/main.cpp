@@ -27,8 +27,6 @@ constexpr std::uint32_t kHangAtTick = 5;
 constexpr std::uint32_t kBackgroundStallTicks = 200;
 // Several tick periods, so that a late tick now and then does not reset the board.
 constexpr std::uint32_t kWatchdogTimeoutNs = 10U * rovernav::config::kTickPeriodNs;
-// The board's own event block, after the components' (fsw/events).
-constexpr std::uint16_t kEventSafeMode = 0x0C01;  //!< arg0 the reset reason
 
 bool contains(const char* text, const char* word) {
   for (const char* start = text; *start != '\0'; ++start) {
@@ -95,8 +93,7 @@ int main() {
 
   RN_ASSERT(topology::configure(safe_mode ? navigation::Mode::kIdle : navigation::Mode::kReactive));
   if (safe_mode) {
-    events::raise(kEventSafeMode, platform::Severity::kWarning,
-                  static_cast<std::int32_t>(reset_reason));
+    topology::fault_protection.enter_safe_mode(health::Fault::kWatchdog, 0);
   }
   bsp::watchdog_start(kWatchdogTimeoutNs);
   RN_ASSERT(platform::tick_start(config::kTickPeriodNs, on_tick, &topology::scheduler));

@@ -29,6 +29,7 @@ reactive::ReactiveAvoider reactive_avoider;
 guidance::Guidance guidance;
 localisation::Localiser localiser;
 navigation::Sequencer sequencer;
+health::FaultProtection fault_protection;
 bsp::Uart1Link link;
 commanding::KeyTable command_keys;
 commanding::CommandQueue command_queue;
@@ -72,7 +73,8 @@ bool built_in_test() {
 }
 
 bool connect() {
-  return range_map_stage.connect(&pipeline_scratch.range_map.generator, &pipeline_scratch_owner) &&
+  return fault_protection.connect(&step_executor) &&
+         range_map_stage.connect(&pipeline_scratch.range_map.generator, &pipeline_scratch_owner) &&
          registration_stage.connect(&pipeline_scratch.registration, &pipeline_scratch_owner) &&
          guidance.connect(
              guidance::GuidancePorts{&planner, &obstacle_extractor, &reactive_avoider}) &&
@@ -86,11 +88,12 @@ bool connect() {
              &localiser,
              &guidance,
              &step_executor,
+             &fault_protection,
              &pipeline_scratch_owner,
          }) &&
-         command_ingest.connect(commanding::IngestPorts{&link, &command_keys, &command_queue,
-                                                        &telemetry_queue, &step_executor,
-                                                        &sequencer, &guidance}) &&
+         command_ingest.connect(
+             commanding::IngestPorts{&link, &command_keys, &command_queue, &telemetry_queue,
+                                     &step_executor, &sequencer, &guidance, &fault_protection}) &&
          command_dispatcher.connect(commanding::DispatcherPorts{
              &sequencer, &guidance, &estimator, &localiser, &range_map_stage, &registration_stage,
              &command_ingest, &command_queue, &telemetry_queue}) &&

@@ -7,6 +7,7 @@
 #include "fsw/commanding/ingest.hpp"
 #include "fsw/estimation/estimator.hpp"
 #include "fsw/guidance/guidance.hpp"
+#include "fsw/health/fault_protection.hpp"
 #include "fsw/heartbeat/heartbeat.hpp"
 #include "fsw/localisation/localiser.hpp"
 #include "fsw/motion/step.hpp"
@@ -41,7 +42,8 @@ extern planning::ObstacleExtractor obstacle_extractor;
 extern reactive::ReactiveAvoider reactive_avoider;
 extern guidance::Guidance guidance;
 extern localisation::Localiser localiser;
-extern navigation::Sequencer sequencer;  //!< the iteration's state machine
+extern navigation::Sequencer sequencer;           //!< the iteration's state machine
+extern health::FaultProtection fault_protection;  //!< the fault table and safe mode
 // The link on UART1: commands in, telemetry out (fsw/commanding, fsw/telemetry).
 extern bsp::Uart1Link link;
 extern commanding::KeyTable command_keys;  //!< empty until a key is provisioned

@@ -54,6 +54,7 @@ reactive::ReactiveAvoider avoider;
 guidance::Guidance guidance;
 localisation::Localiser localiser;
 motion::StepExecutor step_executor;
+health::FaultProtection fault_protection;
 navigation::Sequencer sequencer;
 Eigen::Vector3f terrain_target[kTerrainPoints];
 Eigen::Vector3f terrain_source[kTerrainPoints];
@@ -266,7 +267,8 @@ class TickWheels final : public hal::MotorDrive, public hal::WheelEncoders {
 TickWheels wheels;
 
 void bench_iteration() {
-  bool ok = guidance.connect(guidance::GuidancePorts{&planner, &extractor, &avoider}) &&
+  bool ok = fault_protection.connect(&step_executor) &&
+            guidance.connect(guidance::GuidancePorts{&planner, &extractor, &avoider}) &&
             step_executor.configure(motion::default_motion_config(&wheels, &wheels)) &&
             sequencer.connect(navigation::SequencerPorts{&flash_grabber,
                                                          &scratch.range_map.frame,
@@ -277,6 +279,7 @@ void bench_iteration() {
                                                          &localiser,
                                                          &guidance,
                                                          &step_executor,
+                                                         &fault_protection,
                                                          &scratch_owner});
   // A goal straight ahead: the first step is the 20 cm drive that the second stop was taken at.
   navigation::MissionConfig mission = navigation::default_mission_config(

@@ -41,6 +41,7 @@ constexpr FunctionInfo kFunctions[] = {
     {Function::kAddLandmark, "add_landmark", 3 * kF64},
     {Function::kAddLineLandmark, "add_line_landmark", 5 * kF64},
     {Function::kClearLandmarks, "clear_landmarks", 0},
+    {Function::kClearSafeMode, "clear_safe_mode", 0},
 };
 
 const FunctionInfo* info_of(std::uint8_t code) {
@@ -201,6 +202,7 @@ void read_arguments(ArgumentReader& in, Command& c) {
     case Function::kStop:
     case Function::kRequestRangeMap:
     case Function::kClearLandmarks:
+    case Function::kClearSafeMode:
       break;
   }
 }
@@ -278,6 +280,7 @@ void write_arguments(const Command& c, ccsds::WireWriter& out) {
     case Function::kStop:
     case Function::kRequestRangeMap:
     case Function::kClearLandmarks:
+    case Function::kClearSafeMode:
       break;
   }
 }

@@ -165,6 +165,10 @@ Reason CommandDispatcher::execute(const Command& c) {
     case Function::kClearLandmarks:
       ports_.localiser->clear_landmarks();
       break;
+    case Function::kClearSafeMode:
+      ok = ports_.sequencer->clear_safe_mode();
+      housekeeping_due_ = true;
+      break;
   }
   return ok ? Reason::kNone : Reason::kRefused;
 }

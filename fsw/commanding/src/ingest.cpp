@@ -1,5 +1,7 @@
 #include "fsw/commanding/ingest.hpp"
 
+#include "fsw/config/health_config.hpp"
+
 namespace rovernav::commanding {
 namespace {
 using platform::Severity;
@@ -55,14 +57,16 @@ Reason mode_check(const Command& command, const navigation::Sequencer& sequencer
       if (command.mode == static_cast<std::uint8_t>(guidance::Mode::kIdle)) {
         return Reason::kNone;
       }
-      if (!idle) {
-        return Reason::kWrongMode;  // one mission at a time: idle or stop first
+      if (!idle || sequencer.safe_mode()) {
+        return Reason::kWrongMode;  // one mission at a time, none in safe mode
       }
       if (command.mode == static_cast<std::uint8_t>(guidance::Mode::kGoToGoal) &&
           !guidance.planner().has_goal()) {
         return Reason::kWrongMode;  // go-to-goal needs a goal
       }
       return Reason::kNone;
+    case Function::kClearSafeMode:
+      return (idle && sequencer.safe_mode()) ? Reason::kNone : Reason::kWrongMode;
     default:
       return Reason::kNone;
   }
@@ -76,6 +80,8 @@ bool CommandIngest::connect(const IngestPorts& ports) {
   decoder_.reset();
   replay_ = auth::ReplayWindow{};
   stats_ = IngestStats{};
+  heard_ = false;
+  silence_reported_ = false;
   stop_latched_.store(false);
   Command stale{};
   while (connected_ && ports_.queue->pop(&stale)) {
@@ -83,10 +89,12 @@ bool CommandIngest::connect(const IngestPorts& ports) {
   return connected_;
 }
 
-void CommandIngest::run(std::uint32_t /*tick*/) {
+void CommandIngest::run(std::uint32_t tick) {
   if (!connected_) {
     return;
   }
+  tick_ = tick;
+  watch_link();
   std::uint8_t* const bytes = rx_bytes_;
   const std::size_t n = ports_.link->read(bytes, sizeof rx_bytes_);
   stats_.bytes += static_cast<std::uint32_t>(n);
@@ -105,6 +113,16 @@ void CommandIngest::run(std::uint32_t /*tick*/) {
         break;
     }
   }
+}
+
+void CommandIngest::watch_link() {
+  // Only a mission makes silence a hazard: a moving rover nobody can stop.
+  if (ports_.health == nullptr || !heard_ || silence_reported_ || ports_.sequencer->finished() ||
+      tick_ - last_command_tick_ <= config::kLinkSilenceBoundTicks) {
+    return;
+  }
+  silence_reported_ = true;
+  (void)ports_.health->report(health::Fault::kLinkSilent, ports_.sequencer->iteration());
 }
 
 void CommandIngest::reject(const DecodeResult& result, const Command* command) {
@@ -146,6 +164,9 @@ void CommandIngest::handle_packet(const std::uint8_t* bytes, std::size_t size) {
     return;
   }
   ++stats_.accepted;
+  heard_ = true;
+  last_command_tick_ = tick_;
+  silence_reported_ = false;
   acknowledge(ports_.telemetry, command, AckOutcome::kAccepted, Reason::kNone);
   events::raise(kEventCommandAccepted, Severity::kInfo, static_cast<std::int32_t>(command.function),
                 static_cast<std::int32_t>(command.packet_sequence));

@@ -348,6 +348,60 @@ void Estimator::propagate(double dphi_left_rad, double dphi_right_rad) {
     x_(kTheta) = wrap_angle_rad(theta_rad + dtheta_rad);
   }
   counters_.substeps += n;
+  if (!finite()) {
+    // Too costly per tick to copy the state first: fall back to the vision reference, the last
+    // state the filter vouches for (the wheels' motion since is lost; safe mode follows).
+    x_ = ref_;
+    p_ = p_ref_;
+    c_ref_ = p_ref_;
+    dr_ = dr_.allFinite() ? dr_ : ref_;
+    ++counters_.non_finite;
+    events::raise(kEventNonFinite, platform::Severity::kError,
+                  static_cast<std::int32_t>(counters_.non_finite));
+  }
+}
+
+bool Estimator::finite() const {
+  // A NaN or infinity anywhere makes the sum one too (a sum overflowing is a bound exceeded).
+  return std::isfinite(x_.sum() + dr_.sum() + p_.sum() + c_ref_.sum());
+}
+
+bool Estimator::keep_if_finite(const Saved& before) {
+  if (finite()) {
+    return true;
+  }
+  x_ = before.x;
+  dr_ = before.dr;
+  p_ = before.p;
+  c_ref_ = before.c_ref;
+  ++counters_.non_finite;
+  events::raise(kEventNonFinite, platform::Severity::kError,
+                static_cast<std::int32_t>(counters_.non_finite));
+  return false;
+}
+
+bool Estimator::add_wheel_uncertainty(double sd_left_rad, double sd_right_rad) {
+  RN_ASSERT(configured_);
+  if (!std::isfinite(sd_left_rad) || !std::isfinite(sd_right_rad) || !(sd_left_rad >= 0.0) ||
+      !(sd_right_rad >= 0.0)) {
+    return false;
+  }
+  // d(X, Y, theta) / d(phi) of a short step at heading theta (eqs. 8-10): each side moves the
+  // centre by R/2 along the heading and turns it by -+R/(2B).
+  const double half_r = 0.5 * config_.wheel_radius_m;
+  const double c = half_r * std::cos(x_(kTheta));
+  const double s = half_r * std::sin(x_(kTheta));
+  const double turn = half_r / config_.half_base_m;
+  const Vector3 left(c, s, -turn);
+  const Vector3 right(c, s, turn);
+  const Saved before = save();
+  p_ = symmetric_part(p_ + (sd_left_rad * sd_left_rad) * left * left.transpose() +
+                      (sd_right_rad * sd_right_rad) * right * right.transpose());
+  if (!keep_if_finite(before)) {
+    return false;
+  }
+  ++counters_.wheel_uncertainties;
+  return true;
 }
 
 VisionOutcome Estimator::update_vision(const geometry::Pose2& motion_in_reference_frame,
@@ -431,6 +485,7 @@ VisionOutcome Estimator::update_vision(const geometry::Pose2& motion_in_referenc
   for (int row = 0; row < 3; ++row) {  // row i of W solves L w_i = (row i of P_cross)^T
     w.row(row) = forward_substitute(chol, p_cross.row(row).transpose()).transpose();
   }
+  const Saved before = save();
   x_ += w * whitened;
   x_(kTheta) = wrap_angle_rad(x_(kTheta));
   for (int i = 0; i < 3; ++i) {
@@ -438,6 +493,9 @@ VisionOutcome Estimator::update_vision(const geometry::Pose2& motion_in_referenc
       p_(i, k) -= w.row(i).dot(w.row(k));
       p_(k, i) = p_(i, k);
     }
+  }
+  if (!keep_if_finite(before)) {
+    return {VisionStatus::kInvalidInput, d2};
   }
 
   ++counters_.vision_used;
@@ -524,6 +582,7 @@ VisionOutcome Estimator::fuse_sighting(const Eigen::Matrix<double, 3, N>& gain,
     events::raise(kEventLandmarkRejected, platform::Severity::kInfo, arg0, kind);
     return {VisionStatus::kRejected, d2};
   }
+  const Saved before = save();
   x_ += gain * innovation;
   x_(kTheta) = wrap_angle_rad(x_(kTheta));
   // Joseph form; the updated error is (I - K H) e + K v, so the cross-covariance with the
@@ -532,6 +591,9 @@ VisionOutcome Estimator::fuse_sighting(const Eigen::Matrix<double, 3, N>& gain,
   p_ = symmetric_part(keep * p_ * keep.transpose() + r_m2 * gain * gain.transpose());
   if (config_.update_form == UpdateForm::kReferenceCorrelated) {
     c_ref_ = keep * c_ref_;
+  }
+  if (!keep_if_finite(before)) {
+    return {VisionStatus::kInvalidInput, d2};
   }
   ++counters_.landmarks_used;
   return {VisionStatus::kUsed, d2};
@@ -595,8 +657,9 @@ bool Estimator::inflate(const Vector3& variance) {
   if (!variance.allFinite() || (variance.array() < 0.0).any()) {
     return false;
   }
+  const Saved before = save();
   p_ += variance.asDiagonal();
-  return true;
+  return keep_if_finite(before);
 }
 
 }  // namespace rovernav::estimation

@@ -65,7 +65,9 @@ MotionConfig default_motion_config(hal::MotorDrive* motors, hal::WheelEncoders* 
                       config::kTurnStepRad,
                       config::kForwardStepTimeoutTicks,
                       config::kTurnStepTimeoutTicks,
-                      config::kStepSettleTicks};
+                      config::kStepSettleTicks,
+                      config::kStuckEncoderEvidenceCounts,
+                      config::kMaxWheelRadPerTick};
 }
 
 std::int32_t counts_for_wheel_rad(double wheel_rad, std::int32_t counts_per_rev) {
@@ -79,7 +81,8 @@ bool StepExecutor::configure(const MotionConfig& config) {
                 positive(config.wheel_radius_m) && positive(config.half_wheel_base_m) &&
                 config.counts_per_rev > 0 && positive(config.forward_step_m) &&
                 positive(config.turn_step_rad) && config.turn_step_rad < geometry::kPi &&
-                config.forward_timeout_ticks > 0U && config.turn_timeout_ticks > 0U;
+                config.forward_timeout_ticks > 0U && config.turn_timeout_ticks > 0U &&
+                config.stuck_evidence_counts > 0 && positive(config.max_wheel_rad_per_tick);
   if (!configured_) {
     return false;
   }
@@ -169,6 +172,7 @@ void StepExecutor::begin(std::uint32_t tick) {
     finish(StepOutcome::kAborted, tick, nullptr);
     return;
   }
+  stuck_side_ = -1;
   const hal::Status read = config_.encoders->read(&start_);
   if (read != hal::Status::kOk) {
     events::raise(kEventEncoderFault, platform::Severity::kError, static_cast<std::int32_t>(read),
@@ -176,6 +180,8 @@ void StepExecutor::begin(std::uint32_t tick) {
     finish(StepOutcome::kEncoderFault, tick, nullptr);
     return;
   }
+  last_good_ = start_;
+  last_good_tick_ = tick;
   const hal::Status left = config_.motors->set(hal::Side::kLeft, targets_.left);
   const hal::Status right = config_.motors->set(hal::Side::kRight, targets_.right);
   left_on_ = true;
@@ -218,15 +224,28 @@ void StepExecutor::drive(std::uint32_t tick) {
   hal::EncoderSample now{};
   const hal::Status read = config_.encoders->read(&now);
   if (read != hal::Status::kOk) {
-    stop_all();
+    // Motors off; the settle reading measures the whole step if the encoders answer again.
     events::raise(kEventEncoderFault, platform::Severity::kError, static_cast<std::int32_t>(read),
                   static_cast<std::int32_t>(kind_));
-    finish(StepOutcome::kEncoderFault, tick, nullptr);
+    end_early(StepOutcome::kEncoderFault, tick);
     return;
   }
+  last_good_ = now;
+  last_good_tick_ = tick;
   static_assert(hal::kWheelsPerSide == 3, "side progress is the median of three wheels");
   const std::int32_t left = side_progress(now, 0, targets_.left);
   const std::int32_t right = side_progress(now, hal::kWheelsPerSide, targets_.right);
+  if (left_on_ && right_on_) {
+    // Both motors have run equally long, so both sides should have turned about equally.
+    const std::int32_t evidence = config_.stuck_evidence_counts;
+    if ((left <= 0 && right >= evidence) || (right <= 0 && left >= evidence)) {
+      stuck_side_ = (left <= 0) ? 0 : 1;
+      events::raise(kEventEncoderStuck, platform::Severity::kError, stuck_side_,
+                    static_cast<std::int32_t>(kind_));
+      end_early(StepOutcome::kEncoderStuck, tick);
+      return;
+    }
+  }
   if (left_on_ && left >= targets_.counts) {
     left_on_ = false;
     const hal::Status s = config_.motors->set(hal::Side::kLeft, hal::Drive::kOff);
@@ -268,6 +287,16 @@ void StepExecutor::drive(std::uint32_t tick) {
   }
 }
 
+void StepExecutor::end_early(StepOutcome outcome, std::uint32_t tick) {
+  stop_all();
+  settle_outcome_ = outcome;
+  settle_count_ = 0;
+  state_ = State::kSettling;
+  if (config_.settle_ticks == 0U) {
+    settle(tick);
+  }
+}
+
 void StepExecutor::settle(std::uint32_t tick) {
   ++settle_count_;
   if (settle_count_ < config_.settle_ticks) {
@@ -276,12 +305,21 @@ void StepExecutor::settle(std::uint32_t tick) {
   hal::EncoderSample now{};
   const hal::Status read = config_.encoders->read(&now);
   if (read != hal::Status::kOk) {
-    events::raise(kEventEncoderFault, platform::Severity::kError, static_cast<std::int32_t>(read),
-                  static_cast<std::int32_t>(kind_));
-    finish(StepOutcome::kEncoderFault, tick, nullptr);
+    if (settle_outcome_ != StepOutcome::kEncoderFault) {
+      events::raise(kEventEncoderFault, platform::Severity::kError, static_cast<std::int32_t>(read),
+                    static_cast<std::int32_t>(kind_));
+    }
+    // What the wheels did since the last reading is unknown: at most the top speed for as long.
+    finish(StepOutcome::kEncoderFault, tick, &last_good_, tick - last_good_tick_);
     return;
   }
   finish(settle_outcome_, tick, &now);
+}
+
+void StepExecutor::add_unmeasured(double unknown_rad, hal::Drive drive, double* wheel_rad,
+                                  double* sd_rad) const {
+  *wheel_rad += 0.5 * unknown_rad * static_cast<double>(direction_sign(drive));
+  *sd_rad = 0.5 * unknown_rad;
 }
 
 void StepExecutor::stop_all() {
@@ -297,8 +335,9 @@ void StepExecutor::stop_all() {
   }
 }
 
-void StepExecutor::finish(StepOutcome outcome, std::uint32_t tick, const hal::EncoderSample* last) {
-  StepRecord record{kind_, outcome, tick - start_tick_, targets_.counts, {}, 0.0, 0.0};
+void StepExecutor::finish(StepOutcome outcome, std::uint32_t tick, const hal::EncoderSample* last,
+                          std::uint32_t unmeasured_ticks) {
+  StepRecord record{kind_, outcome, tick - start_tick_, targets_.counts, {}, 0.0, 0.0, 0.0, 0.0};
   if (last != nullptr) {
     double left = 0.0;
     double right = 0.0;
@@ -309,6 +348,22 @@ void StepExecutor::finish(StepOutcome outcome, std::uint32_t tick, const hal::En
     const double rad_per_count = 2.0 * geometry::kPi / static_cast<double>(config_.counts_per_rev);
     record.left_wheel_rad = left / static_cast<double>(hal::kWheelsPerSide) * rad_per_count;
     record.right_wheel_rad = right / static_cast<double>(hal::kWheelsPerSide) * rad_per_count;
+  }
+  if (outcome == StepOutcome::kEncoderStuck && last != nullptr) {
+    // The stuck side turned somewhere between not at all and as far as the other side.
+    const bool left_stuck = stuck_side_ == 0;
+    double& stuck_rad = left_stuck ? record.left_wheel_rad : record.right_wheel_rad;
+    double& stuck_sd = left_stuck ? record.left_wheel_sd_rad : record.right_wheel_sd_rad;
+    const double other_rad = std::fabs(left_stuck ? record.right_wheel_rad : record.left_wheel_rad);
+    stuck_rad = 0.0;
+    add_unmeasured(other_rad, left_stuck ? targets_.left : targets_.right, &stuck_rad, &stuck_sd);
+  }
+  if (unmeasured_ticks > 0U) {
+    const double unknown_rad =
+        static_cast<double>(unmeasured_ticks) * config_.max_wheel_rad_per_tick;
+    add_unmeasured(unknown_rad, targets_.left, &record.left_wheel_rad, &record.left_wheel_sd_rad);
+    add_unmeasured(unknown_rad, targets_.right, &record.right_wheel_rad,
+                   &record.right_wheel_sd_rad);
   }
   platform::CriticalSection lock;
   last_ = record;
@@ -327,6 +382,9 @@ void StepExecutor::finish(StepOutcome outcome, std::uint32_t tick, const hal::En
       break;
     case StepOutcome::kAborted:
       ++stats_.aborted;
+      break;
+    case StepOutcome::kEncoderStuck:
+      ++stats_.encoders_stuck;
       break;
     case StepOutcome::kNone:
       break;

@@ -1,9 +1,15 @@
 #include "fsw/navigation/sequencer.hpp"
 
+#include <cmath>
+
+#include "fsw/config/health_config.hpp"
 #include "fsw/config/navigation_config.hpp"
+#include "fsw/imaging/exposure.hpp"
 
 namespace rovernav::navigation {
 namespace {
+using health::Fault;
+using health::Response;
 using platform::Severity;
 }  // namespace
 
@@ -30,7 +36,7 @@ bool Sequencer::connect(const SequencerPorts& ports) {
                ports.maps[1] != nullptr && ports.maps[0] != ports.maps[1] &&
                ports.range_map != nullptr && ports.registration != nullptr &&
                ports.estimator != nullptr && ports.localiser != nullptr &&
-               ports.guidance != nullptr && ports.motion != nullptr;
+               ports.guidance != nullptr && ports.motion != nullptr && ports.health != nullptr;
   ports_ = connected_ ? ports : SequencerPorts{};
   configured_ = false;  // a new connection needs a mission configured on it
   state_ = State::kIdle;
@@ -60,8 +66,9 @@ bool Sequencer::configure(const MissionConfig& mission) {
 }
 
 bool Sequencer::start(Mode mode, std::uint32_t max_iterations) {
-  if (!configured_ || state_ != State::kIdle || mode == Mode::kIdle || max_iterations == 0U ||
-      max_iterations > config::kMaxNavigationIterations || !ports_.guidance->set_mode(mode)) {
+  if (!configured_ || state_ != State::kIdle || safe_mode() || mode == Mode::kIdle ||
+      max_iterations == 0U || max_iterations > config::kMaxNavigationIterations ||
+      !ports_.guidance->set_mode(mode)) {
     return false;
   }
   mission_.max_iterations = max_iterations;
@@ -77,6 +84,10 @@ void Sequencer::request_stop() {
   }
 }
 
+bool Sequencer::clear_safe_mode() {
+  return connected_ && state_ == State::kIdle && ports_.health->leave_safe_mode(iteration_);
+}
+
 void Sequencer::begin_mission() {
   iteration_ = 0;
   records_ = 0;
@@ -89,11 +100,15 @@ void Sequencer::begin_mission() {
   record_ = IterationRecord{};
   stats_ = NavigationStats{};
   stop_requested_ = false;
+  non_finite_seen_ = ports_.estimator->counters().non_finite;
 }
 
 bool Sequencer::step() {
   if (!configured_) {
     return false;
+  }
+  if (state_ != State::kIdle && ports_.health->safe_mode()) {
+    stop_requested_ = true;  // fault protection has stopped the motors; the mission ends here
   }
   if (stop_requested_ && state_ != State::kMoving && state_ != State::kIdle) {
     end_mission();
@@ -134,6 +149,23 @@ void Sequencer::acquire() {
   record_.vision_noise_scale = 1.0;
   record_.step = motion::StepKind::kNone;
   have_map_ = false;
+  for (std::uint32_t attempt = 0; attempt < config::kCameraAttemptsPerIteration; ++attempt) {
+    const Fault fault = acquire_once();
+    if (fault == Fault::kNone) {
+      ports_.health->clear(Fault::kCameraTimeout);
+      ports_.health->clear(Fault::kBadFrame);
+      state_ = State::kRangeMap;
+      return;
+    }
+    if (ports_.health->report(fault, iteration_) == Response::kSafeMode) {
+      break;
+    }
+  }
+  fail_vision(VisionFailure::kAcquire);
+  state_ = State::kPlan;
+}
+
+health::Fault Sequencer::acquire_once() {
   hal::FrameInfo info{};
   RN_ASSERT(ports_.frame_region == nullptr || ports_.frame_region->holder() == nullptr);
   const hal::Status status =
@@ -141,11 +173,39 @@ void Sequencer::acquire() {
   const camera::Cahvor& camera = mission_.range_map.left_camera;
   if (status != hal::Status::kOk || info.width_px != camera.width_px ||
       info.height_px != camera.height_px) {
-    fail_vision(VisionFailure::kAcquire);
-    state_ = State::kPlan;
-    return;
+    return Fault::kCameraTimeout;
   }
-  state_ = State::kRangeMap;
+  const imaging::GreyView left{ports_.frame->left, camera.width_px, camera.height_px};
+  const imaging::GreyView right{ports_.frame->right, camera.width_px, camera.height_px};
+  if (imaging::check_exposure(left) != imaging::Exposure::kGood ||
+      imaging::check_exposure(right) != imaging::Exposure::kGood) {
+    return Fault::kBadFrame;
+  }
+  return Fault::kNone;
+}
+
+bool Sequencer::filter_finite() {
+  const std::uint32_t count = ports_.estimator->counters().non_finite;
+  if (count == non_finite_seen_ && ports_.estimator->finite()) {
+    return true;
+  }
+  non_finite_seen_ = count;
+  (void)ports_.health->report(Fault::kNonFinite, iteration_);
+  return false;
+}
+
+bool Sequencer::pose_lost() {
+  // The position covariance's larger eigenvalue: the 1-sigma ellipse's semi-major axis squared.
+  const estimation::Matrix3& p = ports_.estimator->covariance();
+  const double mean_m2 = 0.5 * (p(0, 0) + p(1, 1));
+  const double half_diff_m2 = 0.5 * (p(0, 0) - p(1, 1));
+  const double major_m2 = mean_m2 + std::sqrt(half_diff_m2 * half_diff_m2 + p(0, 1) * p(0, 1));
+  const double bound_m = config::kPoseLost3SigmaM / 3.0;
+  if (major_m2 <= bound_m * bound_m) {
+    return false;
+  }
+  (void)ports_.health->report(Fault::kPoseLost, iteration_);
+  return true;
 }
 
 void Sequencer::make_range_map() {
@@ -200,6 +260,7 @@ void Sequencer::register_and_update() {
   record_.icp_matches = measured.icp.matches;
   if (measured.verdict == registration::Verdict::kFailed) {
     fail_vision(VisionFailure::kRegistration);
+    (void)ports_.health->report(Fault::kVisionDivergence, iteration_);
     keep_or_renew_reference();
     return;
   }
@@ -207,10 +268,12 @@ void Sequencer::register_and_update() {
   record_.motion_measured = true;
   if (measured.verdict == registration::Verdict::kImplausible) {
     fail_vision(VisionFailure::kImplausible);
+    (void)ports_.health->report(Fault::kVisionDivergence, iteration_);
     keep_or_renew_reference();
     return;
   }
   fuse_vision(measured);
+  (void)filter_finite();
 }
 
 void Sequencer::fuse_vision(const registration::Measurement& measured) {
@@ -222,6 +285,7 @@ void Sequencer::fuse_vision(const registration::Measurement& measured) {
   }
   record_.mahalanobis_sq = outcome.mahalanobis_sq;
   if (outcome.status == estimation::VisionStatus::kUsed) {
+    ports_.health->clear(Fault::kVisionDivergence);
     record_.vision = VisionStatus::kUsed;
     ++stats_.vision_used;
     // The filter made the updated state its reference; this map is where it was taken.
@@ -230,6 +294,7 @@ void Sequencer::fuse_vision(const registration::Measurement& measured) {
   }
   record_.vision = VisionStatus::kRejected;
   ++stats_.vision_rejected;
+  (void)ports_.health->report(Fault::kVisionDivergence, iteration_);
   keep_or_renew_reference();
 }
 
@@ -283,6 +348,12 @@ void Sequencer::plan_and_move() {
   {
     const StageTimer timer(&record_.costs, Stage::kPlanning);
     localise(ports_.estimator->state());
+    if (!filter_finite() || pose_lost()) {
+      // Nowhere to plan from: the iteration is recorded standing, and the mission ends.
+      record_iteration(motion::StepKind::kNone);
+      end_mission();
+      return;
+    }
     decision = ports_.guidance->decide(ports_.estimator->state(),
                                        have_map_ ? ports_.maps[latest_] : nullptr);
   }
@@ -339,11 +410,37 @@ void Sequencer::start_step(motion::StepKind step) {
 
 void Sequencer::finish_step() {
   const motion::StepRecord step = ports_.motion->last_step();
-  if (step.outcome == motion::StepOutcome::kStalled) {
-    ++stats_.steps_stalled;
+  health::FaultProtection& health = *ports_.health;
+  switch (step.outcome) {
+    case motion::StepOutcome::kDone:
+      health.clear(Fault::kWheelStall);
+      health.clear(Fault::kEncoderStuck);
+      health.clear(Fault::kEncoderFault);
+      break;
+    case motion::StepOutcome::kStalled:
+      ++stats_.steps_stalled;
+      (void)health.report(Fault::kWheelStall, iteration_);
+      break;
+    case motion::StepOutcome::kEncoderStuck:
+      (void)health.report(Fault::kEncoderStuck, iteration_);
+      break;
+    case motion::StepOutcome::kEncoderFault:
+      (void)health.report(Fault::kEncoderFault, iteration_);
+      break;
+    case motion::StepOutcome::kMotorFault:
+      (void)health.report(Fault::kMotorFault, iteration_);
+      break;
+    case motion::StepOutcome::kAborted:
+    case motion::StepOutcome::kNone:
+      break;
   }
-  // The wheels' own rotation drives the filter, whatever the step's outcome (eqs. (8)-(13)).
+  // The wheels' own rotation drives the filter, whatever the step's outcome (eqs. (8)-(13)); a
+  // part the encoders could not measure widens the covariance instead of counting as zero.
   ports_.estimator->propagate(step.left_wheel_rad, step.right_wheel_rad);
+  if (step.left_wheel_sd_rad > 0.0 || step.right_wheel_sd_rad > 0.0) {
+    (void)ports_.estimator->add_wheel_uncertainty(step.left_wheel_sd_rad, step.right_wheel_sd_rad);
+  }
+  (void)filter_finite();
   ++iteration_;
   state_ = State::kAcquire;
 }

@@ -261,6 +261,7 @@ inline Command valid_command(Function function, std::uint32_t auth_sequence) {
     case Function::kStop:
     case Function::kRequestRangeMap:
     case Function::kClearLandmarks:
+    case Function::kClearSafeMode:
       break;
   }
   return c;
@@ -273,7 +274,7 @@ constexpr Function kAllFunctions[] = {
     Function::kStop,           Function::kSetFilter,       Function::kSetRangeMap,
     Function::kSetLandmarks,   Function::kRequestRangeMap, Function::kSetPose,
     Function::kSetWorkspace,   Function::kAddLandmark,     Function::kAddLineLandmark,
-    Function::kClearLandmarks,
+    Function::kClearLandmarks, Function::kClearSafeMode,
 };
 
 }  // namespace rovernav::commanding::test

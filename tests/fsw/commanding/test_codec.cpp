@@ -74,7 +74,7 @@ TEST(CommandCodec, EveryFunctionCodeIsCoveredByTheseTests) {
     CHECK_EQUAL(listed, function_known(static_cast<std::uint8_t>(code)));
     known += listed ? 1U : 0U;
   }
-  LONGS_EQUAL(16, known);
+  LONGS_EQUAL(17, known);
 }
 
 TEST(CommandCodec, ArgumentBytesAreTheDocumentedLayouts) {

@@ -1,7 +1,7 @@
-// The dispatcher on the host-sim topology with no world attached (the hardware absent: the
-// cameras time out, the motors fault): commands go up as COBS frames on the board's link, the
-// scheduler runs its ticks and background slices, and the telemetry that comes down is parsed
-// with the packet codec and the telemetry layouts. Commands execute between two sequencer
+// The dispatcher on the host-sim topology with the simulated pit attached (it advances with the
+// ticks; a test may detach a device to make it fail): commands go up as COBS frames on the board's
+// link, the scheduler runs its ticks and background slices, and the telemetry that comes down is
+// parsed with the packet codec and the telemetry layouts. Commands execute between two sequencer
 // stages, change what they name, and a component's refusal fails the command and changes nothing.
 // The project headers come first: CppUTest's leak-detector macros must not see the standard ones.
 #include "command_test_support.hpp"
@@ -14,10 +14,13 @@
 #include "fsw/events/events.hpp"
 #include "fsw/navigation/mission.hpp"
 #include "fsw/telemetry/packets.hpp"
+#include "host_sim/sim/simulator.hpp"
+#include "host_sim/sim/stereo_rig.hpp"
 #include "topology.hpp"
 
 #include <cstddef>
 #include <cstdint>
+#include <memory>
 #include <vector>
 
 #include <CppUTest/TestHarness.h>
@@ -33,6 +36,11 @@ std::uint64_t g_clock_ns = 0;
 std::uint64_t test_clock() {
   return g_clock_ns;
 }
+
+// Built before the tests run (the leak detector would count it otherwise).
+const std::shared_ptr<const sim::StereoRig> kRig =
+    std::make_shared<const sim::StereoRig>(sim::StereoRigConfig::nominal());
+std::unique_ptr<sim::Simulator> g_world;  // each test's pit, made in setup
 
 //! What came down the link since the last clear().
 struct Downlinked {
@@ -109,6 +117,7 @@ std::uint16_t send(Command c, const std::uint8_t* key = good_key()) {
 //! One board tick (ingest, motion, housekeeping, downlink), then what it sent down.
 void tick() {
   topology::scheduler.on_tick();
+  g_world->advance(static_cast<double>(config::kTickPeriodNs) * 1e-9);
   g_clock_ns += config::kTickPeriodNs;
   receive();
 }
@@ -151,11 +160,9 @@ void check_outcome(std::uint16_t sequence, AckOutcome outcome, Reason reason = R
 }
 
 navigation::MissionConfig idle_mission() {
-  camera::Cahvor left{};
-  camera::Cahvor right{};
-  camera::nominal_stereo_pair(&left, &right);
-  return navigation::default_mission_config(left, right, navigation::Mode::kIdle,
-                                            geometry::Pose2{0.0, 0.0, 0.0});
+  return navigation::default_mission_config(kRig->left_model(), kRig->right_model(),
+                                            navigation::Mode::kIdle,
+                                            geometry::Pose2{2.0, 2.25, 0.0});
 }
 
 Command obstacle(std::uint8_t kind, double x, double y, double a, double b, double tilt) {
@@ -197,7 +204,11 @@ topology::step_executor.abort();
 for (std::uint32_t n = 0; n < 100U && topology::step_executor.busy(); ++n) {
   topology::step_executor.run(n);
 }
-CHECK(topology::configure(nullptr, test_clock));
+sim::SimConfig world{};
+world.rover.start = geometry::Pose2{2.0, 2.25, 0.0};
+world.world.keep_clear.push_back(sim::KeepClear{2.0, 2.25, 0.8});
+g_world = std::make_unique<sim::Simulator>(world, kRig);
+CHECK(topology::configure(g_world.get(), test_clock));
 topology::command_keys.clear();
 CHECK(topology::command_keys.load(kKeyId, good_key()));
 // The board boots idle with its calibration and the flight defaults, as the bench's does.
@@ -205,6 +216,7 @@ CHECK(topology::sequencer.configure(idle_mission()));
 }
 void teardown() override {
   topology::detach();
+  g_world.reset();
   g_down = Downlinked{};  // frees what the test received before the leak check
 }
 }
@@ -344,14 +356,18 @@ TEST(CommandDispatcher, ACommandRunsBeforeTheNextStageNotAfterIt) {
 
 TEST(CommandDispatcher, AMissionRunsAndSendsOneRecordPerIteration) {
   start_reactive(3);
-  run_ticks(300);
+  for (int n = 0; n < 3000 && !topology::sequencer.finished(); ++n) {
+    run_ticks(1);
+  }
+  run_ticks(2);  // the last record goes down the tick after it was taken
   CHECK(topology::sequencer.finished());
   LONGS_EQUAL(3, topology::sequencer.records());
   LONGS_EQUAL(3, g_down.records.size());
   for (std::size_t i = 0; i < g_down.records.size(); ++i) {
     LONGS_EQUAL(i, g_down.records[i].iteration);
-    LONGS_EQUAL(static_cast<int>(navigation::VisionStatus::kFailed), g_down.records[i].vision);
   }
+  // The first map is the vision reference: nothing to measure against yet.
+  LONGS_EQUAL(static_cast<int>(navigation::VisionStatus::kNone), g_down.records[0].vision);
   // The mission's end sent housekeeping at once, idle.
   CHECK(!g_down.housekeeping.empty());
   const telemetry::Housekeeping& last = g_down.housekeeping.back();
@@ -434,4 +450,38 @@ TEST(CommandDispatcher, HousekeepingCarriesTheLinkCounters) {
   LONGS_EQUAL(config::kHousekeepingPeriodTicks, h.ticks - g_down.housekeeping[1].ticks);
   LONGS_EQUAL(config::kHousekeepingPeriodTicks,
               g_down.housekeeping[1].ticks - g_down.housekeeping[0].ticks);
+}
+
+TEST(CommandDispatcher, AMotorFaultEntersSafeModeWhichOnlyClearSafeModeLeaves) {
+  // GIVEN a mission under way WHEN the motor drives stop answering
+  start_reactive(50);
+  topology::motors.attach(nullptr);
+  for (int n = 0; n < 2000 && !topology::sequencer.finished(); ++n) {
+    run_ticks(1);
+  }
+  // THEN safe mode, for the motor fault, and the mission has ended
+  CHECK(topology::sequencer.finished());
+  CHECK(topology::fault_protection.safe_mode());
+  CHECK(topology::fault_protection.safe_mode_reason() == health::Fault::kMotorFault);
+  bool raised = false;
+  const events::SystemEventLog& log = events::log();
+  for (std::size_t i = 0; i < log.size(); ++i) {
+    raised = raised || (log.at(i).id == health::kEventSafeModeEntered &&
+                        log.at(i).arg0 == static_cast<std::int32_t>(health::Fault::kMotorFault));
+  }
+  CHECK(raised);
+  // WHEN a mission is commanded THEN it is rejected; commands are still served
+  const std::uint16_t refused = send(mode_command(guidance::Mode::kReactive, 5));
+  const std::uint16_t noop = send(make_command(Function::kNoOp));
+  run_ticks(3);
+  LONGS_EQUAL(1, acks_of(refused).size());
+  LONGS_EQUAL(static_cast<int>(Reason::kWrongMode), acks_of(refused)[0].reason);
+  check_outcome(noop, AckOutcome::kCompleted);
+  // WHEN the motors answer again and clear_safe_mode is sent THEN a mission starts
+  topology::motors.attach(g_world.get());
+  const std::uint16_t cleared = send(make_command(Function::kClearSafeMode));
+  run_ticks(3);
+  check_outcome(cleared, AckOutcome::kCompleted);
+  CHECK_FALSE(topology::fault_protection.safe_mode());
+  start_reactive(5);
 }

@@ -8,6 +8,7 @@
 #include "fsw/ccsds/packet.hpp"
 #include "fsw/commanding/command.hpp"
 #include "fsw/commanding/ingest.hpp"
+#include "fsw/config/health_config.hpp"
 #include "fsw/events/events.hpp"
 #include "fsw/navigation/mission.hpp"
 #include "fsw/navigation/sequencer.hpp"
@@ -138,6 +139,7 @@ reactive::ReactiveAvoider g_reactive;
 guidance::Guidance g_guidance;
 localisation::Localiser g_localiser;
 motion::StepExecutor g_motion;
+health::FaultProtection g_health;
 navigation::Sequencer g_sequencer;
 KeyTable g_keys;
 CommandQueue g_queue;
@@ -146,8 +148,8 @@ CommandIngest g_ingest;
 std::uint32_t g_tick = 0;
 
 IngestPorts ingest_ports() {
-  return IngestPorts{&g_link,   &g_keys,      &g_queue,   &g_telemetry,
-                     &g_motion, &g_sequencer, &g_guidance};
+  return IngestPorts{&g_link,   &g_keys,      &g_queue,    &g_telemetry,
+                     &g_motion, &g_sequencer, &g_guidance, &g_health};
 }
 
 navigation::MissionConfig idle_mission() {
@@ -231,6 +233,7 @@ g_telemetry.clear();
 g_keys.clear();
 CHECK(g_keys.load(kKeyId, good_key()));
 CHECK(g_guidance.connect(guidance::GuidancePorts{&g_planner, &g_extractor, &g_reactive}));
+CHECK(g_health.connect(&g_motion));
 CHECK(g_sequencer.connect(navigation::SequencerPorts{&g_camera,
                                                      &g_frame,
                                                      {&g_maps[0], &g_maps[1]},
@@ -239,7 +242,8 @@ CHECK(g_sequencer.connect(navigation::SequencerPorts{&g_camera,
                                                      &g_estimator,
                                                      &g_localiser,
                                                      &g_guidance,
-                                                     &g_motion}));
+                                                     &g_motion,
+                                                     &g_health}));
 // A step the last test left running ends before the executor is configured again.
 g_motion.abort();
 for (int n = 0; n < 100 && g_motion.busy(); ++n) {
@@ -559,9 +563,12 @@ TEST(CommandIngest, ModeCheckWhileAMissionRuns) {
   }
   mode.mode = static_cast<std::uint8_t>(guidance::Mode::kIdle);
   CHECK(mode_check(mode, g_sequencer, g_guidance) == Reason::kNone);
+  // Safe mode is not on: there is none to clear.
+  CHECK(mode_check(valid_command(Function::kClearSafeMode, 1), g_sequencer, g_guidance) ==
+        Reason::kWrongMode);
   // The other functions do not depend on the mode.
   for (Function f : kAllFunctions) {
-    if (f != Function::kSetPose && f != Function::kSetMode) {
+    if (f != Function::kSetPose && f != Function::kSetMode && f != Function::kClearSafeMode) {
       CHECK_TEXT(mode_check(valid_command(f, 1), g_sequencer, g_guidance) == Reason::kNone,
                  function_name(f));
     }
@@ -658,4 +665,55 @@ TEST(CommandIngest, CommandQueueIsFirstInFirstOutAcrossItsWrap) {
   }
   LONGS_EQUAL(pushed, popped);
   LONGS_EQUAL(0, queue.size());
+}
+
+TEST(CommandIngest, SafeModeRefusesAMissionUntilClearSafeModeIsAllowed) {
+  // GIVEN safe mode, idle
+  g_health.enter_safe_mode(health::Fault::kMotorFault, 0);
+  CHECK(g_sequencer.safe_mode());
+  Command go = valid_command(Function::kSetMode, 1);
+  go.mode = static_cast<std::uint8_t>(guidance::Mode::kReactive);
+  // THEN no mission may start, and clearing it is allowed
+  CHECK(mode_check(go, g_sequencer, g_guidance) == Reason::kWrongMode);
+  CHECK_FALSE(g_sequencer.start(navigation::Mode::kReactive, 5));
+  CHECK(mode_check(valid_command(Function::kClearSafeMode, 1), g_sequencer, g_guidance) ==
+        Reason::kNone);
+  // WHEN it is cleared THEN a mission starts again
+  CHECK(g_sequencer.clear_safe_mode());
+  CHECK(mode_check(go, g_sequencer, g_guidance) == Reason::kNone);
+  CHECK(g_sequencer.start(navigation::Mode::kReactive, 5));
+}
+
+TEST(CommandIngest, ALinkSilentBeyondItsBoundDuringAMissionEntersSafeMode) {
+  // GIVEN a command accepted at tick 100 and a mission under way
+  send(valid_command(Function::kNoOp, 1));
+  g_ingest.run(100);
+  LONGS_EQUAL(1, g_ingest.stats().accepted);
+  start_mission();
+  // WHEN the link stays silent up to the bound THEN nothing happens
+  g_ingest.run(100 + config::kLinkSilenceBoundTicks);
+  CHECK_FALSE(g_health.safe_mode());
+  // WHEN one tick more passes THEN safe mode, for link silence, reported once
+  g_ingest.run(101 + config::kLinkSilenceBoundTicks);
+  CHECK(g_health.safe_mode());
+  CHECK(g_health.safe_mode_reason() == health::Fault::kLinkSilent);
+  g_ingest.run(102 + config::kLinkSilenceBoundTicks);
+  LONGS_EQUAL(1, g_health.stats().detected[static_cast<int>(health::Fault::kLinkSilent)]);
+}
+
+TEST(CommandIngest, ALinkNeverHeardIsNotWatched) {
+  // The board's own boot mission, before any ground has spoken, is not a lost link.
+  start_mission();
+  g_ingest.run(10 * config::kLinkSilenceBoundTicks);
+  CHECK_FALSE(g_health.safe_mode());
+}
+
+TEST(CommandIngest, ALinkSilentWhileIdleIsNoFault) {
+  // No moving rover to stop: silence while idle is not a fault.
+  send(valid_command(Function::kNoOp, 1));
+  g_ingest.run(1);
+  LONGS_EQUAL(1, g_ingest.stats().accepted);
+  CHECK(g_sequencer.finished());
+  g_ingest.run(10 * config::kLinkSilenceBoundTicks);
+  CHECK_FALSE(g_health.safe_mode());
 }

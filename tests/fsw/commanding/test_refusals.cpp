@@ -354,7 +354,7 @@ TEST(CommandRefusal, ChecksComeInTheDocumentedOrder) {
 // --- Function code and argument length ------------------------------------------------------
 
 TEST(CommandRefusal, UnknownFunctionCodeWithAValidMac) {
-  const std::uint8_t codes[] = {0x00, 0x11, 0x12, 0x7F, 0x80, 0xFF};
+  const std::uint8_t codes[] = {0x00, 0x12, 0x13, 0x7F, 0x80, 0xFF};
   for (std::uint8_t code : codes) {
     const DecodeResult r =
         check_refused(hand_built(kKeyId, kNext, code, nullptr, 0), Reason::kUnknownFunction);

@@ -1,1 +1,2 @@
-rovernav_add_unit_test(fsw_imaging SOURCES test_haar.cpp test_texture.cpp LIBS fsw_imaging)
+rovernav_add_unit_test(fsw_imaging SOURCES test_exposure.cpp test_haar.cpp test_texture.cpp
+  LIBS fsw_imaging)

@@ -3,6 +3,7 @@
 
 #include <cmath>
 
+#include "fsw/config/motion_config.hpp"
 #include "fsw/events/events.hpp"
 #include "fsw/geometry/pose2.hpp"
 #include "fsw/motion/step.hpp"
@@ -31,8 +32,8 @@ class FakeDriveTrain final : public hal::MotorDrive, public hal::WheelEncoders {
       counts_[w] += static_cast<std::int32_t>(sign * counts_per_read * factor[w]);
     }
     sample->counts = counts_;
-    return (fail_read_after >= 0 && reads > fail_read_after) ? hal::Status::kTimeout
-                                                             : hal::Status::kOk;
+    const bool fail = (fail_read_after >= 0 && reads > fail_read_after) || reads == fail_read_only;
+    return fail ? hal::Status::kTimeout : hal::Status::kOk;
   }
   hal::Drive drive(hal::Side side) const { return drive_[static_cast<int>(side)]; }
 
@@ -40,6 +41,7 @@ class FakeDriveTrain final : public hal::MotorDrive, public hal::WheelEncoders {
   double factor[hal::kWheelCount] = {1, 1, 1, 1, 1, 1};
   bool fail_set = false;
   int fail_read_after = -1;
+  int fail_read_only = -1;  // this read alone fails
   int reads = 0;
   int commands = 0;
 
@@ -296,4 +298,54 @@ TEST(StepExecutor, RejectsBadConfigurations) {
   c = default_motion_config(&rover, &rover);
   c.counts_per_rev = 0;
   CHECK_FALSE(other.configure(c));
+}
+
+TEST(StepExecutor, AnEncoderThatFailsOnceIsMeasuredWholeByTheSettleReading) {
+  // GIVEN the 6th read fails and the encoders answer again
+  rover.fail_read_only = 6;
+  CHECK(exec.start(StepKind::kForward));
+  run_until_idle(exec, 0, 2000);
+  // THEN the step ends on the fault, motors off, with every count measured: nothing unknown
+  const StepRecord r = exec.last_step();
+  CHECK(r.outcome == StepOutcome::kEncoderFault);
+  CHECK(rover.drive(hal::Side::kLeft) == hal::Drive::kOff);
+  DOUBLES_EQUAL(0.0, r.left_wheel_sd_rad, 0.0);
+  DOUBLES_EQUAL(0.0, r.right_wheel_sd_rad, 0.0);
+  DOUBLES_EQUAL(r.delta_counts[0] * 2.0 * geometry::kPi / 2048.0, r.left_wheel_rad, 1e-12);
+}
+
+TEST(StepExecutor, AnEncoderThatStaysSilentLeavesTheRestOfTheStepUnknownAtTopSpeed) {
+  // GIVEN reads fail from the 6th on
+  rover.fail_read_after = 5;
+  CHECK(exec.start(StepKind::kForward));
+  run_until_idle(exec, 0, 2000);
+  // THEN the rotation since the last good reading is taken as half what the top speed allows in
+  // that time, with that half as its deviation: the 4 good reads while driving gave 40 counts
+  const StepRecord r = exec.last_step();
+  CHECK(r.outcome == StepOutcome::kEncoderFault);
+  const double measured_rad = 40.0 * 2.0 * geometry::kPi / 2048.0;
+  const double unknown_rad = 3.0 * config::kMaxWheelRadPerTick;  // 1 drive + 2 settle ticks
+  DOUBLES_EQUAL(0.5 * unknown_rad, r.left_wheel_sd_rad, 1e-12);
+  DOUBLES_EQUAL(0.5 * unknown_rad, r.right_wheel_sd_rad, 1e-12);
+  DOUBLES_EQUAL(measured_rad + 0.5 * unknown_rad, r.left_wheel_rad, 1e-12);
+}
+
+TEST(StepExecutor, ASideThatCountsNothingWhileTheOtherTurnsIsStuck) {
+  // GIVEN the left side's three encoders stuck during a left turn
+  rover.factor[0] = rover.factor[1] = rover.factor[2] = 0.0;
+  CHECK(exec.start(StepKind::kTurnLeft));
+  run_until_idle(exec, 0, 2000);
+  // THEN the step ends stuck once the right side has turned the evidence counts, motors off
+  const StepRecord r = exec.last_step();
+  CHECK(r.outcome == StepOutcome::kEncoderStuck);
+  CHECK(rover.drive(hal::Side::kLeft) == hal::Drive::kOff);
+  CHECK(rover.drive(hal::Side::kRight) == hal::Drive::kOff);
+  CHECK(r.delta_counts[3] >= config::kStuckEncoderEvidenceCounts);
+  CHECK(r.delta_counts[3] < exec.targets(StepKind::kTurnLeft).counts);
+  LONGS_EQUAL(1, static_cast<long>(events::log().count_of(kEventEncoderStuck)));
+  // AND the stuck side turned backwards between not at all and as far as the right side did
+  DOUBLES_EQUAL(-0.5 * r.right_wheel_rad, r.left_wheel_rad, 1e-12);
+  DOUBLES_EQUAL(0.5 * r.right_wheel_rad, r.left_wheel_sd_rad, 1e-12);
+  DOUBLES_EQUAL(0.0, r.right_wheel_sd_rad, 0.0);
+  LONGS_EQUAL(1, exec.stats().encoders_stuck);
 }

@@ -2,6 +2,7 @@
 // failure gives its event and its fallback, the filter carries on by dead reckoning, nothing is
 // NaN. The estimator, localiser, guidance and step executor are the flight ones.
 // The project headers come first: CppUTest's leak-detector macros must not see the standard ones.
+#include "fsw/config/health_config.hpp"
 #include "fsw/events/events.hpp"
 #include "fsw/navigation/sequencer.hpp"
 
@@ -20,11 +21,17 @@ class FakeGrabber final : public hal::FrameGrabber {
   hal::Status acquire(std::uint8_t* left, std::uint8_t* right, std::size_t capacity_bytes,
                       hal::FrameInfo* info) override {
     ++calls;
+    if (timeouts > 0U) {
+      --timeouts;
+      return hal::Status::kTimeout;
+    }
     if (status != hal::Status::kOk) {
       return status;
     }
-    std::memset(left, 0, capacity_bytes);
-    std::memset(right, 0, capacity_bytes);
+    for (std::size_t i = 0; i < capacity_bytes; ++i) {  // texture: not blank, not clipped
+      left[i] = pixel(i);
+      right[i] = pixel(i);
+    }
     info->frame_id = calls;
     info->width_px = width_px;
     info->height_px = hal::kFrameHeightPx;
@@ -33,6 +40,22 @@ class FakeGrabber final : public hal::FrameGrabber {
   hal::Status status = hal::Status::kOk;
   std::uint16_t width_px = hal::kFrameWidthPx;
   std::uint32_t calls = 0;
+  //! Acquisitions from now on that time out before the status above applies again.
+  std::uint32_t timeouts = 0;
+  enum class Picture { kTextured, kBlank, kSaturated } picture = Picture::kTextured;
+
+ private:
+  std::uint8_t pixel(std::size_t i) const {
+    switch (picture) {
+      case Picture::kBlank:
+        return 0;
+      case Picture::kSaturated:
+        return (i % 16U == 0U) ? 100 : 255;  // three in four sampled pixels clipped
+      case Picture::kTextured:
+        break;
+    }
+    return static_cast<std::uint8_t>((i * 73U) % 251U);
+  }
 };
 
 //! A range-map stage that maps `points` points of flat ground ahead, or refuses the pair.
@@ -108,7 +131,7 @@ class FakeRegistration final : public registration::MotionMeasurementPort {
 //! never turn; a faulty encoder answers kFault.
 class FakeWheels final : public hal::MotorDrive, public hal::WheelEncoders {
  public:
-  enum class Mode { kTurning, kStuck, kEncoderFault };
+  enum class Mode { kTurning, kStuck, kEncoderFault, kLeftStuck };
   hal::Status set(hal::Side side, hal::Drive drive) override {
     drive_[static_cast<int>(side)] = drive;
     return hal::Status::kOk;
@@ -117,7 +140,8 @@ class FakeWheels final : public hal::MotorDrive, public hal::WheelEncoders {
     if (mode == Mode::kEncoderFault) {
       return hal::Status::kFault;
     }
-    for (int side = 0; side < 2 && mode == Mode::kTurning; ++side) {
+    for (int side = (mode == Mode::kLeftStuck) ? 1 : 0;
+         side < 2 && (mode == Mode::kTurning || mode == Mode::kLeftStuck); ++side) {
       const std::int32_t sign = drive_[side] == hal::Drive::kForward   ? 1
                                 : drive_[side] == hal::Drive::kReverse ? -1
                                                                        : 0;
@@ -150,13 +174,15 @@ reactive::ReactiveAvoider g_reactive;
 guidance::Guidance g_guidance;
 localisation::Localiser g_localiser;
 motion::StepExecutor g_motion;
+health::FaultProtection g_health;
 navigation::Sequencer g_sequencer;
 std::uint32_t g_tick = 0;
 
 navigation::SequencerPorts ports() {
   return navigation::SequencerPorts{&g_grabber,   &g_frame,        {&g_maps[0], &g_maps[1]},
                                     &g_range_map, &g_registration, &g_estimator,
-                                    &g_localiser, &g_guidance,     &g_motion};
+                                    &g_localiser, &g_guidance,     &g_motion,
+                                    &g_health};
 }
 
 navigation::MissionConfig mission(navigation::Mode mode) {
@@ -221,6 +247,7 @@ g_range_map = FakeRangeMap{};
 g_registration = FakeRegistration{};
 g_wheels.mode = FakeWheels::Mode::kTurning;
 CHECK(g_guidance.connect(guidance::GuidancePorts{&g_planner, &g_extractor, &g_reactive}));
+CHECK(g_health.connect(&g_motion));
 CHECK(g_sequencer.connect(ports()));
 // The last test may have left a step running: end it before the executor is configured again.
 g_motion.abort();
@@ -422,13 +449,101 @@ TEST(Sequencer, AStalledStepIsCountedAndTheFilterTakesTheWheelsAsTheyTurned) {
   CHECK(finite(r));
 }
 
-TEST(Sequencer, AnEncoderFaultEndsTheStepAndTheMissionGoesOn) {
+TEST(Sequencer, AnEncoderFaultEndsTheStepAndASecondInARowEntersSafeMode) {
+  // GIVEN encoders that never answer
   g_wheels.mode = FakeWheels::Mode::kEncoderFault;
   CHECK(run_until(2));
+  // THEN the first step ends on the fault and the mission goes on
   CHECK(motion::StepOutcome::kEncoderFault == g_motion.last_step().outcome);
   CHECK(raised(motion::kEventEncoderFault, static_cast<std::int32_t>(hal::Status::kFault)));
   LONGS_EQUAL(2, g_sequencer.records());
   CHECK(finite(g_sequencer.last_record()));
+  // AND the second in a row enters safe mode, which ends the mission and refuses a new one
+  CHECK(run_until(10));
+  CHECK(g_sequencer.finished());
+  LONGS_EQUAL(2, g_sequencer.records());
+  CHECK(g_sequencer.safe_mode());
+  CHECK(g_health.safe_mode_reason() == health::Fault::kEncoderFault);
+  CHECK_FALSE(g_sequencer.start(navigation::Mode::kReactive, 5));
+  CHECK(g_sequencer.clear_safe_mode());
+  CHECK(g_sequencer.start(navigation::Mode::kReactive, 5));
+}
+
+TEST(Sequencer, ATimeoutIsRetriedWithinTheIterationAndItsVisionKept) {
+  // GIVEN one acquisition that times out
+  g_grabber.timeouts = 1;
+  CHECK(run_until(1));
+  // THEN the retry maps, and the timeout was reported
+  LONGS_EQUAL(2, g_grabber.calls);
+  LONGS_EQUAL(1, g_range_map.calls);
+  CHECK(navigation::VisionStatus::kNone == g_sequencer.last_record().vision);
+  CHECK(raised(health::kEventFaultDetected,
+               static_cast<std::int32_t>(health::Fault::kCameraTimeout)));
+  LONGS_EQUAL(0, g_health.run_length(health::Fault::kCameraTimeout));  // the good frame ended it
+}
+
+TEST(Sequencer, ABlankOrOverExposedPairIsRetriedThenTheIterationDeadReckons) {
+  for (FakeGrabber::Picture picture :
+       {FakeGrabber::Picture::kBlank, FakeGrabber::Picture::kSaturated}) {
+    setup();
+    g_grabber.picture = picture;
+    CHECK(run_until(1));
+    // THEN every attempt was checked and refused before correlation
+    LONGS_EQUAL(config::kCameraAttemptsPerIteration, g_grabber.calls);
+    LONGS_EQUAL(0, g_range_map.calls);
+    LONGS_EQUAL(1, failed(navigation::VisionFailure::kAcquire));
+    CHECK(raised(health::kEventFaultDetected, static_cast<std::int32_t>(health::Fault::kBadFrame)));
+    CHECK(dead_reckoning_only(g_sequencer.last_record()));
+  }
+}
+
+TEST(Sequencer, ACameraThatNeverAnswersEntersSafeModeAfterItsRun) {
+  g_grabber.status = hal::Status::kTimeout;
+  CHECK(run_until(20));
+  // THEN safe mode once the run of failed acquisitions is long enough: five iterations' worth,
+  // the last of which ends there unrecorded
+  CHECK(g_sequencer.finished());
+  CHECK(g_sequencer.safe_mode());
+  CHECK(g_health.safe_mode_reason() == health::Fault::kCameraTimeout);
+  LONGS_EQUAL(config::kCameraFailuresToSafeMode / config::kCameraAttemptsPerIteration - 1U,
+              g_sequencer.records());
+  LONGS_EQUAL(config::kCameraFailuresToSafeMode, g_grabber.calls);
+  CHECK(finite(g_sequencer.last_record()));
+}
+
+TEST(Sequencer, AStuckEncoderWidensTheCovarianceByTheUnknownRotation) {
+  // GIVEN a normal first step, then one whose left encoders are stuck
+  CHECK(run_until(2));
+  const double p_tt_before = g_sequencer.last_record().p_tt_rad2;
+  g_wheels.mode = FakeWheels::Mode::kLeftStuck;
+  g_registration.verdict = registration::Verdict::kFailed;  // no vision to shrink it again
+  CHECK(run_until(3));
+  // THEN the step ended stuck, was reported, and the heading's variance grew by at least what
+  // the left side's unknown rotation gives through (R / 2B)
+  const motion::StepRecord step = g_motion.last_step();
+  CHECK(motion::StepOutcome::kEncoderStuck == step.outcome);
+  CHECK(
+      raised(health::kEventFaultDetected, static_cast<std::int32_t>(health::Fault::kEncoderStuck)));
+  LONGS_EQUAL(1, g_estimator.counters().wheel_uncertainties);
+  CHECK(step.left_wheel_sd_rad > 0.0);
+  const double turn = config::kWheelRadiusM / (2.0 * config::kHalfWheelBaseM);
+  CHECK(g_sequencer.last_record().p_tt_rad2 - p_tt_before >=
+        turn * turn * step.left_wheel_sd_rad * step.left_wheel_sd_rad);
+  CHECK(finite(g_sequencer.last_record()));
+}
+
+TEST(Sequencer, APoseCovarianceBeyondTheStereoRangeEndsTheMission) {
+  // GIVEN a filter whose 3-sigma position ellipse is wider than the stereo range
+  const double sigma_m = config::kPoseLost3SigmaM / 3.0 * 1.1;
+  CHECK(g_estimator.reset_pose(g_estimator.state(),
+                               estimation::Vector3(sigma_m * sigma_m, 0.01, 0.01)));
+  CHECK(run_until(5));
+  // THEN the first iteration is recorded standing, the mission ends, and it said why
+  CHECK(g_sequencer.finished());
+  LONGS_EQUAL(1, g_sequencer.records());
+  CHECK(motion::StepKind::kNone == g_sequencer.last_record().step);
+  CHECK(raised(health::kEventFaultDetected, static_cast<std::int32_t>(health::Fault::kPoseLost)));
+  CHECK_FALSE(g_sequencer.safe_mode());  // the operator can set a pose and go on
 }
 
 TEST(Sequencer, TheMissionEndsAtItsIterationBound) {

@@ -3,6 +3,7 @@
 #include <cmath>
 
 #include "fsw/commanding/command.hpp"
+#include "fsw/config/health_config.hpp"
 #include "fsw/config/navigation_config.hpp"
 #include "fsw/config/planning_config.hpp"
 #include "fsw/telemetry/packets.hpp"
@@ -14,6 +15,9 @@ namespace {
 
 constexpr double kHalfPi = 1.57079632679489661923;
 constexpr double kTickS = static_cast<double>(config::kTickPeriodNs) * 1e-9;
+//! The operator's keep-alive period (ticks): a no_op every 10 s keeps the rover's link-silence
+//! monitor quiet with room for lost packets.
+constexpr std::uint64_t kKeepAliveTicks = config::kLinkSilenceBoundTicks / 6U;
 std::uint64_t g_sim_time_ns = 0;  // the scheduler's clock on the bench: simulated time
 std::uint64_t sim_now_ns() {
   return g_sim_time_ns;
@@ -540,6 +544,11 @@ bool run_trial(const TrialSetup& setup, const ProgressFn& progress, const TrialL
     }
     if (finished) {
       break;
+    }
+    if (tick % kKeepAliveTicks == kKeepAliveTicks - 1U &&
+        station.send(commanding::make_command(commanding::Function::kNoOp), g_sim_time_ns) < 0) {
+      *error = "the uplink could not take a keep-alive no_op command";
+      return false;
     }
     sim.advance(kTickS);
     g_sim_time_ns += config::kTickPeriodNs;

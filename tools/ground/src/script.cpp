@@ -62,6 +62,7 @@ constexpr Usage kUsage[] = {
     {Function::kAddLandmark, "add_landmark X_M Y_M RADIUS_M"},
     {Function::kAddLineLandmark, "add_line_landmark X0_M Y0_M X1_M Y1_M [RADIUS_M]"},
     {Function::kClearLandmarks, "clear_landmarks"},
+    {Function::kClearSafeMode, "clear_safe_mode"},
 };
 
 const char* usage_of(Function f) {
@@ -305,6 +306,7 @@ bool parse_command_words(const std::vector<std::string>& words, ScriptedCommand*
     case Function::kStop:
     case Function::kRequestRangeMap:
     case Function::kClearLandmarks:
+    case Function::kClearSafeMode:
       break;
   }
   if (!ok || used != args.size()) {

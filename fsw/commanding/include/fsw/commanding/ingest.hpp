@@ -14,6 +14,7 @@
 #include "fsw/commanding/command.hpp"
 #include "fsw/config/link_config.hpp"
 #include "fsw/events/events.hpp"
+#include "fsw/health/fault_protection.hpp"
 #include "fsw/motion/step.hpp"
 #include "fsw/navigation/sequencer.hpp"
 #include "fsw/sched/scheduler.hpp"
@@ -67,6 +68,9 @@ struct IngestPorts {
   motion::StepExecutor* motion;            //!< a stop aborts its step
   const navigation::Sequencer* sequencer;  //!< read for the mode checks
   const guidance::Guidance* guidance;      //!< read for the mode checks
+  //! Told when the link has been silent for config::kLinkSilenceBoundTicks during a mission
+  //! (null: not watched).
+  health::FaultProtection* health = nullptr;
 };
 
 //! Sends one acknowledgement (shared with the dispatcher).
@@ -98,6 +102,8 @@ class CommandIngest final : public sched::Task {
 
  private:
   void reject(const DecodeResult& result, const Command* command);
+  //! Reports a link silent too long since the last accepted command, once per silence.
+  void watch_link();
 
   IngestPorts ports_{};
   bool connected_ = false;
@@ -107,6 +113,10 @@ class CommandIngest final : public sched::Task {
   auth::ReplayWindow replay_;
   IngestStats stats_{};
   std::atomic<bool> stop_latched_{false};
+  std::uint32_t tick_ = 0;               // the tick run() handles
+  std::uint32_t last_command_tick_ = 0;  // when the last command was accepted
+  bool heard_ = false;                   // a command has been accepted since connect()
+  bool silence_reported_ = false;
 };
 
 }  // namespace rovernav::commanding

@@ -76,6 +76,8 @@ enum EventId : std::uint16_t {
   kEventBadVisionInput = events::kEstimationBase + 3,  //!< arg0 bad vision inputs so far
   kEventLandmarkRejected =
       events::kEstimationBase + 4,  //!< arg0 d^2 x 1000, arg1 0 rock, 1 row, 2 heading
+  //! A computation produced a NaN or infinity; the state before it was kept. arg0 so far.
+  kEventNonFinite = events::kEstimationBase + 5,
 };
 
 //! How R is given.
@@ -169,6 +171,8 @@ struct Counters {
   std::uint32_t landmarks_used;       //!< landmark sightings fused
   std::uint32_t landmarks_rejected;   //!< landmark sightings rejected by their gate
   std::uint32_t landmarks_invalid;    //!< landmark sightings not finite or unusable
+  std::uint32_t non_finite;           //!< results not finite: undone (kEventNonFinite)
+  std::uint32_t wheel_uncertainties;  //!< add_wheel_uncertainty() calls that widened P
 };
 
 //! One sighting of a landmark whose world position is known (e.g. a rock the operator designated
@@ -283,6 +287,12 @@ class Estimator {
   //! and >= 0.
   bool inflate(const Vector3& variance);
 
+  //! A step whose wheel rotations were partly unknown (an encoder fault): after propagate() with
+  //! the best estimate, widens the covariance by each side's rotation deviation (rad) through the
+  //! motion's Jacobian at the present heading. False, and nothing changed, unless both are finite
+  //! and >= 0.
+  bool add_wheel_uncertainty(double sd_left_rad, double sd_right_rad);
+
   //! Makes the current state and covariance the vision reference without an update.
   void set_vision_reference();
 
@@ -304,9 +314,23 @@ class Estimator {
   const Vector3& measurement_noise() const { return r_diag_; }
   //! Counts since configure().
   const Counters& counters() const { return counters_; }
+  //! True when the pose, covariance and dead reckoning are finite. Every operation that would
+  //! leave a NaN or infinity undoes itself instead (propagate() falls back to the vision
+  //! reference), so this holds unless memory is corrupted.
+  bool finite() const;
 
  private:
   static geometry::Pose2 to_pose(const Vector3& v) { return {v(kX), v(kY), v(kTheta)}; }
+  //! What an operation may change, to undo it.
+  struct Saved {
+    Vector3 x;
+    Vector3 dr;
+    Matrix3 p;
+    Matrix3 c_ref;
+  };
+  Saved save() const { return Saved{x_, dr_, p_, c_ref_}; }
+  //! True when the state is finite; otherwise restores `before`, counts and raises.
+  bool keep_if_finite(const Saved& before);
   void take_reference();
   //! Counts and raises a landmark or line sighting that cannot be used.
   VisionOutcome refuse_sighting();

@@ -32,6 +32,7 @@ enum Base : std::uint16_t {
   kNavigationBase = 0x0900,
   kCommandBase = 0x0A00,
   kTelemetryBase = 0x0B00,
+  kHealthBase = 0x0C00,
 };
 
 }  // namespace rovernav::events

@@ -32,6 +32,7 @@ enum EventId : std::uint16_t {
   kEventStepStalled = events::kMotionBase + 1,   //!< arg0 step kind, arg1 least side progress
   kEventEncoderFault = events::kMotionBase + 2,  //!< arg0 hal status, arg1 step kind
   kEventMotorFault = events::kMotionBase + 3,    //!< arg0 hal status, arg1 side
+  kEventEncoderStuck = events::kMotionBase + 4,  //!< arg0 side (0 left), arg1 step kind
 };
 
 struct MotionConfig {
@@ -45,6 +46,9 @@ struct MotionConfig {
   std::uint32_t forward_timeout_ticks;  //!< a forward step longer than this has stalled
   std::uint32_t turn_timeout_ticks;     //!< a turn step longer than this has stalled
   std::uint32_t settle_ticks;           //!< ticks after both sides are off before the last reading
+  //! The other side's progress (counts) at which a side counting nothing is stuck.
+  std::int32_t stuck_evidence_counts;
+  double max_wheel_rad_per_tick;  //!< bounds a rotation the encoders did not measure
 };
 
 //! The rover constants and defaults from fsw/config with these devices.
@@ -68,6 +72,7 @@ enum class StepOutcome : std::uint8_t {
   kEncoderFault = 3,  //!< the encoders failed: motors stopped
   kMotorFault = 4,    //!< a motor command failed: motors stopped
   kAborted = 5,       //!< abort() was called
+  kEncoderStuck = 6,  //!< one side counted nothing while the other turned: motors stopped
 };
 
 //! The last step that ended, with the wheel rotations the filter propagates with (eq. 8-12).
@@ -79,6 +84,11 @@ struct StepRecord {
   std::array<std::int32_t, hal::kWheelCount> delta_counts;  //!< per wheel over the step, + fwd
   double left_wheel_rad;   //!< mean rotation of the left wheels over the step, + forward
   double right_wheel_rad;  //!< mean rotation of the right wheels over the step, + forward
+  //! Standard deviation of each side's rotation where the encoders did not measure it (0 when
+  //! they did): a part of it unknown within [0, u] is taken as u / 2 with deviation u / 2, so
+  //! that either end is one deviation away.
+  double left_wheel_sd_rad;
+  double right_wheel_sd_rad;
 };
 
 //! Counters for telemetry.
@@ -90,6 +100,7 @@ struct MotionStats {
   std::uint32_t encoder_faults;
   std::uint32_t motor_faults;
   std::uint32_t aborted;
+  std::uint32_t encoders_stuck;
 };
 
 //! Runs one bang-bang step at a time from the scheduler tick (schedule it every tick): both sides
@@ -125,9 +136,16 @@ class StepExecutor final : public sched::Task {
   void drive(std::uint32_t tick);
   void settle(std::uint32_t tick);
   void stop_all();
-  void finish(StepOutcome outcome, std::uint32_t tick, const hal::EncoderSample* last);
+  //! Motors off now; the step ends as `outcome` after the settle ticks.
+  void end_early(StepOutcome outcome, std::uint32_t tick);
+  //! Records the step from `last` (null: no rotation), `unmeasured_ticks` of it unmeasured.
+  void finish(StepOutcome outcome, std::uint32_t tick, const hal::EncoderSample* last,
+              std::uint32_t unmeasured_ticks = 0);
   std::int32_t side_progress(const hal::EncoderSample& now, std::size_t first_wheel,
                              hal::Drive drive) const;
+  //! The rotation (rad) a side with an unmeasured part made: the midpoint and deviation of [0, u].
+  void add_unmeasured(double unknown_rad, hal::Drive drive, double* wheel_rad,
+                      double* sd_rad) const;
   StepOutcome settle_outcome_ = StepOutcome::kDone;  // what the step ends as once settled
 
   MotionConfig config_{};
@@ -139,12 +157,16 @@ class StepExecutor final : public sched::Task {
   std::int32_t forward_counts_ = 0;
   std::int32_t turn_counts_ = 0;
   hal::EncoderSample start_{};
+  hal::EncoderSample last_good_{};  // the last sample read during the step
+  std::uint32_t last_good_tick_ = 0;
+  std::int8_t stuck_side_ = -1;          // 0 left, 1 right: the side found stuck
+  std::int32_t stuck_other_counts_ = 0;  // the other side's progress when it was found
   std::uint32_t start_tick_ = 0;
   std::uint32_t settle_count_ = 0;
   bool left_on_ = false;
   bool right_on_ = false;
-  StepRecord last_{StepKind::kNone, StepOutcome::kNone, 0, 0, {}, 0.0, 0.0};
-  MotionStats stats_{0, 0, 0, 0, 0, 0, 0};
+  StepRecord last_{StepKind::kNone, StepOutcome::kNone, 0, 0, {}, 0.0, 0.0, 0.0, 0.0};
+  MotionStats stats_{0, 0, 0, 0, 0, 0, 0, 0};
 };
 
 }  // namespace rovernav::motion

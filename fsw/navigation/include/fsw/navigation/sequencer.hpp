@@ -14,10 +14,17 @@
 // while a failed or rejected registration replaces it by the latest map once it is
 // config::kMaxReferenceAgeIterations old. A landmark fix makes the latest map the reference,
 // taken at the fixed pose.
+//
+// Faults (fsw/health's table): an acquisition that times out or brings a blank or over-exposed
+// pair is retried up to config::kCameraAttemptsPerIteration times, then the iteration dead
+// reckons; a step that ended on a stuck or failed encoder propagates the filter with the
+// rotation's unknown part as covariance; a pose whose 3-sigma ellipse outgrows the stereo range
+// ends the mission; a filter result that is not finite, or safe mode entered by anyone, halts it.
 #include <cstdint>
 
 #include "fsw/estimation/estimator.hpp"
 #include "fsw/guidance/guidance.hpp"
+#include "fsw/health/fault_protection.hpp"
 #include "fsw/localisation/localiser.hpp"
 #include "fsw/motion/step.hpp"
 #include "fsw/navigation/mission.hpp"
@@ -39,7 +46,8 @@ struct SequencerPorts {
   estimation::Estimator* estimator;
   localisation::Localiser* localiser;
   guidance::Guidance* guidance;
-  motion::StepExecutor* motion;  //!< configured by the board; the scheduler runs it every tick
+  motion::StepExecutor* motion;     //!< configured by the board; the scheduler runs it every tick
+  health::FaultProtection* health;  //!< where faults are reported; its safe mode halts missions
   //! The scratch region `frame` lies in (scratch.hpp), or null when the frame has its own memory:
   //! the frame is written and mapped only while no stage holds the region.
   const platform::ScratchOwner* frame_region = nullptr;
@@ -72,12 +80,16 @@ class Sequencer final : public sched::BackgroundJob {
 
   //! Starts a mission in `mode` (reactive or go-to-goal) of at most `max_iterations` from the
   //! filter's present pose, with the components as they are now configured; counters and the
-  //! vision reference start afresh. False (nothing changes) unless idle, or when guidance
-  //! refuses the mode (go-to-goal without a goal).
+  //! vision reference start afresh. False (nothing changes) unless idle, in safe mode, or when
+  //! guidance refuses the mode (go-to-goal without a goal).
   bool start(Mode mode, std::uint32_t max_iterations);
   //! Ends the mission at the next stage boundary; a step under way is finished first (its
   //! wheel rotations still propagate the filter). The caller stops the motors for a stop.
   void request_stop();
+  //! True in fault protection's safe mode (no mission starts).
+  bool safe_mode() const { return connected_ && ports_.health->safe_mode(); }
+  //! Leaves safe mode (the operator's command); false unless in safe mode and idle.
+  bool clear_safe_mode();
 
   //! One stage of the iteration; true while there is more to do before the next tick, false
   //! while waiting for the step executor, and once the mission has ended.
@@ -103,6 +115,12 @@ class Sequencer final : public sched::BackgroundJob {
   using State = Phase;
 
   void acquire();
+  //! One acquisition and its exposure check; kNone when the pair is good.
+  health::Fault acquire_once();
+  //! False, reported, when the filter undid a computation that was not finite.
+  bool filter_finite();
+  //! True, reported, when the position covariance outgrew config::kPoseLost3SigmaM.
+  bool pose_lost();
   void make_range_map();
   void register_and_update();
   void fuse_vision(const registration::Measurement& measured);
@@ -132,6 +150,7 @@ class Sequencer final : public sched::BackgroundJob {
   std::uint8_t latest_ = 0;
   std::uint8_t reference_ = 0;
   std::uint32_t reference_iteration_ = 0;
+  std::uint32_t non_finite_seen_ = 0;  // the filter's non-finite count already reported
   IterationRecord record_{};
   NavigationStats stats_{};
 };

@@ -1,0 +1,1 @@
+rovernav_add_unit_test(fsw_health SOURCES test_fault_protection.cpp LIBS fsw_health)
