@@ -404,6 +404,7 @@ TEST(Sequencer, AFailedRegistrationRenewsTheReferenceAndFusesNothing) {
   LONGS_EQUAL(1, g_registration.last_steps);
   CHECK(dead_reckoning_only(r));
   CHECK(finite(r));
+  LONGS_EQUAL(2, g_health.stats().detected[static_cast<int>(health::Fault::kVisionDivergence)]);
 }
 
 TEST(Sequencer, AnImplausibleMotionIsRecordedButNotFused) {
@@ -416,6 +417,8 @@ TEST(Sequencer, AnImplausibleMotionIsRecordedButNotFused) {
   CHECK(r.motion_measured);
   DOUBLES_EQUAL(2.0, r.vision_motion.x_m, 1e-12);
   CHECK(dead_reckoning_only(r));
+  CHECK(raised(health::kEventFaultDetected,
+               static_cast<std::int32_t>(health::Fault::kVisionDivergence)));
 }
 
 TEST(Sequencer, AMotionTheFiltersGateRefusesIsRejected) {
@@ -427,6 +430,7 @@ TEST(Sequencer, AMotionTheFiltersGateRefusesIsRejected) {
   CHECK(navigation::VisionStatus::kRejected == r.vision);
   LONGS_EQUAL(1, g_sequencer.stats().vision_rejected);
   CHECK(dead_reckoning_only(r));
+  LONGS_EQUAL(1, g_health.stats().detected[static_cast<int>(health::Fault::kVisionDivergence)]);
   // AND the next registration starts from the map of the rejected one
   CHECK(run_until(3));
   LONGS_EQUAL(1, g_sequencer.last_record().reference_iteration);
@@ -447,6 +451,8 @@ TEST(Sequencer, AStalledStepIsCountedAndTheFilterTakesTheWheelsAsTheyTurned) {
   DOUBLES_EQUAL(0.5, r.dead_reckoned.theta_rad, 1e-12);
   DOUBLES_EQUAL(1.0, r.dead_reckoned.x_m, 1e-12);
   CHECK(finite(r));
+  CHECK(raised(health::kEventFaultDetected, static_cast<std::int32_t>(health::Fault::kWheelStall)));
+  CHECK_FALSE(g_sequencer.safe_mode());  // one stall is not yet a rover stuck for good
 }
 
 TEST(Sequencer, AnEncoderFaultEndsTheStepAndASecondInARowEntersSafeMode) {
