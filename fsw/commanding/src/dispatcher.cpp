@@ -294,6 +294,8 @@ void CommandDispatcher::publish_snapshot() {
   h.step = static_cast<std::uint8_t>(
       s.phase() == navigation::Phase::kMoving ? s.last_record().step : motion::StepKind::kNone);
   h.goal_reached = s.goal_reached() ? 1U : 0U;
+  h.safe_mode = s.safe_mode() ? 1U : 0U;
+  h.safe_mode_fault = static_cast<std::uint8_t>(s.safe_mode_reason());
   h.iteration = s.iteration();
   h.records = s.records();
   h.filtered_x_m = filtered.x_m;

@@ -470,6 +470,11 @@ TEST(CommandDispatcher, AMotorFaultEntersSafeModeWhichOnlyClearSafeModeLeaves) {
                         log.at(i).arg0 == static_cast<std::int32_t>(health::Fault::kMotorFault));
   }
   CHECK(raised);
+  run_ticks(2);
+  CHECK(!g_down.housekeeping.empty());
+  LONGS_EQUAL(1, g_down.housekeeping.back().safe_mode);
+  LONGS_EQUAL(static_cast<int>(health::Fault::kMotorFault),
+              g_down.housekeeping.back().safe_mode_fault);
   // WHEN a mission is commanded THEN it is rejected; commands are still served
   const std::uint16_t refused = send(mode_command(guidance::Mode::kReactive, 5));
   const std::uint16_t noop = send(make_command(Function::kNoOp));

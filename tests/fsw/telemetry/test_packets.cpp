@@ -128,11 +128,11 @@ TEST_GROUP(TelemetryPackets){};
 
 TEST(TelemetryPackets, EachLayoutVisitsEveryFieldOnceInItsWireSize) {
   // Counted from the structs: Ack 2+2+4+1+1+1+1; Housekeeping a u64, 4 u8, 2 u32, 12 doubles,
-  // 31 u32; NavigationRecord a u64, a u32, 9 doubles, 4 u8, 6 doubles, 3 u32, 2 doubles, a u32,
-  // 2 doubles, 4 u8, 4 u64; EventPacket 4+8+2+1+4+4; ObstaclePacket 4 u8, 5 doubles; the chunk
+  // 31 u32, 2 u8; NavigationRecord a u64, a u32, 9 doubles, 4 u8, 6 doubles, 3 u32, 2 doubles, a
+  // u32, 2 doubles, 4 u8, 4 u64; EventPacket 4+8+2+1+4+4; ObstaclePacket 4 u8, 5 doubles; the chunk
   // header 4+2+2+1+1; a range point 3 i16, 2 u16, an i16, 2 u16, a u8.
   check_layout<Ack>(7, 12, "ack");
-  check_layout<Housekeeping>(50, 8 + 4 + 8 + 12 * 8 + 31 * 4, "housekeeping");
+  check_layout<Housekeeping>(52, 8 + 4 + 8 + 12 * 8 + 31 * 4 + 2, "housekeeping");
   check_layout<NavigationRecord>(37, 8 + 4 + 72 + 4 + 48 + 12 + 16 + 4 + 16 + 4 + 32, "navigation");
   check_layout<EventPacket>(6, 23, "event");
   check_layout<ObstaclePacket>(9, 44, "obstacle");

@@ -88,6 +88,10 @@ class Sequencer final : public sched::BackgroundJob {
   void request_stop();
   //! True in fault protection's safe mode (no mission starts).
   bool safe_mode() const { return connected_ && ports_.health->safe_mode(); }
+  //! The fault that entered safe mode (kNone outside it).
+  health::Fault safe_mode_reason() const {
+    return connected_ ? ports_.health->safe_mode_reason() : health::Fault::kNone;
+  }
   //! Leaves safe mode (the operator's command); false unless in safe mode and idle.
   bool clear_safe_mode();
 

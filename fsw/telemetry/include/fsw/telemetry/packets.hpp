@@ -96,6 +96,8 @@ struct Housekeeping {
   std::uint32_t frames_bad;         //!< uplink frames COBS refused
   std::uint32_t telemetry_dropped;  //!< packets the full queue dropped
   std::uint32_t events_lost;        //!< events overwritten before they became packets
+  std::uint8_t safe_mode;           //!< 1 in fault protection's safe mode
+  std::uint8_t safe_mode_fault;     //!< health::Fault that entered it (0 outside it)
 };
 
 template <class Io>
@@ -150,6 +152,8 @@ constexpr void layout(Io& io, Housekeeping& p) {
   io("frames_bad", p.frames_bad);
   io("telemetry_dropped", p.telemetry_dropped);
   io("events_lost", p.events_lost);
+  io("safe_mode", p.safe_mode);
+  io("safe_mode_fault", p.safe_mode_fault);
 }
 
 //! APID config::kApidNavigation: one per iteration, taken after the filter update while the
