@@ -15,6 +15,9 @@ void SimFrameGrabber::attach(sim::Simulator* sim) {
   set_fault_rates(0.0, 0.0, 0);
   timeouts_pending_ = 0;
   bad_pending_ = 0;
+  blank_pending_ = 0;
+  saturated_pending_ = 0;
+  timeouts_ = 0;
   attempts_ = 0;
   next_frame_id_ = 0;
 }
@@ -32,18 +35,27 @@ hal::Status SimFrameGrabber::acquire(std::uint8_t* left, std::uint8_t* right,
   }
   bool timeout = false;
   bool bad = false;
+  bool blank = false;
+  bool saturated = false;
   if (timeouts_pending_ > 0) {
     --timeouts_pending_;
     timeout = true;
   } else if (bad_pending_ > 0) {
     --bad_pending_;
     bad = true;
+  } else if (blank_pending_ > 0) {
+    --blank_pending_;
+    blank = true;
+  } else if (saturated_pending_ > 0) {
+    --saturated_pending_;
+    saturated = true;
   } else if (p_timeout_ > 0.0 || p_bad_ > 0.0) {
     const double u = faults_.uniform01();
     timeout = u < p_timeout_;
     bad = !timeout && u < p_timeout_ + p_bad_;
   }
   if (timeout) {
+    ++timeouts_;
     return hal::Status::kTimeout;
   }
   info->frame_id = next_frame_id_++;
@@ -53,6 +65,12 @@ hal::Status SimFrameGrabber::acquire(std::uint8_t* left, std::uint8_t* right,
     std::memset(left, 0, w * h);
     std::memset(right, 0, w * h);
     return hal::Status::kBadFrame;
+  }
+  if (blank || saturated) {  // a frame the camera delivers as good: only its statistics tell
+    const int value = saturated ? 255 : 0;
+    std::memset(left, value, w * h);
+    std::memset(right, value, w * h);
+    return hal::Status::kOk;
   }
   sim_->render_pair(left, right);
   return hal::Status::kOk;
@@ -68,9 +86,35 @@ hal::Status SimMotorDrive::set(hal::Side side, hal::Drive drive) {
   if (sim_ == nullptr) {
     return hal::Status::kFault;
   }
+  if (faults_pending_ > 0) {
+    --faults_pending_;
+    ++faults_;
+    return hal::Status::kFault;
+  }
   sim_->rover().set_drive(side, drive);
   ++commands_;
   return hal::Status::kOk;
+}
+
+void SimMotorDrive::stop() {
+  if (sim_ != nullptr) {
+    sim_->rover().set_drive(hal::Side::kLeft, hal::Drive::kOff);
+    sim_->rover().set_drive(hal::Side::kRight, hal::Drive::kOff);
+  }
+}
+
+void SimWheelEncoders::inject_stuck_side(hal::Side side, std::uint32_t reads) {
+  stuck_reads_ = 0;
+  if (sim_ == nullptr || reads == 0U) {
+    return;
+  }
+  const hal::EncoderSample now = sim_->rover().encoders();
+  const std::size_t first = side == hal::Side::kLeft ? 0U : hal::kWheelsPerSide;
+  for (std::size_t i = 0; i < hal::kWheelsPerSide; ++i) {
+    stuck_counts_[i] = now.counts[first + i];
+  }
+  stuck_side_ = side;
+  stuck_reads_ = reads;
 }
 
 hal::Status SimWheelEncoders::read(hal::EncoderSample* sample) {
@@ -80,11 +124,20 @@ hal::Status SimWheelEncoders::read(hal::EncoderSample* sample) {
   if (sim_ == nullptr) {
     return hal::Status::kTimeout;
   }
+  ++reads_;
   if (timeouts_pending_ > 0) {
     --timeouts_pending_;
+    ++timeouts_;
     return hal::Status::kTimeout;
   }
   *sample = sim_->rover().encoders();
+  if (stuck_reads_ > 0) {
+    --stuck_reads_;
+    const std::size_t first = stuck_side_ == hal::Side::kLeft ? 0U : hal::kWheelsPerSide;
+    for (std::size_t i = 0; i < hal::kWheelsPerSide; ++i) {
+      sample->counts[first + i] = stuck_counts_[i];
+    }
+  }
   return hal::Status::kOk;
 }
 

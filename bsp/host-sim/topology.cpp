@@ -91,6 +91,9 @@ void detach() {
   for (std::uint32_t tick = scheduler.stats().ticks; step_executor.busy(); ++tick) {
     step_executor.run(tick);  // motors off, then the settle ticks (config::kStepSettleTicks)
   }
+  // The bench's own stop: an injected motor fault may have refused the step's, and the world
+  // must be left still.
+  motors.stop();
   cameras.attach(nullptr);
   motors.attach(nullptr);
   encoders.attach(nullptr);

@@ -278,3 +278,76 @@ TEST(SimRover, DefaultSlipMakesDeadReckoningDriftLikeThePaper) {
   CHECK(mean_m > 1.0);
   CHECK(mean_m < 2.0);
 }
+
+TEST(SimRover, AStalledSideDoesNotTurnForItsTimeThenTurnsAgain) {
+  // GIVEN a rover on flat ground, no slip, driving forward, its left side stalled for 1 s
+  const World world(flat_config());
+  RoverConfig rc;
+  rc.start = geometry::Pose2{3.0, 2.0, 0.0};
+  Rover rover(world, rc, SlipConfig::none());
+  rover.set_drive(hal::Side::kLeft, hal::Drive::kForward);
+  rover.set_drive(hal::Side::kRight, hal::Drive::kForward);
+  rover.stall_side(hal::Side::kLeft, 1.0);
+  const hal::EncoderSample start = rover.encoders();
+  // WHEN 1 s passes
+  rover.advance(1.0);
+  const hal::EncoderSample stalled = rover.encoders();
+  // THEN the left wheels did not turn, the right ones did, and the body turned left (a pivot
+  // about the blocked side) instead of driving straight
+  for (std::size_t i = 0; i < hal::kWheelsPerSide; ++i) {
+    LONGS_EQUAL(start.counts[i], stalled.counts[i]);
+    CHECK(stalled.counts[3 + i] - start.counts[3 + i] > 200);
+  }
+  CHECK(rover.true_pose().theta_rad > 0.1);
+  DOUBLES_EQUAL(0.0, rover.stall_left_s(hal::Side::kLeft), 1e-9);
+  // AND afterwards the left side turns again
+  rover.advance(0.5);
+  CHECK(rover.encoders().counts[0] - stalled.counts[0] > 100);
+}
+
+TEST(SimRover, ASlideMovesTheTruePoseInTheRoverFrameUnseenByTheEncoders) {
+  const World world(flat_config());
+  RoverConfig rc;
+  rc.start = geometry::Pose2{3.0, 2.0, 1.5707963267948966};  // facing +Y
+  Rover rover(world, rc, SlipConfig::none());
+  const hal::EncoderSample before = rover.encoders();
+  // WHEN it slides 0.25 m to its left and turns 0.15 rad
+  DOUBLES_EQUAL(1.0, rover.slide(0.0, 0.25, 0.15), 0.0);
+  // THEN to its left is -X in the world; the heading turned; the encoders saw nothing
+  DOUBLES_EQUAL(2.75, rover.true_pose().x_m, 1e-12);
+  DOUBLES_EQUAL(2.0, rover.true_pose().y_m, 1e-12);
+  DOUBLES_EQUAL(1.5707963267948966 + 0.15, rover.true_pose().theta_rad, 1e-12);
+  for (std::size_t i = 0; i < hal::kWheelCount; ++i) {
+    LONGS_EQUAL(before.counts[i], rover.encoders().counts[i]);
+  }
+  DOUBLES_EQUAL(0.25, rover.distance_m(), 1e-12);
+}
+
+TEST(SimRover, ASlideIsClippedAtAWallAndPassesThroughRocks) {
+  // GIVEN a rover 0.4 m from the +X wall (its front 0.1 m from it), facing it, and a tall rock
+  // 1 m behind another rover
+  WorldConfig wc = flat_config();
+  wc.placed_rocks.push_back(Rock{2.0, 2.0, 0.10, 0.15});
+  const World world(wc);
+  RoverConfig rc;
+  rc.start = geometry::Pose2{8.7, 3.0, 0.0};
+  Rover rover(world, rc, SlipConfig::none());
+  // WHEN it slides 0.5 m forward THEN the slide stops at the wall, in 1/64 parts, and counts
+  const double made = rover.slide(0.5, 0.0, 0.0);
+  CHECK(made > 0.0 && made < 1.0);
+  CHECK(rover.true_pose().x_m + rc.half_length_m <= 9.1);
+  CHECK(rover.true_pose().x_m + rc.half_length_m > 9.1 - 0.5 / 64.0);
+  LONGS_EQUAL(1, rover.wall_contacts());
+  // AND a slide into the wall from there is refused
+  const double x = rover.true_pose().x_m;
+  DOUBLES_EQUAL(0.0, rover.slide(0.5, 0.0, 0.0), 0.0);
+  DOUBLES_EQUAL(x, rover.true_pose().x_m, 0.0);
+  LONGS_EQUAL(2, rover.wall_contacts());
+  // AND a slide onto a tall rock is made and counted as a collision
+  RoverConfig rc2;
+  rc2.start = geometry::Pose2{3.0, 2.0, 0.0};
+  Rover second(world, rc2, SlipConfig::none());
+  DOUBLES_EQUAL(1.0, second.slide(-1.0, 0.0, 0.0), 0.0);
+  LONGS_EQUAL(1, second.rock_collisions());
+  CHECK(second.colliding());
+}

@@ -1,3 +1,4 @@
+#include <algorithm>
 #include <array>
 #include <memory>
 #include <vector>
@@ -170,4 +171,154 @@ TEST(HostSimDevices, DetachedDevicesAnswerAsAbsentHardwareAndAttachClearsFaults)
   grabber.attach(nullptr);
   CHECK(grabber.acquire(left_buffer.data(), right_buffer.data(), hal::kFrameBytes, &info) ==
         hal::Status::kTimeout);
+}
+
+TEST(HostSimDevices, GrabberInjectsSaturatedFramesAsGoodOnes) {
+  SimFrameGrabber grabber(sim.get());
+  hal::FrameInfo info{};
+  // GIVEN two injected saturated frames
+  grabber.inject_saturated_frames(2);
+  for (std::uint32_t k = 0; k < 2; ++k) {
+    left_buffer.fill(0x5A);
+    right_buffer.fill(0x5A);
+    // THEN each acquisition says kOk, uses up an id, and both images are all 255
+    CHECK(grabber.acquire(left_buffer.data(), right_buffer.data(), hal::kFrameBytes, &info) ==
+          hal::Status::kOk);
+    LONGS_EQUAL(k, info.frame_id);
+    CHECK(std::all_of(left_buffer.begin(), left_buffer.end(),
+                      [](std::uint8_t v) { return v == 255U; }));
+    CHECK(std::all_of(right_buffer.begin(), right_buffer.end(),
+                      [](std::uint8_t v) { return v == 255U; }));
+  }
+  LONGS_EQUAL(0, sim->frames_rendered());
+  // AND the third is a rendering again (not uniform)
+  CHECK(grabber.acquire(left_buffer.data(), right_buffer.data(), hal::kFrameBytes, &info) ==
+        hal::Status::kOk);
+  LONGS_EQUAL(1, sim->frames_rendered());
+  CHECK(std::any_of(left_buffer.begin(), left_buffer.end(),
+                    [](std::uint8_t v) { return v != 255U; }));
+}
+
+TEST(HostSimDevices, GrabberInjectsBlankFramesAsGoodOnesAndBadFramesStayBad) {
+  SimFrameGrabber grabber(sim.get());
+  hal::FrameInfo info{};
+  left_buffer.fill(0x5A);
+  right_buffer.fill(0x5A);
+  // GIVEN one blank frame and one bad frame injected
+  grabber.inject_blank_frames(1);
+  grabber.inject_bad_frames(1);
+  // THEN the bad frame comes first, kBadFrame as before
+  CHECK(grabber.acquire(left_buffer.data(), right_buffer.data(), hal::kFrameBytes, &info) ==
+        hal::Status::kBadFrame);
+  left_buffer.fill(0x5A);
+  right_buffer.fill(0x5A);
+  // AND the blank one is kOk with both images all 0
+  CHECK(grabber.acquire(left_buffer.data(), right_buffer.data(), hal::kFrameBytes, &info) ==
+        hal::Status::kOk);
+  LONGS_EQUAL(1, info.frame_id);
+  CHECK(
+      std::all_of(left_buffer.begin(), left_buffer.end(), [](std::uint8_t v) { return v == 0U; }));
+  CHECK(std::all_of(right_buffer.begin(), right_buffer.end(),
+                    [](std::uint8_t v) { return v == 0U; }));
+  LONGS_EQUAL(0, sim->frames_rendered());
+  LONGS_EQUAL(2, grabber.attempts());
+  LONGS_EQUAL(0, grabber.timeouts());
+}
+
+TEST(HostSimDevices, GrabberCountsItsTimeouts) {
+  SimFrameGrabber grabber(sim.get());
+  hal::FrameInfo info{};
+  grabber.inject_timeouts(2);
+  for (int k = 0; k < 3; ++k) {
+    grabber.acquire(left_buffer.data(), right_buffer.data(), hal::kFrameBytes, &info);
+  }
+  LONGS_EQUAL(3, grabber.attempts());
+  LONGS_EQUAL(2, grabber.timeouts());
+}
+
+TEST(HostSimDevices, AStuckSideKeepsItsCountsWhileTheWheelsTurn) {
+  SimMotorDrive drive(sim.get());
+  SimWheelEncoders encoders(sim.get());
+  hal::EncoderSample before{};
+  CHECK(encoders.read(&before) == hal::Status::kOk);
+  CHECK(drive.set(hal::Side::kLeft, hal::Drive::kForward) == hal::Status::kOk);
+  CHECK(drive.set(hal::Side::kRight, hal::Drive::kForward) == hal::Status::kOk);
+  sim->advance(0.5);
+  // GIVEN the right side's encoders stuck for 2 reads, from now
+  const hal::EncoderSample at_fault = sim->rover().encoders();
+  encoders.inject_stuck_side(hal::Side::kRight, 2);
+  sim->advance(0.5);
+  hal::EncoderSample a{};
+  CHECK(encoders.read(&a) == hal::Status::kOk);
+  sim->advance(0.5);
+  hal::EncoderSample b{};
+  CHECK(encoders.read(&b) == hal::Status::kOk);
+  // THEN the right wheels (3..5) read their value when the fault began, the left ones count on
+  const hal::EncoderSample truth = sim->rover().encoders();
+  for (std::size_t i = 0; i < hal::kWheelsPerSide; ++i) {
+    LONGS_EQUAL(at_fault.counts[3 + i], a.counts[3 + i]);
+    LONGS_EQUAL(at_fault.counts[3 + i], b.counts[3 + i]);
+    LONGS_EQUAL(truth.counts[i], b.counts[i]);
+    CHECK(b.counts[i] > at_fault.counts[i] + 100);
+  }
+  // AND the wheels did turn: the third read has the right side's true counts again
+  hal::EncoderSample c{};
+  CHECK(encoders.read(&c) == hal::Status::kOk);
+  for (std::size_t i = 0; i < hal::kWheelsPerSide; ++i) {
+    LONGS_EQUAL(truth.counts[3 + i], c.counts[3 + i]);
+    CHECK(c.counts[3 + i] > at_fault.counts[3 + i] + 100);
+  }
+}
+
+TEST(HostSimDevices, AStuckLeftSideIsWheelsZeroToTwoAndZeroReadsClearsIt) {
+  SimMotorDrive drive(sim.get());
+  SimWheelEncoders encoders(sim.get());
+  CHECK(drive.set(hal::Side::kLeft, hal::Drive::kForward) == hal::Status::kOk);
+  encoders.inject_stuck_side(hal::Side::kLeft, 5);
+  const hal::EncoderSample at_fault = sim->rover().encoders();
+  sim->advance(0.5);
+  hal::EncoderSample a{};
+  CHECK(encoders.read(&a) == hal::Status::kOk);
+  for (std::size_t i = 0; i < hal::kWheelsPerSide; ++i) {
+    LONGS_EQUAL(at_fault.counts[i], a.counts[i]);
+  }
+  CHECK(sim->rover().encoders().counts[0] > at_fault.counts[0] + 100);
+  // WHEN the fault is cleared THEN the left counts are the wheels' own again
+  encoders.inject_stuck_side(hal::Side::kLeft, 0);
+  CHECK(encoders.read(&a) == hal::Status::kOk);
+  LONGS_EQUAL(sim->rover().encoders().counts[0], a.counts[0]);
+}
+
+TEST(HostSimDevices, InjectedMotorFaultsRefuseEveryCommandAndChangeNothing) {
+  SimMotorDrive drive(sim.get());
+  CHECK(drive.set(hal::Side::kLeft, hal::Drive::kForward) == hal::Status::kOk);
+  // GIVEN two injected motor faults
+  drive.inject_faults(2);
+  // THEN the next two commands fail, turning off included, and the drive stays as it was
+  CHECK(drive.set(hal::Side::kLeft, hal::Drive::kOff) == hal::Status::kFault);
+  CHECK(drive.set(hal::Side::kRight, hal::Drive::kForward) == hal::Status::kFault);
+  CHECK(sim->rover().drive(hal::Side::kLeft) == hal::Drive::kForward);
+  CHECK(sim->rover().drive(hal::Side::kRight) == hal::Drive::kOff);
+  LONGS_EQUAL(2, drive.faults());
+  LONGS_EQUAL(1, drive.commands());
+  // AND an invalid value is still refused as such, without using up a fault
+  drive.inject_faults(1);
+  CHECK(drive.set(hal::Side::kLeft, static_cast<hal::Drive>(7)) == hal::Status::kInvalidArgument);
+  CHECK(drive.set(hal::Side::kLeft, hal::Drive::kOff) == hal::Status::kFault);
+  CHECK(drive.set(hal::Side::kLeft, hal::Drive::kOff) == hal::Status::kOk);
+  CHECK(sim->rover().drive(hal::Side::kLeft) == hal::Drive::kOff);
+}
+
+TEST(HostSimDevices, TheBenchStopsTheMotorsWhateverIsInjected) {
+  SimMotorDrive drive(sim.get());
+  CHECK(drive.set(hal::Side::kLeft, hal::Drive::kForward) == hal::Status::kOk);
+  CHECK(drive.set(hal::Side::kRight, hal::Drive::kReverse) == hal::Status::kOk);
+  drive.inject_faults(10);
+  CHECK(drive.set(hal::Side::kLeft, hal::Drive::kOff) == hal::Status::kFault);
+  drive.stop();
+  CHECK(sim->rover().drive(hal::Side::kLeft) == hal::Drive::kOff);
+  CHECK(sim->rover().drive(hal::Side::kRight) == hal::Drive::kOff);
+  // AND attach clears what is injected
+  drive.attach(sim.get());
+  CHECK(drive.set(hal::Side::kLeft, hal::Drive::kForward) == hal::Status::kOk);
 }

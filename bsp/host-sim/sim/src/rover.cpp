@@ -118,9 +118,15 @@ void Rover::tick(double dt_s) {
   double side_rad[2] = {0.0, 0.0};
   for (std::size_t i = 0; i < hal::kWheelCount; ++i) {
     const int side = i < hal::kWheelsPerSide ? 0 : 1;
+    if (stall_s_[side] > 0.0) {
+      continue;  // blocked: the wheels do not turn
+    }
     const double d = direction(drive_[side]) * omega_rad_s * slip_now_.wheel_speed_factor[i] * dt_s;
     wheel_rad_[i] += d;
     side_rad[side] += d / hal::kWheelsPerSide;
+  }
+  for (double& stall : stall_s_) {
+    stall = std::max(0.0, stall - dt_s);
   }
   // What the wheels say (no slip): centre travel and rotation.
   const double r = config_.wheel_radius_m;
@@ -166,15 +172,7 @@ void Rover::tick(double dt_s) {
   pose_.theta_rad = geometry::wrap_angle_rad(pose_.theta_rad + turn_rad);
 
   // Walls stop the rover: refuse a move that would put a footprint corner outside the pit.
-  bool inside = true;
-  const double cn = std::cos(pose_.theta_rad);
-  const double sn = std::sin(pose_.theta_rad);
-  for (int corner = 0; corner < 4; ++corner) {
-    const double x = (corner & 1) ? config_.half_length_m : -config_.half_length_m;
-    const double y = (corner & 2) ? config_.half_width_m : -config_.half_width_m;
-    inside = inside && world_.inside(pose_.x_m + cn * x - sn * y, pose_.y_m + sn * x + cn * y);
-  }
-  if (!inside) {
+  if (!footprint_inside(pose_)) {
     pose_ = before;
     if (!blocked_) {
       ++wall_contacts_;
@@ -185,12 +183,63 @@ void Rover::tick(double dt_s) {
     distance_m_ += std::hypot(pose_.x_m - before.x_m, pose_.y_m - before.y_m);
     settle();
   }
+  count_collision();
+  time_s_ += dt_s;
+}
+
+bool Rover::footprint_inside(const Pose3& pose) const {
+  bool inside = true;
+  const double cn = std::cos(pose.theta_rad);
+  const double sn = std::sin(pose.theta_rad);
+  for (int corner = 0; corner < 4; ++corner) {
+    const double x = (corner & 1) ? config_.half_length_m : -config_.half_length_m;
+    const double y = (corner & 2) ? config_.half_width_m : -config_.half_width_m;
+    inside = inside && world_.inside(pose.x_m + cn * x - sn * y, pose.y_m + sn * x + cn * y);
+  }
+  return inside;
+}
+
+void Rover::count_collision() {
   const bool now = world_.rover_collides(true_pose2(), config_.half_width_m, config_.half_length_m);
   if (now && !colliding_) {
     ++rock_collisions_;
   }
   colliding_ = now;
-  time_s_ += dt_s;
+}
+
+void Rover::stall_side(hal::Side side, double seconds) {
+  stall_s_[static_cast<int>(side)] = std::max(0.0, seconds);
+}
+
+double Rover::slide(double dx_m, double dy_m, double dtheta_rad) {
+  const double c = std::cos(pose_.theta_rad);
+  const double s = std::sin(pose_.theta_rad);
+  const auto displaced = [&](double f) {
+    Pose3 p = pose_;
+    p.x_m += f * (c * dx_m - s * dy_m);
+    p.y_m += f * (s * dx_m + c * dy_m);
+    p.theta_rad = geometry::wrap_angle_rad(p.theta_rad + f * dtheta_rad);
+    return p;
+  };
+  // The largest k / 64 of the slide that keeps the footprint in the pit (bounded: 65 checks).
+  constexpr int kParts = 64;
+  int parts = kParts;
+  while (parts > 0 && !footprint_inside(displaced(static_cast<double>(parts) / kParts))) {
+    --parts;
+  }
+  if (parts < kParts) {
+    ++wall_contacts_;
+  }
+  if (parts == 0) {
+    return 0.0;
+  }
+  const double fraction = static_cast<double>(parts) / kParts;
+  const Pose3 before = pose_;
+  pose_ = displaced(fraction);
+  distance_m_ += std::hypot(pose_.x_m - before.x_m, pose_.y_m - before.y_m);
+  settle();
+  count_collision();
+  return fraction;
 }
 
 void Rover::advance(double dt_s) {

@@ -95,6 +95,20 @@ class Rover {
   void set_drive(hal::Side side, hal::Drive drive);
   //! The current command of one side.
   hal::Drive drive(hal::Side side) const { return drive_[static_cast<int>(side)]; }
+  //! Blocks `side`'s three wheels for `seconds` of simulated time from now (a wheel jammed by a
+  //! rock or dug in): they do not turn, so their encoders count nothing, while the other side
+  //! drives on (the body pivots about the blocked side). A new call replaces the time left; 0
+  //! frees the side. Default: no stall.
+  void stall_side(hal::Side side, double seconds);
+  //! Seconds the side stays blocked.
+  double stall_left_s(hal::Side side) const { return stall_s_[static_cast<int>(side)]; }
+  //! Displaces the true pose at once by (dx_m forward, dy_m left, dtheta_rad) in the rover frame
+  //! (a slide down a slope: a motion the wheels did not make, which the encoders do not see). As a
+  //! drive does, a slide passes through rocks (a new overlap counts as a rock collision) and is
+  //! stopped by the walls: it is clipped to the largest part of it, in steps of 1/64, that keeps
+  //! the footprint in the pit, and refused (a wall contact) when none does. Returns the fraction
+  //! made, 0..1; the body's path length grows by the distance moved.
+  double slide(double dx_m, double dy_m, double dtheta_rad);
   //! Integrates `dt_s` of motion (the board tick is config::kTickPeriodNs); splits long
   //! intervals into sub-steps of at most 10 ms.
   void advance(double dt_s);
@@ -136,6 +150,8 @@ class Rover {
   void settle();  // z, pitch, roll from the height field under the wheels
   void tick(double dt_s);
   double wheels_on_rocks() const;
+  bool footprint_inside(const Pose3& pose) const;  // every footprint corner inside the pit
+  void count_collision();                          // a new overlap with a rock counts
 
   const World& world_;
   RoverConfig config_;
@@ -155,6 +171,7 @@ class Rover {
   std::uint32_t wall_contacts_ = 0;
   bool blocked_ = false;  // the last move was refused at a wall
   std::uint32_t steps_ = 0;
+  std::array<double, 2> stall_s_{0.0, 0.0};  // seconds each side stays blocked
 };
 
 }  // namespace rovernav::sim

@@ -44,6 +44,11 @@ class Simulator {
 
   //! Moves simulated time on by dt_s (the rover integrates in steps of at most 10 ms).
   void advance(double dt_s) { rover_.advance(dt_s); }
+  //! Fault injection on the rover (Rover::stall_side, Rover::slide).
+  void stall_side(hal::Side side, double seconds) { rover_.stall_side(side, seconds); }
+  double slide(double dx_m, double dy_m, double dtheta_rad) {
+    return rover_.slide(dx_m, dy_m, dtheta_rad);
+  }
   //! Renders left and right images (width x height bytes each) from the rover's current true
   //! pose; each call is a new exposure with its own noise. Returns the exposure's index (0, 1..).
   std::uint32_t render_pair(std::uint8_t* left, std::uint8_t* right);
