@@ -7,7 +7,8 @@ add_library(bench_support STATIC
   src/dead_reckoning.cpp
   src/scripted_roam.cpp
   src/trial_output.cpp
-  src/rig_files.cpp)
+  src/rig_files.cpp
+  src/faults.cpp)
 target_include_directories(bench_support PUBLIC ${CMAKE_CURRENT_SOURCE_DIR}/include)
 target_link_libraries(bench_support PUBLIC host_sim_models fsw_camera fsw_config fsw_geometry
                       fsw_motion hal tools_common Eigen3::Eigen)

@@ -47,3 +47,11 @@ add_test(NAME tools_bench_pcap_tshark
                  -DWORK=${CMAKE_CURRENT_BINARY_DIR} -DTSHARK=${TSHARK}
                  -P ${CMAKE_CURRENT_SOURCE_DIR}/check_bench_pcap.cmake)
 set_tests_properties(tools_bench_pcap_tshark PROPERTIES LABELS "tools;bench" TIMEOUT 300)
+# The bench's fault injection: the --faults parser, plans, fault table and CSVs.
+rovernav_add_unit_test(bench_faults SOURCES test_faults.cpp LIBS bench_support)
+# Faults injected in the closed loop land in their iterations (short: Level 4, 14 iterations).
+rovernav_add_unit_test(bench_faults_closed_loop SOURCES test_faults_closed_loop.cpp
+                       LIBS bench_trials TIMEOUT 120 LABELS bench)
+# The fault protection's detections of them: every case IGNORE_TEST until fsw/health lands.
+rovernav_add_unit_test(bench_faults_health SOURCES test_faults_health.cpp LIBS bench_trials
+                       TIMEOUT 300 LABELS bench)

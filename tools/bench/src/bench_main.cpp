@@ -11,6 +11,7 @@
 #include <vector>
 
 #include "fsw/config/planning_config.hpp"
+#include "tools/bench/faults.hpp"
 #include "tools/bench/trials.hpp"
 #include "tools/common/file_io.hpp"
 #include "tools/common/pcap_writer.hpp"
@@ -22,7 +23,7 @@ using namespace rovernav::bench;
 constexpr const char* kUsage =
     "usage: rovernav-bench [--scenario reactive|unobstructed|obstructed|all] [--seed N]\n"
     "                      [--level 16|8|4|2|1] [--iterations N] [--seeds COUNT] [--no-slip]\n"
-    "                      [--landmarks N] [--out DIR] [--pcap FILE]\n"
+    "                      [--landmarks N] [--out DIR] [--pcap FILE] [--faults SPEC]\n"
     "\n"
     "Runs the paper's section-5 trials: the flight software, as built for the host-sim board,\n"
     "drives a simulated six-wheel rover in a simulated 9.1 x 4.5 m sand pit with wheel slip,\n"
@@ -47,6 +48,23 @@ constexpr const char* kUsage =
     "                 commands to 50001; tshark -r FILE -d udp.port==50000,ccsds\n"
     "                 -d udp.port==50001,ccsds -o ccsds.global_pref_checkword:no), and list\n"
     "                 each trial's packets in <trial>_link.csv\n"
+    "  --faults SPEC  inject faults in the simulated devices and world: 'random' (every kind at\n"
+    "                 0.05 per iteration, about 4 per kind in 80 iterations), or a comma list\n"
+    "                 of KIND@ITER (once, landing in iteration ITER >= 1 of every trial) and\n"
+    "                 KIND:RATE (probability per iteration, drawn from the seed and the trial).\n"
+    "                 KIND: camera_timeout (2 acquisitions time out), blank_frame,\n"
+    "                 saturated_frame (a pair all 0 or all 255, delivered as good),\n"
+    "                 encoder_stuck (a side's encoders frozen for the step), encoder_timeout\n"
+    "                 (every encoder read of the step times out), wheel_stall (a side blocked\n"
+    "                 3 s in the step), motor_fault (the next motor command fails), slide\n"
+    "                 (0.25 m sideways and 0.15 rad in the step, unseen by the wheels),\n"
+    "                 link_silence (the ground sends nothing for 120 s). The ground then also\n"
+    "                 sends a no_op every 10 s (not while silent) and, after a safe mode or a\n"
+    "                 mission stopped for a lost pose or a silent link, waits 5 s and sends\n"
+    "                 clear_safe_mode and set_mode with the iterations left. Writes\n"
+    "                 faults.csv (one row per fault injected: when, whether and when the\n"
+    "                 flight software's fault protection reported it, and its response) and\n"
+    "                 faults_summary.csv (per trial), and prints a fault summary\n"
     "\n"
     "Writes per trial <trial>.csv (truth, filter, dead reckoning, covariance, step, vision per\n"
     "iteration; the motion since the vision reference that registration measured, the\n"
@@ -83,6 +101,7 @@ struct Options {
   unsigned long long seeds = 1;
   std::string out_dir;
   std::string pcap_path;
+  FaultSpec faults;
 };
 
 //! The link capture of a run: one pcap for every trial, each trial's times after the last's.
@@ -138,6 +157,13 @@ int parse(int argc, char** argv, Options* o) {
       o->out_dir = value;
     } else if (arg == "--pcap") {
       o->pcap_path = value;
+    } else if (arg == "--faults") {
+      std::string error;
+      if (!parse_fault_spec(value, &o->faults, &error) || o->faults.empty()) {
+        std::fprintf(stderr, "rovernav-bench: %s (see --help)\n",
+                     error.empty() ? "--faults needs at least one item" : error.c_str());
+        return 2;
+      }
     } else {
       std::fprintf(stderr, "rovernav-bench: bad %s '%s' (see --help)\n", arg.c_str(), value);
       return 2;
@@ -159,6 +185,39 @@ void progress_line(const std::string& name, std::uint64_t seed, const TrialRecor
   std::fflush(stderr);
 }
 
+// The fault summary after the table: per trial, what was injected and reported, and per kind.
+void print_fault_summary(const std::vector<std::pair<std::string, FaultOutcome>>& outcomes) {
+  std::printf(
+      "faults         injected detected max_latency rock_contacts nan unreported_3sigma "
+      "safe_modes recoveries not_injected\n");
+  for (const auto& t : outcomes) {
+    const FaultSummary& s = t.second.summary;
+    std::printf(
+        "%-13s %9u %8u %11s %13u %3s %17u %10u %10u %12u\n", t.first.c_str(), s.faults_injected,
+        s.faults_detected,
+        s.max_latency_iterations >= 0 ? std::to_string(s.max_latency_iterations).c_str() : "-",
+        s.rock_contacts, s.nan_seen ? "yes" : "no", s.unreported_3sigma_iterations,
+        s.safe_mode_entries, s.recoveries, t.second.not_injected);
+  }
+  std::string line = "faults by kind (detected/injected):";
+  for (std::size_t k = 0; k < kFaultKindCount; ++k) {
+    const auto kind = static_cast<FaultKind>(k);
+    unsigned injected = 0;
+    unsigned detected = 0;
+    for (const auto& t : outcomes) {
+      for (const FaultRow& r : t.second.rows) {
+        injected += r.kind == kind ? 1U : 0U;
+        detected += (r.kind == kind && r.detected) ? 1U : 0U;
+      }
+    }
+    if (injected > 0U) {
+      line += " " + std::string(fault_kind_name(kind)) + " " + std::to_string(detected) + "/" +
+              std::to_string(injected);
+    }
+  }
+  std::printf("%s\n", line.c_str());
+}
+
 // Runs every scenario for one seed into dir; appends the table rows.
 bool run_seed(const Options& o, std::uint64_t seed, const std::string& dir,
               std::vector<TableRow>* rows, LinkCapture* capture, std::string* error) {
@@ -169,8 +228,15 @@ bool run_seed(const Options& o, std::uint64_t seed, const std::string& dir,
   trial.seed = seed;
   std::vector<TableRow> seed_rows;
   std::vector<std::pair<std::string, MotionErrorStats>> motion_rows;
+  std::string fault_csv = fault_csv_header();
+  std::string fault_summary_csv = fault_summary_csv_header();
+  std::vector<std::pair<std::string, FaultOutcome>> fault_outcomes;
   for (Scenario scenario : o.scenarios) {
-    const TrialSetup setup = make_trial(scenario, trial);
+    TrialSetup setup = make_trial(scenario, trial);
+    if (!o.faults.empty()) {
+      setup.faults = make_fault_plan(o.faults, seed, static_cast<std::uint32_t>(scenario),
+                                     setup.max_iterations);
+    }
     TrialResult result;
     const auto progress = [&](const TrialRecord& r, std::uint32_t max_iterations) {
       progress_line(setup.name, seed, r, max_iterations);
@@ -265,9 +331,25 @@ bool run_seed(const Options& o, std::uint64_t seed, const std::string& dir,
                  st.line_fixes, st.relocalisations, st.lost_wall_maps);
     seed_rows.push_back(result.row);
     motion_rows.emplace_back(setup.name, summarize_motion_errors(result.records));
+    if (setup.faults.active) {
+      fault_csv += fault_csv_rows(setup.name, seed, result.faults.rows);
+      fault_summary_csv += fault_summary_csv_row(setup.name, seed, result.faults.summary);
+      if (!result.faults.recovery_error.empty()) {
+        std::fprintf(stderr, "[%s seed %llu] the trial ended at a recovery: %s\n",
+                     setup.name.c_str(), static_cast<unsigned long long>(seed),
+                     result.faults.recovery_error.c_str());
+      }
+      fault_outcomes.emplace_back(setup.name, result.faults);
+    }
   }
   if (!write_table_csv(dir + "/table.csv", seed_rows, error) ||
       !write_motion_error_csv(dir + "/motion_errors.csv", motion_rows, error)) {
+    return false;
+  }
+  if (!o.faults.empty() &&
+      (!rovernav::tools::write_file_atomically(dir + "/faults.csv", fault_csv, error) ||
+       !rovernav::tools::write_file_atomically(dir + "/faults_summary.csv", fault_summary_csv,
+                                               error))) {
     return false;
   }
   std::printf("== seed %llu (%s)\n", static_cast<unsigned long long>(seed), dir.c_str());
@@ -295,6 +377,9 @@ bool run_seed(const Options& o, std::uint64_t seed, const std::string& dir,
         "%.2f rad: %s (%d steps), %.2f-%.2f rad: %s (%d steps), from %.2f rad: %s (%d steps)\n",
         m.first.c_str(), edge[0], rms[0], s.miss_steps[0], edge[0], edge[1], rms[1],
         s.miss_steps[1], edge[1], rms[2], s.miss_steps[2]);
+  }
+  if (!fault_outcomes.empty()) {
+    print_fault_summary(fault_outcomes);
   }
   rows->insert(rows->end(), seed_rows.begin(), seed_rows.end());
   return true;

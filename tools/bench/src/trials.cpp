@@ -1,6 +1,8 @@
 #include "tools/bench/trials.hpp"
 
+#include <algorithm>
 #include <cmath>
+#include <utility>
 
 #include "fsw/commanding/command.hpp"
 #include "fsw/config/health_config.hpp"
@@ -18,6 +20,9 @@ constexpr double kTickS = static_cast<double>(config::kTickPeriodNs) * 1e-9;
 //! The operator's keep-alive period (ticks): a no_op every 10 s keeps the rover's link-silence
 //! monitor quiet with room for lost packets.
 constexpr std::uint64_t kKeepAliveTicks = config::kLinkSilenceBoundTicks / 6U;
+static_assert(kKeepAliveTicks * config::kTickPeriodNs ==
+                  static_cast<std::uint64_t>(kKeepAliveS) * 1000000000ULL,
+              "trials.hpp's kKeepAliveS is the keep-alive period");
 std::uint64_t g_sim_time_ns = 0;  // the scheduler's clock on the bench: simulated time
 std::uint64_t sim_now_ns() {
   return g_sim_time_ns;
@@ -431,6 +436,294 @@ void take_final_counts(const telemetry::Housekeeping& h, TrialResult* result) {
   result->goal_declared = h.goal_reached != 0U;
 }
 
+// clear_safe_mode's function: fsw/commanding's name when it has it, else its code (the bench
+// builds against a tree without it; the flight software then refuses the command).
+template <class F>
+constexpr auto clear_safe_mode_function(int) -> decltype(F::kClearSafeMode) {
+  return F::kClearSafeMode;
+}
+template <class F>
+constexpr F clear_safe_mode_function(long) {
+  return static_cast<F>(kClearSafeModeCode);
+}
+constexpr commanding::Function kClearSafeMode = clear_safe_mode_function<commanding::Function>(0);
+static_assert(static_cast<std::uint8_t>(kClearSafeMode) == kClearSafeModeCode,
+              "clear_safe_mode is function code 0x11");
+
+constexpr std::uint64_t kNsPerS = 1000000000ULL;
+constexpr std::uint32_t kUntilCleared = 0xFFFFFFFFU;
+constexpr std::uint64_t kTicksPerS = kNsPerS / config::kTickPeriodNs;
+constexpr std::uint32_t kNoRange = 0xFFFFFFFFU;
+
+//! The bench's hand on the simulated hardware and the operator at the ground station, for a
+//! trial's fault plan (setup.faults). Inactive without one: it only collects the events.
+//!
+//! Where a fault lands: when the ground sees iteration k's record (the tick after it was taken;
+//! step k has begun), the faults planned for iteration k + 1 are armed. The camera's (timeouts,
+//! blank and saturated frames) are injected at once and hit the next acquisition: iteration
+//! k + 1's, or k + 2's when k + 1's was made in this very tick (step k failed on its first
+//! command), which the row then says. The step's wait for that acquisition (the grabber's count
+//! of attempts rises: step k is over, step k + 1 not begun) and are armed then: a motor fault
+//! fails the next command, stuck or timed-out encoders last until the next acquisition; a stall
+//! or a slide waits until a side is driven (step k + 1 has begun) and is dropped when the next
+//! acquisition comes first (the step never moved).
+class FaultInjector {
+ public:
+  FaultInjector(const TrialSetup& setup, sim::Simulator* sim, FaultOutcome* out)
+      : setup_(setup), sim_(sim), out_(out), active_(setup.faults.active) {}
+
+  std::uint32_t iteration_offset() const { return offset_; }
+  bool is_recovery_command(int sequence) const {
+    return std::find(recovery_sequences_.begin(), recovery_sequences_.end(), sequence) !=
+           recovery_sequences_.end();
+  }
+
+  //! True while an injected link silence lasts: the ground sends nothing.
+  bool silent(std::uint64_t now_ns) const { return now_ns < silent_until_ns_; }
+
+  void before_background() { attempts_at_tick_start_ = topology::cameras.attempts(); }
+
+  void after_background(std::uint64_t now_ns) {
+    const std::uint32_t attempts = topology::cameras.attempts();
+    if (!active_ || attempts == attempts_at_tick_start_) {
+      return;
+    }
+    // An acquisition: what was armed for the step before it ends, what waits for it is armed.
+    if (encoders_until_attempts_ != 0U && attempts > encoders_until_attempts_) {
+      topology::encoders.inject_timeouts(0);
+      topology::encoders.inject_stuck_side(hal::Side::kLeft, 0);
+      encoders_until_attempts_ = 0;
+    }
+    std::vector<Waiting> still_waiting;
+    for (const Waiting& w : wait_motion_) {
+      if (attempts > w.armed_attempts) {
+        ++out_->not_injected;  // the step never moved
+      } else {
+        still_waiting.push_back(w);
+      }
+    }
+    wait_motion_ = still_waiting;
+    for (const Waiting& w : wait_acquire_) {
+      arm_step_fault(w.fault, w.iteration, now_ns);
+    }
+    wait_acquire_.clear();
+  }
+
+  void on_record(std::uint32_t iteration, std::uint64_t now_ns) {
+    records_seen_ = iteration + 1U;
+    if (!active_) {
+      return;
+    }
+    const bool acquired = topology::cameras.attempts() > attempts_at_tick_start_;
+    const std::vector<PlannedFault>& plan = setup_.faults.faults;
+    for (; next_ < plan.size() && plan[next_].iteration <= iteration + 1U; ++next_) {
+      const PlannedFault& f = plan[next_];
+      if (f.iteration < iteration + 1U) {
+        ++out_->not_injected;
+        continue;
+      }
+      switch (f.kind) {
+        case FaultKind::kCameraTimeout:
+        case FaultKind::kBlankFrame:
+        case FaultKind::kSaturatedFrame:
+          if (f.kind == FaultKind::kCameraTimeout) {
+            topology::cameras.inject_timeouts(kCameraTimeoutAcquisitions);
+          } else if (f.kind == FaultKind::kBlankFrame) {
+            topology::cameras.inject_blank_frames(1);
+          } else {
+            topology::cameras.inject_saturated_frames(1);
+          }
+          add_row(f.kind, acquired ? iteration + 2U : iteration + 1U, now_ns);
+          break;
+        case FaultKind::kLinkSilence:
+          silent_until_ns_ = now_ns + static_cast<std::uint64_t>(kLinkSilenceS) * kNsPerS;
+          extra_ticks_ += static_cast<std::uint64_t>(kLinkSilenceS) * kTicksPerS;
+          add_row(f.kind, iteration + 1U, now_ns);
+          break;
+        default:
+          if (acquired) {
+            arm_step_fault(f, iteration + 1U, now_ns);
+          } else {
+            wait_acquire_.push_back(Waiting{f, iteration + 1U, 0});
+          }
+          break;
+      }
+    }
+  }
+
+  void on_event(const telemetry::EventPacket& e, std::uint64_t now_ns) {
+    out_->events.push_back(TrialEvent{e, offset_, static_cast<double>(now_ns) * 1e-9});
+    if (!active_ || (e.id != kEventSafeModeEntered && e.id != kEventFaultDetected &&
+                     e.id != kEventSafeModeLeft)) {
+      return;
+    }
+    const std::uint32_t iteration = static_cast<std::uint32_t>(std::max(0, e.arg1)) + offset_;
+    if (e.id == kEventSafeModeLeft) {
+      close_pose_lost(iteration);
+      return;
+    }
+    match_fault_event(e.id, e.arg0, iteration, &out_->rows);
+    const bool lost = e.arg0 == static_cast<std::int32_t>(FaultId::kPoseLost);
+    if (lost && (pose_lost_.empty() || pose_lost_.back().second != kNoRange)) {
+      pose_lost_.emplace_back(iteration, kNoRange);
+    }
+    if (e.id == kEventSafeModeEntered) {
+      ++out_->safe_mode_entries;
+    }
+    if (e.id == kEventSafeModeEntered || lost ||
+        e.arg0 == static_cast<std::int32_t>(FaultId::kLinkSilent)) {
+      stop_pending_ = true;
+      recover_at_ns_ = now_ns + static_cast<std::uint64_t>(kOperatorWaitS) * kNsPerS;
+    }
+  }
+
+  //! The rover is idle after `records` records: true when the operator will recover it.
+  bool on_idle(std::uint32_t records, bool goal_declared, std::uint64_t /*now_ns*/) {
+    if (!active_ || !stop_pending_ || goal_declared || records >= setup_.max_iterations) {
+      return false;
+    }
+    idle_for_recovery_ = true;
+    return true;
+  }
+
+  //! Sends the operator's recovery when it is due: the set_mode's sequence, -1 for
+  //! nothing of note, -2 when a recovery could not go up (out_->recovery_error says why).
+  int operator_commands(ground::GroundStation* station, std::uint64_t now_ns,
+                        std::uint64_t* max_ticks) {
+    if (!active_) {
+      return -1;
+    }
+    *max_ticks += extra_ticks_;
+    extra_ticks_ = 0;
+    if (silent(now_ns) || !idle_for_recovery_ || now_ns < recover_at_ns_) {
+      return -1;
+    }
+    const int clear = station->send(commanding::make_command(kClearSafeMode), now_ns);
+    if (clear < 0) {
+      out_->recovery_error =
+          "the uplink could not take the clear_safe_mode command (function code 0x11; not in "
+          "this tree's fsw/commanding?)";
+      return -2;
+    }
+    commanding::Command mode = commanding::make_command(commanding::Function::kSetMode);
+    mode.mode = static_cast<std::uint8_t>(setup_.mode);
+    mode.count = setup_.max_iterations - records_seen_;
+    const int sequence = station->send(mode, now_ns);
+    if (sequence < 0) {
+      out_->recovery_error = "the uplink could not take the recovery's set_mode command";
+      return -2;
+    }
+    recovery_sequences_.push_back(clear);
+    recovery_sequences_.push_back(sequence);
+    close_pose_lost(records_seen_ == 0U ? 0U : records_seen_ - 1U);
+    offset_ = records_seen_;  // the new mission's iteration 0 is the trial's next
+    stop_pending_ = false;
+    idle_for_recovery_ = false;
+    ++out_->recoveries;
+    *max_ticks += (static_cast<std::uint64_t>(kOperatorWaitS) + 5U) * kTicksPerS;
+    return sequence;
+  }
+
+  //! Before the world moves: a stall or slide waiting for its step lands once a side is driven.
+  void before_advance(std::uint64_t now_ns) {
+    if (wait_motion_.empty() || (sim_->rover().drive(hal::Side::kLeft) == hal::Drive::kOff &&
+                                 sim_->rover().drive(hal::Side::kRight) == hal::Drive::kOff)) {
+      return;
+    }
+    for (const Waiting& w : wait_motion_) {
+      if (w.fault.kind == FaultKind::kWheelStall) {
+        sim_->stall_side(w.fault.side, kWheelStallS);
+      } else {
+        const double sign = w.fault.side == hal::Side::kLeft ? 1.0 : -1.0;
+        sim_->slide(0.0, sign * kSlideSidewaysM, sign * kSlideTurnRad);
+      }
+      add_row(w.fault.kind, w.iteration, now_ns);
+    }
+    wait_motion_.clear();
+  }
+
+  void finish(TrialResult* result, std::uint32_t rock_contacts) {
+    FaultOutcome& o = *out_;
+    o.camera_attempts = topology::cameras.attempts();
+    o.camera_timeouts = topology::cameras.timeouts();
+    o.encoder_timeouts = topology::encoders.timeouts();
+    o.motor_faults = topology::motors.faults();
+    if (!active_) {
+      return;
+    }
+    o.not_injected += static_cast<std::uint32_t>(setup_.faults.faults.size() - next_ +
+                                                 wait_acquire_.size() + wait_motion_.size());
+    o.summary = summarize_faults(o.rows, result->records, pose_lost_, rock_contacts,
+                                 o.safe_mode_entries, o.recoveries);
+  }
+
+ private:
+  struct Waiting {
+    PlannedFault fault;
+    std::uint32_t iteration;       // the iteration it lands in
+    std::uint32_t armed_attempts;  // the grabber's attempts when armed
+  };
+
+  void add_row(FaultKind kind, std::uint32_t iteration, std::uint64_t now_ns) {
+    FaultRow row{};
+    row.kind = kind;
+    row.injected_iteration = iteration;
+    row.injected_time_s = static_cast<double>(now_ns) * 1e-9;
+    out_->rows.push_back(row);
+  }
+
+  void arm_step_fault(const PlannedFault& f, std::uint32_t iteration, std::uint64_t now_ns) {
+    const std::uint32_t attempts = topology::cameras.attempts();
+    switch (f.kind) {
+      case FaultKind::kEncoderTimeout:
+        topology::encoders.inject_timeouts(kUntilCleared);
+        encoders_until_attempts_ = attempts;
+        add_row(f.kind, iteration, now_ns);
+        break;
+      case FaultKind::kEncoderStuck:
+        topology::encoders.inject_stuck_side(f.side, kUntilCleared);
+        encoders_until_attempts_ = attempts;
+        add_row(f.kind, iteration, now_ns);
+        break;
+      case FaultKind::kMotorFault:
+        topology::motors.inject_faults(1);
+        add_row(f.kind, iteration, now_ns);
+        break;
+      case FaultKind::kWheelStall:
+      case FaultKind::kSlide:
+        wait_motion_.push_back(Waiting{f, iteration, attempts});
+        break;
+      default:
+        break;
+    }
+  }
+
+  void close_pose_lost(std::uint32_t iteration) {
+    if (!pose_lost_.empty() && pose_lost_.back().second == kNoRange) {
+      pose_lost_.back().second = std::max(iteration, pose_lost_.back().first);
+    }
+  }
+
+  const TrialSetup& setup_;
+  sim::Simulator* sim_;
+  FaultOutcome* out_;
+  bool active_;
+  std::size_t next_ = 0;  // the plan's next fault
+  std::uint32_t attempts_at_tick_start_ = 0;
+  std::uint32_t records_seen_ = 0;
+  std::uint32_t offset_ = 0;
+  std::vector<Waiting> wait_acquire_;
+  std::vector<Waiting> wait_motion_;
+  std::uint32_t encoders_until_attempts_ = 0;  // stuck or timed-out encoders: cleared after
+  std::uint64_t silent_until_ns_ = 0;
+  std::uint64_t extra_ticks_ = 0;
+  bool stop_pending_ = false;
+  bool idle_for_recovery_ = false;
+  std::uint64_t recover_at_ns_ = 0;
+  std::vector<int> recovery_sequences_;
+  std::vector<std::pair<std::uint32_t, std::uint32_t>> pose_lost_;
+};
+
 }  // namespace
 
 bool run_trial(const TrialSetup& setup, const ProgressFn& progress, TrialResult* result,
@@ -484,32 +777,43 @@ bool run_trial(const TrialSetup& setup, const ProgressFn& progress, const TrialL
     }
   }
 
-  // Setup commands take a few ticks to go up; the mission is bounded as before from there.
-  const std::uint64_t max_ticks = std::uint64_t{setup.max_iterations} * 2000U + 1000U;
+  // Setup commands take a few ticks to go up; the mission is bounded as before from there (an
+  // injected link silence or a recovery extends the bound by its own time).
+  std::uint64_t max_ticks = std::uint64_t{setup.max_iterations} * 2000U + 1000U;
   bool started = false;
   bool finished = false;
   std::uint64_t tick = 0;
   std::vector<geometry::Pose2> truth_by_iteration;  // the true pose each record was taken at
+  FaultInjector faults(setup, &sim, &result->faults);
   for (; tick < max_ticks && !finished; ++tick) {
     topology::scheduler.on_tick();
+    faults.before_background();
     // The background job runs until it waits for the step executor (each call is one stage).
     for (int slice = 0; slice < 64; ++slice) {
       if (!topology::scheduler.run_background()) {
         break;
       }
     }
+    faults.after_background(g_sim_time_ns);
     for (const ground::Telemetry& t : station.poll(g_sim_time_ns)) {
       switch (t.kind) {
         case ground::Telemetry::Kind::kAck: {
           const auto outcome = static_cast<telemetry::AckOutcome>(t.ack.outcome);
           if (outcome == telemetry::AckOutcome::kRejected ||
               outcome == telemetry::AckOutcome::kFailed) {
-            *error =
+            const std::string what =
                 std::string("the flight software ") + telemetry::ack_outcome_name(outcome) +
                 " the " +
                 commanding::function_name(static_cast<commanding::Function>(t.ack.function_code)) +
                 " command (packet " + std::to_string(t.ack.command_sequence) +
                 "): " + commanding::reason_name(static_cast<commanding::Reason>(t.ack.reason));
+            if (faults.is_recovery_command(t.ack.command_sequence)) {
+              // A refused recovery ends the trial, not the run: it is the finding.
+              result->faults.recovery_error = what;
+              finished = true;
+              break;
+            }
+            *error = what;
             return false;
           }
           started = started || (outcome == telemetry::AckOutcome::kCompleted &&
@@ -520,39 +824,68 @@ bool run_trial(const TrialSetup& setup, const ProgressFn& progress, const TrialL
           // A record reaches the ground the tick after it was taken, before the rover has moved
           // (its step starts at that tick and the world advances after it): the pose now is the
           // pose it was taken at.
-          const telemetry::NavigationRecord& r = t.navigation;
+          telemetry::NavigationRecord r = t.navigation;
+          r.iteration += faults.iteration_offset();
+          r.reference_iteration += faults.iteration_offset();
           truth_by_iteration.resize(r.iteration + 1U, sim.rover().true_pose2());
           truth_by_iteration[r.iteration] = sim.rover().true_pose2();
           result->records.push_back(to_trial_record(r, sim, truth_by_iteration));
           if (progress) {
             progress(result->records.back(), setup.max_iterations);
           }
+          faults.on_record(r.iteration, g_sim_time_ns);
           break;
         }
         case ground::Telemetry::Kind::kHousekeeping:
           if (started &&
               t.housekeeping.phase == static_cast<std::uint8_t>(navigation::Phase::kIdle)) {
             take_final_counts(t.housekeeping, result);
-            finished = true;
+            // A mission the flight software stopped for a fault goes on after the operator's
+            // recovery; any other idle is the trial's end.
+            if (faults.on_idle(static_cast<std::uint32_t>(result->records.size()),
+                               result->goal_declared, g_sim_time_ns)) {
+              started = false;
+            } else {
+              finished = true;
+            }
           }
           break;
         case ground::Telemetry::Kind::kEvent:
+          faults.on_event(t.event, g_sim_time_ns);
+          break;
         case ground::Telemetry::Kind::kObstacle:
         case ground::Telemetry::Kind::kRangeMap:
           break;
+      }
+      if (finished) {
+        break;
       }
     }
     if (finished) {
       break;
     }
-    if (tick % kKeepAliveTicks == kKeepAliveTicks - 1U &&
-        station.send(commanding::make_command(commanding::Function::kNoOp), g_sim_time_ns) < 0) {
-      *error = "the uplink could not take a keep-alive no_op command";
-      return false;
+    // The operator's keep-alive, except while an injected link silence lasts.
+    if (tick % kKeepAliveTicks == kKeepAliveTicks - 1U && !faults.silent(g_sim_time_ns)) {
+      if (station.send(commanding::make_command(commanding::Function::kNoOp), g_sim_time_ns) < 0) {
+        *error = "the uplink could not take a keep-alive no_op command";
+        return false;
+      }
+      ++result->faults.keep_alives;
     }
+    // The operator's recovery, when one is due.
+    const int sent = faults.operator_commands(&station, g_sim_time_ns, &max_ticks);
+    if (sent == -2) {
+      finished = true;  // the recovery could not go up: recovery_error says why
+      break;
+    }
+    if (sent >= 0) {
+      mode_sequence = sent;
+    }
+    faults.before_advance(g_sim_time_ns);
     sim.advance(kTickS);
     g_sim_time_ns += config::kTickPeriodNs;
   }
+  faults.finish(result, static_cast<std::uint32_t>(sim.rover().rock_collisions()));
   result->ticks = tick;
   result->sim_time_s = static_cast<double>(tick) * kTickS;
   result->wall_contacts = sim.rover().wall_contacts();

@@ -10,6 +10,7 @@
 #include "fsw/localisation/localiser.hpp"
 #include "fsw/navigation/mission.hpp"
 #include "host_sim/sim/simulator.hpp"
+#include "tools/bench/faults.hpp"
 #include "tools/bench/trial_output.hpp"
 #include "tools/ground/ground_station.hpp"
 
@@ -66,6 +67,45 @@ struct TrialSetup {
   std::vector<localisation::LineLandmark> rows;
   //! The pit's wall faces as line landmarks (every trial; fused with landmark_sightings > 0).
   std::vector<localisation::LineLandmark> walls;
+  //! Faults to inject (rovernav-bench --faults); inactive by default: no injection, and the
+  //! ground sends nothing but the setup.
+  FaultPlan faults;
+};
+
+//! Every event that came down, with the iteration offset of the mission it was raised in (the
+//! records' iterations restart from 0 after a recovery; the trial's are continuous).
+struct TrialEvent {
+  telemetry::EventPacket event;
+  std::uint32_t iteration_offset;
+  double ground_time_s;  //!< simulated time it reached the ground
+};
+
+//! The bench's operator: a keep-alive no_op every kKeepAliveS in every trial (the rover's link
+//! monitor, config::kLinkSilenceBoundTicks), except during an injected link silence; with a fault
+//! plan, after a safe mode (kEventSafeModeEntered) or a mission stopped for a lost pose or a
+//! silent link (kEventFaultDetected with those ids), once the rover is idle and kOperatorWaitS
+//! after the event, clear_safe_mode and set_mode with the iterations left.
+constexpr double kKeepAliveS = 10.0;
+constexpr double kOperatorWaitS = 5.0;
+//! The function code of clear_safe_mode (fsw/commanding: commanding::Function::kClearSafeMode when
+//! it is there, else this code).
+constexpr std::uint8_t kClearSafeModeCode = 0x11;
+
+//! What the injection and the operator did in a trial.
+struct FaultOutcome {
+  std::vector<FaultRow> rows;  //!< one per fault injected, in order of injection
+  FaultSummary summary;
+  std::vector<TrialEvent> events;
+  std::uint32_t not_injected = 0;  //!< planned faults whose iteration or step never came
+  std::uint32_t keep_alives = 0;   //!< no_op commands sent (every trial)
+  std::uint32_t recoveries = 0;
+  std::uint32_t safe_mode_entries = 0;
+  std::string recovery_error;  //!< why a recovery could not be made (the trial ended there)
+  // The devices' own counts at the trial's end.
+  std::uint32_t camera_attempts = 0;
+  std::uint32_t camera_timeouts = 0;
+  std::uint32_t encoder_timeouts = 0;
+  std::uint32_t motor_faults = 0;
 };
 
 //! The setup of a scenario for the options.
@@ -98,6 +138,7 @@ struct TrialResult {
   std::vector<sim::Rock> rocks;
   std::vector<ObstacleEllipse> obstacles;  //!< the user-designated obstacles given to the planner
   std::uint32_t wall_contacts = 0;
+  FaultOutcome faults;  //!< events are collected in every trial; the rest with a fault plan
 };
 
 //! Called after every iteration with the newest record.

@@ -1,0 +1,147 @@
+// Faults injected in the closed loop (rovernav-bench --faults): each lands in the iteration the
+// spec names, the devices show it happened, the flight software's existing responses follow
+// (an acquisition failure, a step ended by a motor or encoder fault), and the fault table has
+// its rows. The new fault protection's detections (fsw/health) are in
+// test_faults_health.cpp, ignored until it lands.
+#include <cmath>
+#include <string>
+#include <vector>
+
+#include "fsw/motion/step.hpp"
+#include "fsw/navigation/mission.hpp"
+#include "tools/bench/trials.hpp"
+
+// CppUTest last: its leak detector redefines new, which the standard headers must not see.
+#include <CppUTest/TestHarness.h>
+
+using namespace rovernav;
+using namespace rovernav::bench;
+
+namespace {
+
+constexpr std::uint32_t kIterations = 14;
+constexpr std::uint8_t kQuickLevelPx = 4;  // the checks here are not of the map's accuracy
+
+TrialResult run_faulty(const std::string& spec_text, std::uint64_t seed = 1) {
+  TrialOptions options;
+  options.seed = seed;
+  options.iterations = kIterations;
+  options.level_px = kQuickLevelPx;
+  TrialSetup setup = make_trial(Scenario::kReactive, options);
+  if (!spec_text.empty()) {
+    FaultSpec spec;
+    std::string error;
+    CHECK_TEXT(parse_fault_spec(spec_text, &spec, &error), error.c_str());
+    setup.faults = make_fault_plan(spec, seed, 0, setup.max_iterations);
+  }
+  TrialResult result;
+  std::string error;
+  CHECK_TEXT(run_trial(setup, nullptr, &result, &error), error.c_str());
+  return result;
+}
+
+//! The position of the first event `id` in the event stream, -1 when none.
+int first_event(const TrialResult& r, std::uint16_t id) {
+  for (std::size_t i = 0; i < r.faults.events.size(); ++i) {
+    if (r.faults.events[i].event.id == id) {
+      return static_cast<int>(i);
+    }
+  }
+  return -1;
+}
+
+//! The position of the navigation's event for `iteration` (raised as its record is made).
+int iteration_event(const TrialResult& r, std::uint32_t iteration) {
+  for (std::size_t i = 0; i < r.faults.events.size(); ++i) {
+    const TrialEvent& e = r.faults.events[i];
+    if (e.event.id == navigation::kEventIteration &&
+        static_cast<std::uint32_t>(e.event.arg0) + e.iteration_offset == iteration) {
+      return static_cast<int>(i);
+    }
+  }
+  return -1;
+}
+
+}  // namespace
+
+TEST_GROUP(BenchFaultsClosedLoop){};
+
+TEST(BenchFaultsClosedLoop, EachFaultLandsInItsIterationAndTheTableHasItsRow) {
+  // GIVEN a reactive roam with a camera timeout before iteration 2, a motor fault before 4 and
+  // encoder timeouts before 6: none needs the new fault protection to show
+  const TrialResult r = run_faulty("camera_timeout@2,motor_fault@4,encoder_timeout@6");
+  // THEN the trial ran to its end, every fault was injected once, in its iteration
+  LONGS_EQUAL(kIterations, r.records.size());
+  LONGS_EQUAL(3, r.faults.rows.size());
+  LONGS_EQUAL(0, r.faults.not_injected);
+  CHECK(r.faults.rows[0].kind == FaultKind::kCameraTimeout);
+  LONGS_EQUAL(2, r.faults.rows[0].injected_iteration);
+  CHECK(r.faults.rows[1].kind == FaultKind::kMotorFault);
+  LONGS_EQUAL(4, r.faults.rows[1].injected_iteration);
+  CHECK(r.faults.rows[2].kind == FaultKind::kEncoderTimeout);
+  LONGS_EQUAL(6, r.faults.rows[2].injected_iteration);
+  for (std::size_t i = 1; i < r.faults.rows.size(); ++i) {
+    CHECK(r.faults.rows[i].injected_time_s > r.faults.rows[i - 1].injected_time_s);
+  }
+  // AND the grabber timed out twice, on iterations 2 and 3's acquisitions, which failed
+  LONGS_EQUAL(2, r.faults.camera_timeouts);
+  STRCMP_EQUAL("failed_acquire", r.records[2].vision.c_str());
+  STRCMP_EQUAL("failed_acquire", r.records[3].vision.c_str());
+  CHECK(r.records[1].vision != "failed_acquire");
+  CHECK(r.records[4].vision != "failed_acquire");
+  // AND the motors refused one command, in iteration 4's step: the motion component's motor
+  // fault event comes after iteration 4's record and before iteration 5's
+  LONGS_EQUAL(1, r.faults.motor_faults);
+  const int motor = first_event(r, motion::kEventMotorFault);
+  CHECK(motor > iteration_event(r, 4));
+  CHECK(motor < iteration_event(r, 5));
+  // AND the encoders timed out in iteration 6's step, ending it (and no other)
+  CHECK(r.faults.encoder_timeouts >= 1U);
+  const int encoder = first_event(r, motion::kEventEncoderFault);
+  CHECK(encoder > iteration_event(r, 6));
+  CHECK(encoder < iteration_event(r, 7));
+  // AND the operator kept the link alive (a no_op every 10 s of a trial of more than 10 s)
+  CHECK(r.sim_time_s > 10.0);
+  CHECK(r.faults.keep_alives >= 1U);
+  CHECK(r.faults.keep_alives <= static_cast<std::uint32_t>(r.sim_time_s / kKeepAliveS));
+  // AND the summary counts what was injected; detection is fsw/health's (not asserted here)
+  LONGS_EQUAL(3, r.faults.summary.faults_injected);
+}
+
+TEST(BenchFaultsClosedLoop, StuckAndStalledSidesAndASlideLandInTheirSteps) {
+  // GIVEN stuck encoders before iteration 2, a stall before 4 and a slide before 6
+  const TrialResult r = run_faulty("encoder_stuck@2,wheel_stall@4,slide@6");
+  const TrialResult clean = run_faulty("");
+  // THEN each was injected in its iteration
+  LONGS_EQUAL(3, r.faults.rows.size());
+  LONGS_EQUAL(2, r.faults.rows[0].injected_iteration);
+  LONGS_EQUAL(4, r.faults.rows[1].injected_iteration);
+  LONGS_EQUAL(6, r.faults.rows[2].injected_iteration);
+  // AND until iteration 2 the run is the clean run's; then the truth parts from it
+  for (std::uint32_t k = 0; k <= 2; ++k) {
+    CHECK(r.records[k].truth.x_m == clean.records[k].truth.x_m);
+  }
+  CHECK(r.records[3].truth.x_m != clean.records[3].truth.x_m ||
+        r.records[3].truth.y_m != clean.records[3].truth.y_m);
+  // AND the slide moved the rover sideways as no step does: in the frame of iteration 6's pose
+  // the true motion to 7 is 0.25 m to a side (a step drifts a few cm), where the clean run's
+  // was not
+  const geometry::Pose2 slid = geometry::relative_pose(r.records[6].truth, r.records[7].truth);
+  const geometry::Pose2 stepped =
+      geometry::relative_pose(clean.records[6].truth, clean.records[7].truth);
+  CHECK(std::fabs(slid.y_m) > 0.2);
+  CHECK(std::fabs(stepped.y_m) < 0.05);
+  // AND no fault, no rows and no keep-alives in the clean run
+  CHECK(clean.faults.rows.empty());
+  LONGS_EQUAL(0, clean.faults.keep_alives);
+}
+
+TEST(BenchFaultsClosedLoop, ALinkSilenceStopsTheKeepAlives) {
+  // GIVEN a link silence from iteration 1 (120 s, longer than the 14-iteration trial)
+  const TrialResult r = run_faulty("link_silence@1");
+  LONGS_EQUAL(1, r.faults.rows.size());
+  LONGS_EQUAL(kIterations, r.records.size());
+  // THEN the ground sent no keep-alive after it: at most one, at 10 s, if the silence began later
+  CHECK(r.faults.rows[0].injected_time_s < kKeepAliveS);
+  LONGS_EQUAL(0, r.faults.keep_alives);
+}
