@@ -7,9 +7,11 @@
 #include <string>
 #include <vector>
 
+#include "fsw/events/events.hpp"
 #include "fsw/motion/step.hpp"
 #include "fsw/navigation/mission.hpp"
 #include "tools/bench/trials.hpp"
+#include "topology.hpp"
 
 // CppUTest last: its leak detector redefines new, which the standard headers must not see.
 #include <CppUTest/TestHarness.h>
@@ -22,7 +24,8 @@ namespace {
 constexpr std::uint32_t kIterations = 14;
 constexpr std::uint8_t kQuickLevelPx = 4;  // the checks here are not of the map's accuracy
 
-TrialResult run_faulty(const std::string& spec_text, std::uint64_t seed = 1) {
+TrialResult run_faulty(const std::string& spec_text, std::uint64_t seed = 1,
+                       const ProgressFn& progress = nullptr) {
   TrialOptions options;
   options.seed = seed;
   options.iterations = kIterations;
@@ -36,7 +39,7 @@ TrialResult run_faulty(const std::string& spec_text, std::uint64_t seed = 1) {
   }
   TrialResult result;
   std::string error;
-  CHECK_TEXT(run_trial(setup, nullptr, &result, &error), error.c_str());
+  CHECK_TEXT(run_trial(setup, progress, &result, &error), error.c_str());
   return result;
 }
 
@@ -144,4 +147,61 @@ TEST(BenchFaultsClosedLoop, ALinkSilenceStopsTheKeepAlives) {
   // THEN the ground sent no keep-alive after it: at most one, at 10 s, if the silence began later
   CHECK(r.faults.rows[0].injected_time_s < kKeepAliveS);
   LONGS_EQUAL(0, r.faults.keep_alives);
+}
+
+// The bench's side of detection and recovery, with the flight side's events raised by the test
+// itself (as fsw/health will raise them) into the board's event log: the plumbing, not the
+// detection.
+TEST(BenchFaultsClosedLoop, AFaultDetectedEventMarksItsRowDetected) {
+  // GIVEN a blank frame before iteration 2, and a fault-detected event (bad frame, iteration 2)
+  // raised as iteration 2's record comes down
+  const auto fake_health = [](const TrialRecord& r, std::uint32_t) {
+    if (r.iteration == 2) {
+      events::raise(kEventFaultDetected, platform::Severity::kWarning,
+                    static_cast<std::int32_t>(FaultId::kBadFrame), 2);
+    }
+  };
+  const TrialResult r = run_faulty("blank_frame@2", 1, fake_health);
+  // THEN the row is detected in iteration 2 by id 2, the table's default response
+  LONGS_EQUAL(1, r.faults.rows.size());
+  CHECK(r.faults.rows[0].detected);
+  LONGS_EQUAL(2, r.faults.rows[0].detected_iteration);
+  LONGS_EQUAL(2, r.faults.rows[0].fault_id_seen);
+  STRCMP_EQUAL("dead_reckoning", r.faults.rows[0].response.c_str());
+  LONGS_EQUAL(1, r.faults.summary.faults_detected);
+  LONGS_EQUAL(0, r.faults.summary.max_latency_iterations);
+}
+
+TEST(BenchFaultsClosedLoop, AfterASafeModeTheOperatorSendsClearSafeModeAndTheModeAgain) {
+  // GIVEN a motor fault before iteration 3, and as iteration 3's record comes down a safe mode
+  // for it raised and the mission stopped (what fsw/health's safe mode will do)
+  const auto fake_health = [](const TrialRecord& r, std::uint32_t) {
+    if (r.iteration == 3) {
+      events::raise(kEventSafeModeEntered, platform::Severity::kError,
+                    static_cast<std::int32_t>(FaultId::kMotorFault), 3);
+      topology::sequencer.request_stop();
+    }
+  };
+  const TrialResult r = run_faulty("motor_fault@3", 1, fake_health);
+  // THEN the row is detected with the response safe_mode, and the safe mode is counted
+  LONGS_EQUAL(1, r.faults.rows.size());
+  CHECK(r.faults.rows[0].detected);
+  STRCMP_EQUAL("safe_mode", r.faults.rows[0].response.c_str());
+  LONGS_EQUAL(1, r.faults.safe_mode_entries);
+  // AND the operator recovered: clear_safe_mode and set_mode went up. A tree without
+  // fsw/health refuses clear_safe_mode, which ends the trial where the stop did: after iteration
+  // 4, as the failed motor ended step 3 at once and iteration 4 was made in the tick record 3
+  // came down in; with it, the trial goes on to its end with the iterations numbered on
+  if (r.faults.recovery_error.empty()) {
+    LONGS_EQUAL(1, r.faults.recoveries);
+    LONGS_EQUAL(kIterations, r.records.size());
+    for (std::size_t i = 0; i < r.records.size(); ++i) {
+      LONGS_EQUAL(i, r.records[i].iteration);
+    }
+  } else {
+    CHECK_TEXT(r.faults.recovery_error.find("clear_safe_mode") != std::string::npos,
+               r.faults.recovery_error.c_str());
+    LONGS_EQUAL(5, r.records.size());
+  }
+  LONGS_EQUAL(r.faults.recoveries, r.faults.summary.recoveries);
 }

@@ -804,7 +804,10 @@ bool run_trial(const TrialSetup& setup, const ProgressFn& progress, const TrialL
             const std::string what =
                 std::string("the flight software ") + telemetry::ack_outcome_name(outcome) +
                 " the " +
-                commanding::function_name(static_cast<commanding::Function>(t.ack.function_code)) +
+                (t.ack.function_code == kClearSafeModeCode
+                     ? "clear_safe_mode"
+                     : commanding::function_name(
+                           static_cast<commanding::Function>(t.ack.function_code))) +
                 " command (packet " + std::to_string(t.ack.command_sequence) +
                 "): " + commanding::reason_name(static_cast<commanding::Reason>(t.ack.reason));
             if (faults.is_recovery_command(t.ack.command_sequence)) {
