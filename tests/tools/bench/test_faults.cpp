@@ -169,6 +169,24 @@ TEST(BenchFaults, TheTableMatchesEventsToInjections) {
   CHECK(match_fault_event(kEventSafeModeEntered, 6, 7, &rows));
   STRCMP_EQUAL("safe_mode", rows[2].response.c_str());
   LONGS_EQUAL(7, rows[2].detected_iteration);
+  // AND a safe mode two iterations after a detection, with no other row for it, escalates it
+  std::vector<FaultRow> later(1);
+  later[0].kind = FaultKind::kEncoderTimeout;
+  later[0].injected_iteration = 3;
+  CHECK(match_fault_event(kEventFaultDetected, 4, 3, &later));
+  STRCMP_EQUAL("retry", later[0].response.c_str());
+  CHECK(match_fault_event(kEventSafeModeEntered, 4, 5, &later));
+  STRCMP_EQUAL("safe_mode", later[0].response.c_str());
+  LONGS_EQUAL(3, later[0].detected_iteration);
+  // AND a link silence's detection counts however late, the others' only within their window
+  std::vector<FaultRow> silent(1);
+  silent[0].kind = FaultKind::kLinkSilence;
+  silent[0].injected_iteration = 3;
+  CHECK(match_fault_event(kEventFaultDetected, 10, 3 + 40, &silent));
+  CHECK(silent[0].detected);
+  LONGS_EQUAL(10, fault_kind_info(FaultKind::kSlide).window_iterations);
+  // AND a safe mode for another fault id leaves it alone
+  CHECK_FALSE(match_fault_event(kEventSafeModeEntered, 9, 5, &rows));
 }
 
 TEST(BenchFaults, TheSummaryCountsUnreportedThreeSigmaAndNonFiniteRecords) {

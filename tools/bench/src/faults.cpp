@@ -25,20 +25,27 @@ using Ids = std::array<FaultId, 2>;
 constexpr FaultId kNo = FaultId::kNone;
 
 const FaultKindInfo kTable[kFaultKindCount] = {
-    {FaultKind::kCameraTimeout, "camera_timeout", Ids{FaultId::kCameraTimeout, kNo}, kDefaultRate},
-    {FaultKind::kBlankFrame, "blank_frame", Ids{FaultId::kBadFrame, kNo}, kDefaultRate},
-    {FaultKind::kSaturatedFrame, "saturated_frame", Ids{FaultId::kBadFrame, kNo}, kDefaultRate},
-    {FaultKind::kEncoderStuck, "encoder_stuck", Ids{FaultId::kEncoderStuck, kNo}, kDefaultRate},
-    {FaultKind::kEncoderTimeout, "encoder_timeout", Ids{FaultId::kEncoderFault, kNo}, kDefaultRate},
+    {FaultKind::kCameraTimeout, "camera_timeout", Ids{FaultId::kCameraTimeout, kNo}, kDefaultRate,
+     kDetectionWindowIterations},
+    {FaultKind::kBlankFrame, "blank_frame", Ids{FaultId::kBadFrame, kNo}, kDefaultRate,
+     kDetectionWindowIterations},
+    {FaultKind::kSaturatedFrame, "saturated_frame", Ids{FaultId::kBadFrame, kNo}, kDefaultRate,
+     kDetectionWindowIterations},
+    {FaultKind::kEncoderStuck, "encoder_stuck", Ids{FaultId::kEncoderStuck, kNo}, kDefaultRate,
+     kDetectionWindowIterations},
+    {FaultKind::kEncoderTimeout, "encoder_timeout", Ids{FaultId::kEncoderFault, kNo}, kDefaultRate,
+     kDetectionWindowIterations},
     // A blocked side stops its encoders too: a stuck-encoder detection is one of a stall.
     {FaultKind::kWheelStall, "wheel_stall", Ids{FaultId::kWheelStall, FaultId::kEncoderStuck},
-     kDefaultRate},
-    {FaultKind::kMotorFault, "motor_fault", Ids{FaultId::kMotorFault, kNo}, kDefaultRate},
+     kDefaultRate, kDetectionWindowIterations},
+    {FaultKind::kMotorFault, "motor_fault", Ids{FaultId::kMotorFault, kNo}, kDefaultRate,
+     kDetectionWindowIterations},
     // A slide is a motion the wheels did not make: vision disagrees with them, or the side that
     // held back looks stalled.
     {FaultKind::kSlide, "slide", Ids{FaultId::kVisionDivergence, FaultId::kWheelStall},
-     kDefaultRate},
-    {FaultKind::kLinkSilence, "link_silence", Ids{FaultId::kLinkSilent, kNo}, kDefaultRate},
+     kDefaultRate, kDetectionWindowIterations},
+    {FaultKind::kLinkSilence, "link_silence", Ids{FaultId::kLinkSilent, kNo}, kDefaultRate,
+     kLinkSilenceWindowIterations},
 };
 
 bool parse_uint32(const std::string& text, std::uint32_t* value) {
@@ -252,12 +259,22 @@ bool match_fault_event(std::uint16_t event_id, std::int32_t fault_id, std::uint3
   }
   for (FaultRow& r : *rows) {
     if (!r.detected && detects(r.kind, fault_id) && r.injected_iteration <= iteration &&
-        iteration - r.injected_iteration <= kDetectionWindowIterations) {
+        iteration - r.injected_iteration <= fault_kind_info(r.kind).window_iterations) {
       r.detected = true;
       r.detected_iteration = iteration;
       r.fault_id_seen = fault_id;
       r.response = event_id == kEventSafeModeEntered ? "safe_mode" : default_response(fault_id);
       return true;
+    }
+  }
+  if (event_id == kEventSafeModeEntered) {
+    // A safe mode after the detection (the response escalated, e.g. after retries).
+    for (auto r = rows->rbegin(); r != rows->rend(); ++r) {
+      if (r->detected && r->fault_id_seen == fault_id && r->detected_iteration <= iteration &&
+          iteration - r->detected_iteration <= kDetectionWindowIterations) {
+        r->response = "safe_mode";
+        return true;
+      }
     }
   }
   return false;

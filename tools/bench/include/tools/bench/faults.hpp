@@ -68,6 +68,8 @@ struct FaultKindInfo {
   const char* name;                    //!< as in --faults
   std::array<FaultId, 2> detected_by;  //!< kNone pads
   double default_rate;                 //!< per iteration, for --faults random
+  //! A detection counts for an injection at most this many iterations after it.
+  std::uint32_t window_iterations;
 };
 //! The table's row of `kind`.
 const FaultKindInfo& fault_kind_info(FaultKind kind);
@@ -124,13 +126,17 @@ struct FaultRow {
   std::string response;  //!< "safe_mode", or the table's default for the fault id; "" undetected
 };
 
-//! A detection counts for an injection at most this many iterations after it.
+//! A detection counts for an injection at most this many iterations after it: half the mean
+//! spacing of one kind's faults under `random`. A link silence's is a whole trial: its monitor
+//! counts time, and the rover goes on iterating while the ground is silent.
 constexpr std::uint32_t kDetectionWindowIterations = 10;
+constexpr std::uint32_t kLinkSilenceWindowIterations = 1000;
 
 //! Matches one fault-protection event (kEventFaultDetected or kEventSafeModeEntered) to the
-//! earliest undetected row it detects (within kDetectionWindowIterations of its injection); a safe
-//! mode entered at the iteration a row was detected at makes that row's response "safe_mode".
-//! True when a row took it.
+//! earliest undetected row it detects (within its kind's window_iterations of its injection). A
+//! safe mode entered for the fault id a row was detected by, at its iteration or (when no
+//! undetected row takes it) within kDetectionWindowIterations after it, makes that row's response
+//! "safe_mode". True when a row took it.
 bool match_fault_event(std::uint16_t event_id, std::int32_t fault_id, std::uint32_t iteration,
                        std::vector<FaultRow>* rows);
 
