@@ -1,17 +1,15 @@
 // Faults injected in the closed loop (rovernav-bench --faults): each lands in the iteration the
 // spec names, the devices show it happened, the flight software's existing responses follow
-// (an acquisition failure, a step ended by a motor or encoder fault), and the fault table has
-// its rows. The new fault protection's detections (fsw/health) are in
-// test_faults_health.cpp, ignored until it lands.
+// (retried acquisitions, a step ended by a motor or encoder fault, a safe mode the operator
+// recovers), and the fault table has its rows. The fault protection's detections (fsw/health)
+// are checked in test_faults_health.cpp.
 #include <cmath>
 #include <string>
 #include <vector>
 
-#include "fsw/events/events.hpp"
 #include "fsw/motion/step.hpp"
 #include "fsw/navigation/mission.hpp"
 #include "tools/bench/trials.hpp"
-#include "topology.hpp"
 
 // CppUTest last: its leak detector redefines new, which the standard headers must not see.
 #include <CppUTest/TestHarness.h>
@@ -24,8 +22,7 @@ namespace {
 constexpr std::uint32_t kIterations = 14;
 constexpr std::uint8_t kQuickLevelPx = 4;  // the checks here are not of the map's accuracy
 
-TrialResult run_faulty(const std::string& spec_text, std::uint64_t seed = 1,
-                       const ProgressFn& progress = nullptr) {
+TrialResult run_faulty(const std::string& spec_text, std::uint64_t seed = 1) {
   TrialOptions options;
   options.seed = seed;
   options.iterations = kIterations;
@@ -39,7 +36,7 @@ TrialResult run_faulty(const std::string& spec_text, std::uint64_t seed = 1,
   }
   TrialResult result;
   std::string error;
-  CHECK_TEXT(run_trial(setup, progress, &result, &error), error.c_str());
+  CHECK_TEXT(run_trial(setup, nullptr, &result, &error), error.c_str());
   return result;
 }
 
@@ -71,7 +68,7 @@ TEST_GROUP(BenchFaultsClosedLoop){};
 
 TEST(BenchFaultsClosedLoop, EachFaultLandsInItsIterationAndTheTableHasItsRow) {
   // GIVEN a reactive roam with a camera timeout before iteration 2, a motor fault before 4 and
-  // encoder timeouts before 6: none needs the new fault protection to show
+  // encoder timeouts before 6
   const TrialResult r = run_faulty("camera_timeout@2,motor_fault@4,encoder_timeout@6");
   // THEN the trial ran to its end, every fault was injected once, in its iteration
   LONGS_EQUAL(kIterations, r.records.size());
@@ -86,12 +83,12 @@ TEST(BenchFaultsClosedLoop, EachFaultLandsInItsIterationAndTheTableHasItsRow) {
   for (std::size_t i = 1; i < r.faults.rows.size(); ++i) {
     CHECK(r.faults.rows[i].injected_time_s > r.faults.rows[i - 1].injected_time_s);
   }
-  // AND the grabber timed out twice, on iterations 2 and 3's acquisitions, which failed
+  // AND the grabber timed out twice, both in iteration 2: one acquisition per iteration and two
+  // more there, where the sequencer retried (config::kCameraAttemptsPerIteration is 3), so that
+  // its vision still worked
   LONGS_EQUAL(2, r.faults.camera_timeouts);
-  STRCMP_EQUAL("failed_acquire", r.records[2].vision.c_str());
-  STRCMP_EQUAL("failed_acquire", r.records[3].vision.c_str());
-  CHECK(r.records[1].vision != "failed_acquire");
-  CHECK(r.records[4].vision != "failed_acquire");
+  LONGS_EQUAL(r.records.size() + 2U, r.faults.camera_attempts);
+  CHECK(r.records[2].vision.rfind("failed", 0) != 0);
   // AND the motors refused one command, in iteration 4's step: the motion component's motor
   // fault event comes after iteration 4's record and before iteration 5's
   LONGS_EQUAL(1, r.faults.motor_faults);
@@ -109,6 +106,14 @@ TEST(BenchFaultsClosedLoop, EachFaultLandsInItsIterationAndTheTableHasItsRow) {
   CHECK(r.faults.keep_alives <= static_cast<std::uint32_t>(r.sim_time_s / kKeepAliveS));
   // AND the summary counts what was injected; detection is fsw/health's (not asserted here)
   LONGS_EQUAL(3, r.faults.summary.faults_injected);
+  // AND the motor fault's safe mode (fsw/health's table) was recovered by the operator: the
+  // trial went on to its end, its iterations numbered on across the new mission
+  CHECK(r.faults.safe_mode_entries >= 1U);
+  LONGS_EQUAL(r.faults.safe_mode_entries, r.faults.recoveries);
+  CHECK(r.faults.recovery_error.empty());
+  for (std::size_t i = 0; i < r.records.size(); ++i) {
+    LONGS_EQUAL(i, r.records[i].iteration);
+  }
 }
 
 TEST(BenchFaultsClosedLoop, StuckAndStalledSidesAndASlideLandInTheirSteps) {
@@ -134,9 +139,9 @@ TEST(BenchFaultsClosedLoop, StuckAndStalledSidesAndASlideLandInTheirSteps) {
       geometry::relative_pose(clean.records[6].truth, clean.records[7].truth);
   CHECK(std::fabs(slid.y_m) > 0.2);
   CHECK(std::fabs(stepped.y_m) < 0.05);
-  // AND no fault, no rows and no keep-alives in the clean run
+  // AND no fault, no rows in the clean run (its keep-alives are every trial's)
   CHECK(clean.faults.rows.empty());
-  LONGS_EQUAL(0, clean.faults.keep_alives);
+  CHECK(clean.faults.keep_alives >= 1U);
 }
 
 TEST(BenchFaultsClosedLoop, ALinkSilenceStopsTheKeepAlives) {
@@ -147,61 +152,4 @@ TEST(BenchFaultsClosedLoop, ALinkSilenceStopsTheKeepAlives) {
   // THEN the ground sent no keep-alive after it: at most one, at 10 s, if the silence began later
   CHECK(r.faults.rows[0].injected_time_s < kKeepAliveS);
   LONGS_EQUAL(0, r.faults.keep_alives);
-}
-
-// The bench's side of detection and recovery, with the flight side's events raised by the test
-// itself (as fsw/health will raise them) into the board's event log: the plumbing, not the
-// detection.
-TEST(BenchFaultsClosedLoop, AFaultDetectedEventMarksItsRowDetected) {
-  // GIVEN a blank frame before iteration 2, and a fault-detected event (bad frame, iteration 2)
-  // raised as iteration 2's record comes down
-  const auto fake_health = [](const TrialRecord& r, std::uint32_t) {
-    if (r.iteration == 2) {
-      events::raise(kEventFaultDetected, platform::Severity::kWarning,
-                    static_cast<std::int32_t>(FaultId::kBadFrame), 2);
-    }
-  };
-  const TrialResult r = run_faulty("blank_frame@2", 1, fake_health);
-  // THEN the row is detected in iteration 2 by id 2, the table's default response
-  LONGS_EQUAL(1, r.faults.rows.size());
-  CHECK(r.faults.rows[0].detected);
-  LONGS_EQUAL(2, r.faults.rows[0].detected_iteration);
-  LONGS_EQUAL(2, r.faults.rows[0].fault_id_seen);
-  STRCMP_EQUAL("dead_reckoning", r.faults.rows[0].response.c_str());
-  LONGS_EQUAL(1, r.faults.summary.faults_detected);
-  LONGS_EQUAL(0, r.faults.summary.max_latency_iterations);
-}
-
-TEST(BenchFaultsClosedLoop, AfterASafeModeTheOperatorSendsClearSafeModeAndTheModeAgain) {
-  // GIVEN a motor fault before iteration 3, and as iteration 3's record comes down a safe mode
-  // for it raised and the mission stopped (what fsw/health's safe mode will do)
-  const auto fake_health = [](const TrialRecord& r, std::uint32_t) {
-    if (r.iteration == 3) {
-      events::raise(kEventSafeModeEntered, platform::Severity::kError,
-                    static_cast<std::int32_t>(FaultId::kMotorFault), 3);
-      topology::sequencer.request_stop();
-    }
-  };
-  const TrialResult r = run_faulty("motor_fault@3", 1, fake_health);
-  // THEN the row is detected with the response safe_mode, and the safe mode is counted
-  LONGS_EQUAL(1, r.faults.rows.size());
-  CHECK(r.faults.rows[0].detected);
-  STRCMP_EQUAL("safe_mode", r.faults.rows[0].response.c_str());
-  LONGS_EQUAL(1, r.faults.safe_mode_entries);
-  // AND the operator recovered: clear_safe_mode and set_mode went up. A tree without
-  // fsw/health refuses clear_safe_mode, which ends the trial where the stop did: after iteration
-  // 4, as the failed motor ended step 3 at once and iteration 4 was made in the tick record 3
-  // came down in; with it, the trial goes on to its end with the iterations numbered on
-  if (r.faults.recovery_error.empty()) {
-    LONGS_EQUAL(1, r.faults.recoveries);
-    LONGS_EQUAL(kIterations, r.records.size());
-    for (std::size_t i = 0; i < r.records.size(); ++i) {
-      LONGS_EQUAL(i, r.records[i].iteration);
-    }
-  } else {
-    CHECK_TEXT(r.faults.recovery_error.find("clear_safe_mode") != std::string::npos,
-               r.faults.recovery_error.c_str());
-    LONGS_EQUAL(5, r.records.size());
-  }
-  LONGS_EQUAL(r.faults.recoveries, r.faults.summary.recoveries);
 }

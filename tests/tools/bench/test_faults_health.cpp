@@ -1,8 +1,10 @@
 // The fault protection's detections of injected faults in the closed loop. IGNORED: enabled when
 // fsw/health lands (branch health-33: FaultProtection raises 0x0C01 safe mode entered, 0x0C02
-// fault detected, 0x0C03 safe mode left, arg0 the fault id). Each case injects one kind and
-// checks that the fault table (tools/bench/faults.hpp) saw it detected under its ids, within
-// kMaxLatencyIterations, and that the trial went on to its end.
+// fault detected, 0x0C03 safe mode left, arg0 the fault id). Run un-ignored on main at d1c0941
+// (fsw/health merged), every case passes but ASlideIsDetectedAsDivergenceOrStall: registration
+// measures the slide and the filter's gate takes it, so nothing reports it. Each case injects one
+// kind and checks that the fault table (tools/bench/faults.hpp) saw it detected under its ids,
+// within kMaxLatencyIterations, and that the trial went on to its end.
 #include <string>
 
 #include "tools/bench/trials.hpp"
@@ -20,9 +22,10 @@ constexpr std::uint8_t kQuickLevelPx = 4;
 //! A detection is due in the iteration the fault lands in, or the next (the vision of the step
 //! after a slide, the acquisition after a timed-out one).
 constexpr std::uint32_t kMaxLatencyIterations = 1;
-//! A link silence is detected by time: the trial must outlast the monitor's bound (about 2 s an
-//! iteration on the bench; 60 iterations are some 100 s of the 120 s silence).
-constexpr std::uint32_t kLinkIterations = 60;
+//! A link silence is detected by time: the trial must outlast the monitor's bound
+//! (config::kLinkSilenceBoundTicks, 60 s) after the silence begins; 100 iterations are some 95 s
+//! of roaming, and the recovery after the 120 s silence adds the rest.
+constexpr std::uint32_t kLinkIterations = 100;
 
 TrialResult run_faulty(const std::string& spec_text, std::uint32_t iterations = kIterations) {
   TrialOptions options;

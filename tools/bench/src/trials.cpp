@@ -455,6 +455,8 @@ constexpr std::uint32_t kUntilCleared = 0xFFFFFFFFU;
 constexpr std::uint64_t kTicksPerS = kNsPerS / config::kTickPeriodNs;
 constexpr std::uint32_t kNoRange = 0xFFFFFFFFU;
 
+enum class IdleAction : std::uint8_t { kFinish, kRecover, kWait };
+
 //! The bench's hand on the simulated hardware and the operator at the ground station, for a
 //! trial's fault plan (setup.faults). Inactive without one: it only collects the events.
 //!
@@ -559,7 +561,9 @@ class FaultInjector {
     }
     const std::uint32_t iteration = static_cast<std::uint32_t>(std::max(0, e.arg1)) + offset_;
     if (e.id == kEventSafeModeLeft) {
-      close_pose_lost(iteration);
+      // Raised as clear_safe_mode is executed, its iteration the stopped mission's: the pose was
+      // reported lost until the last record.
+      close_pose_lost(records_seen_ == 0U ? 0U : records_seen_ - 1U);
       return;
     }
     match_fault_event(e.id, e.arg0, iteration, &out_->rows);
@@ -578,12 +582,25 @@ class FaultInjector {
   }
 
   //! The rover is idle after `records` records: true when the operator will recover it.
-  bool on_idle(std::uint32_t records, bool goal_declared, std::uint64_t /*now_ns*/) {
-    if (!active_ || !stop_pending_ || goal_declared || records >= setup_.max_iterations) {
-      return false;
+  //! What the bench does when the rover reports itself idle: with a fault plan, it waits for the
+  //! next housekeeping (a second) before it ends the trial, so that the events raised as the
+  //! mission stopped (they may come down after the idle report) are seen; a safe mode or a stop
+  //! for a fault among them is recovered.
+  IdleAction on_idle(std::uint32_t records, bool goal_declared, std::uint64_t now_ns) {
+    if (!active_) {
+      return IdleAction::kFinish;
     }
-    idle_for_recovery_ = true;
-    return true;
+    if (stop_pending_ && !goal_declared && records < setup_.max_iterations) {
+      idle_for_recovery_ = true;
+      idle_since_ns_ = 0;
+      return IdleAction::kRecover;
+    }
+    if (idle_since_ns_ == 0U) {
+      idle_since_ns_ = now_ns;
+      extra_ticks_ += 2U * kTicksPerS;
+      return IdleAction::kWait;
+    }
+    return now_ns - idle_since_ns_ < kNsPerS ? IdleAction::kWait : IdleAction::kFinish;
   }
 
   //! Sends the operator's recovery when it is due: the set_mode's sequence, -1 for
@@ -720,6 +737,7 @@ class FaultInjector {
   bool stop_pending_ = false;
   bool idle_for_recovery_ = false;
   std::uint64_t recover_at_ns_ = 0;
+  std::uint64_t idle_since_ns_ = 0;  // the first idle report not followed by a recovery
   std::vector<int> recovery_sequences_;
   std::vector<std::pair<std::uint32_t, std::uint32_t>> pose_lost_;
 };
@@ -845,11 +863,16 @@ bool run_trial(const TrialSetup& setup, const ProgressFn& progress, const TrialL
             take_final_counts(t.housekeeping, result);
             // A mission the flight software stopped for a fault goes on after the operator's
             // recovery; any other idle is the trial's end.
-            if (faults.on_idle(static_cast<std::uint32_t>(result->records.size()),
-                               result->goal_declared, g_sim_time_ns)) {
-              started = false;
-            } else {
-              finished = true;
+            switch (faults.on_idle(static_cast<std::uint32_t>(result->records.size()),
+                                   result->goal_declared, g_sim_time_ns)) {
+              case IdleAction::kRecover:
+                started = false;
+                break;
+              case IdleAction::kWait:
+                break;
+              case IdleAction::kFinish:
+                finished = true;
+                break;
             }
           }
           break;

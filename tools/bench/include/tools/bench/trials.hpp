@@ -67,13 +67,14 @@ struct TrialSetup {
   std::vector<localisation::LineLandmark> rows;
   //! The pit's wall faces as line landmarks (every trial; fused with landmark_sightings > 0).
   std::vector<localisation::LineLandmark> walls;
-  //! Faults to inject (rovernav-bench --faults); inactive by default: no injection, and the
-  //! ground sends nothing but the setup.
+  //! Faults to inject (rovernav-bench --faults); inactive by default: no injection and no
+  //! recovery (the ground sends the setup and its keep-alives).
   FaultPlan faults;
 };
 
-//! Every event that came down, with the iteration offset of the mission it was raised in (the
-//! records' iterations restart from 0 after a recovery; the trial's are continuous).
+//! Every event that came down, with the iteration offset in force when it came down (the
+//! records' iterations restart from 0 after a recovery; the trial's are continuous): from a
+//! recovery's commands on, the new mission's.
 struct TrialEvent {
   telemetry::EventPacket event;
   std::uint32_t iteration_offset;
