@@ -1,6 +1,6 @@
 // The fault protection's detections of injected faults in the closed loop. IGNORED: enabled when
 // fsw/health lands (branch health-33: FaultProtection raises 0x0C01 safe mode entered, 0x0C02
-// fault detected, 0x0C03 safe mode left, arg0 the fault id). Run un-ignored on main at d1c0941
+// fault detected, 0x0C03 safe mode left, arg0 the fault id). Run un-ignored on main at 6609c7c
 // (fsw/health merged), every case passes but ASlideIsDetectedAsDivergenceOrStall: registration
 // measures the slide and the filter's gate takes it, so nothing reports it. Each case injects one
 // kind and checks that the fault table (tools/bench/faults.hpp) saw it detected under its ids,
