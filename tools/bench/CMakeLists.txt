@@ -11,7 +11,7 @@ add_library(bench_support STATIC
   src/faults.cpp)
 target_include_directories(bench_support PUBLIC ${CMAKE_CURRENT_SOURCE_DIR}/include)
 target_link_libraries(bench_support PUBLIC host_sim_models fsw_camera fsw_config fsw_geometry
-                      fsw_motion hal tools_common Eigen3::Eigen)
+                      fsw_health fsw_motion hal tools_common Eigen3::Eigen)
 target_compile_options(bench_support PRIVATE -O2)
 
 # Simulator checks: slip calibration (dead reckoning vs truth on a scripted roam), render timing,

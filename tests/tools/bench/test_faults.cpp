@@ -126,6 +126,17 @@ TEST(BenchFaults, ThePlanIsSeededPerTrialAndOnceItemsLandOnce) {
   CHECK_FALSE(make_fault_plan(FaultSpec{}, 5, 0, 80).active);
 }
 
+TEST(BenchFaults, TheResponsesAreTheFlightTables) {
+  STRCMP_EQUAL("retry", default_response(1));
+  STRCMP_EQUAL("inflate", default_response(3));
+  STRCMP_EQUAL("end_step", default_response(5));
+  STRCMP_EQUAL("safe_mode", default_response(6));
+  STRCMP_EQUAL("dead_reckoning", default_response(7));
+  STRCMP_EQUAL("stop", default_response(8));
+  STRCMP_EQUAL("?", default_response(0));
+  STRCMP_EQUAL("?", default_response(12));
+}
+
 TEST(BenchFaults, TheTableMatchesEventsToInjections) {
   CHECK(detects(FaultKind::kSlide, 7));
   CHECK(detects(FaultKind::kSlide, 5));
@@ -156,7 +167,7 @@ TEST(BenchFaults, TheTableMatchesEventsToInjections) {
   CHECK(rows[0].detected);
   LONGS_EQUAL(5, rows[0].detected_iteration);
   LONGS_EQUAL(2, rows[0].fault_id_seen);
-  STRCMP_EQUAL("dead_reckoning", rows[0].response.c_str());
+  STRCMP_EQUAL("retry", rows[0].response.c_str());  // fsw/health's first answer to a bad frame
   CHECK_FALSE(rows[1].detected);
   CHECK(match_fault_event(kEventFaultDetected, 2, 6, &rows));
   CHECK(rows[1].detected);
@@ -174,7 +185,7 @@ TEST(BenchFaults, TheTableMatchesEventsToInjections) {
   later[0].kind = FaultKind::kEncoderTimeout;
   later[0].injected_iteration = 3;
   CHECK(match_fault_event(kEventFaultDetected, 4, 3, &later));
-  STRCMP_EQUAL("retry", later[0].response.c_str());
+  STRCMP_EQUAL("inflate", later[0].response.c_str());
   CHECK(match_fault_event(kEventSafeModeEntered, 4, 5, &later));
   STRCMP_EQUAL("safe_mode", later[0].response.c_str());
   LONGS_EQUAL(3, later[0].detected_iteration);

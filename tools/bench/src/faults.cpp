@@ -6,10 +6,30 @@
 #include <cstdio>
 #include <cstdlib>
 
+#include "fsw/health/fault_protection.hpp"
 #include "host_sim/sim/random.hpp"
 
 namespace rovernav::bench {
 namespace {
+
+// The bench's fault ids are the flight software's.
+static_assert(
+    static_cast<int>(FaultId::kCameraTimeout) == static_cast<int>(health::Fault::kCameraTimeout) &&
+        static_cast<int>(FaultId::kBadFrame) == static_cast<int>(health::Fault::kBadFrame) &&
+        static_cast<int>(FaultId::kEncoderStuck) ==
+            static_cast<int>(health::Fault::kEncoderStuck) &&
+        static_cast<int>(FaultId::kEncoderFault) ==
+            static_cast<int>(health::Fault::kEncoderFault) &&
+        static_cast<int>(FaultId::kWheelStall) == static_cast<int>(health::Fault::kWheelStall) &&
+        static_cast<int>(FaultId::kMotorFault) == static_cast<int>(health::Fault::kMotorFault) &&
+        static_cast<int>(FaultId::kVisionDivergence) ==
+            static_cast<int>(health::Fault::kVisionDivergence) &&
+        static_cast<int>(FaultId::kPoseLost) == static_cast<int>(health::Fault::kPoseLost) &&
+        static_cast<int>(FaultId::kNonFinite) == static_cast<int>(health::Fault::kNonFinite) &&
+        static_cast<int>(FaultId::kLinkSilent) == static_cast<int>(health::Fault::kLinkSilent) &&
+        static_cast<int>(FaultId::kWatchdog) == static_cast<int>(health::Fault::kWatchdog) &&
+        static_cast<int>(health::Fault::kCount) == 12,
+    "fault ids as in fsw/health");
 
 // The default rate of every kind for `--faults random`: 0.05 per iteration, 4 expected per kind in
 // a reactive trial's 80 iterations and 10 in a goal trial's 200. This is a stress campaign, not
@@ -114,26 +134,11 @@ const char* fault_id_name(std::int32_t id) {
 }
 
 const char* default_response(std::int32_t id) {
-  switch (static_cast<FaultId>(id)) {
-    case FaultId::kCameraTimeout:
-    case FaultId::kEncoderFault:
-      return "retry";  // a transient: the next acquisition or read
-    case FaultId::kBadFrame:
-    case FaultId::kVisionDivergence:
-      return "dead_reckoning";  // the iteration goes on without vision
-    case FaultId::kEncoderStuck:
-    case FaultId::kWheelStall:
-    case FaultId::kMotorFault:
-    case FaultId::kPoseLost:
-    case FaultId::kLinkSilent:
-      return "stop";  // the mission stops for the operator
-    case FaultId::kNonFinite:
-    case FaultId::kWatchdog:
-      return "safe_mode";
-    case FaultId::kNone:
-      break;
+  // The flight software's own table (fsw/health): its first response to one occurrence.
+  if (id <= 0 || id >= static_cast<std::int32_t>(health::Fault::kCount)) {
+    return "?";
   }
-  return "?";
+  return health::response_name(health::fault_entry(static_cast<health::Fault>(id)).response);
 }
 
 const FaultKindInfo& fault_kind_info(FaultKind kind) {

@@ -52,8 +52,9 @@ enum class FaultId : std::int32_t {
 };
 //! "camera_timeout", "bad_frame", ...; "?" for an unknown id.
 const char* fault_id_name(std::int32_t id);
-//! The flight software's default response to a fault id when it does not enter safe mode:
-//! "retry", "dead_reckoning", "stop" or "safe_mode"; "?" for an unknown id.
+//! The flight software's response to one occurrence of a fault id, from its own table
+//! (fsw/health: "retry", "dead_reckoning", "inflate", "end_step", "stop", "safe_mode"); "?" for
+//! an unknown id.
 const char* default_response(std::int32_t id);
 
 //! The fault protection's events (fsw/health): arg0 fault id (0 for kEventSafeModeLeft), arg1
