@@ -466,7 +466,8 @@ enum class IdleAction : std::uint8_t { kFinish, kRecover, kWait };
 //! k + 1's, or k + 2's when k + 1's was made in this very tick (step k failed on its first
 //! command), which the row then says. The step's wait for that acquisition (the grabber's count
 //! of attempts rises: step k is over, step k + 1 not begun) and are armed then: a motor fault
-//! fails the next command, stuck or timed-out encoders last until the next acquisition; a stall
+//! fails the next command (its row made then; dropped when the next acquisition comes first),
+//! stuck or timed-out encoders last until the next acquisition; a stall
 //! or a slide waits until a side is driven (step k + 1 has begun) and is dropped when the next
 //! acquisition comes first (the step never moved).
 class FaultInjector {
@@ -495,6 +496,11 @@ class FaultInjector {
       topology::encoders.inject_timeouts(0);
       topology::encoders.inject_stuck_side(hal::Side::kLeft, 0);
       encoders_until_attempts_ = 0;
+    }
+    if (motor_pending_ && attempts > motor_waiting_.armed_attempts) {
+      topology::motors.inject_faults(0);  // no command came in its step
+      motor_pending_ = false;
+      ++out_->not_injected;
     }
     std::vector<Waiting> still_waiting;
     for (const Waiting& w : wait_motion_) {
@@ -643,6 +649,10 @@ class FaultInjector {
 
   //! Before the world moves: a stall or slide waiting for its step lands once a side is driven.
   void before_advance(std::uint64_t now_ns) {
+    if (motor_pending_ && topology::motors.faults() > motor_faults_at_arm_) {
+      motor_pending_ = false;
+      add_row(FaultKind::kMotorFault, motor_waiting_.iteration, now_ns);
+    }
     if (wait_motion_.empty() || (sim_->rover().drive(hal::Side::kLeft) == hal::Drive::kOff &&
                                  sim_->rover().drive(hal::Side::kRight) == hal::Drive::kOff)) {
       return;
@@ -668,8 +678,9 @@ class FaultInjector {
     if (!active_) {
       return;
     }
-    o.not_injected += static_cast<std::uint32_t>(setup_.faults.faults.size() - next_ +
-                                                 wait_acquire_.size() + wait_motion_.size());
+    o.not_injected +=
+        static_cast<std::uint32_t>(setup_.faults.faults.size() - next_ + wait_acquire_.size() +
+                                   wait_motion_.size() + (motor_pending_ ? 1U : 0U));
     o.summary = summarize_faults(o.rows, result->records, pose_lost_, rock_contacts,
                                  o.safe_mode_entries, o.recoveries);
   }
@@ -703,8 +714,12 @@ class FaultInjector {
         add_row(f.kind, iteration, now_ns);
         break;
       case FaultKind::kMotorFault:
+        // Its row is made when a command fails (before_advance): a step that never commands the
+        // motors leaves it not injected.
         topology::motors.inject_faults(1);
-        add_row(f.kind, iteration, now_ns);
+        motor_pending_ = true;
+        motor_waiting_ = Waiting{f, iteration, attempts};
+        motor_faults_at_arm_ = topology::motors.faults();
         break;
       case FaultKind::kWheelStall:
       case FaultKind::kSlide:
@@ -731,6 +746,9 @@ class FaultInjector {
   std::uint32_t offset_ = 0;
   std::vector<Waiting> wait_acquire_;
   std::vector<Waiting> wait_motion_;
+  bool motor_pending_ = false;  // a motor fault armed, no command failed yet
+  Waiting motor_waiting_{};
+  std::uint32_t motor_faults_at_arm_ = 0;
   std::uint32_t encoders_until_attempts_ = 0;  // stuck or timed-out encoders: cleared after
   std::uint64_t silent_until_ns_ = 0;
   std::uint64_t extra_ticks_ = 0;
