@@ -34,6 +34,9 @@ constexpr FaultEntry kTable[] = {
      Response::kSafeMode, 0, Response::kSafeMode},
     {Fault::kWatchdog, "watchdog", "the board was reset by its watchdog", Response::kSafeMode, 0,
      Response::kSafeMode},
+    {Fault::kMotionBeyondWheels, "motion_beyond_wheels",
+     "the vision motion differs from the wheels' prediction by more than a step can slip",
+     Response::kGate, 0, Response::kGate},
 };
 static_assert(sizeof(kTable) / sizeof(kTable[0]) == static_cast<std::size_t>(Fault::kCount) - 1U,
               "one table row per fault");
@@ -76,6 +79,8 @@ const char* response_name(Response response) {
       return "stop";
     case Response::kSafeMode:
       return "safe_mode";
+    case Response::kGate:
+      return "gate";
   }
   return "?";
 }

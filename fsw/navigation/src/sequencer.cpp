@@ -184,6 +184,18 @@ health::Fault Sequencer::acquire_once() {
   return Fault::kNone;
 }
 
+void Sequencer::report_if_beyond_wheels(const geometry::Pose2& measured,
+                                        const geometry::Pose2& predicted) {
+  const double steps = static_cast<double>(iteration_ - reference_iteration_);
+  const double residual_m = std::hypot(measured.x_m - predicted.x_m, measured.y_m - predicted.y_m);
+  const double residual_rad =
+      std::fabs(geometry::wrap_angle_rad(measured.theta_rad - predicted.theta_rad));
+  if (residual_m > steps * config::kSlidePerStepM ||
+      residual_rad > steps * config::kSlidePerStepRad) {
+    (void)ports_.health->report(Fault::kMotionBeyondWheels, iteration_);
+  }
+}
+
 bool Sequencer::filter_finite() {
   const std::uint32_t count = ports_.estimator->counters().non_finite;
   if (count == non_finite_seen_ && ports_.estimator->finite()) {
@@ -266,6 +278,7 @@ void Sequencer::register_and_update() {
   }
   record_.vision_motion = measured.motion;
   record_.motion_measured = true;
+  report_if_beyond_wheels(measured.motion, predicted);
   if (measured.verdict == registration::Verdict::kImplausible) {
     fail_vision(VisionFailure::kImplausible);
     (void)ports_.health->report(Fault::kVisionDivergence, iteration_);

@@ -431,6 +431,8 @@ TEST(Sequencer, AMotionTheFiltersGateRefusesIsRejected) {
   LONGS_EQUAL(1, g_sequencer.stats().vision_rejected);
   CHECK(dead_reckoning_only(r));
   LONGS_EQUAL(1, g_health.stats().detected[static_cast<int>(health::Fault::kVisionDivergence)]);
+  // AND 0.5 m beside a turn in place is more than the wheels allow: reported as such
+  LONGS_EQUAL(1, g_health.stats().detected[static_cast<int>(health::Fault::kMotionBeyondWheels)]);
   // AND the next registration starts from the map of the rejected one
   CHECK(run_until(3));
   LONGS_EQUAL(1, g_sequencer.last_record().reference_iteration);

@@ -134,12 +134,14 @@ TEST(BenchFaults, TheResponsesAreTheFlightTables) {
   STRCMP_EQUAL("dead_reckoning", default_response(7));
   STRCMP_EQUAL("stop", default_response(8));
   STRCMP_EQUAL("?", default_response(0));
-  STRCMP_EQUAL("?", default_response(12));
+  STRCMP_EQUAL("gate", default_response(12));
+  STRCMP_EQUAL("?", default_response(13));
 }
 
 TEST(BenchFaults, TheTableMatchesEventsToInjections) {
+  CHECK(detects(FaultKind::kSlide, 12));
   CHECK(detects(FaultKind::kSlide, 7));
-  CHECK(detects(FaultKind::kSlide, 5));
+  CHECK_FALSE(detects(FaultKind::kSlide, 5));
   CHECK(detects(FaultKind::kWheelStall, 5));
   CHECK(detects(FaultKind::kWheelStall, 3));
   CHECK(detects(FaultKind::kBlankFrame, 2));

@@ -1,10 +1,7 @@
-// The fault protection's detections of injected faults in the closed loop. IGNORED: enabled when
-// fsw/health lands (branch health-33: FaultProtection raises 0x0C01 safe mode entered, 0x0C02
-// fault detected, 0x0C03 safe mode left, arg0 the fault id). Run un-ignored on main at 6609c7c
-// (fsw/health merged), every case passes but ASlideIsDetectedAsDivergenceOrStall: registration
-// measures the slide and the filter's gate takes it, so nothing reports it. Each case injects one
-// kind and checks that the fault table (tools/bench/faults.hpp) saw it detected under its ids,
-// within kMaxLatencyIterations, and that the trial went on to its end.
+// The fault protection's detections of injected faults in the closed loop (fsw/health raises
+// 0x0C01 safe mode entered, 0x0C02 fault detected, 0x0C03 safe mode left, arg0 the fault id).
+// Each case injects one kind and checks that the fault table (tools/bench/faults.hpp) saw it
+// detected under its ids, within kMaxLatencyIterations, and that the trial went on to its end.
 #include <string>
 
 #include "tools/bench/trials.hpp"
@@ -62,38 +59,35 @@ void check_detected(const std::string& spec) {
 
 TEST_GROUP(BenchFaultsHealth){};
 
-// enabled when fsw/health lands
-IGNORE_TEST(BenchFaultsHealth, ACameraTimeoutIsDetected) {
+TEST(BenchFaultsHealth, ACameraTimeoutIsDetected) {
   check_detected("camera_timeout@3");
 }
 
-// enabled when fsw/health lands
-IGNORE_TEST(BenchFaultsHealth, BlankAndSaturatedFramesAreDetectedAsBadFrames) {
+TEST(BenchFaultsHealth, BlankAndSaturatedFramesAreDetectedAsBadFrames) {
   check_detected("blank_frame@3,saturated_frame@6");
 }
 
-// enabled when fsw/health lands
-IGNORE_TEST(BenchFaultsHealth, StuckEncodersAreDetected) {
+TEST(BenchFaultsHealth, StuckEncodersAreDetected) {
   check_detected("encoder_stuck@3");
 }
 
-// enabled when fsw/health lands
-IGNORE_TEST(BenchFaultsHealth, EncoderTimeoutsAndMotorFaultsAreDetected) {
+TEST(BenchFaultsHealth, EncoderTimeoutsAndMotorFaultsAreDetected) {
   check_detected("encoder_timeout@3,motor_fault@6");
 }
 
-// enabled when fsw/health lands
-IGNORE_TEST(BenchFaultsHealth, AWheelStallIsDetected) {
+TEST(BenchFaultsHealth, AWheelStallIsDetected) {
   check_detected("wheel_stall@3");
 }
 
-// enabled when fsw/health lands
-IGNORE_TEST(BenchFaultsHealth, ASlideIsDetectedAsDivergenceOrStall) {
+// Not yet: registration starts from the wheels' prediction and converges near it, so a 0.25 m
+// slide is measured as a few centimetres and the gate takes it (seed 1, level 4: true dy
+// -0.261 m, measured +0.043 m). It needs the capture stage of issue 32; until then the slide
+// goes unseen and the filter's error grows by it.
+IGNORE_TEST(BenchFaultsHealth, ASlideIsDetectedAsMotionBeyondTheWheelsOrDivergence) {
   check_detected("slide@3");
 }
 
-// enabled when fsw/health lands
-IGNORE_TEST(BenchFaultsHealth, ALinkSilenceIsDetectedAndTheOperatorRecovers) {
+TEST(BenchFaultsHealth, ALinkSilenceIsDetectedAndTheOperatorRecovers) {
   const TrialResult r = run_faulty("link_silence@2", kLinkIterations);
   LONGS_EQUAL(1, r.faults.rows.size());
   CHECK(r.faults.rows[0].detected);
@@ -103,8 +97,7 @@ IGNORE_TEST(BenchFaultsHealth, ALinkSilenceIsDetectedAndTheOperatorRecovers) {
   LONGS_EQUAL(kLinkIterations, r.records.size());
 }
 
-// enabled when fsw/health lands
-IGNORE_TEST(BenchFaultsHealth, NoFaultNoReportAndNoUnreportedLoss) {
+TEST(BenchFaultsHealth, NoFaultNoReportAndNoUnreportedLoss) {
   // A clean trial with the operator on (a spec whose one fault lands after the trial): the fault
   // protection reports nothing, and the filter's error never leaves 3 sigma unreported.
   const TrialResult r = run_faulty("slide@500");

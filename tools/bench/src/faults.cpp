@@ -12,25 +12,6 @@
 namespace rovernav::bench {
 namespace {
 
-// The bench's fault ids are the flight software's.
-static_assert(
-    static_cast<int>(FaultId::kCameraTimeout) == static_cast<int>(health::Fault::kCameraTimeout) &&
-        static_cast<int>(FaultId::kBadFrame) == static_cast<int>(health::Fault::kBadFrame) &&
-        static_cast<int>(FaultId::kEncoderStuck) ==
-            static_cast<int>(health::Fault::kEncoderStuck) &&
-        static_cast<int>(FaultId::kEncoderFault) ==
-            static_cast<int>(health::Fault::kEncoderFault) &&
-        static_cast<int>(FaultId::kWheelStall) == static_cast<int>(health::Fault::kWheelStall) &&
-        static_cast<int>(FaultId::kMotorFault) == static_cast<int>(health::Fault::kMotorFault) &&
-        static_cast<int>(FaultId::kVisionDivergence) ==
-            static_cast<int>(health::Fault::kVisionDivergence) &&
-        static_cast<int>(FaultId::kPoseLost) == static_cast<int>(health::Fault::kPoseLost) &&
-        static_cast<int>(FaultId::kNonFinite) == static_cast<int>(health::Fault::kNonFinite) &&
-        static_cast<int>(FaultId::kLinkSilent) == static_cast<int>(health::Fault::kLinkSilent) &&
-        static_cast<int>(FaultId::kWatchdog) == static_cast<int>(health::Fault::kWatchdog) &&
-        static_cast<int>(health::Fault::kCount) == 12,
-    "fault ids as in fsw/health");
-
 // The default rate of every kind for `--faults random`: 0.05 per iteration, 4 expected per kind in
 // a reactive trial's 80 iterations and 10 in a goal trial's 200. This is a stress campaign, not
 // the flight's rates (a camera times out once in thousands of frames, a wheel stalls on a rock a
@@ -60,9 +41,9 @@ const FaultKindInfo kTable[kFaultKindCount] = {
      kDefaultRate, kDetectionWindowIterations},
     {FaultKind::kMotorFault, "motor_fault", Ids{FaultId::kMotorFault, kNo}, kDefaultRate,
      kDetectionWindowIterations},
-    // A slide is a motion the wheels did not make: vision disagrees with them, or the side that
-    // held back looks stalled.
-    {FaultKind::kSlide, "slide", Ids{FaultId::kVisionDivergence, FaultId::kWheelStall},
+    // A slide is a motion the wheels did not make: vision measures it beyond what they allow, or
+    // (measured badly) it diverges.
+    {FaultKind::kSlide, "slide", Ids{FaultId::kMotionBeyondWheels, FaultId::kVisionDivergence},
      kDefaultRate, kDetectionWindowIterations},
     {FaultKind::kLinkSilence, "link_silence", Ids{FaultId::kLinkSilent, kNo}, kDefaultRate,
      kLinkSilenceWindowIterations},
@@ -104,33 +85,10 @@ std::string number(double v, const char* format) {
 }  // namespace
 
 const char* fault_id_name(std::int32_t id) {
-  switch (static_cast<FaultId>(id)) {
-    case FaultId::kNone:
-      return "none";
-    case FaultId::kCameraTimeout:
-      return "camera_timeout";
-    case FaultId::kBadFrame:
-      return "bad_frame";
-    case FaultId::kEncoderStuck:
-      return "encoder_stuck";
-    case FaultId::kEncoderFault:
-      return "encoder_fault";
-    case FaultId::kWheelStall:
-      return "wheel_stall";
-    case FaultId::kMotorFault:
-      return "motor_fault";
-    case FaultId::kVisionDivergence:
-      return "vision_divergence";
-    case FaultId::kPoseLost:
-      return "pose_lost";
-    case FaultId::kNonFinite:
-      return "non_finite";
-    case FaultId::kLinkSilent:
-      return "link_silent";
-    case FaultId::kWatchdog:
-      return "watchdog";
+  if (id < 0 || id >= static_cast<std::int32_t>(health::Fault::kCount)) {
+    return "?";
   }
-  return "?";
+  return health::fault_name(static_cast<health::Fault>(id));
 }
 
 const char* default_response(std::int32_t id) {

@@ -31,6 +31,12 @@ constexpr double kSaturatedFrameMaxFraction = 0.5;
 //! blank or clipped everywhere).
 constexpr std::uint32_t kExposureSampleStepPx = 4;
 
+//! A vision motion beyond what the wheels allow, per step since the reference: half a forward
+//! step across or along (the sand's slip spreads the travel by a few centimetres a step) or half
+//! a turn step in heading (turns realise half their angle, give or take a few degrees).
+constexpr double kSlidePerStepM = 0.5 * kForwardStepM;
+constexpr double kSlidePerStepRad = 0.5 * kTurnStepRad;
+
 //! The rover no longer knows where it is when the 3-sigma semi-major axis of its position
 //! covariance exceeds the stereo range (m): nothing it can see can be placed in the world.
 constexpr double kPoseLost3SigmaM = kMaxRangeM;

@@ -20,18 +20,19 @@ namespace rovernav::health {
 //! Every fault the flight software detects (the values are telemetry: events' arg0).
 enum class Fault : std::uint8_t {
   kNone = 0,
-  kCameraTimeout = 1,     //!< the frame grabber timed out or delivered a bad frame
-  kBadFrame = 2,          //!< a blank or over-exposed pair, from its statistics
-  kEncoderStuck = 3,      //!< one side reports no counts while its motor runs
-  kEncoderFault = 4,      //!< an encoder read failed during a step
-  kWheelStall = 5,        //!< a step ran past its time bound
-  kMotorFault = 6,        //!< a motor drive refused a command
-  kVisionDivergence = 7,  //!< registration failed, or moved beyond what the wheels allow
-  kPoseLost = 8,          //!< the position covariance beyond config::kPoseLost3SigmaM
-  kNonFinite = 9,         //!< a NaN or infinity in the filter's pose or covariance
-  kLinkSilent = 10,       //!< no command accepted for config::kLinkSilenceBoundTicks
-  kWatchdog = 11,         //!< the board reset by its watchdog
-  kCount = 12,
+  kCameraTimeout = 1,        //!< the frame grabber timed out or delivered a bad frame
+  kBadFrame = 2,             //!< a blank or over-exposed pair, from its statistics
+  kEncoderStuck = 3,         //!< one side reports no counts while its motor runs
+  kEncoderFault = 4,         //!< an encoder read failed during a step
+  kWheelStall = 5,           //!< a step ran past its time bound
+  kMotorFault = 6,           //!< a motor drive refused a command
+  kVisionDivergence = 7,     //!< registration failed, or moved beyond what the wheels allow
+  kPoseLost = 8,             //!< the position covariance beyond config::kPoseLost3SigmaM
+  kNonFinite = 9,            //!< a NaN or infinity in the filter's pose or covariance
+  kLinkSilent = 10,          //!< no command accepted for config::kLinkSilenceBoundTicks
+  kWatchdog = 11,            //!< the board reset by its watchdog
+  kMotionBeyondWheels = 12,  //!< vision measured a motion the wheels cannot have made (a slide)
+  kCount = 13,
 };
 
 //! What the flight software does about a fault.
@@ -42,6 +43,7 @@ enum class Response : std::uint8_t {
   kEndStep = 3,        //!< the step ends with the rotation it measured
   kStop = 4,           //!< the mission ends, motors off: the operator decides
   kSafeMode = 5,       //!< safe mode
+  kGate = 6,           //!< the filter's gate decides: fused when consistent, else dead reckoning
 };
 
 //! One row of the fault table.

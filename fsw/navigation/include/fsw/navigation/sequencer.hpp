@@ -121,6 +121,9 @@ class Sequencer final : public sched::BackgroundJob {
   void acquire();
   //! One acquisition and its exposure check; kNone when the pair is good.
   health::Fault acquire_once();
+  //! Reports a vision motion that differs from the wheels' prediction by more than the steps since
+  //! the reference can slip (config::kSlidePerStepM, kSlidePerStepRad).
+  void report_if_beyond_wheels(const geometry::Pose2& measured, const geometry::Pose2& predicted);
   //! False, reported, when the filter undid a computation that was not finite.
   bool filter_finite();
   //! True, reported, when the position covariance outgrew config::kPoseLost3SigmaM.

@@ -9,6 +9,7 @@
 #include <utility>
 #include <vector>
 
+#include "fsw/health/fault_protection.hpp"
 #include "hal/motor_drive.hpp"
 #include "tools/bench/trial_output.hpp"
 
@@ -35,21 +36,8 @@ constexpr double kSlideSidewaysM = 0.25;
 constexpr double kSlideTurnRad = 0.15;
 constexpr double kLinkSilenceS = 120.0;
 
-//! The flight software's fault ids (fsw/health, event arg0).
-enum class FaultId : std::int32_t {
-  kNone = 0,
-  kCameraTimeout = 1,
-  kBadFrame = 2,  //!< blank or saturated
-  kEncoderStuck = 3,
-  kEncoderFault = 4,  //!< read failure
-  kWheelStall = 5,
-  kMotorFault = 6,
-  kVisionDivergence = 7,  //!< registration failed, implausible or rejected by the gate
-  kPoseLost = 8,          //!< covariance beyond its bound
-  kNonFinite = 9,
-  kLinkSilent = 10,
-  kWatchdog = 11,
-};
+//! The flight software's fault ids (event arg0): fsw/health's own.
+using FaultId = health::Fault;
 //! "camera_timeout", "bad_frame", ...; "?" for an unknown id.
 const char* fault_id_name(std::int32_t id);
 //! The flight software's response to one occurrence of a fault id, from its own table
