@@ -116,8 +116,8 @@ void CommandIngest::run(std::uint32_t tick) {
 }
 
 void CommandIngest::watch_link() {
-  // Only a mission makes silence a hazard: a moving rover nobody can stop.
-  if (ports_.health == nullptr || !heard_ || silence_reported_ || ports_.sequencer->finished() ||
+  // Watched once a ground has spoken: the board's own boot mission, before any, is not a lost link.
+  if (ports_.health == nullptr || !heard_ || silence_reported_ ||
       tick_ - last_command_tick_ <= config::kLinkSilenceBoundTicks) {
     return;
   }

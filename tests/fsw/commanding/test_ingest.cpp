@@ -708,12 +708,15 @@ TEST(CommandIngest, ALinkNeverHeardIsNotWatched) {
   CHECK_FALSE(g_health.safe_mode());
 }
 
-TEST(CommandIngest, ALinkSilentWhileIdleIsNoFault) {
-  // No moving rover to stop: silence while idle is not a fault.
+TEST(CommandIngest, ALinkSilentWhileIdleEntersSafeModeToo) {
+  // No mission to stop, but a rover nobody hears from waits in safe mode for the ground.
   send(valid_command(Function::kNoOp, 1));
   g_ingest.run(1);
   LONGS_EQUAL(1, g_ingest.stats().accepted);
   CHECK(g_sequencer.finished());
-  g_ingest.run(10 * config::kLinkSilenceBoundTicks);
+  g_ingest.run(1 + config::kLinkSilenceBoundTicks);
   CHECK_FALSE(g_health.safe_mode());
+  g_ingest.run(2 + config::kLinkSilenceBoundTicks);
+  CHECK(g_health.safe_mode());
+  CHECK(g_health.safe_mode_reason() == health::Fault::kLinkSilent);
 }

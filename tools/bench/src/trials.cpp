@@ -436,19 +436,7 @@ void take_final_counts(const telemetry::Housekeeping& h, TrialResult* result) {
   result->goal_declared = h.goal_reached != 0U;
 }
 
-// clear_safe_mode's function: fsw/commanding's name when it has it, else its code (the bench
-// builds against a tree without it; the flight software then refuses the command).
-template <class F>
-constexpr auto clear_safe_mode_function(int) -> decltype(F::kClearSafeMode) {
-  return F::kClearSafeMode;
-}
-template <class F>
-constexpr F clear_safe_mode_function(long) {
-  return static_cast<F>(kClearSafeModeCode);
-}
-constexpr commanding::Function kClearSafeMode = clear_safe_mode_function<commanding::Function>(0);
-static_assert(static_cast<std::uint8_t>(kClearSafeMode) == kClearSafeModeCode,
-              "clear_safe_mode is function code 0x11");
+constexpr commanding::Function kClearSafeMode = commanding::Function::kClearSafeMode;
 
 constexpr std::uint64_t kNsPerS = 1000000000ULL;
 constexpr std::uint32_t kUntilCleared = 0xFFFFFFFFU;
@@ -567,6 +555,7 @@ class FaultInjector {
     }
     const std::uint32_t iteration = static_cast<std::uint32_t>(std::max(0, e.arg1)) + offset_;
     if (e.id == kEventSafeModeLeft) {
+      in_safe_mode_ = false;
       // Raised as clear_safe_mode is executed, its iteration the stopped mission's: the pose was
       // reported lost until the last record.
       close_pose_lost(records_seen_ == 0U ? 0U : records_seen_ - 1U);
@@ -579,6 +568,7 @@ class FaultInjector {
     }
     if (e.id == kEventSafeModeEntered) {
       ++out_->safe_mode_entries;
+      in_safe_mode_ = true;
     }
     if (e.id == kEventSafeModeEntered || lost ||
         e.arg0 == static_cast<std::int32_t>(FaultId::kLinkSilent)) {
@@ -621,11 +611,11 @@ class FaultInjector {
     if (silent(now_ns) || !idle_for_recovery_ || now_ns < recover_at_ns_) {
       return -1;
     }
-    const int clear = station->send(commanding::make_command(kClearSafeMode), now_ns);
+    // A stop for a lost pose is no safe mode: the mission is only started again.
+    const int clear =
+        in_safe_mode_ ? station->send(commanding::make_command(kClearSafeMode), now_ns) : 0;
     if (clear < 0) {
-      out_->recovery_error =
-          "the uplink could not take the clear_safe_mode command (function code 0x11; not in "
-          "this tree's fsw/commanding?)";
+      out_->recovery_error = "the uplink could not take the clear_safe_mode command";
       return -2;
     }
     commanding::Command mode = commanding::make_command(commanding::Function::kSetMode);
@@ -636,7 +626,9 @@ class FaultInjector {
       out_->recovery_error = "the uplink could not take the recovery's set_mode command";
       return -2;
     }
-    recovery_sequences_.push_back(clear);
+    if (in_safe_mode_) {
+      recovery_sequences_.push_back(clear);
+    }
     recovery_sequences_.push_back(sequence);
     close_pose_lost(records_seen_ == 0U ? 0U : records_seen_ - 1U);
     offset_ = records_seen_;  // the new mission's iteration 0 is the trial's next
@@ -754,6 +746,7 @@ class FaultInjector {
   std::uint64_t extra_ticks_ = 0;
   bool stop_pending_ = false;
   bool idle_for_recovery_ = false;
+  bool in_safe_mode_ = false;  // entered, not yet left: a recovery clears it first
   std::uint64_t recover_at_ns_ = 0;
   std::uint64_t idle_since_ns_ = 0;  // the first idle report not followed by a recovery
   std::vector<int> recovery_sequences_;
@@ -840,10 +833,7 @@ bool run_trial(const TrialSetup& setup, const ProgressFn& progress, const TrialL
             const std::string what =
                 std::string("the flight software ") + telemetry::ack_outcome_name(outcome) +
                 " the " +
-                (t.ack.function_code == kClearSafeModeCode
-                     ? "clear_safe_mode"
-                     : commanding::function_name(
-                           static_cast<commanding::Function>(t.ack.function_code))) +
+                commanding::function_name(static_cast<commanding::Function>(t.ack.function_code)) +
                 " command (packet " + std::to_string(t.ack.command_sequence) +
                 "): " + commanding::reason_name(static_cast<commanding::Reason>(t.ack.reason));
             if (faults.is_recovery_command(t.ack.command_sequence)) {

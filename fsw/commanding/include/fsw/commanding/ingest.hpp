@@ -68,8 +68,8 @@ struct IngestPorts {
   motion::StepExecutor* motion;            //!< a stop aborts its step
   const navigation::Sequencer* sequencer;  //!< read for the mode checks
   const guidance::Guidance* guidance;      //!< read for the mode checks
-  //! Told when the link has been silent for config::kLinkSilenceBoundTicks during a mission
-  //! (null: not watched).
+  //! Told when the link has been silent for config::kLinkSilenceBoundTicks since the last accepted
+  //! command (null: not watched).
   health::FaultProtection* health = nullptr;
 };
 

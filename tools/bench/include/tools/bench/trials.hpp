@@ -88,9 +88,6 @@ struct TrialEvent {
 //! after the event, clear_safe_mode and set_mode with the iterations left.
 constexpr double kKeepAliveS = 10.0;
 constexpr double kOperatorWaitS = 5.0;
-//! The function code of clear_safe_mode (fsw/commanding: commanding::Function::kClearSafeMode when
-//! it is there, else this code).
-constexpr std::uint8_t kClearSafeModeCode = 0x11;
 
 //! What the injection and the operator did in a trial.
 struct FaultOutcome {
