@@ -317,6 +317,13 @@ void bench_iteration() {
   platform::console_print(" icp_mu_mm=");
   platform::console_print_uint(
       static_cast<std::uint64_t>(std::lround(sequencer.last_record().icp_mu_m * 1000.0)));
+  // Where the iteration's instructions went, stage by stage (the record's own costs).
+  for (std::size_t k = 0; k < static_cast<std::size_t>(navigation::Stage::kCount); ++k) {
+    platform::console_print(" ");
+    platform::console_print(navigation::stage_name(static_cast<navigation::Stage>(k)));
+    platform::console_print("_instructions=");
+    platform::console_print_uint(sequencer.last_record().costs.ns[k]);
+  }
   platform::console_print(" predicted_dx_mm=");
   platform::console_print_int(
       static_cast<std::int64_t>(std::lround(sequencer.last_record().wheel_motion.x_m * 1000.0)));
