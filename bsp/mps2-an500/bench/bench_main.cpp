@@ -133,18 +133,36 @@ void sample_terrain(const geometry::Pose2& pose, int rows, int cols, Eigen::Vect
   }
 }
 
+// Each level on both stops' pairs; the stage is the dearer map (a stop that sees more ground
+// within the refinement distance refines more points).
 void bench_range_maps() {
+  const std::uint8_t* pairs[2][2] = {{embedded::stop0_left, embedded::stop0_right},
+                                     {embedded::stop1_left, embedded::stop1_right}};
   for (const std::uint8_t level : {std::uint8_t{4}, std::uint8_t{1}}) {
-    const bool configured = range_map_stage.configure(
+    bool ok = range_map_stage.configure(
         rangemap::RangeMapStageConfig{left_camera, right_camera, level, config::kRefineDistanceM});
-    const std::uint64_t t0 = platform::monotonic_ns();
-    const bool ok = configured && range_map_stage.generate(view(embedded::stop0_left),
-                                                           view(embedded::stop0_right), &maps[0]) ==
-                                      rangemap::GenerateStatus::kOk;
-    const std::uint64_t t1 = platform::monotonic_ns();
-    report(level == 4 ? "rangemap_level4" : "rangemap_level1", t1 - t0,
+    std::uint64_t dearest = 0;
+    std::size_t dearest_points = 0;
+    for (int stop = 0; stop < 2; ++stop) {
+      const std::uint64_t t0 = platform::monotonic_ns();
+      ok = ok && range_map_stage.generate(view(pairs[stop][0]), view(pairs[stop][1]), &maps[0]) ==
+                     rangemap::GenerateStatus::kOk;
+      const std::uint64_t t1 = platform::monotonic_ns();
+      if (t1 - t0 > dearest) {
+        dearest = t1 - t0;
+        dearest_points = maps[0].size();
+      }
+      platform::console_print(level == 4 ? "  rangemap_level4 stop=" : "  rangemap_level1 stop=");
+      platform::console_print_uint(static_cast<std::uint64_t>(stop));
+      platform::console_print(" instructions=");
+      platform::console_print_uint(t1 - t0);
+      platform::console_print(" points=");
+      platform::console_print_uint(maps[0].size());
+      platform::console_print("\n");
+    }
+    report(level == 4 ? "rangemap_level4" : "rangemap_level1", dearest,
            level == 4 ? config::kBudgetRangeMapLevel4 : config::kBudgetRangeMapLevel1, ok,
-           "points=", maps[0].size());
+           "the dearer of 2 stops, points=", dearest_points);
   }
 }
 
