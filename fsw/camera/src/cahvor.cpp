@@ -27,8 +27,8 @@ double distort_tan_slope(const Eigen::Vector3d& r, double s) {
 
 // Solves g(s) = s_observed for s in [0, s_fold): Newton steps safeguarded by bisection (a step
 // leaving the bracket or shrinking it too slowly bisects instead), so a root stays bracketed.
-bool undistort_tan(const Eigen::Vector3d& r, double s_observed, double* s_out) {
-  const double s_fold = std::sqrt(internal::fold_tau(r));
+bool undistort_tan(const Eigen::Vector3d& r, double fold_tau, double s_observed, double* s_out) {
+  const double s_fold = std::sqrt(fold_tau);
   double lo = 0.0;
   double hi = s_fold;
   if (std::isinf(s_fold)) {
@@ -111,7 +111,16 @@ double fold_tau(const Eigen::Vector3d& r) {
 
 }  // namespace internal
 
+double fold_limit_tau(const Cahvor& m) {
+  return internal::fold_tau(m.r);
+}
+
 bool project(const Cahvor& m, const Eigen::Vector3d& point, Eigen::Vector2d* pixel) {
+  return project(m, internal::fold_tau(m.r), point, pixel);
+}
+
+bool project(const Cahvor& m, double fold_tau, const Eigen::Vector3d& point,
+             Eigen::Vector2d* pixel) {
   RN_ASSERT(pixel != nullptr);
   const Eigen::Vector3d d = point - m.c;
   const double zeta = d.dot(m.o);
@@ -121,7 +130,7 @@ bool project(const Cahvor& m, const Eigen::Vector3d& point, Eigen::Vector2d* pix
   // Gennery's distortion: P' = P + mu lambda, lambda the part of P - C perpendicular to O.
   const Eigen::Vector3d lambda = d - zeta * m.o;
   const double tau = lambda.squaredNorm() / (zeta * zeta);
-  if (!(tau < internal::fold_tau(m.r))) {
+  if (!(tau < fold_tau)) {
     return false;
   }
   const double mu = m.r(0) + m.r(1) * tau + m.r(2) * tau * tau;
@@ -142,6 +151,11 @@ bool in_image(const Cahvor& m, const Eigen::Vector2d& pixel) {
 
 bool unproject(const Cahvor& m, const Eigen::Vector2d& pixel, Eigen::Vector3d* origin,
                Eigen::Vector3d* unit_direction) {
+  return unproject(m, internal::fold_tau(m.r), pixel, origin, unit_direction);
+}
+
+bool unproject(const Cahvor& m, double fold_tau, const Eigen::Vector2d& pixel,
+               Eigen::Vector3d* origin, Eigen::Vector3d* unit_direction) {
   RN_ASSERT(origin != nullptr && unit_direction != nullptr);
   // The CAHV ray is perpendicular to both planes (H - x A) . d = 0 and (V - y A) . d = 0.
   Eigen::Vector3d ray = (m.h - pixel.x() * m.a).cross(m.v - pixel.y() * m.a);
@@ -163,7 +177,7 @@ bool unproject(const Cahvor& m, const Eigen::Vector2d& pixel, Eigen::Vector3d* o
   Eigen::Vector3d direction = ray;
   if (s_observed > 0.0) {
     double s = 0.0;
-    if (!undistort_tan(m.r, s_observed, &s)) {
+    if (!undistort_tan(m.r, fold_tau, s_observed, &s)) {
       return false;
     }
     direction = along_o + (s / s_observed) * lambda_observed;

@@ -27,15 +27,18 @@ bool CameraRig::configure(const CameraRigConfig& config) {
     return false;
   }
   config_ = config;
+  left_fold_tau_ = camera::fold_limit_tau(config.left);
+  right_fold_tau_ = camera::fold_limit_tau(config.right);
   configured_ = true;
   return true;
 }
 
-bool CameraRig::region(const camera::Cahvor& from, const camera::Cahvor& to,
-                       const Eigen::Vector2d& px, stereo::SearchRegion* region) const {
+bool CameraRig::region(const camera::Cahvor& from, double from_fold_tau, const camera::Cahvor& to,
+                       double to_fold_tau, const Eigen::Vector2d& px,
+                       stereo::SearchRegion* region) const {
   Eigen::Vector3d origin;
   Eigen::Vector3d direction;
-  if (!camera::unproject(from, px, &origin, &direction)) {
+  if (!camera::unproject(from, from_fold_tau, px, &origin, &direction)) {
     return false;
   }
   // The ray's points between the range bounds, evenly in inverse range (so evenly in
@@ -48,7 +51,7 @@ bool CameraRig::region(const camera::Cahvor& from, const camera::Cahvor& to,
   stereo::SearchRegion r{};
   for (std::size_t k = 0; k <= kLast; ++k) {
     const double inv_range = inv_near + (inv_far - inv_near) * static_cast<double>(k) / kLast;
-    if (!camera::project(to, origin + direction / inv_range, &r.vertex_px[k])) {
+    if (!camera::project(to, to_fold_tau, origin + direction / inv_range, &r.vertex_px[k])) {
       return false;
     }
   }
@@ -61,12 +64,12 @@ bool CameraRig::region(const camera::Cahvor& from, const camera::Cahvor& to,
 
 bool CameraRig::right_region(const Eigen::Vector2d& left_px, stereo::SearchRegion* out) const {
   RN_ASSERT(configured_);
-  return region(config_.left, config_.right, left_px, out);
+  return region(config_.left, left_fold_tau_, config_.right, right_fold_tau_, left_px, out);
 }
 
 bool CameraRig::left_region(const Eigen::Vector2d& right_px, stereo::SearchRegion* out) const {
   RN_ASSERT(configured_);
-  return region(config_.right, config_.left, right_px, out);
+  return region(config_.right, right_fold_tau_, config_.left, left_fold_tau_, right_px, out);
 }
 
 bool CameraRig::triangulate(const Eigen::Vector2d& left_px, const Eigen::Vector2d& right_px,

@@ -98,13 +98,9 @@ double refined_offset(const imaging::GreyView& left, int xl, int yl, const imagi
   // The half sample at k + 0.5 interpolates the windows at k and k + 1; the middle one of the
   // three is the half sample nearest the first estimate.
   const int k = first >= 0.0 ? 0 : -1;
-  double h[3];
-  for (int m = 0; m < 3; ++m) {
-    const int at = k - 1 + m;
-    h[m] = half_sample_score(left, xl, yl, right, bx + at * sx, by + at * sy, sx, sy);
-    if (h[m] < -1.5) {
-      return first;
-    }
+  double h[kHalfSamples];
+  if (!half_sample_scores(left, xl, yl, right, bx + (k - 1) * sx, by + (k - 1) * sy, sx, sy, h)) {
+    return first;
   }
   const double second = k + 0.5 + subpixel_offset(h[0], h[1], h[2]);
   return 0.5 * (first + second);

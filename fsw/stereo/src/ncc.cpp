@@ -190,6 +190,59 @@ double half_sample_score(const imaging::GreyView& a, int xa, int ya, const imagi
   return sums.correlation(kWindowPixels, 0.0);
 }
 
+bool half_sample_scores(const imaging::GreyView& a, int xa, int ya, const imaging::GreyView& b,
+                        int xb, int yb, int step_x, int step_y, double (&scores)[kHalfSamples]) {
+  RN_ASSERT(step_x >= -1 && step_x <= 1 && step_y >= -1 && step_y <= 1);
+  constexpr int kWindows = kHalfSamples + 1;
+  if (!window_fits(a, xa, ya)) {
+    return false;
+  }
+  const std::uint8_t* cb[kWindows];
+  for (int i = 0; i < kWindows; ++i) {
+    if (!window_fits(b, xb + i * step_x, yb + i * step_y)) {
+      return false;
+    }
+    cb[i] = centre_of(b, xb + i * step_x, yb + i * step_y - kWindowRadiusPx);
+  }
+  // Each window's sums, its products with a and with its neighbour: a half sample's sums are
+  // those of its two windows, its squares theirs plus twice the neighbours' product.
+  std::uint32_t sa = 0;
+  std::uint32_t saa = 0;
+  std::uint32_t sb[kWindows] = {};
+  std::uint32_t sbb[kWindows] = {};
+  std::uint32_t sab[kWindows] = {};
+  std::uint32_t snext[kHalfSamples] = {};
+  const std::uint8_t* ca = centre_of(a, xa, ya - kWindowRadiusPx);
+  for (int j = 0; j < kSide; ++j) {
+    const RowPairs ra = row_pairs(ca);
+    sa = dsp::byte_sum(ra.right, dsp::byte_sum(ra.left, sa));
+    saa = row_products(ra.pairs, ra.pairs, saa);
+    RowPairs previous = row_pairs(cb[0]);
+    for (int i = 0; i < kWindows; ++i) {
+      const RowPairs rb = i == 0 ? previous : row_pairs(cb[i]);
+      sb[i] = dsp::byte_sum(rb.right, dsp::byte_sum(rb.left, sb[i]));
+      sbb[i] = row_products(rb.pairs, rb.pairs, sbb[i]);
+      sab[i] = row_products(ra.pairs, rb.pairs, sab[i]);
+      if (i > 0) {
+        snext[i - 1] = row_products(previous.pairs, rb.pairs, snext[i - 1]);
+      }
+      previous = rb;
+      cb[i] += b.width_px;
+    }
+    ca += a.width_px;
+  }
+  for (int i = 0; i < kHalfSamples; ++i) {
+    PairSums sums;
+    sums.sa = sa;
+    sums.saa = saa;
+    sums.sb = sb[i] + sb[i + 1];
+    sums.sbb = sbb[i] + sbb[i + 1] + 2U * snext[i];
+    sums.sab = sab[i] + sab[i + 1];
+    scores[i] = sums.correlation(kWindowPixels, 0.0);
+  }
+  return true;
+}
+
 double subpixel_offset(double s_minus, double s_centre, double s_plus) {
   const double curvature = s_minus + s_plus - 2.0 * s_centre;
   if (!(curvature < 0.0)) {

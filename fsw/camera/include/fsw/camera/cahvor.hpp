@@ -54,6 +54,14 @@ bool parse_decimal(const char* text, std::size_t length, double* value, std::siz
 //! lie outside the image: see in_image.
 bool project(const Cahvor& m, const Eigen::Vector3d& point, Eigen::Vector2d* pixel);
 
+//! The largest tau (the squared tangent off O) below which the model's radial distortion is
+//! monotonic: project() and unproject() compute it per call; callers with many pixels keep it.
+double fold_limit_tau(const Cahvor& m);
+
+//! project() given fold_limit_tau(m).
+bool project(const Cahvor& m, double fold_tau, const Eigen::Vector3d& point,
+             Eigen::Vector2d* pixel);
+
 //! True when the pixel lies on the image: -0.5 <= x < width - 0.5 and likewise for y.
 bool in_image(const Cahvor& m, const Eigen::Vector2d& pixel);
 
@@ -61,6 +69,10 @@ bool in_image(const Cahvor& m, const Eigen::Vector2d& pixel);
 //! convergence test); false if it fails to converge or the pixel lies outside the model's field.
 bool unproject(const Cahvor& m, const Eigen::Vector2d& pixel, Eigen::Vector3d* origin,
                Eigen::Vector3d* unit_direction);
+
+//! unproject() given fold_limit_tau(m).
+bool unproject(const Cahvor& m, double fold_tau, const Eigen::Vector2d& pixel,
+               Eigen::Vector3d* origin, Eigen::Vector3d* unit_direction);
 
 //! Midpoint of the closest approach of the two pixels' rays; false when a pixel cannot be
 //! unprojected, the rays are (near) parallel or the point is behind either camera;

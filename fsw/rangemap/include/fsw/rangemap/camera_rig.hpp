@@ -45,10 +45,12 @@ class CameraRig final : public stereo::EpipolarGeometry, public Triangulator {
   const CameraRigConfig& config() const { return config_; }
 
  private:
-  bool region(const camera::Cahvor& from, const camera::Cahvor& to, const Eigen::Vector2d& px,
-              stereo::SearchRegion* region) const;
+  bool region(const camera::Cahvor& from, double from_fold_tau, const camera::Cahvor& to,
+              double to_fold_tau, const Eigen::Vector2d& px, stereo::SearchRegion* region) const;
 
   CameraRigConfig config_{};
+  double left_fold_tau_ = 0.0;  //!< camera::fold_limit_tau() of each model, kept per pair
+  double right_fold_tau_ = 0.0;
   bool configured_ = false;
 };
 

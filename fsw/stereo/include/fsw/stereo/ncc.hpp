@@ -149,6 +149,15 @@ double sub_window_score(const imaging::GreyView& a, int xa, int ya, const imagin
 double half_sample_score(const imaging::GreyView& a, int xa, int ya, const imaging::GreyView& b,
                          int xb, int yb, int step_x, int step_y);
 
+//! Number of half samples half_sample_scores() gives: those between four neighbouring windows.
+constexpr int kHalfSamples = 3;
+
+//! half_sample_score(a, xa, ya, b, xb + i step_x, yb + i step_y, step_x, step_y) for i = 0, 1, 2
+//! in one pass over the four windows they interpolate (the same integers, so the same scores);
+//! false, and `scores` untouched, when one of the windows does not fit.
+bool half_sample_scores(const imaging::GreyView& a, int xa, int ya, const imaging::GreyView& b,
+                        int xb, int yb, int step_x, int step_y, double (&scores)[kHalfSamples]);
+
 //! Eq. (5): the parabola vertex offset from the centre sample, in [-0.5, 0.5] (clamped); 0 when
 //! the three samples are not concave.
 double subpixel_offset(double s_minus, double s_centre, double s_plus);
