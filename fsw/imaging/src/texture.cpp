@@ -92,7 +92,7 @@ Signature TextureAnalyser::signature(std::uint16_t x_px, std::uint16_t y_px) con
     std::int32_t total_q4 = 0;
     std::int32_t levels_used = 0;
     for (std::uint8_t l = 0; l < config_.levels; ++l) {
-      const BandRect band = plane_.band(l, static_cast<Channel>(c));
+      const BandRect& band = bands_[c][l];
       const std::int32_t n = (kLevelZeroWindow >> l) > 0 ? (kLevelZeroWindow >> l) : 1;
       const std::int32_t a = x_px >> (l + 1U);
       const std::int32_t b = y_px >> (l + 1U);
@@ -149,6 +149,11 @@ TextureStatus TextureAnalyser::analyse(const WaveletPlane& plane) {
     return TextureStatus::kNoGroundWindow;
   }
   plane_ = plane;
+  for (std::size_t c = 0; c < kChannelCount; ++c) {
+    for (std::uint8_t l = 0; l < config_.levels; ++l) {
+      bands_[c][l] = plane_.band(l, static_cast<Channel>(c));
+    }
+  }
   analysed_ = true;  // signature() is valid from here on
 
   // Windows in raster order, at most kMaxGroundWindows of them.

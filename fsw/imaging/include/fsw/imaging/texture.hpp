@@ -65,6 +65,8 @@ class TextureAnalyser {
  private:
   TextureConfig config_{};
   WaveletPlane plane_{};
+  //! plane_.band() of each channel and level, fixed per plane and read by every signature().
+  BandRect bands_[kChannelCount][config::kWaveletMaxLevels]{};
   GroundBand ground_{};
   bool configured_ = false;
   bool analysed_ = false;
