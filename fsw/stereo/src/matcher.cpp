@@ -329,13 +329,10 @@ MatchOutcome Matcher::match(const imaging::GreyView& left, const imaging::GreyVi
   if (config_.half_window_test) {
     // A depth edge inside the window lets one side's texture carry the match at its own
     // disparity (foreground fattening); the other side's half then fails to correlate.
-    constexpr SubWindow kHalves[4] = {{-kWindowRadiusPx, 0, -kWindowRadiusPx, kWindowRadiusPx},
-                                      {0, kWindowRadiusPx, -kWindowRadiusPx, kWindowRadiusPx},
-                                      {-kWindowRadiusPx, kWindowRadiusPx, -kWindowRadiusPx, 0},
-                                      {-kWindowRadiusPx, kWindowRadiusPx, 0, kWindowRadiusPx}};
-    for (const SubWindow& half : kHalves) {
-      if (sub_window_score(left, xl, yl, right, best.x, best.y, half, config_.min_stddev_grey) <
-          config_.half_window_threshold) {
+    double halves[kHalfWindows];
+    half_window_scores(left, xl, yl, right, best.x, best.y, config_.min_stddev_grey, halves);
+    for (const double s_half : halves) {
+      if (s_half < config_.half_window_threshold) {
         return MatchOutcome::kHalfWindowMismatch;
       }
     }

@@ -26,6 +26,14 @@ struct PairSums {
   std::uint32_t saa = 0;
   std::uint32_t sbb = 0;
   std::uint32_t sab = 0;
+  PairSums& operator+=(const PairSums& o) {
+    sa += o.sa;
+    sb += o.sb;
+    saa += o.saa;
+    sbb += o.sbb;
+    sab += o.sab;
+    return *this;
+  }
   void add(std::uint32_t va, std::uint32_t vb) {
     sa += va;
     sb += vb;
@@ -49,6 +57,20 @@ struct PairSums {
     return static_cast<double>(cov) / std::sqrt(va * vb);
   }
 };
+PairSums operator+(PairSums p, const PairSums& q) {
+  p += q;
+  return p;
+}
+
+// S over a part of n pixels, or 1 when either side's spread is below min_stddev_grey.
+double part_score(const PairSums& sums, std::uint32_t n, double min_stddev_grey) {
+  const double floor = static_cast<double>(n * n) * min_stddev_grey * min_stddev_grey;
+  if (sums.var_a(n) <= floor || sums.var_b(n) <= floor) {
+    return 1.0;
+  }
+  return sums.correlation(n, 1.0);
+}
+
 static_assert(std::uint64_t{kWindowPixels} * 510U * 510U < (std::uint64_t{1} << 32U),
               "a window's pair sums fit 32 bits");
 static_assert(std::uint64_t{kWindowPixels} * kWindowPixels * 510U * 510U <
@@ -152,11 +174,45 @@ double sub_window_score(const imaging::GreyView& a, int xa, int ya, const imagin
     }
   }
   const auto n = static_cast<std::uint32_t>((part.dx1 - part.dx0 + 1) * (part.dy1 - part.dy0 + 1));
-  const double floor = static_cast<double>(n * n) * min_stddev_grey * min_stddev_grey;
-  if (sums.var_a(n) <= floor || sums.var_b(n) <= floor) {
-    return 1.0;
+  return part_score(sums, n, min_stddev_grey);
+}
+
+void half_window_scores(const imaging::GreyView& a, int xa, int ya, const imaging::GreyView& b,
+                        int xb, int yb, double min_stddev_grey, double (&scores)[kHalfWindows]) {
+  // Per row, the sums of the columns left of the centre, the centre and right of it; each half
+  // is a sum of these (the integers sub_window_score() forms pixel by pixel).
+  PairSums left;
+  PairSums right;
+  PairSums top;
+  PairSums bottom;
+  for (int j = -kWindowRadiusPx; j <= kWindowRadiusPx; ++j) {
+    const std::uint8_t* ra = &a.pixels[static_cast<std::size_t>(ya + j) * a.width_px + xa];
+    const std::uint8_t* rb = &b.pixels[static_cast<std::size_t>(yb + j) * b.width_px + xb];
+    PairSums west;
+    PairSums east;
+    PairSums centre;
+    for (int i = 1; i <= kWindowRadiusPx; ++i) {
+      west.add(ra[-i], rb[-i]);
+      east.add(ra[i], rb[i]);
+    }
+    centre.add(ra[0], rb[0]);
+    const PairSums west_half = west + centre;
+    const PairSums east_half = east + centre;
+    left += west_half;
+    right += east_half;
+    const PairSums row = west_half + east;
+    if (j <= 0) {
+      top += row;
+    }
+    if (j >= 0) {
+      bottom += row;
+    }
   }
-  return sums.correlation(n, 1.0);
+  constexpr auto kHalfPixels = static_cast<std::uint32_t>((kWindowRadiusPx + 1) * kSide);
+  scores[0] = part_score(left, kHalfPixels, min_stddev_grey);
+  scores[1] = part_score(right, kHalfPixels, min_stddev_grey);
+  scores[2] = part_score(top, kHalfPixels, min_stddev_grey);
+  scores[3] = part_score(bottom, kHalfPixels, min_stddev_grey);
 }
 
 double half_sample_score(const imaging::GreyView& a, int xa, int ya, const imaging::GreyView& b,

@@ -258,3 +258,55 @@ TEST(Ncc, PackedPassesGiveThePlainSums) {
   LONGS_EQUAL(7 * 255, two.last_column[1].sum);
   LONGS_EQUAL(7 * 255 * 255, two.last_column[1].sum_sq);
 }
+
+TEST(Ncc, HalfWindowScoresInOnePassAreTheSubWindowScores) {
+  // GIVEN two noise images, one of them flat in places (parts below the spread floor)
+  const std::vector<std::uint8_t> a = noise_image(21);
+  std::vector<std::uint8_t> b = noise_image(22);
+  for (int y = 10; y < 20; ++y) {
+    for (int x = 10; x < 40; ++x) {
+      b[y * kW + x] = 90U;
+    }
+  }
+  const imaging::GreyView va{a.data(), kW, kH};
+  const imaging::GreyView vb{b.data(), kW, kH};
+  constexpr SubWindow kHalves[kHalfWindows] = {
+      {-3, 0, -3, 3}, {0, 3, -3, 3}, {-3, 3, -3, 0}, {-3, 3, 0, 3}};
+  // WHEN the four halves are scored in one pass and one by one, at many positions
+  for (int y = 5; y < kH - 5; y += 3) {
+    for (int x = 5; x < kW - 6; x += 4) {
+      double halves[kHalfWindows];
+      half_window_scores(va, x, y, vb, x + 1, y, 2.0, halves);
+      // THEN the scores are the same doubles
+      for (int k = 0; k < kHalfWindows; ++k) {
+        DOUBLES_EQUAL(sub_window_score(va, x, y, vb, x + 1, y, kHalves[k], 2.0), halves[k], 0.0);
+      }
+    }
+  }
+}
+
+TEST(Ncc, HalfSampleScoresInOnePassAreTheHalfSampleScores) {
+  // GIVEN two noise images
+  const std::vector<std::uint8_t> a = noise_image(23);
+  const std::vector<std::uint8_t> b = noise_image(24);
+  const imaging::GreyView va{a.data(), kW, kH};
+  const imaging::GreyView vb{b.data(), kW, kH};
+  // WHEN the three half samples between four windows are scored in one pass and one by one
+  for (int y = 5; y < kH - 8; y += 3) {
+    for (int x = 5; x < kW - 8; x += 4) {
+      for (const int step : {0, 1}) {
+        double h[kHalfSamples];
+        CHECK(half_sample_scores(va, x, y, vb, x, y, step, 1 - step, h));
+        // THEN the scores are the same doubles
+        for (int i = 0; i < kHalfSamples; ++i) {
+          DOUBLES_EQUAL(
+              half_sample_score(va, x, y, vb, x + i * step, y + i * (1 - step), step, 1 - step),
+              h[i], 0.0);
+        }
+      }
+    }
+  }
+  // AND a window that does not fit gives none
+  double h[kHalfSamples];
+  CHECK_FALSE(half_sample_scores(va, 10, 10, vb, kW - 6, 10, 1, 0, h));
+}

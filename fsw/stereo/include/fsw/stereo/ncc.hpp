@@ -143,6 +143,15 @@ struct SubWindow {
 double sub_window_score(const imaging::GreyView& a, int xa, int ya, const imaging::GreyView& b,
                         int xb, int yb, const SubWindow& part, double min_stddev_grey);
 
+//! The halves half_window_scores() gives.
+constexpr int kHalfWindows = 4;
+
+//! sub_window_score() of the four halves of the 7x7 windows (both fit) in one pass, in the order
+//! left (dx <= 0), right (dx >= 0), top (dy <= 0), bottom (dy >= 0); the same sums, so the same
+//! scores.
+void half_window_scores(const imaging::GreyView& a, int xa, int ya, const imaging::GreyView& b,
+                        int xb, int yb, double min_stddev_grey, double (&scores)[kHalfWindows]);
+
 //! S of the window centred on (xa, ya) in a against b sampled half a pixel from (xb, yb) toward
 //! (xb + step_x, yb + step_y), a neighbour: the mean of the two windows there (linear
 //! interpolation). -2 when either window does not fit.
