@@ -3,8 +3,8 @@
 # change that makes a stage dearer fails here until the budget itself is met. A stage within its
 # budget is held to the budget and has no ceiling.
 set(ROVERNAV_BOARD_CEILINGS
-    rangemap_level4=40117000
-    rangemap_level1=543020000
+    rangemap_level4=38776000
+    rangemap_level1=525127000
     icp_1000=28627000
     icp_12000=412641000
-    iteration_level4=80628022)
+    iteration_level4=79432000)
