@@ -23,8 +23,8 @@ namespace {
 constexpr std::uint32_t kDemoTicks = 100;
 constexpr std::uint32_t kFailAssertAtTick = 5;
 constexpr std::uint32_t kHangAtTick = 5;
-// Longer than the longest background step measured on the board, a Level-1 range map of the
-// bench's stop-1 pair (5.3 s at 100 M instructions per second; rangemap_level1's ceiling).
+// Longer than the longest background step, a Level-1 range map at its board ceiling
+// (tests/flight/board_ceilings.cmake) on a processor of 100 M instructions per second.
 constexpr std::uint32_t kBackgroundStallTicks = 600;
 // Several tick periods, so that a late tick now and then does not reset the board.
 constexpr std::uint32_t kWatchdogTimeoutNs = 10U * rovernav::config::kTickPeriodNs;

@@ -148,6 +148,9 @@ void bench_range_maps() {
       ok = ok && range_map_stage.generate(view(pairs[stop][0]), view(pairs[stop][1]), &maps[0]) ==
                      rangemap::GenerateStatus::kOk;
       const std::uint64_t t1 = platform::monotonic_ns();
+      if (!ok) {
+        break;  // the stage reports the failure; a stop that did not run prints nothing
+      }
       if (t1 - t0 > dearest) {
         dearest = t1 - t0;
         dearest_points = maps[0].size();

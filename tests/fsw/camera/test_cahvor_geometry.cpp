@@ -173,6 +173,38 @@ TEST(CahvorProjection, RefusesRaysPastTheFoldOfTheDistortion) {
   CHECK(project(m, m.c + m.a + 2.0 * Eigen::Vector3d(0.0, 0.0, 1.0), &px));
 }
 
+TEST(CahvorProjection, AKeptFoldLimitGivesThePerCallResults) {
+  // GIVEN the model that folds 127 px from the centre and its fold limit, computed once
+  const Cahvor m = with_r(wide_camera(), 0.0, -0.05, 0.0);
+  const double fold_tau = fold_limit_tau(m);
+  CHECK(fold_tau > 0.0);
+  // WHEN pixels along a row out to past the fold are unprojected both ways
+  for (double x = 128.0; x <= 275.0; x += 3.5) {
+    const Eigen::Vector2d px(x, 121.0);
+    Eigen::Vector3d o1;
+    Eigen::Vector3d d1;
+    Eigen::Vector3d o2;
+    Eigen::Vector3d d2;
+    const bool per_call = unproject(m, px, &o1, &d1);
+    // THEN they agree, failures included, to the bit
+    CHECK_EQUAL(per_call, unproject(m, fold_tau, px, &o2, &d2));
+    if (per_call) {
+      CHECK(o1 == o2 && d1 == d2);
+    }
+  }
+  // AND points out to past the fold project the same both ways
+  for (double t = 0.0; t <= 3.0; t += 0.125) {
+    const Eigen::Vector3d point = m.c + m.a + t * Eigen::Vector3d(0.0, 0.0, 1.0);
+    Eigen::Vector2d p1;
+    Eigen::Vector2d p2;
+    const bool per_call = project(m, point, &p1);
+    CHECK_EQUAL(per_call, project(m, fold_tau, point, &p2));
+    if (per_call) {
+      CHECK(p1 == p2);
+    }
+  }
+}
+
 TEST_GROUP(CahvorTriangulation){};
 
 TEST(CahvorTriangulation, IsExactForNoiselessPixelsOfADistortedTenCentimetrePair) {

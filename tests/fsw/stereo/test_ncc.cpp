@@ -306,7 +306,22 @@ TEST(Ncc, HalfSampleScoresInOnePassAreTheHalfSampleScores) {
       }
     }
   }
-  // AND a window that does not fit gives none
-  double h[kHalfSamples];
-  CHECK_FALSE(half_sample_scores(va, 10, 10, vb, kW - 6, 10, 1, 0, h));
+  // AND backward steps too
+  for (int x = 12; x < kW - 8; x += 5) {
+    double h[kHalfSamples];
+    CHECK(half_sample_scores(va, x, 9, vb, x, 9, -1, 0, h));
+    for (int i = 0; i < kHalfSamples; ++i) {
+      DOUBLES_EQUAL(half_sample_score(va, x, 9, vb, x - i, 9, -1, 0), h[i], 0.0);
+    }
+  }
+  // AND when a window does not fit (the first, the last, a backward one's last, the reference)
+  // there are none, and `scores` is left as it was
+  const int cases[4][4] = {{10, 2, 1, 0}, {10, kW - 6, 1, 0}, {10, 5, -1, 0}, {2, 20, 1, 0}};
+  for (const auto& c : cases) {
+    double h[kHalfSamples] = {7.0, 7.0, 7.0};
+    CHECK_FALSE(half_sample_scores(va, c[0], 10, vb, c[1], 10, c[2], c[3], h));
+    for (const double v : h) {
+      DOUBLES_EQUAL(7.0, v, 0.0);
+    }
+  }
 }
