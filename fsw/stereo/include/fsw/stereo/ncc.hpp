@@ -139,7 +139,8 @@ struct SubWindow {
 };
 
 //! S over a sub-window of the windows centred on (xa, ya) in a and (xb, yb) in b (both fit),
-//! or 1 when either part has a spread below min_stddev_grey (no evidence either way).
+//! or 1 when either part has a spread below min_stddev_grey (no evidence either way). The
+//! definition, pixel by pixel; the matcher uses half_window_scores(), which must equal it.
 double sub_window_score(const imaging::GreyView& a, int xa, int ya, const imaging::GreyView& b,
                         int xb, int yb, const SubWindow& part, double min_stddev_grey);
 
@@ -154,7 +155,8 @@ void half_window_scores(const imaging::GreyView& a, int xa, int ya, const imagin
 
 //! S of the window centred on (xa, ya) in a against b sampled half a pixel from (xb, yb) toward
 //! (xb + step_x, yb + step_y), a neighbour: the mean of the two windows there (linear
-//! interpolation). -2 when either window does not fit.
+//! interpolation). -2 when either window does not fit. The definition, window by window; the
+//! matcher uses half_sample_scores(), which must equal it.
 double half_sample_score(const imaging::GreyView& a, int xa, int ya, const imaging::GreyView& b,
                          int xb, int yb, int step_x, int step_y);
 
