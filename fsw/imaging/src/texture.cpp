@@ -1,11 +1,5 @@
 #include "fsw/imaging/texture.hpp"
 
-#include <cstring>
-
-#if defined(__ARM_FEATURE_SIMD32)
-#include <arm_acle.h>
-#endif
-
 #include "platform/assert.hpp"
 
 namespace rovernav::imaging {
@@ -32,31 +26,23 @@ std::uint32_t isqrt(std::uint64_t v) {
   return static_cast<std::uint32_t>(r);
 }
 
-// Sum of |w| over row[0, count) counting |w| below `threshold` (>= 0) as zero. On the Cortex-M7
-// two coefficients per word: SSUB16 sets each lane's flag for SEL, which picks |w| and then
-// drops it below the threshold; SMLAD adds the two lanes (|w| <= 510 here: no lane overflows).
-std::int32_t thresholded_abs_sum(const std::int16_t* row, std::int32_t count,
-                                 std::int16_t threshold) {
-  std::int32_t sum = 0;
-  std::int32_t i = 0;
-#if defined(__ARM_FEATURE_SIMD32)
-  const auto lanes =
-      static_cast<std::uint32_t>(static_cast<std::uint16_t>(threshold)) * 0x00010001U;
-  for (; i + 1 < count; i += 2) {
-    std::uint32_t w;
-    std::memcpy(&w, row + i, sizeof(w));  // one unaligned load (the M7 allows it)
-    const std::uint32_t negated = __ssub16(0U, w);
-    const std::uint32_t magnitude = __sel(negated, w);
-    (void)__ssub16(magnitude, lanes);
-    const std::uint32_t kept = __sel(magnitude, 0U);
-    sum = __smlad(kept, 0x00010001U, sum);
-  }
-#endif
-  for (; i < count; ++i) {
+// Replaces row[0, count) by the running sums of its thresholded magnitudes, modulo 2^16 in the
+// int16 slots: any window's sum is then the difference of two entries, exact while it stays
+// below 2^16 (a window row holds at most 8 coefficients of |W| <= 510).
+void running_sums(std::int16_t* row, std::int32_t count, std::int16_t threshold) {
+  std::uint16_t total = 0;
+  for (std::int32_t i = 0; i < count; ++i) {
     const std::int32_t v = row[i] < 0 ? -row[i] : row[i];
-    sum += v >= threshold ? v : 0;
+    total = static_cast<std::uint16_t>(total + (v >= threshold ? v : 0));
+    row[i] = static_cast<std::int16_t>(total);
   }
-  return sum;
+}
+
+// The sum of the thresholded magnitudes at [i0, i1) of a row of running sums (i0 < i1).
+std::int32_t window_row_sum(const std::int16_t* row, std::int32_t i0, std::int32_t i1) {
+  const auto end = static_cast<std::uint16_t>(row[i1 - 1]);
+  const auto start = i0 > 0 ? static_cast<std::uint16_t>(row[i0 - 1]) : std::uint16_t{0};
+  return static_cast<std::uint16_t>(end - start);
 }
 
 }  // namespace
@@ -111,7 +97,7 @@ Signature TextureAnalyser::signature(std::uint16_t x_px, std::uint16_t y_px) con
       for (std::int32_t j = j0; j < j1; ++j) {
         const std::int16_t* row =
             plane_.coeffs + static_cast<std::size_t>(band.y0 + j) * plane_.width_px + band.x0;
-        sum += thresholded_abs_sum(row + i0, i1 - i0, config_.noise_threshold);
+        sum += window_row_sum(row, i0, i1);
       }
       total_q4 += (sum * 16) / ((i1 - i0) * (j1 - j0));
       ++levels_used;
@@ -131,9 +117,10 @@ bool TextureAnalyser::is_interesting(const Signature& signature) const {
   return false;
 }
 
-TextureStatus TextureAnalyser::analyse(const WaveletPlane& plane) {
+TextureStatus TextureAnalyser::analyse(WaveletPlane* decomposition) {
   RN_ASSERT(configured_);
-  RN_ASSERT(plane.coeffs != nullptr);
+  RN_ASSERT(decomposition != nullptr && decomposition->coeffs != nullptr);
+  const WaveletPlane& plane = *decomposition;
   analysed_ = false;
   if (plane.levels < config_.levels) {
     return TextureStatus::kLevelsMismatch;
@@ -151,10 +138,17 @@ TextureStatus TextureAnalyser::analyse(const WaveletPlane& plane) {
   plane_ = plane;
   for (std::size_t c = 0; c < kChannelCount; ++c) {
     for (std::uint8_t l = 0; l < config_.levels; ++l) {
-      bands_[c][l] = plane_.band(l, static_cast<Channel>(c));
+      const BandRect band = plane_.band(l, static_cast<Channel>(c));
+      bands_[c][l] = band;
+      for (std::uint16_t j = 0; j < band.height; ++j) {
+        running_sums(
+            plane_.coeffs + static_cast<std::size_t>(band.y0 + j) * plane_.width_px + band.x0,
+            band.width, config_.noise_threshold);
+      }
     }
   }
-  analysed_ = true;  // signature() is valid from here on
+  decomposition->levels = 0;  // no longer a decomposition: the bands hold running sums
+  analysed_ = true;           // signature() is valid from here on
 
   // Windows in raster order, at most kMaxGroundWindows of them.
   Signature samples[config::kMaxGroundWindows];

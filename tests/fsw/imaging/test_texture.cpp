@@ -1,6 +1,8 @@
 #include <CppUTest/TestHarness.h>
 
+#include <algorithm>
 #include <cstdint>
+#include <cstdlib>
 #include <vector>
 
 #include "fsw/imaging/haar.hpp"
@@ -49,7 +51,7 @@ TEST_GROUP(Texture) {
     CHECK(WaveletStatus::kOk ==
           haar_forward(GreyView{img.data(), kW, kH}, 3, coeffs, kW * kH, line, kW, &plane));
     CHECK(analyser.configure(cfg));
-    CHECK(TextureStatus::kOk == analyser.analyse(plane));
+    CHECK(TextureStatus::kOk == analyser.analyse(&plane));
   }
 };
 
@@ -101,8 +103,7 @@ TEST(Texture, CoefficientsBelowTheNoiseThresholdCountAsZero) {
   analyse(img, cfg);
   LONGS_EQUAL(0, analyser.signature(64, 40).q4[static_cast<int>(Channel::kVertical)]);
   cfg.noise_threshold = 2;
-  CHECK(analyser.configure(cfg));
-  CHECK(TextureStatus::kOk == analyser.analyse(plane));
+  analyse(img, cfg);
   LONGS_EQUAL(32 / 3, analyser.signature(64, 40).q4[static_cast<int>(Channel::kVertical)]);
 }
 
@@ -161,11 +162,60 @@ TEST(Texture, RejectsBadConfigurationAndGround) {
   CHECK(WaveletStatus::kOk ==
         haar_forward(GreyView{img.data(), kW, kH}, 3, coeffs, kW * kH, line, kW, &plane));
   CHECK(analyser.configure(config_with_ground(PixelRect{16, 64, 112, 97})));
-  CHECK(TextureStatus::kGroundOutside == analyser.analyse(plane));
+  CHECK(TextureStatus::kGroundOutside == analyser.analyse(&plane));
   CHECK(analyser.configure(config_with_ground(PixelRect{16, 64, 31, 96})));
-  CHECK(TextureStatus::kNoGroundWindow == analyser.analyse(plane));
+  CHECK(TextureStatus::kNoGroundWindow == analyser.analyse(&plane));
   TextureConfig four = config_with_ground(PixelRect{16, 64, 112, 96});
   four.levels = 4;
   CHECK(analyser.configure(four));
-  CHECK(TextureStatus::kLevelsMismatch == analyser.analyse(plane));
+  CHECK(TextureStatus::kLevelsMismatch == analyser.analyse(&plane));
+}
+
+TEST(Texture, SignaturesAreEqOneOnTheDecompositionAndASecondAnalysisIsRefused) {
+  // GIVEN a random image, its decomposition kept aside
+  const auto img = make_image([](int x, int y) { return static_cast<int>(hash(x, y) % 256U); });
+  CHECK(WaveletStatus::kOk ==
+        haar_forward(GreyView{img.data(), kW, kH}, 3, coeffs, kW * kH, line, kW, &plane));
+  const std::vector<std::int16_t> original(coeffs, coeffs + kW * kH);
+  const WaveletPlane decomposition = plane;
+  const TextureConfig cfg = config_with_ground(PixelRect{16, 64, 112, 96});
+  CHECK(analyser.configure(cfg));
+  CHECK(TextureStatus::kOk == analyser.analyse(&plane));
+  // THEN every signature is eq. (1) summed on the coefficients themselves: per level the mean
+  // thresholded |W| of the window (8 >> l wide, clipped to the band), averaged over the levels
+  for (int y = 0; y < kH; y += 3) {
+    for (int x = 0; x < kW; x += 5) {
+      const Signature s =
+          analyser.signature(static_cast<std::uint16_t>(x), static_cast<std::uint16_t>(y));
+      for (int c = 0; c < static_cast<int>(kChannelCount); ++c) {
+        std::int32_t total_q4 = 0;
+        std::int32_t used = 0;
+        for (int l = 0; l < 3; ++l) {
+          const BandRect band =
+              decomposition.band(static_cast<std::uint8_t>(l), static_cast<Channel>(c));
+          const int n = 8 >> l;
+          const int i0 = std::max(0, (x >> (l + 1)) - n / 2);
+          const int j0 = std::max(0, (y >> (l + 1)) - n / 2);
+          const int i1 = std::min<int>(band.width, (x >> (l + 1)) - n / 2 + n);
+          const int j1 = std::min<int>(band.height, (y >> (l + 1)) - n / 2 + n);
+          if (i1 <= i0 || j1 <= j0) {
+            continue;
+          }
+          std::int32_t sum = 0;
+          for (int j = j0; j < j1; ++j) {
+            for (int i = i0; i < i1; ++i) {
+              const int w = original[static_cast<std::size_t>((band.y0 + j) * kW + band.x0 + i)];
+              sum += std::abs(w) >= cfg.noise_threshold ? std::abs(w) : 0;
+            }
+          }
+          total_q4 += sum * 16 / ((i1 - i0) * (j1 - j0));
+          ++used;
+        }
+        LONGS_EQUAL(used > 0 ? total_q4 / used : 0, s.q4[c]);
+      }
+    }
+  }
+  // AND the plane now holds running sums, so it is no decomposition to analyse again
+  LONGS_EQUAL(0, plane.levels);
+  CHECK(TextureStatus::kLevelsMismatch == analyser.analyse(&plane));
 }

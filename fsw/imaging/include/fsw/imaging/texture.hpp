@@ -51,8 +51,11 @@ class TextureAnalyser {
   TextureAnalyser() = default;
   //! False (and unconfigured) on an invalid configuration.
   bool configure(const TextureConfig& config);
-  //! Uses `plane` (kept by pointer; it must outlive the analysis) and computes the ground band.
-  TextureStatus analyse(const WaveletPlane& plane);
+  //! Takes the decomposition over (it must outlive the analysis) and computes the ground band.
+  //! Each detail band's rows become running sums of their thresholded |W| (modulo 2^16 in the
+  //! int16 slots), so that a signature's window costs two reads a row; the plane's `levels`
+  //! becomes 0, since it is no longer a decomposition (a second analysis needs a new one).
+  TextureStatus analyse(WaveletPlane* decomposition);
   //! Eq. (1) at image pixel (x, y), which lies inside the analysed image.
   Signature signature(std::uint16_t x_px, std::uint16_t y_px) const;
   //! True when the signature leaves the ground band in any channel.
