@@ -48,17 +48,15 @@ bool CameraRig::region(const camera::Cahvor& from, double from_fold_tau, const c
   constexpr std::size_t kLast = config::kEpipolarCurveVertices - 1;
   const double inv_near = 1.0 / config_.min_range_m;
   const double inv_far = 1.0 / config_.max_range_m;
-  stereo::SearchRegion r{};
   for (std::size_t k = 0; k <= kLast; ++k) {
     const double inv_range = inv_near + (inv_far - inv_near) * static_cast<double>(k) / kLast;
-    if (!camera::project(to, to_fold_tau, origin + direction / inv_range, &r.vertex_px[k])) {
+    if (!camera::project(to, to_fold_tau, origin + direction / inv_range, &region->vertex_px[k])) {
       return false;
     }
   }
-  r.vertex_count = config::kEpipolarCurveVertices;
-  r.row_band_px = config_.row_band_px;
-  r.col_band_px = config_.col_band_px;
-  *region = r;
+  region->vertex_count = config::kEpipolarCurveVertices;
+  region->row_band_px = config_.row_band_px;
+  region->col_band_px = config_.col_band_px;
   return true;
 }
 

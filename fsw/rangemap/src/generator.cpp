@@ -176,7 +176,7 @@ GenerateStatus RangeMapGenerator::begin(const imaging::GreyView& left,
   }
   if (status == GenerateStatus::kOk) {
     const std::uint64_t start_ns = platform::monotonic_ns();
-    const imaging::TextureStatus ts = texture_.analyse(plane);
+    const imaging::TextureStatus ts = texture_.analyse(&plane);
     add_stage_time(Stage::kInterestPoints, start_ns);
     if (ts == imaging::TextureStatus::kGroundOutside) {
       status = GenerateStatus::kGroundOutside;
@@ -286,7 +286,7 @@ void RangeMapGenerator::correlate() {
         }
         continue;
       }
-      stereo::Match match{};
+      stereo::Match match;  // filled on kAccepted
       const stereo::MatchOutcome outcome = matcher_.match(left_, right_, *geometry_, x, y, &match);
       if (outcome != stereo::MatchOutcome::kAccepted) {
         reject(reason_of(outcome));

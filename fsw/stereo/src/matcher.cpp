@@ -297,11 +297,11 @@ MatchOutcome Matcher::match(const imaging::GreyView& left, const imaging::GreyVi
   if (scaled_variance(left_sums) <= min_variance_) {
     return MatchOutcome::kFlatWindow;
   }
-  SearchRegion region{};
+  SearchRegion region;  // filled by the geometry (no zeroing: this runs per match)
   if (!geometry.right_region(Eigen::Vector2d(xl, yl), &region)) {
     return MatchOutcome::kNoCandidates;
   }
-  SearchResult forward{};
+  SearchResult forward;  // search() sets count and candidates
   search(left, xl, yl, right, region, &forward);
   if (forward.candidates == 0U) {
     return MatchOutcome::kNoCandidates;
@@ -338,11 +338,11 @@ MatchOutcome Matcher::match(const imaging::GreyView& left, const imaging::GreyVi
     }
   }
   if (config_.left_right_check) {
-    SearchRegion back_region{};
+    SearchRegion back_region;
     if (!geometry.left_region(Eigen::Vector2d(best.x, best.y), &back_region)) {
       return MatchOutcome::kLeftRightMismatch;
     }
-    SearchResult back{};
+    SearchResult back;
     search(right, best.x, best.y, left, back_region, &back);
     if (back.count == 0U || !exceeds(back.peaks[0].terms, threshold_q13_) ||
         chebyshev(back.peaks[0].x, back.peaks[0].y, xl, yl) > config_.left_right_tolerance_px) {
