@@ -3,8 +3,8 @@
 # change that makes a stage dearer fails here until the budget itself is met. A stage within its
 # budget is held to the budget and has no ceiling.
 set(ROVERNAV_BOARD_CEILINGS
-    rangemap_level4=38776000
-    rangemap_level1=525127000
+    rangemap_level4=36832000
+    rangemap_level1=495099000
     icp_1000=28627000
     icp_12000=412641000
-    iteration_level4=79432000)
+    iteration_level4=77488000)

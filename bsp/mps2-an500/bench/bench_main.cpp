@@ -161,6 +161,12 @@ void bench_range_maps() {
       platform::console_print_uint(t1 - t0);
       platform::console_print(" points=");
       platform::console_print_uint(maps[0].size());
+      for (std::size_t k = 0; k < rangemap::kStageCount; ++k) {
+        platform::console_print(" ");
+        platform::console_print(rangemap::stage_name(static_cast<rangemap::Stage>(k)));
+        platform::console_print("=");
+        platform::console_print_uint(maps[0].stats().stage_ns[k]);
+      }
       platform::console_print("\n");
     }
     report(level == 4 ? "rangemap_level4" : "rangemap_level1", dearest,
