@@ -5,6 +5,6 @@
 set(ROVERNAV_BOARD_CEILINGS
     rangemap_level4=36832000
     rangemap_level1=495099000
-    icp_1000=28627000
-    icp_12000=412641000
-    iteration_level4=77488000)
+    icp_1000=28204000
+    icp_12000=404056000
+    iteration_level4=65336000)

@@ -402,3 +402,44 @@ TEST(KdTree, DepthBoundCoversTheRangeMapCapacity) {
   LONGS_EQUAL(11, FlightTree::kMaxDepth);  // 16384 / 2^11 = 8 points per leaf
   CHECK_TRUE(sizeof(FlightTree::Index) == 2U);
 }
+
+TEST(KdTree, AMissHoldsWhileTheQueryMovesLessThanTheBoundItMissedBy) {
+  // GIVEN a sparse random cloud and queries with no point within a bound
+  // (ICP skips the search of a point without a match on this property: icp.hpp, KEPT MISSES)
+  std::mt19937 rng(778);
+  std::vector<Eigen::Vector3f> points = random_points(rng, 300, 1.0F);
+  const PointArrayView cloud(points.data(), points.size());
+  CHECK_TRUE(tree.build(cloud));
+  std::uniform_real_distribution<float> unit(-1.0F, 1.0F);
+  std::uint32_t misses = 0;
+  std::uint32_t found_beyond = 0;
+  for (const Eigen::Vector3f& q : random_points(rng, 400, 1.2F)) {
+    const float bound_m = 0.12F;
+    Neighbour got{};
+    if (tree.nearest(cloud, q, bound_m, &got)) {
+      continue;
+    }
+    ++misses;
+    // WHEN the query moves by just under the bound less a smaller next bound and the margin
+    const double next_m = 0.08;
+    const double room_m = bound_m - rovernav::config::kIcpKeptMatchMarginM - next_m;
+    for (int k = 0; k < 10; ++k) {
+      const Eigen::Vector3f direction =
+          Eigen::Vector3f(unit(rng), unit(rng), unit(rng)).normalized();
+      const Eigen::Vector3f moved = q + static_cast<float>(0.999 * room_m) * direction;
+      // THEN the smaller bound still finds nothing
+      CHECK_FALSE(tree.nearest(cloud, moved, static_cast<float>(next_m), &got));
+    }
+    // AND moving toward the nearest point by the bound finds it (the bound is tight)
+    Neighbour nearest{};
+    CHECK_TRUE(tree.nearest(cloud, q, std::numeric_limits<float>::infinity(), &nearest));
+    const Eigen::Vector3f towards = (points[nearest.index] - q).normalized();
+    const float d = std::sqrt(nearest.squared_distance_m2);
+    found_beyond += tree.nearest(cloud, q + (d - 0.5F * static_cast<float>(next_m)) * towards,
+                                 static_cast<float>(next_m), &got)
+                        ? 1U
+                        : 0U;
+  }
+  CHECK_TRUE(misses > 50U);
+  LONGS_EQUAL(misses, found_beyond);
+}

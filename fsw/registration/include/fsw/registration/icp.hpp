@@ -34,6 +34,11 @@
 // travel since its search (the sums of a and b over the steps since) is below its slack, its
 // match is kept without a search. The match is the one the search would return, so
 // registrations are unchanged; only the searches go.
+//
+// KEPT MISSES. A source point that found no target point within D_max knows that every one lies
+// at least that far away (or, when its kept match fell outside D_max, at that match's distance),
+// less the rounding margin. While that distance, less its travel since, is still at least the
+// next D_max, the search would again find nothing and is not made.
 #include <cmath>
 #include <cstddef>
 #include <cstdint>
@@ -269,6 +274,13 @@ class Icp {
     return true;
   }
 
+  //! The slack of a source point with no match: every target point lay at least `distance_m`
+  //! from it, less a rounding margin, offset by the travel so far (see KEPT MISSES).
+  static float miss_slack_m(double distance_m, double travel_m) {
+    const double margin_m = config::kIcpKeptMatchMarginM + 1.0e-5 * distance_m;
+    return static_cast<float>(distance_m - margin_m + travel_m);
+  }
+
   //! The tangent-plane normal of target point j, fitted on first use.
   template <class Target>
   const std::int8_t* normal_of(const Target& target, std::size_t j) {
@@ -469,8 +481,19 @@ Result Icp<Capacity>::register_source(const Source& source, const Target& target
         // Still the closest point (see KEPT MATCHES); within D_max as the search would judge.
         neighbour = Neighbour{match_[i], Tree::squared_distance_m2(target.point(match_[i]), x)};
         found = neighbour.squared_distance_m2 < max2_f;
+        if (!found) {
+          // The closest point is this far: no other is nearer (see KEPT MISSES).
+          slack_m_[i] = miss_slack_m(std::sqrt(static_cast<double>(neighbour.squared_distance_m2)),
+                                     travel_i_m);
+        }
+      } else if (iteration > 1U && match_[i] == kNoMatch &&
+                 static_cast<double>(slack_m_[i]) - travel_i_m >= static_cast<double>(max_f)) {
+        found = false;  // still no target point within D_max (see KEPT MISSES)
       } else {
         found = search_match(target, x, max_f, travel_i_m, &neighbour, &slack_m_[i]);
+        if (!found) {
+          slack_m_[i] = miss_slack_m(static_cast<double>(max_f), travel_i_m);
+        }
       }
       if (found) {
         match_[i] = static_cast<Index>(neighbour.index);
