@@ -1,6 +1,7 @@
 # bench-peers: the flight components against established libraries, timed in one process (a
-# benchmark, not a test). Built only where Debian's libnanoflann-dev is installed
-# (`tools/rovernav bench-peers` installs it).
+# benchmark, not a test). Built only where Debian's libnanoflann-dev is installed; each further
+# peer only where its package is: OpenCV (libopencv-dev) for the NCC search. The program says
+# which it skipped. `tools/rovernav bench-peers` installs them all.
 find_path(NANOFLANN_INCLUDE_DIR nanoflann.hpp)
 if(NANOFLANN_INCLUDE_DIR)
   add_executable(bench-peers bench_peers.cpp kd_tree_peer.cpp)
@@ -8,4 +9,12 @@ if(NANOFLANN_INCLUDE_DIR)
   target_link_libraries(bench-peers PRIVATE fsw_registration tools_common)
   target_compile_definitions(bench-peers PRIVATE
     ROVERNAV_TEST_DATA_DIR="${PROJECT_SOURCE_DIR}/tests/data")
+
+  find_package(OpenCV QUIET COMPONENTS core imgproc)
+  if(OpenCV_FOUND)
+    target_sources(bench-peers PRIVATE ncc_peer.cpp)
+    target_include_directories(bench-peers SYSTEM PRIVATE ${OpenCV_INCLUDE_DIRS})
+    target_link_libraries(bench-peers PRIVATE fsw_stereo ${OpenCV_LIBS})
+    target_compile_definitions(bench-peers PRIVATE ROVERNAV_PEER_OPENCV)
+  endif()
 endif()

@@ -16,20 +16,36 @@ constexpr int kDefaultRepeats = 5;  // timed repeats per measurement (the best i
 constexpr int kMaxRepeats = 100;    // repeats: more only lengthens the run
 
 void usage(FILE* out) {
-  std::fprintf(out,
-               "usage: bench-peers [--data DIR] [--repeats N]\n"
-               "Times the flight components against established libraries on the same data,\n"
-               "in this process, best of N repeats (default %d), and checks that both give the\n"
-               "same answers:\n"
-               "  k-d tree  fsw/registration against nanoflann: a tree over 16,384 points of\n"
-               "            the Stanford bunny (bun000.ply), the nearest neighbour of each of\n"
-               "            16,384 points of bun045.ply; the distances must be equal.\n"
-               "Prints the seconds of each and the ratio ours / theirs (below 1: ours is faster).\n"
-               "  --data DIR    the folder holding icp/stanford-bunny (default: the project's\n"
-               "                tests/data)\n"
-               "  --repeats N   timed repeats per measurement, 1..%d\n"
-               "Exit status: 0 done, 1 data missing or the answers differ, 2 usage.\n",
-               kDefaultRepeats, kMaxRepeats);
+  std::fprintf(
+      out,
+      "usage: bench-peers [--data DIR] [--repeats N]\n"
+      "Times the flight components against established libraries on the same data,\n"
+      "in this process, best of N repeats (default %d), and checks that both give the\n"
+      "same answers:\n"
+      "  k-d tree  fsw/registration against nanoflann: a tree over 16,384 points of\n"
+      "            the Stanford bunny (bun000.ply), the nearest neighbour of each of\n"
+      "            16,384 points of bun045.ply; the distances must be equal.\n"
+      "  NCC       fsw/stereo's 7x7 search against OpenCV's cv::matchTemplate\n"
+      "            (TM_CCOEFF_NORMED) and cv::minMaxLoc, on one thread: for each textured\n"
+      "            left pixel of a grid over the Cones pair, every window of its row in\n"
+      "            the disparity range; the best column must be the same and the scores\n"
+      "            agree within OpenCV's float rounding.\n"
+      "Prints the seconds of each and the ratio ours / theirs (below 1: ours is faster).\n"
+      "A peer whose library was missing when bench-peers was configured is skipped,\n"
+      "and the program says so.\n"
+      "  --data DIR    the folder holding icp/stanford-bunny and stereo/cones\n"
+      "                (default: the project's tests/data)\n"
+      "  --repeats N   timed repeats per measurement, 1..%d\n"
+      "Exit status: 0 done, 1 data missing or the answers differ, 2 usage.\n",
+      kDefaultRepeats, kMaxRepeats);
+}
+
+// A peer whose library was not found when bench-peers was configured.
+[[maybe_unused]] void skipped(const char* peer, const char* package) {
+  std::printf(
+      "%s: skipped, %s was not found when bench-peers was configured (tools/rovernav "
+      "bench-peers installs it)\n",
+      peer, package);
 }
 
 }  // namespace
@@ -57,6 +73,11 @@ int main(int argc, char** argv) {
       return 2;
     }
   }
-  const bench_peers::Outcome kd_tree = bench_peers::run_kd_tree(options);
-  return kd_tree == bench_peers::Outcome::kAgreed ? 0 : 1;
+  bool agreed = bench_peers::run_kd_tree(options) == bench_peers::Outcome::kAgreed;
+#ifdef ROVERNAV_PEER_OPENCV
+  agreed = bench_peers::run_ncc(options) == bench_peers::Outcome::kAgreed && agreed;
+#else
+  skipped("NCC against OpenCV's matchTemplate", "OpenCV (libopencv-dev)");
+#endif
+  return agreed ? 0 : 1;
 }

@@ -21,6 +21,10 @@ enum class Outcome : int {
 //! The k-d tree (fsw/registration) against nanoflann: build and nearest-neighbour queries.
 Outcome run_kd_tree(const Options& options);
 
+//! The 7x7 NCC search (fsw/stereo) against OpenCV's matchTemplate (TM_CCOEFF_NORMED), per
+//! correlated pixel of the Cones pair. Built only with OpenCV (ROVERNAV_PEER_OPENCV).
+Outcome run_ncc(const Options& options);
+
 //! The fastest of `repeats` calls of fn(), in seconds of wall clock.
 template <class Fn>
 double best_seconds(int repeats, Fn fn) {
