@@ -1,7 +1,7 @@
 # bench-peers: the flight components against established libraries, timed in one process (a
 # benchmark, not a test). Built only where Debian's libnanoflann-dev is installed; each further
-# peer only where its package is: OpenCV (libopencv-dev) for the NCC search. The program says
-# which it skipped. `tools/rovernav bench-peers` installs them all.
+# peer only where its package is: OpenCV (libopencv-dev) for the NCC search, PCL (libpcl-dev) for
+# ICP. The program says which it skipped. `tools/rovernav bench-peers` installs them all.
 find_path(NANOFLANN_INCLUDE_DIR nanoflann.hpp)
 if(NANOFLANN_INCLUDE_DIR)
   add_executable(bench-peers bench_peers.cpp kd_tree_peer.cpp)
@@ -16,5 +16,17 @@ if(NANOFLANN_INCLUDE_DIR)
     target_include_directories(bench-peers SYSTEM PRIVATE ${OpenCV_INCLUDE_DIRS})
     target_link_libraries(bench-peers PRIVATE fsw_stereo ${OpenCV_LIBS})
     target_compile_definitions(bench-peers PRIVATE ROVERNAV_PEER_OPENCV)
+  endif()
+
+  # PCL's headers (system headers through its imported targets) only in pcl_icp.cpp, a library
+  # of its own: they are slow to compile, and that file lifts the project's Eigen restrictions.
+  find_package(PCL QUIET COMPONENTS common registration kdtree)
+  if(PCL_FOUND)
+    add_library(bench_peers_pcl STATIC pcl_icp.cpp)
+    target_link_libraries(bench_peers_pcl PUBLIC Eigen3::Eigen
+                          PRIVATE pcl_registration pcl_kdtree pcl_search pcl_common)
+    target_sources(bench-peers PRIVATE icp_peer.cpp)
+    target_link_libraries(bench-peers PRIVATE bench_peers_pcl)
+    target_compile_definitions(bench-peers PRIVATE ROVERNAV_PEER_PCL)
   endif()
 endif()

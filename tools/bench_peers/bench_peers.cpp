@@ -30,11 +30,18 @@ void usage(FILE* out) {
       "            left pixel of a grid over the Cones pair, every window of its row in\n"
       "            the disparity range; the best column must be the same and the scores\n"
       "            agree within OpenCV's float rounding.\n"
+      "  ICP       fsw/registration's adaptive ICP (default_config()) against PCL's\n"
+      "            pcl::IterativeClosestPoint: bun045.ply onto bun000.ply, 16,384 points\n"
+      "            each, from the ground truth (bun.conf) less half its motion. PCL's\n"
+      "            max correspondence distance and iteration count are set to the\n"
+      "            fewest iterations whose error against the ground truth reaches ours\n"
+      "            (or the nearest it comes), then both are timed; both errors are\n"
+      "            printed beside the times, and PCL at its defaults too.\n"
       "Prints the seconds of each and the ratio ours / theirs (below 1: ours is faster).\n"
       "A peer whose library was missing when bench-peers was configured is skipped,\n"
       "and the program says so.\n"
-      "  --data DIR    the folder holding icp/stanford-bunny and stereo/cones\n"
-      "                (default: the project's tests/data)\n"
+      "  --data DIR    the folder holding icp/stanford-bunny (with bun.conf) and\n"
+      "                stereo/cones (default: the project's tests/data)\n"
       "  --repeats N   timed repeats per measurement, 1..%d\n"
       "Exit status: 0 done, 1 data missing or the answers differ, 2 usage.\n",
       kDefaultRepeats, kMaxRepeats);
@@ -78,6 +85,11 @@ int main(int argc, char** argv) {
   agreed = bench_peers::run_ncc(options) == bench_peers::Outcome::kAgreed && agreed;
 #else
   skipped("NCC against OpenCV's matchTemplate", "OpenCV (libopencv-dev)");
+#endif
+#ifdef ROVERNAV_PEER_PCL
+  agreed = bench_peers::run_icp(options) == bench_peers::Outcome::kAgreed && agreed;
+#else
+  skipped("ICP against PCL's IterativeClosestPoint", "PCL (libpcl-dev)");
 #endif
   return agreed ? 0 : 1;
 }

@@ -25,6 +25,10 @@ Outcome run_kd_tree(const Options& options);
 //! correlated pixel of the Cones pair. Built only with OpenCV (ROVERNAV_PEER_OPENCV).
 Outcome run_ncc(const Options& options);
 
+//! ICP (fsw/registration) against PCL's IterativeClosestPoint on the bunny pair, at equal error
+//! against the ground truth. Built only with PCL (ROVERNAV_PEER_PCL).
+Outcome run_icp(const Options& options);
+
 //! The fastest of `repeats` calls of fn(), in seconds of wall clock.
 template <class Fn>
 double best_seconds(int repeats, Fn fn) {
