@@ -107,22 +107,6 @@ Eigen::Isometry3d half_of(const Eigen::Isometry3d& truth) {
   return half;
 }
 
-const char* status_name(registration::Status status) {
-  switch (status) {
-    case registration::Status::kOk:
-      return "ok";
-    case registration::Status::kTooFewMatches:
-      return "too few matches";
-    case registration::Status::kDiverged:
-      return "diverged";
-    case registration::Status::kBadInput:
-      return "bad input";
-    case registration::Status::kDegenerate:
-      return "degenerate";
-  }
-  return "unknown";
-}
-
 // What the search for PCL's setting found at one correspondence bound.
 struct Sought {
   double max_correspondence_m;  // 0: none
@@ -189,7 +173,7 @@ Outcome run_icp(const Options& options) {
       source.size(), target.size(), start.rotation_deg, 1e3 * start.translation_m, options.repeats);
   std::printf(
       "  ours: Zhang's adaptive ICP, default_config() (tangent planes): %s, %u iterations%s\n",
-      status_name(result.status), result.iterations,
+      registration::status_name(result.status), result.iterations,
       result.converged ? " (converged)" : " (not converged)");
   if (result.status != registration::Status::kOk) {
     std::printf("  ours did not register the pair (error %.4f deg, %.4f mm): no comparison\n",

@@ -77,22 +77,6 @@ bool parse_count(const std::string& text, unsigned long low, unsigned long high,
   return true;
 }
 
-const char* status_name(registration::Status status) {
-  switch (status) {
-    case registration::Status::kOk:
-      return "ok";
-    case registration::Status::kTooFewMatches:
-      return "too few matches";
-    case registration::Status::kDiverged:
-      return "diverged";
-    case registration::Status::kBadInput:
-      return "bad input";
-    case registration::Status::kDegenerate:
-      return "degenerate (matches collinear)";
-  }
-  return "unknown";
-}
-
 // Reads a cloud and subsamples it to `max_points`, saying so.
 bool load(const char* role, const std::string& path, std::size_t max_points,
           tools::PointCloud* cloud) {
@@ -204,7 +188,7 @@ int main(int argc, char** argv) {
   t.linear() = r.rotation;
   t.translation() = r.translation;
   const Eigen::AngleAxisd rotation(r.rotation);
-  std::printf("status: %s\n", status_name(r.status));
+  std::printf("status: %s\n", registration::status_name(r.status));
   std::printf("converged: %s\n", r.converged ? "yes" : "no (iteration bound reached)");
   std::printf("transform T (T * source ~ target, row major; translation in m):\n%s",
               tools::format_transform(t).c_str());
@@ -220,7 +204,7 @@ int main(int argc, char** argv) {
               kDegPerRad * r.dtheta_rad);
   if (r.status != registration::Status::kOk) {
     std::fprintf(stderr, "rovernav-register: registration of %s onto %s failed: %s\n",
-                 source_path.c_str(), target_path.c_str(), status_name(r.status));
+                 source_path.c_str(), target_path.c_str(), registration::status_name(r.status));
     return kExitRegistrationFailed;
   }
   if (!out_path.empty()) {

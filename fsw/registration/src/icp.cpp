@@ -24,6 +24,22 @@ Config default_config() {
   return config;
 }
 
+const char* status_name(Status status) {
+  switch (status) {
+    case Status::kOk:
+      return "ok";
+    case Status::kTooFewMatches:
+      return "too few matches";
+    case Status::kDiverged:
+      return "diverged";
+    case Status::kBadInput:
+      return "bad input";
+    case Status::kDegenerate:
+      return "degenerate (matches collinear)";
+  }
+  return "unknown";
+}
+
 bool is_valid(const Config& config) {
   const auto non_negative = [](double v) { return std::isfinite(v) && v >= 0.0; };
   const auto positive = [](double v) { return std::isfinite(v) && v > 0.0; };

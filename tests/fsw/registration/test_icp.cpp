@@ -206,9 +206,10 @@ TEST(Icp, BadInputIsRejectedWithAnEvent) {
                                 0.01F * static_cast<float>(i % 3));
   }
   const PointArrayView cloud(points.data(), 64);
-  // GIVEN no target yet  THEN bad input
-  CHECK_TRUE(small_icp.register_source(cloud, cloud, Eigen::Isometry3d::Identity()).status ==
-             Status::kBadInput);
+  // GIVEN no target yet  THEN bad input, named so in the tools' reports
+  const Status none = small_icp.register_source(cloud, cloud, Eigen::Isometry3d::Identity()).status;
+  CHECK_TRUE(none == Status::kBadInput);
+  STRCMP_EQUAL("bad input", status_name(none));
   // GIVEN an empty or oversized target  THEN set_target refuses
   CHECK_TRUE(small_icp.set_target(PointArrayView(points.data(), 0)) == Status::kBadInput);
   CHECK_TRUE(small_icp.set_target(PointArrayView(points.data(), 65)) == Status::kBadInput);

@@ -103,6 +103,9 @@ Config default_config();
 //! True when every field of `config` is in range.
 bool is_valid(const Config& config);
 
+//! A short lower-case name of a status ("too few matches").
+const char* status_name(Status status);
+
 //! What a registration found; R and T follow the frame convention above.
 struct Result {
   Status status;                //!< kOk or why not
