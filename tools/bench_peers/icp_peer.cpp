@@ -2,11 +2,8 @@
 // bun045.ply registered onto bun000.ply from the same initial guess, both errors taken against
 // the scanner's registration (bun.conf), and PCL's iteration count and correspondence bound set
 // so that its error reaches ours before the two are timed.
-#include <cerrno>
 #include <cmath>
 #include <cstdio>
-#include <cstring>
-#include <fstream>
 #include <string>
 #include <vector>
 
@@ -65,38 +62,6 @@ double ratio_to(const Error& e, const Error& ours) {
   return r > t ? r : t;
 }
 
-// bun.conf: "bmesh FILE tx ty tz qx qy qz qw"; the common-frame point is R(q)^T p + t.
-bool read_pose(const std::string& conf, const std::string& scan, Eigen::Isometry3d* pose,
-               std::string* error) {
-  std::ifstream in(conf);
-  if (!in) {
-    *error = conf + ": cannot open: " + std::strerror(errno);
-    return false;
-  }
-  std::string word;
-  while (in >> word) {
-    if (word != "bmesh") {
-      continue;
-    }
-    std::string name;
-    double t[3];
-    double q[4];
-    if (!(in >> name >> t[0] >> t[1] >> t[2] >> q[0] >> q[1] >> q[2] >> q[3])) {
-      *error = conf + ": malformed bmesh line";
-      return false;
-    }
-    if (name == scan) {
-      *pose = Eigen::Isometry3d::Identity();
-      pose->linear() =
-          Eigen::Quaterniond(q[3], q[0], q[1], q[2]).normalized().toRotationMatrix().transpose();
-      pose->translation() = Eigen::Vector3d(t[0], t[1], t[2]);
-      return true;
-    }
-  }
-  *error = conf + ": no bmesh line for " + scan;
-  return false;
-}
-
 // The ground truth with half of its rotation (about the same axis) and translation removed: the
 // project's real-data registration test starts there.
 Eigen::Isometry3d half_of(const Eigen::Isometry3d& truth) {
@@ -145,8 +110,8 @@ Outcome run_icp(const Options& options) {
   std::string error;
   if (!tools::read_point_cloud(dir + "bun000.ply", &target, &error) ||
       !tools::read_point_cloud(dir + "bun045.ply", &source, &error) ||
-      !read_pose(dir + "bun.conf", "bun000.ply", &target_pose, &error) ||
-      !read_pose(dir + "bun.conf", "bun045.ply", &source_pose, &error)) {
+      !tools::read_stanford_pose(dir + "bun.conf", "bun000.ply", &target_pose, &error) ||
+      !tools::read_stanford_pose(dir + "bun.conf", "bun045.ply", &source_pose, &error)) {
     std::fprintf(stderr, "bench-peers: %s\n", error.c_str());
     return Outcome::kFailed;
   }

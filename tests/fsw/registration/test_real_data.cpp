@@ -34,28 +34,16 @@ tools::PointCloud load(const std::string& relative, std::size_t max_points) {
   return tools::subsample_evenly(cloud, max_points);
 }
 
-// bun.conf: "bmesh FILE tx ty tz qx qy qz qw"; the common-frame point is R(q)^T p + t.
+// The scan's pose in the Stanford bunny's bun.conf.
 Eigen::Isometry3d bunny_pose(const std::string& file) {
-  std::ifstream in(std::string(ROVERNAV_TEST_DATA_DIR) + "/icp/stanford-bunny/bun.conf");
-  std::string word;
-  while (in >> word) {
-    if (word != "bmesh") {
-      continue;
-    }
-    std::string name;
-    double t[3];
-    double q[4];
-    in >> name >> t[0] >> t[1] >> t[2] >> q[0] >> q[1] >> q[2] >> q[3];
-    if (name == file) {
-      Eigen::Isometry3d pose = Eigen::Isometry3d::Identity();
-      pose.linear() =
-          Eigen::Quaterniond(q[3], q[0], q[1], q[2]).normalized().toRotationMatrix().transpose();
-      pose.translation() = Eigen::Vector3d(t[0], t[1], t[2]);
-      return pose;
-    }
+  Eigen::Isometry3d pose = Eigen::Isometry3d::Identity();
+  std::string error;
+  if (!tools::read_stanford_pose(
+          std::string(ROVERNAV_TEST_DATA_DIR) + "/icp/stanford-bunny/bun.conf", file, &pose,
+          &error)) {
+    FAIL(error.c_str());
   }
-  FAIL("bun.conf lacks the scan");
-  return Eigen::Isometry3d::Identity();
+  return pose;
 }
 
 // The ground truth with half of its rotation (about the same axis) and translation removed.

@@ -110,6 +110,21 @@ TEST(PointCloudIo, ReadsTheStanfordAsciiPlyWithObjInfoAndRangeGrid) {
   LONGS_EQUAL(40097, cloud.size());
 }
 
+TEST(PointCloudIo, ReadsAScanPoseFromTheStanfordConfAndNamesWhatIsMissing) {
+  // GIVEN the bunny's bun.conf  WHEN a scan's pose is read  THEN R(q)^T and t as in the file
+  const std::string conf = kData + "stanford-bunny/bun.conf";
+  Eigen::Isometry3d pose = Eigen::Isometry3d::Identity();
+  std::string error;
+  CHECK_TRUE(rovernav::tools::read_stanford_pose(conf, "bun000.ply", &pose, &error));
+  CHECK_TRUE(std::fabs(pose.linear().determinant() - 1.0) < 1e-12);
+  // AND a scan it does not list, or a missing file, is refused with the file named
+  CHECK_FALSE(rovernav::tools::read_stanford_pose(conf, "bun999.ply", &pose, &error));
+  CHECK_TRUE(error.find(conf) != std::string::npos &&
+             error.find("bun999.ply") != std::string::npos);
+  CHECK_FALSE(rovernav::tools::read_stanford_pose(conf + ".none", "bun000.ply", &pose, &error));
+  CHECK_TRUE(error.find("cannot open") != std::string::npos);
+}
+
 TEST(PointCloudIo, ReadsPcdWithNormalsAndOlderHeaders) {
   PointCloud cloud;
   std::string error;

@@ -8,6 +8,7 @@
 #include <cstdio>
 #include <cstdlib>
 #include <cstring>
+#include <fstream>
 #include <limits>
 #include <sstream>
 
@@ -775,6 +776,37 @@ PointCloud subsample_evenly(const PointCloud& cloud, std::size_t max_points) {
     out.points.push_back(cloud.points[index]);
   }
   return out;
+}
+
+bool read_stanford_pose(const std::string& conf, const std::string& scan, Eigen::Isometry3d* pose,
+                        std::string* error) {
+  std::ifstream in(conf);
+  if (!in) {
+    *error = conf + ": cannot open: " + std::strerror(errno);
+    return false;
+  }
+  std::string word;
+  while (in >> word) {
+    if (word != "bmesh") {
+      continue;
+    }
+    std::string name;
+    double t[3];
+    double q[4];
+    if (!(in >> name >> t[0] >> t[1] >> t[2] >> q[0] >> q[1] >> q[2] >> q[3])) {
+      *error = conf + ": malformed bmesh line";
+      return false;
+    }
+    if (name == scan) {
+      *pose = Eigen::Isometry3d::Identity();
+      pose->linear() =
+          Eigen::Quaterniond(q[3], q[0], q[1], q[2]).normalized().toRotationMatrix().transpose();
+      pose->translation() = Eigen::Vector3d(t[0], t[1], t[2]);
+      return true;
+    }
+  }
+  *error = conf + ": no bmesh line for " + scan;
+  return false;
 }
 
 }  // namespace rovernav::tools

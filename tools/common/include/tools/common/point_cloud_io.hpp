@@ -13,6 +13,7 @@
 #include <vector>
 
 #include <Eigen/Core>
+#include <Eigen/Geometry>
 
 namespace rovernav::tools {
 
@@ -24,6 +25,11 @@ struct PointCloud {
   //! Point i.
   Eigen::Vector3f point(std::size_t i) const { return points[i]; }
 };
+
+//! The pose of scan `scan` in a Stanford `.conf` file (lines "bmesh FILE tx ty tz qx qy qz qw";
+//! the common-frame point is R(q)^T p + t); false with `*error` set on failure.
+bool read_stanford_pose(const std::string& conf, const std::string& scan, Eigen::Isometry3d* pose,
+                        std::string* error);
 
 //! Reads a .ply or .pcd file (by extension, any case); false with `*error` set on failure.
 bool read_point_cloud(const std::string& path, PointCloud* cloud, std::string* error);
