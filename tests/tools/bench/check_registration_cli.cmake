@@ -2,6 +2,7 @@
 execute_process(COMMAND ${EXE} --help RESULT_VARIABLE rc OUTPUT_VARIABLE help)
 if(NOT rc EQUAL 0 OR NOT help MATCHES "--stops N" OR NOT help MATCHES "--csv FILE" OR
    NOT help MATCHES "--true-ranges WHAT" OR NOT help MATCHES "--guess-yaw-error-rad E" OR
+   NOT help MATCHES "--guess-slide-m S" OR
    NOT help MATCHES "--max-iterations N")
   message(FATAL_ERROR "--help: exit ${rc}, output:\n${help}")
 endif()
@@ -96,5 +97,20 @@ if(NOT rc EQUAL 0 OR NOT table MATCHES "guess yaw error 0\\.120 rad" OR
    NOT table MATCHES "turn +wheels +1 +[0-9.]+ +[0-9.]+ +0\\.1[0-9]+ " OR
    NOT table MATCHES "drive +wheels +1 +[0-9.]+ +[0-9.]+ +0\\.1[0-9]+ ")
   message(FATAL_ERROR "--guess-yaw-error-rad 0.12: exit ${rc}, output:\n${table}\n${err}")
+endif()
+foreach(bad 0.6 -0.1 "" 1x)
+  execute_process(COMMAND ${EXE} --guess-slide-m "${bad}" RESULT_VARIABLE rc ERROR_VARIABLE err)
+  if(NOT rc EQUAL 2 OR NOT err MATCHES "--guess-slide-m wants")
+    message(FATAL_ERROR "bad --guess-slide-m '${bad}': exit ${rc}, message: ${err}")
+  endif()
+endforeach()
+# A slide of 0.25 m the prediction does not know of: the "wheels" rows are that far off sideways
+# on both stops (a few millimetres without it).
+execute_process(COMMAND ${EXE} --seeds 1 --stops 2 --guess-slide-m 0.25 RESULT_VARIABLE rc
+                OUTPUT_VARIABLE table ERROR_VARIABLE err)
+if(NOT rc EQUAL 0 OR NOT table MATCHES "guess slide 0\\.250 m" OR
+   NOT table MATCHES "turn +wheels +1 +[0-9.]+ +0\\.2[0-9]+ " OR
+   NOT table MATCHES "drive +wheels +1 +[0-9.]+ +0\\.2[0-9]+ ")
+  message(FATAL_ERROR "--guess-slide-m 0.25: exit ${rc}, output:\n${table}\n${err}")
 endif()
 message(STATUS "bench-registration: help, bad arguments and short runs behave")

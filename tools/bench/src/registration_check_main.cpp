@@ -32,7 +32,8 @@ void usage(FILE* out) {
       "usage: bench-registration [--seed N] [--seeds N] [--stops N] [--scenario S]\n"
       "                          [--surface points|planes] [--range-m M] [--level L]\n"
       "                          [--turn-steps K] [--true-ranges WHAT] [--csv FILE]\n"
-      "                          [--guess-yaw-error-rad E] [--max-iterations N]\n"
+      "                          [--guess-yaw-error-rad E] [--guess-slide-m S]\n"
+      "                          [--max-iterations N]\n"
       "                          [--source-points N]\n"
       "                          [--stops-on-low-rocks]\n"
       "  --seed N       first world seed (default 1)\n"
@@ -52,6 +53,9 @@ void usage(FILE* out) {
       "                 + and - on alternate pairs of stops (a turn and a drive), as an\n"
       "                 unmodelled slip (a wheel on a rock) would, to measure\n"
       "                 registration's capture range (default 0)\n"
+      "  --guess-slide-m S  move the prediction S m (0..0.5) sideways, left and right on\n"
+      "                 alternate pairs of stops, as a slide the wheels did not see would\n"
+      "                 (default 0); with --guess-yaw-error-rad, a slip that also turned\n"
       "  --max-iterations N  ICP's iteration bound, 1..200 (default: the sequencer's)\n"
       "  --source-points N  ICP moves at most N points of the second map, every k-th,\n"
       "                 30..16384 (default: the sequencer's)\n"
@@ -176,6 +180,7 @@ int main(int argc, char** argv) {
   int level = 4;
   std::string csv_path;
   double guess_yaw_error_rad = 0.0;
+  double guess_slide_m = 0.0;
   int max_iterations = 0;  // otherwise the sequencer's
   int source_points = 0;   // otherwise the sequencer's
   bool stops_on_low_rocks = false;
@@ -256,6 +261,14 @@ int main(int argc, char** argv) {
       guess_yaw_error_rad = std::strtod(text, &end);
       if (end == text || *end != '\0' || !(std::fabs(guess_yaw_error_rad) <= 0.5)) {
         std::fprintf(stderr, "bench-registration: --guess-yaw-error-rad wants radians -0.5..0.5\n");
+        return 2;
+      }
+    } else if (a == "--guess-slide-m" && has_value) {
+      char* end = nullptr;
+      const char* text = argv[++i];
+      guess_slide_m = std::strtod(text, &end);
+      if (end == text || *end != '\0' || !(guess_slide_m >= 0.0 && guess_slide_m <= 0.5)) {
+        std::fprintf(stderr, "bench-registration: --guess-slide-m wants metres 0..0.5\n");
         return 2;
       }
     } else if (a == "--max-iterations" && has_value) {
@@ -442,6 +455,8 @@ int main(int argc, char** argv) {
       // An unmodelled slip of the prediction's heading, its sign alternating every two stops
       // (one turn, one drive) so that both kinds see both signs.
       predicted.theta_rad += ((done / 2) % 2 == 0 ? 1.0 : -1.0) * guess_yaw_error_rad;
+      // A slide the wheels did not see: the prediction misses it sideways, alternating likewise.
+      predicted.y_m += ((done / 2) % 2 == 0 ? 1.0 : -1.0) * guess_slide_m;
       const geometry::Pose2 starts[2] = {predicted, truth};
       for (int k = 0; k < 2; ++k) {
         const registration::Result r = pipeline->reg(*after, *before, starts[k]);
@@ -481,9 +496,10 @@ int main(int argc, char** argv) {
       mission.registration.icp.surface == registration::Surface::kPoints ? "points" : "planes");
   const char* const truth_names[] = {"none", "sand", "other", "all"};
   std::printf(
-      "range %.2f m, source points %u, level %d, true ranges %s, guess yaw error %.3f rad%s\n",
+      "range %.2f m, source points %u, level %d, true ranges %s, guess yaw error %.3f rad, "
+      "guess slide %.3f m%s\n",
       mission.registration.range_m, mission.registration.icp.max_source_points, level,
-      truth_names[static_cast<int>(true_ranges)], guess_yaw_error_rad,
+      truth_names[static_cast<int>(true_ranges)], guess_yaw_error_rad, guess_slide_m,
       stops_on_low_rocks ? ", stops on low rocks" : "");
   std::printf("%-6s %-9s %4s  %8s %8s %9s   %8s %8s %9s  %3s\n", "motion", "start", "n", "rms_dx_m",
               "rms_dy_m", "rms_dth_rad", "mean_dx_m", "mean_dy_m", "mean_dth_rad", "failed");
