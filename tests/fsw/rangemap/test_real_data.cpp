@@ -136,8 +136,7 @@ TEST(RealStereo, MotorcycleLevel1WithCahvorModels) {
   CHECK_TEXT(tools::read_cahvor_file(kData + "motorcycle/right.cahvor", &cr, &error),
              error.c_str());
   // The scene lies 2.1-5.1 m from the cameras: search 1.5-7 m. The models are exact pinholes of a
-  // rectified pair, so the epipolar line needs no row or column tolerance (the flight default of
-  // 10 and 8 is for wide-angle lenses whose epipolar curves the line only approximates).
+  // rectified pair, so the epipolar line needs no row or column tolerance.
   CameraRigConfig rc = default_camera_rig_config(cl, cr);
   rc.min_range_m = 1.5;
   rc.max_range_m = 7.0;

@@ -18,8 +18,8 @@ struct CameraRigConfig {
   camera::Cahvor right;
   double min_range_m;         //!< nearest distance from the left camera searched, > 0
   double max_range_m;         //!< farthest, > min_range_m
-  std::uint16_t row_band_px;  //!< rows searched either side of the epipolar line (10)
-  std::uint16_t col_band_px;  //!< columns searched beyond each end (8)
+  std::uint16_t row_band_px;  //!< rows searched either side of the epipolar curve
+  std::uint16_t col_band_px;  //!< columns searched beyond each end
   double max_ray_gap_m;       //!< matches whose rays pass farther apart are not triangulated
 };
 
