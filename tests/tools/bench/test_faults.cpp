@@ -234,10 +234,62 @@ TEST(BenchFaults, TheSummaryCountsUnreportedThreeSigmaAndNonFiniteRecords) {
   rows[1].injected_time_s = 20.0;
   STRCMP_EQUAL(
       "trial,seed,kind,injected_iteration,injected_time_s,detected,detected_iteration,"
-      "detection_latency_iterations,fault_id_seen,response\n",
+      "detection_latency_iterations,fault_id_seen,response,masked\n",
       fault_csv_header().c_str());
   STRCMP_EQUAL(
-      "reactive,4,slide,2,12.25,1,5,3,7,dead_reckoning\nreactive,4,motor_fault,3,20.00,0,,,,\n",
+      "reactive,4,slide,2,12.25,1,5,3,7,dead_reckoning,0\n"
+      "reactive,4,motor_fault,3,20.00,0,,,,,0\n",
       fault_csv_rows("reactive", 4, rows).c_str());
-  STRCMP_EQUAL("reactive,4,2,1,3,1,1,2,2,1\n", fault_summary_csv_row("reactive", 4, s).c_str());
+  STRCMP_EQUAL(
+      "trial,seed,faults_injected,faults_detected,faults_masked,max_latency_iterations,"
+      "rock_contacts,nan_seen,unreported_3sigma_iterations,safe_mode_entries,recoveries\n",
+      fault_summary_csv_header().c_str());
+  STRCMP_EQUAL("reactive,4,2,1,0,3,1,1,2,2,1\n", fault_summary_csv_row("reactive", 4, s).c_str());
+}
+
+TEST(BenchFaults, AMaskedRowIsCountedAndWrittenAsMasked) {
+  // GIVEN stuck encoders that met no step (masked, undetected) and encoder timeouts that did
+  // (detected)
+  std::vector<FaultRow> rows(2);
+  rows[0].kind = FaultKind::kEncoderStuck;
+  rows[0].injected_iteration = 5;
+  rows[0].injected_time_s = 30.5;
+  rows[0].masked = true;
+  rows[1].kind = FaultKind::kEncoderTimeout;
+  rows[1].injected_iteration = 8;
+  rows[1].injected_time_s = 41.0;
+  rows[1].detected = true;
+  rows[1].detected_iteration = 8;
+  rows[1].fault_id_seen = 4;
+  rows[1].response = "end_step";
+  // WHEN they are summarised and written
+  const FaultSummary s = summarize_faults(rows, {}, {}, 0, 1, 1);
+  // THEN the masked one is counted as such, and still as injected and undetected
+  LONGS_EQUAL(2, s.faults_injected);
+  LONGS_EQUAL(1, s.faults_detected);
+  LONGS_EQUAL(1, s.faults_masked);
+  // AND faults.csv ends its row with masked 1, the other's with 0
+  STRCMP_EQUAL(
+      "goal,9,encoder_stuck,5,30.50,0,,,,,1\n"
+      "goal,9,encoder_timeout,8,41.00,1,8,0,4,end_step,0\n",
+      fault_csv_rows("goal", 9, rows).c_str());
+  // AND faults_summary.csv has it after faults_detected
+  STRCMP_EQUAL("goal,9,2,1,1,0,0,0,0,1,1\n", fault_summary_csv_row("goal", 9, s).c_str());
+}
+
+TEST(BenchFaults, AMaskedRowTakesNoDetection) {
+  // GIVEN stuck encoders masked at 5 and stuck encoders again at 7, both in the window of 8
+  std::vector<FaultRow> rows(2);
+  rows[0].kind = FaultKind::kEncoderStuck;
+  rows[0].injected_iteration = 5;
+  rows[0].masked = true;
+  rows[1].kind = FaultKind::kEncoderStuck;
+  rows[1].injected_iteration = 7;
+  // WHEN a stuck-encoder detection comes at 8
+  CHECK(match_fault_event(kEventFaultDetected, static_cast<std::int32_t>(FaultId::kEncoderStuck), 8,
+                          &rows));
+  // THEN it is the later fault's: the masked one met no step to be detected in
+  CHECK_FALSE(rows[0].detected);
+  CHECK(rows[1].detected);
+  LONGS_EQUAL(8, rows[1].detected_iteration);
 }

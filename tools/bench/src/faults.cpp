@@ -221,7 +221,8 @@ bool match_fault_event(std::uint16_t event_id, std::int32_t fault_id, std::uint3
     }
   }
   for (FaultRow& r : *rows) {
-    if (!r.detected && detects(r.kind, fault_id) && r.injected_iteration <= iteration &&
+    if (!r.detected && !r.masked && detects(r.kind, fault_id) &&
+        r.injected_iteration <= iteration &&
         iteration - r.injected_iteration <= fault_kind_info(r.kind).window_iterations) {
       r.detected = true;
       r.detected_iteration = iteration;
@@ -251,6 +252,7 @@ FaultSummary summarize_faults(const std::vector<FaultRow>& rows,
   FaultSummary s;
   s.faults_injected = static_cast<std::uint32_t>(rows.size());
   for (const FaultRow& r : rows) {
+    s.faults_masked += r.masked ? 1U : 0U;
     if (r.detected) {
       ++s.faults_detected;
       s.max_latency_iterations =
@@ -288,7 +290,7 @@ FaultSummary summarize_faults(const std::vector<FaultRow>& rows,
 
 std::string fault_csv_header() {
   return "trial,seed,kind,injected_iteration,injected_time_s,detected,detected_iteration,"
-         "detection_latency_iterations,fault_id_seen,response\n";
+         "detection_latency_iterations,fault_id_seen,response,masked\n";
 }
 
 std::string fault_csv_rows(const std::string& trial, std::uint64_t seed,
@@ -300,23 +302,24 @@ std::string fault_csv_rows(const std::string& trial, std::uint64_t seed,
     if (r.detected) {
       out += "1," + std::to_string(r.detected_iteration) + "," +
              std::to_string(r.detected_iteration - r.injected_iteration) + "," +
-             std::to_string(r.fault_id_seen) + "," + r.response + "\n";
+             std::to_string(r.fault_id_seen) + "," + r.response + ",";
     } else {
-      out += "0,,,,\n";
+      out += "0,,,,,";
     }
+    out += r.masked ? "1\n" : "0\n";
   }
   return out;
 }
 
 std::string fault_summary_csv_header() {
-  return "trial,seed,faults_injected,faults_detected,max_latency_iterations,rock_contacts,"
-         "nan_seen,unreported_3sigma_iterations,safe_mode_entries,recoveries\n";
+  return "trial,seed,faults_injected,faults_detected,faults_masked,max_latency_iterations,"
+         "rock_contacts,nan_seen,unreported_3sigma_iterations,safe_mode_entries,recoveries\n";
 }
 
 std::string fault_summary_csv_row(const std::string& trial, std::uint64_t seed,
                                   const FaultSummary& s) {
   return trial + "," + std::to_string(seed) + "," + std::to_string(s.faults_injected) + "," +
-         std::to_string(s.faults_detected) + "," +
+         std::to_string(s.faults_detected) + "," + std::to_string(s.faults_masked) + "," +
          (s.max_latency_iterations >= 0 ? std::to_string(s.max_latency_iterations) : "") + "," +
          std::to_string(s.rock_contacts) + "," + (s.nan_seen ? "1" : "0") + "," +
          std::to_string(s.unreported_3sigma_iterations) + "," +

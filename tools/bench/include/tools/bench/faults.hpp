@@ -113,6 +113,8 @@ struct FaultRow {
   std::uint32_t detected_iteration = 0;
   std::int32_t fault_id_seen = 0;
   std::string response;  //!< "safe_mode", or the table's default for the fault id; "" undetected
+  //! No motion step ran while the fault was armed, so no detector could see it.
+  bool masked = false;
 };
 
 //! A detection counts for an injection at most this many iterations after it: half the mean
@@ -122,10 +124,10 @@ constexpr std::uint32_t kDetectionWindowIterations = 10;
 constexpr std::uint32_t kLinkSilenceWindowIterations = 1000;
 
 //! Matches one fault-protection event (kEventFaultDetected or kEventSafeModeEntered) to the
-//! earliest undetected row it detects (within its kind's window_iterations of its injection). A
-//! safe mode entered for the fault id a row was detected by, at its iteration or (when no
-//! undetected row takes it) within kDetectionWindowIterations after it, makes that row's response
-//! "safe_mode". True when a row took it.
+//! earliest undetected, unmasked row it detects (within its kind's window_iterations of its
+//! injection). A safe mode entered for the fault id a row was detected by, at its iteration or
+//! (when no undetected row takes it) within kDetectionWindowIterations after it, makes that row's
+//! response "safe_mode". True when a row took it.
 bool match_fault_event(std::uint16_t event_id, std::int32_t fault_id, std::uint32_t iteration,
                        std::vector<FaultRow>* rows);
 
@@ -133,6 +135,7 @@ bool match_fault_event(std::uint16_t event_id, std::int32_t fault_id, std::uint3
 struct FaultSummary {
   std::uint32_t faults_injected = 0;
   std::uint32_t faults_detected = 0;
+  std::uint32_t faults_masked = 0;           //!< rows marked masked
   std::int32_t max_latency_iterations = -1;  //!< -1: none detected
   std::uint32_t rock_contacts = 0;
   bool nan_seen = false;  //!< a non-finite filtered pose or covariance in the records
