@@ -153,3 +153,56 @@ TEST(BenchFaultsClosedLoop, ALinkSilenceStopsTheKeepAlives) {
   CHECK(r.faults.rows[0].injected_time_s < kKeepAliveS);
   LONGS_EQUAL(0, r.faults.keep_alives);
 }
+
+TEST(BenchFaultsClosedLoop, AnEncoderFaultInjectedAsTheRoverEntersSafeModeIsMasked) {
+  // GIVEN every acquisition of iterations 2 to 9 failing (two timeouts, then a blank pair), so
+  // that the camera's run of failures puts the rover in safe mode in iteration 9's acquisition,
+  // with stuck encoders landing in that iteration and again in 12, after the operator's recovery
+  std::string spec;
+  for (std::uint32_t k = 2; k <= 9; ++k) {
+    spec += "camera_timeout@" + std::to_string(k) + ",blank_frame@" + std::to_string(k) + ",";
+  }
+  const TrialResult r = run_faulty(spec + "encoder_stuck@9,encoder_stuck@12");
+  const FaultRow* standing = nullptr;
+  const FaultRow* driving = nullptr;
+  for (const FaultRow& row : r.faults.rows) {
+    if (row.kind == FaultKind::kEncoderStuck) {
+      (row.injected_iteration == 9 ? standing : driving) = &row;
+    }
+    // the camera's rows all met their acquisitions
+    CHECK(row.kind == FaultKind::kEncoderStuck || !row.masked);
+  }
+  CHECK(standing != nullptr);
+  CHECK(driving != nullptr);
+  LONGS_EQUAL(12, driving->injected_iteration);
+  // THEN the rover entered safe mode in iteration 9 and the operator recovered it
+  LONGS_EQUAL(1, r.faults.safe_mode_entries);
+  LONGS_EQUAL(1, r.faults.recoveries);
+  const int safe = first_event(r, kEventSafeModeEntered);
+  CHECK(safe >= 0);
+  const TrialEvent& entered = r.faults.events[static_cast<std::size_t>(safe)];
+  LONGS_EQUAL(9, static_cast<std::uint32_t>(entered.event.arg1) + entered.iteration_offset);
+  // AND the stuck encoders of 9 met no step before the recovered mission's acquisition cleared
+  // them: masked, and undetected
+  CHECK(standing->masked);
+  CHECK_FALSE(standing->detected);
+  // AND those of 12 met their step: detected there, not masked
+  CHECK_FALSE(driving->masked);
+  CHECK(driving->detected);
+  LONGS_EQUAL(12, driving->detected_iteration);
+  LONGS_EQUAL(1, r.faults.summary.faults_masked);
+}
+
+TEST(BenchFaultsClosedLoop, AnEncoderFaultStillArmedAtTheTrialsEndWithNoStepIsMasked) {
+  // GIVEN stuck encoders before iteration 3 and encoder timeouts before the last, 13, whose
+  // mission ends without a step
+  const TrialResult r = run_faulty("encoder_stuck@3,encoder_timeout@13");
+  LONGS_EQUAL(2, r.faults.rows.size());
+  LONGS_EQUAL(13, r.faults.rows[1].injected_iteration);
+  // THEN the timeouts, armed when the trial ended, are masked; the stuck encoders met a step
+  CHECK_FALSE(r.faults.rows[0].masked);
+  CHECK(r.faults.rows[0].detected);
+  CHECK(r.faults.rows[1].masked);
+  CHECK_FALSE(r.faults.rows[1].detected);
+  LONGS_EQUAL(1, r.faults.summary.faults_masked);
+}

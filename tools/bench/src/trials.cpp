@@ -484,6 +484,7 @@ class FaultInjector {
       topology::encoders.inject_timeouts(0);
       topology::encoders.inject_stuck_side(hal::Side::kLeft, 0);
       encoders_until_attempts_ = 0;
+      close_encoder_rows();
     }
     if (motor_pending_ && attempts > motor_waiting_.armed_attempts) {
       topology::motors.inject_faults(0);  // no command came in its step
@@ -670,6 +671,7 @@ class FaultInjector {
     if (!active_) {
       return;
     }
+    close_encoder_rows();  // armed when the trial ended: masked unless a step followed
     o.not_injected +=
         static_cast<std::uint32_t>(setup_.faults.faults.size() - next_ + wait_acquire_.size() +
                                    wait_motion_.size() + (motor_pending_ ? 1U : 0U));
@@ -698,12 +700,12 @@ class FaultInjector {
       case FaultKind::kEncoderTimeout:
         topology::encoders.inject_timeouts(kUntilCleared);
         encoders_until_attempts_ = attempts;
-        add_row(f.kind, iteration, now_ns);
+        add_encoder_row(f.kind, iteration, now_ns);
         break;
       case FaultKind::kEncoderStuck:
         topology::encoders.inject_stuck_side(f.side, kUntilCleared);
         encoders_until_attempts_ = attempts;
-        add_row(f.kind, iteration, now_ns);
+        add_encoder_row(f.kind, iteration, now_ns);
         break;
       case FaultKind::kMotorFault:
         // Its row is made when a command fails (before_advance): a step that never commands the
@@ -720,6 +722,25 @@ class FaultInjector {
       default:
         break;
     }
+  }
+
+  // Encoder faults land in whatever steps run until they are cleared: the row remembers the
+  // reads then, as only a step reads the encoders.
+  void add_encoder_row(FaultKind kind, std::uint32_t iteration, std::uint64_t now_ns) {
+    if (encoder_rows_.empty()) {
+      encoder_reads_at_arm_ = topology::encoders.reads();
+    }
+    encoder_rows_.push_back(out_->rows.size());
+    add_row(kind, iteration, now_ns);
+  }
+
+  // Cleared (or the trial over): with no read since they were armed no detector could see them.
+  void close_encoder_rows() {
+    const bool no_step = topology::encoders.reads() == encoder_reads_at_arm_;
+    for (const std::size_t row : encoder_rows_) {
+      out_->rows[row].masked = no_step;
+    }
+    encoder_rows_.clear();
   }
 
   void close_pose_lost(std::uint32_t iteration) {
@@ -742,6 +763,8 @@ class FaultInjector {
   Waiting motor_waiting_{};
   std::uint32_t motor_faults_at_arm_ = 0;
   std::uint32_t encoders_until_attempts_ = 0;  // stuck or timed-out encoders: cleared after
+  std::vector<std::size_t> encoder_rows_;      // the rows of the encoder faults armed now
+  std::uint32_t encoder_reads_at_arm_ = 0;
   std::uint64_t silent_until_ns_ = 0;
   std::uint64_t extra_ticks_ = 0;
   bool stop_pending_ = false;
