@@ -188,31 +188,34 @@ void progress_line(const std::string& name, std::uint64_t seed, const TrialRecor
 // The fault summary after the table: per trial, what was injected and reported, and per kind.
 void print_fault_summary(const std::vector<std::pair<std::string, FaultOutcome>>& outcomes) {
   std::printf(
-      "faults         injected detected max_latency rock_contacts nan unreported_3sigma "
+      "faults         injected detected masked max_latency rock_contacts nan unreported_3sigma "
       "safe_modes recoveries not_injected\n");
   for (const auto& t : outcomes) {
     const FaultSummary& s = t.second.summary;
     std::printf(
-        "%-13s %9u %8u %11s %13u %3s %17u %10u %10u %12u\n", t.first.c_str(), s.faults_injected,
-        s.faults_detected,
+        "%-13s %9u %8u %6u %11s %13u %3s %17u %10u %10u %12u\n", t.first.c_str(), s.faults_injected,
+        s.faults_detected, s.faults_masked,
         s.max_latency_iterations >= 0 ? std::to_string(s.max_latency_iterations).c_str() : "-",
         s.rock_contacts, s.nan_seen ? "yes" : "no", s.unreported_3sigma_iterations,
         s.safe_mode_entries, s.recoveries, t.second.not_injected);
   }
-  std::string line = "faults by kind (detected/injected):";
+  std::string line = "faults by kind (detected/injected, masked):";
   for (std::size_t k = 0; k < kFaultKindCount; ++k) {
     const auto kind = static_cast<FaultKind>(k);
     unsigned injected = 0;
     unsigned detected = 0;
+    unsigned masked = 0;
     for (const auto& t : outcomes) {
       for (const FaultRow& r : t.second.rows) {
         injected += r.kind == kind ? 1U : 0U;
         detected += (r.kind == kind && r.detected) ? 1U : 0U;
+        masked += (r.kind == kind && r.masked) ? 1U : 0U;
       }
     }
     if (injected > 0U) {
       line += " " + std::string(fault_kind_name(kind)) + " " + std::to_string(detected) + "/" +
               std::to_string(injected);
+      line += masked > 0U ? " (" + std::to_string(masked) + " masked)" : "";
     }
   }
   std::printf("%s\n", line.c_str());
