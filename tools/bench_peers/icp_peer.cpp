@@ -62,16 +62,6 @@ double ratio_to(const Error& e, const Error& ours) {
   return r > t ? r : t;
 }
 
-// The ground truth with half of its rotation (about the same axis) and translation removed: the
-// project's real-data registration test starts there.
-Eigen::Isometry3d half_of(const Eigen::Isometry3d& truth) {
-  const Eigen::AngleAxisd rotation(truth.linear());
-  Eigen::Isometry3d half = Eigen::Isometry3d::Identity();
-  half.linear() = Eigen::AngleAxisd(0.5 * rotation.angle(), rotation.axis()).toRotationMatrix();
-  half.translation() = 0.5 * truth.translation();
-  return half;
-}
-
 // What the search for PCL's setting found at one correspondence bound.
 struct Sought {
   double max_correspondence_m;  // 0: none
@@ -118,7 +108,7 @@ Outcome run_icp(const Options& options) {
   target = tools::subsample_evenly(target, kPoints);
   source = tools::subsample_evenly(source, kPoints);
   const Eigen::Isometry3d truth = target_pose.inverse() * source_pose;  // source -> target
-  const Eigen::Isometry3d initial = half_of(truth);
+  const Eigen::Isometry3d initial = tools::half_of(truth);
   const Error start = error_of(initial.linear(), initial.translation(), truth);
 
   // Ours: the flight defaults.

@@ -46,15 +46,6 @@ Eigen::Isometry3d bunny_pose(const std::string& file) {
   return pose;
 }
 
-// The ground truth with half of its rotation (about the same axis) and translation removed.
-Eigen::Isometry3d half_of(const Eigen::Isometry3d& truth) {
-  const Eigen::AngleAxisd rotation(truth.linear());
-  Eigen::Isometry3d half = Eigen::Isometry3d::Identity();
-  half.linear() = Eigen::AngleAxisd(0.5 * rotation.angle(), rotation.axis()).toRotationMatrix();
-  half.translation() = 0.5 * truth.translation();
-  return half;
-}
-
 double rotation_error_deg(const Result& result, const Eigen::Isometry3d& truth) {
   return kDegPerRad *
          registration::rotation_angle_rad(result.rotation * truth.linear().transpose());
@@ -131,7 +122,7 @@ TEST(StanfordBunny, Bun045OntoBun000FromHalfTheGroundTruth) {
   const Eigen::Isometry3d truth = bunny_pose("bun000.ply").inverse() * bunny_pose("bun045.ply");
   CHECK_TRUE(icp.configure(bunny_config()));
   // WHEN registered from the ground truth with half of its rotation and translation removed
-  const Result result = icp.register_maps(source, target, half_of(truth));
+  const Result result = icp.register_maps(source, target, tools::half_of(truth));
   report("bun045 -> bun000", result, truth);
   // THEN it lands within 0.3 deg and 1 mm of the scanner's registration
   CHECK_TRUE(result.status == Status::kOk);
@@ -173,7 +164,7 @@ TEST(PclBunny, Bun0OntoBun4FromHalfTheGroundTruth) {
   const Eigen::Isometry3d scanner = scanner_bun0_to_bun4();
   CHECK_TRUE(icp.configure(bunny_config()));
   // WHEN registered from half of PCL's ground truth
-  const Result result = icp.register_maps(source, target, half_of(truth));
+  const Result result = icp.register_maps(source, target, tools::half_of(truth));
   report("bun0 -> bun4 against PCL's ground truth", result, truth);
   report("bun0 -> bun4 against the scanner's registration", result, scanner);
   // THEN the rotation is within 1 deg of the true motion (the scanner's registration), and

@@ -809,4 +809,12 @@ bool read_stanford_pose(const std::string& conf, const std::string& scan, Eigen:
   return false;
 }
 
+Eigen::Isometry3d half_of(const Eigen::Isometry3d& truth) {
+  const Eigen::AngleAxisd rotation(truth.linear());
+  Eigen::Isometry3d half = Eigen::Isometry3d::Identity();
+  half.linear() = Eigen::AngleAxisd(0.5 * rotation.angle(), rotation.axis()).toRotationMatrix();
+  half.translation() = 0.5 * truth.translation();
+  return half;
+}
+
 }  // namespace rovernav::tools

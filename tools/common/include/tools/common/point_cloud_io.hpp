@@ -31,6 +31,10 @@ struct PointCloud {
 bool read_stanford_pose(const std::string& conf, const std::string& scan, Eigen::Isometry3d* pose,
                         std::string* error);
 
+//! The ground truth with half of its rotation (about the same axis) and translation removed:
+//! the start of the real-scan registration checks.
+Eigen::Isometry3d half_of(const Eigen::Isometry3d& truth);
+
 //! Reads a .ply or .pcd file (by extension, any case); false with `*error` set on failure.
 bool read_point_cloud(const std::string& path, PointCloud* cloud, std::string* error);
 
