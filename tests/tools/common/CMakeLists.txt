@@ -2,6 +2,7 @@ rovernav_add_unit_test(tools_common_image_io SOURCES test_image_io.cpp test_cahv
                        LIBS tools_common fsw_camera)
 rovernav_add_unit_test(tools_common_point_cloud_io SOURCES test_point_cloud_io.cpp LIBS tools_common)
 rovernav_add_unit_test(tools_common_csv SOURCES test_csv.cpp LIBS tools_common)
+rovernav_add_unit_test(tools_common_args SOURCES test_args.cpp LIBS tools_common)
 rovernav_add_unit_test(tools_common_pcap_writer SOURCES test_pcap_writer.cpp
                        LIBS tools_common fsw_ccsds)
 

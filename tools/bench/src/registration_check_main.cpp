@@ -230,9 +230,7 @@ int main(int argc, char** argv) {
         return 2;
       }
     } else if (a == "--range-m" && has_value) {
-      char* end = nullptr;
-      range_m = std::strtod(argv[++i], &end);
-      if (*end != '\0' || !(range_m >= 0.5) || range_m > 10.0) {
+      if (!tools::parse_double(argv[++i], 0.5, 10.0, &range_m)) {
         std::fprintf(stderr, "bench-registration: --range-m wants metres 0.5..10\n");
         return 2;
       }
@@ -256,18 +254,12 @@ int main(int argc, char** argv) {
         return 2;
       }
     } else if (a == "--guess-yaw-error-rad" && has_value) {
-      char* end = nullptr;
-      const char* text = argv[++i];
-      guess_yaw_error_rad = std::strtod(text, &end);
-      if (end == text || *end != '\0' || !(std::fabs(guess_yaw_error_rad) <= 0.5)) {
+      if (!tools::parse_double(argv[++i], -0.5, 0.5, &guess_yaw_error_rad)) {
         std::fprintf(stderr, "bench-registration: --guess-yaw-error-rad wants radians -0.5..0.5\n");
         return 2;
       }
     } else if (a == "--guess-slide-m" && has_value) {
-      char* end = nullptr;
-      const char* text = argv[++i];
-      guess_slide_m = std::strtod(text, &end);
-      if (end == text || *end != '\0' || !(guess_slide_m >= 0.0 && guess_slide_m <= 0.5)) {
+      if (!tools::parse_double(argv[++i], 0.0, 0.5, &guess_slide_m)) {
         std::fprintf(stderr, "bench-registration: --guess-slide-m wants metres 0..0.5\n");
         return 2;
       }

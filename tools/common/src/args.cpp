@@ -2,6 +2,8 @@
 
 #include <cstdlib>
 
+#include "tools/common/csv.hpp"
+
 namespace rovernav::tools {
 
 bool parse_int(const char* text, int lo, int hi, int* out) {
@@ -11,6 +13,15 @@ bool parse_int(const char* text, int lo, int hi, int* out) {
     return false;
   }
   *out = static_cast<int>(v);
+  return true;
+}
+
+bool parse_double(const char* text, double lo, double hi, double* out) {
+  double v = 0.0;
+  if (!parse_number(text, &v) || !(v >= lo && v <= hi)) {
+    return false;
+  }
+  *out = v;
   return true;
 }
 
