@@ -14,7 +14,8 @@ ReactiveConfig default_reactive_config() {
       config::kReactiveSideWidthM,
       config::kReactiveTieM,
       config::kReactiveMinBlockingPoints,
-      config::kReactiveClearMarginM};
+      config::kReactiveClearMarginM,
+      config::kReactiveCommitForwardSteps};
 }
 
 bool reactive_config_valid(const ReactiveConfig& c) {
@@ -29,6 +30,8 @@ bool reactive_config_valid(const ReactiveConfig& c) {
 bool ReactiveAvoider::configure(const ReactiveConfig& config) {
   configured_ = reactive_config_valid(config);
   committed_ = motion::StepKind::kNone;
+  turning_ = false;
+  forward_steps_ = 0;
   if (configured_) {
     config_ = config;
   }
@@ -36,14 +39,18 @@ bool ReactiveAvoider::configure(const ReactiveConfig& config) {
 }
 
 void ReactiveAvoider::choose(ReactiveDecision* d) {
-  const bool turning = committed_ != motion::StepKind::kNone;
-  const std::uint32_t blocking = d->corridor_points + (turning ? d->margin_points : 0U);
+  const std::uint32_t blocking = d->corridor_points + (turning_ ? d->margin_points : 0U);
   if (blocking < config_.min_blocking_points) {
     d->step = motion::StepKind::kForward;
-    committed_ = motion::StepKind::kNone;
+    turning_ = false;
+    if (committed_ != motion::StepKind::kNone && ++forward_steps_ >= config_.commit_forward_steps) {
+      committed_ = motion::StepKind::kNone;
+    }
     return;
   }
-  if (turning) {
+  turning_ = true;
+  forward_steps_ = 0;
+  if (committed_ != motion::StepKind::kNone) {
     d->step = committed_;
     return;
   }

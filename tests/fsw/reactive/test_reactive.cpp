@@ -201,11 +201,11 @@ TEST(Reactive, ARockAheadDoesNotMakeItTurnBackAndForth) {
     ++turns;
   }
   // AND it turned left, away from the first rock's larger part, until the corridor and its
-  // margin were clear, then drives on and forgets the turn
+  // margin were clear, then drives on
   CHECK(first == motion::StepKind::kTurnLeft);
   CHECK(turns > 1);
   CHECK(step == motion::StepKind::kForward);
-  CHECK(avoider.committed_turn() == motion::StepKind::kNone);
+  CHECK(avoider.committed_turn() == motion::StepKind::kTurnLeft);
   const reactive::ReactiveDecision clear = avoider.decide(seen_at_heading(heading_rad, rocks, 2));
   CHECK(clear.corridor_points + clear.margin_points < config::kReactiveMinBlockingPoints);
 }
@@ -224,7 +224,30 @@ TEST(Reactive, TurningItDrivesOnOnlyWhenTheMarginIsClearToo) {
   add_rock(&ahead, kGround, 0.6, 0.8, -0.25, -0.05, 0.15);
   CHECK(avoider.decide(ahead).step == motion::StepKind::kTurnLeft);
   CHECK(avoider.decide(margin).step == motion::StepKind::kTurnLeft);
-  // AND once the margin is clear it drives forward and forgets the turn
+  // AND once the margin is clear it drives forward, and the margin alone no longer blocks
   CHECK(avoider.decide(ground_only()).step == motion::StepKind::kForward);
+  CHECK(avoider.decide(margin).step == motion::StepKind::kForward);
+}
+
+TEST(Reactive, ABlockSoonAfterATurnKeepsItsDirection) {
+  // GIVEN it turned left away from a rock on the right, then drove
+  SyntheticRangeMap right_rock = ground_only();
+  add_rock(&right_rock, kGround, 0.6, 0.8, -0.25, -0.05, 0.15);
+  SyntheticRangeMap left_rock = ground_only();
+  add_rock(&left_rock, kGround, 0.6, 0.8, 0.05, 0.25, 0.15);
+  CHECK(avoider.decide(right_rock).step == motion::StepKind::kTurnLeft);
+  for (std::uint32_t k = 1; k < config::kReactiveCommitForwardSteps; ++k) {
+    CHECK(avoider.decide(ground_only()).step == motion::StepKind::kForward);
+  }
+  // WHEN a rock on the left blocks it within the danger distance of the turn  THEN it turns left
+  // again, on past it, rather than back over the field it left
+  CHECK(avoider.decide(left_rock).step == motion::StepKind::kTurnLeft);
+  CHECK(avoider.committed_turn() == motion::StepKind::kTurnLeft);
+  // WHEN it has driven the danger distance since  THEN the direction is forgotten, and the same
+  // rock on the left is a fresh choice: right
+  for (std::uint32_t k = 0; k < config::kReactiveCommitForwardSteps; ++k) {
+    CHECK(avoider.decide(ground_only()).step == motion::StepKind::kForward);
+  }
   CHECK(avoider.committed_turn() == motion::StepKind::kNone);
+  CHECK(avoider.decide(left_rock).step == motion::StepKind::kTurnRight);
 }

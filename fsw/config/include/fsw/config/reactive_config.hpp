@@ -22,5 +22,10 @@ constexpr std::uint32_t kReactiveMinBlockingPoints = 2;
 //! 0.5 m * sin(10 deg) = 0.09 m across the corridor's edge: less would let the same rock block
 //! again one step later.
 constexpr double kReactiveClearMarginM = 0.10;
+//! Drives after a turn during which a new block keeps the turn's direction: until the rover has
+//! driven the danger distance, the rocks it meets are the field the turn was leaving.
+constexpr std::uint32_t kReactiveCommitForwardSteps = 5;
+static_assert(kReactiveCommitForwardSteps * kForwardStepM >= kDangerDistanceM - 1e-9,
+              "the direction is kept over the danger distance");
 
 }  // namespace rovernav::config

@@ -10,7 +10,10 @@
 // COMMITMENT. Once it turns, the avoider keeps that direction until the corridor, widened by a
 // clear margin on each side, is free: each turn step shows the same rock from a new angle, and
 // choosing afresh would swing back toward it (left, right, left ... in place). Boxed in, it keeps
-// turning until a way out lies ahead.
+// turning until a way out lies ahead. It keeps the direction for its next block too, until it
+// has driven the danger distance: a rock met sooner belongs to the field the turn was leaving,
+// and turning back would sweep that field again (a turn each way between two rocks, a drive
+// between them).
 //
 // The range map is read through an adaptor (see ground_fit.hpp): points in the ROVER frame.
 #include <Eigen/Core>
@@ -28,13 +31,14 @@ namespace rovernav::reactive {
 
 struct ReactiveConfig {
   planning::GroundFitConfig ground;
-  double half_width_m;                //!< half the corridor width (rover half width + margin)
-  double danger_distance_m;           //!< corridor length ahead of the rover
-  double obstacle_height_m;           //!< above the ground fit by more than this: obstacle point
-  double side_width_m;                //!< each side window reaches this far beyond the corridor
-  double tie_m;                       //!< side clearances closer than this count as equal
-  std::uint32_t min_blocking_points;  //!< fewer corridor points than this are noise
-  double clear_margin_m;              //!< turning, drive on only when this much wider is free
+  double half_width_m;                 //!< half the corridor width (rover half width + margin)
+  double danger_distance_m;            //!< corridor length ahead of the rover
+  double obstacle_height_m;            //!< above the ground fit by more than this: obstacle point
+  double side_width_m;                 //!< each side window reaches this far beyond the corridor
+  double tie_m;                        //!< side clearances closer than this count as equal
+  std::uint32_t min_blocking_points;   //!< fewer corridor points than this are noise
+  double clear_margin_m;               //!< turning, drive on only when this much wider is free
+  std::uint32_t commit_forward_steps;  //!< a turn's direction is kept for this many drives after
 };
 
 //! The defaults from fsw/config.
@@ -67,7 +71,7 @@ class ReactiveAvoider {
   //! turn commits to its direction until the way ahead is clear (see COMMITMENT).
   template <class RangeMap>
   ReactiveDecision decide(const RangeMap& map);
-  //! The turn it is committed to, or kNone.
+  //! The turn direction it keeps, or kNone (see COMMITMENT).
   motion::StepKind committed_turn() const { return committed_; }
 
  private:
@@ -76,6 +80,8 @@ class ReactiveAvoider {
   ReactiveConfig config_{};
   bool configured_ = false;
   motion::StepKind committed_ = motion::StepKind::kNone;
+  bool turning_ = false;             // the last step was a turn
+  std::uint32_t forward_steps_ = 0;  // drives since the last turn
 };
 
 template <class RangeMap>
