@@ -155,10 +155,27 @@ TEST(GroundFit, RecoversATiltedPlaneDespiteRocks) {
   DOUBLES_EQUAL(g.z0, p.z0_m, 1e-4);
   DOUBLES_EQUAL(g.sx, p.dzdx, 1e-4);
   DOUBLES_EQUAL(g.sy, p.dzdy, 1e-4);
-  // AND a single least-squares pass would not have (the refit matters)
-  GroundFitConfig one = default_extractor_config().ground;
-  one.iterations = 1;
-  CHECK(std::fabs(fit_ground_plane(map, one).z0_m - g.z0) > 0.005);
+}
+
+TEST(GroundFit, ABigRockThatHoldsMostOfThePointsDoesNotTiltTheGround) {
+  // GIVEN flat ground out to 2 m and, 2 m ahead, the face of a rock 0.9 m across and 0.9 m high
+  // with more points than the ground (as a Level-1 map of a big rock nearby has)
+  const Plane flat{0.0, 0.0, 0.0};
+  SyntheticRangeMap map;
+  add_ground(&map, flat, 0.4, 2.0, -1.2, 1.2, 0.05);
+  const std::size_t ground_points = map.points.size();
+  add_mound_face(&map, flat, 2.45, 0.0, 0.45, 0.9, 0.015);
+  CHECK(map.points.size() - ground_points > ground_points);
+  // WHEN the ground is fitted
+  const GroundPlane p = fit_ground_plane(map, default_extractor_config().ground);
+  // THEN no ground point stands more than 3 cm off the plane (a fit over every point tilts up
+  // toward the rock, and the ground in front of the rover then stands above it as obstacles)
+  CHECK(p.fitted);
+  double worst_m = 0.0;
+  for (std::size_t i = 0; i < ground_points; ++i) {
+    worst_m = std::fmax(worst_m, std::fabs(height_above_m(p, map.points[i])));
+  }
+  CHECK(worst_m < 0.03);
 }
 
 TEST(GroundFit, CollinearPointsGiveNoPlane) {

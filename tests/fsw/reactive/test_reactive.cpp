@@ -9,6 +9,7 @@
 
 using namespace rovernav;
 using rovernav::test::add_ground;
+using rovernav::test::add_mound_face;
 using rovernav::test::add_rock;
 using rovernav::test::Plane;
 using rovernav::test::SyntheticRangeMap;
@@ -47,6 +48,19 @@ TEST(Reactive, FreeCorridorDrivesForward) {
   CHECK(d.ground.fitted);
   DOUBLES_EQUAL(kGround.sx, d.ground.dzdx, 1e-3);
   DOUBLES_EQUAL(kGround.sy, d.ground.dzdy, 1e-3);
+}
+
+TEST(Reactive, ABigRockBeyondTheDangerDistanceDoesNotBlock) {
+  // GIVEN open ground and, 2 m ahead, a rock face with more points than the ground
+  const Plane flat{0.0, 0.0, 0.0};
+  SyntheticRangeMap map;
+  add_ground(&map, flat, 0.4, 2.0, -1.2, 1.2, 0.05);
+  add_mound_face(&map, flat, 2.45, 0.0, 0.45, 0.9, 0.015);
+  // WHEN it decides  THEN the ground before it is ground: no obstacle point, drive on
+  const reactive::ReactiveDecision d = avoider.decide(map);
+  LONGS_EQUAL(0, d.corridor_points);
+  LONGS_EQUAL(0, d.left_points + d.right_points);
+  CHECK(d.step == motion::StepKind::kForward);
 }
 
 TEST(Reactive, ARockWithinTheMarginBesideTheRoverBlocks) {

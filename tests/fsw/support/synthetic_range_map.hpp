@@ -2,6 +2,7 @@
 // Synthetic range maps for the planning and reactive tests: points in the rover frame (x forward,
 // y left, z up) read through the same adaptor interface as the real range map.
 #include <Eigen/Core>
+#include <cmath>
 #include <cstddef>
 #include <vector>
 
@@ -40,6 +41,23 @@ inline void add_rock(SyntheticRangeMap* map, const Plane& g, double x0, double x
     for (double y = y0; y <= y1 + 1e-9; y += step_m) {
       map->points.emplace_back(static_cast<float>(x), static_cast<float>(y),
                                static_cast<float>(g.at(x, y) + height_m));
+    }
+  }
+}
+
+//! A big rock as the cameras at the origin see it: points on the near half of an ellipsoid
+//! mound centred at (cx, cy) on the ground, radius_m across and height_m high, on a grid of
+//! step_m in y and z. Seen a few metres ahead it can hold most of a map's points.
+inline void add_mound_face(SyntheticRangeMap* map, const Plane& g, double cx, double cy,
+                           double radius_m, double height_m, double step_m) {
+  for (double dy = -radius_m; dy <= radius_m + 1e-9; dy += step_m) {
+    for (double z = 0.0; z <= height_m + 1e-9; z += step_m) {
+      const double s = 1.0 - (dy / radius_m) * (dy / radius_m) - (z / height_m) * (z / height_m);
+      if (s > 0.0) {
+        const double x = cx - radius_m * std::sqrt(s);
+        map->points.emplace_back(static_cast<float>(x), static_cast<float>(cy + dy),
+                                 static_cast<float>(g.at(x, cy + dy) + z));
+      }
     }
   }
 }

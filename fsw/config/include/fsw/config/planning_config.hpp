@@ -61,10 +61,14 @@ static_assert(kRouteMaxCells < 0xFFFF, "route cells are indexed by uint16");
 constexpr double kRouteEntryRadiusM = 0.30;
 
 // --- Obstacles from the range map ------------------------------------------------------------
-constexpr double kObstacleHeightM = 0.08;    //!< points higher above the ground fit are obstacles
-constexpr double kGroundFitRangeM = 3.0;     //!< ground fit uses points nearer than this
-constexpr double kGroundInlierBandM = 0.05;  //!< refits keep points this close to the plane
-constexpr std::size_t kGroundFitIterations = 3;  //!< least-squares refits (first uses all points)
+constexpr double kObstacleHeightM = 0.08;  //!< points higher above the ground fit are obstacles
+constexpr double kGroundFitRangeM = 3.0;   //!< ground fit uses points nearer than this
+//! Ground fits keep points this close to the last plane, above or below: the sand's relief and
+//! stereo's height noise are a few centimetres, and the band stays under kObstacleHeightM.
+constexpr double kGroundInlierBandM = 0.05;
+static_assert(kGroundInlierBandM < kObstacleHeightM, "an obstacle point is never ground");
+//! Least-squares fits, the first on the points near the rover's own ground plane z = 0.
+constexpr std::size_t kGroundFitIterations = 3;
 // The clustering grid, in the rover frame: x forward from kObstacleGridMinXM, y centred.
 constexpr double kObstacleGridCellM = 0.10;
 constexpr double kObstacleGridMinXM = -1.0;

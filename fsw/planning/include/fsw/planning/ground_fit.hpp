@@ -1,7 +1,10 @@
 #pragma once
 // The local ground under and ahead of the rover: a least-squares plane z = z0 + dzdx x + dzdy y
-// through range-map points in the rover frame, refitted on the points that are not far above it
-// (rocks are above the ground; the first fit, over every point, is lifted by them).
+// through range-map points in the rover frame. The first plane is the rover's own ground, z = 0
+// under its wheels; each fit takes the points within a band of the last plane, above or below.
+// A fit over every point would be lifted and tilted by the rocks, and a rock face that holds
+// most of a map's points (a big rock a few metres ahead) tilts it so far that its band sheds the
+// near ground instead, which then stands "above" the plane as obstacles in front of the rover.
 //
 // Range maps are read through an adaptor, as nanoflann reads its points: any type with
 //   std::size_t size() const;  Eigen::Vector3f point(std::size_t i) const;
@@ -16,8 +19,8 @@ namespace rovernav::planning {
 
 struct GroundFitConfig {
   double max_range_m;      //!< only points with hypot(x, y) below this are fitted
-  double inlier_band_m;    //!< refits keep points at most this far above the previous plane
-  std::size_t iterations;  //!< fits in all (>= 1; the first uses every point in range)
+  double inlier_band_m;    //!< fits keep points at most this far from the last plane
+  std::size_t iterations;  //!< fits in all (>= 1; the first from the rover's own plane z = 0)
   std::size_t max_points;  //!< points read from the adaptor (the range map's capacity)
 };
 
@@ -45,7 +48,7 @@ inline bool ground_fit_config_valid(const GroundFitConfig& c) {
 //! Fits the local ground plane to the first min(size, max_points) points of `map`.
 template <class RangeMap>
 GroundPlane fit_ground_plane(const RangeMap& map, const GroundFitConfig& config) {
-  GroundPlane plane{0.0, 0.0, 0.0, 0U, false};  // the rover-frame ground until a fit succeeds
+  GroundPlane plane{0.0, 0.0, 0.0, 0U, false};  // the rover's own ground until a fit succeeds
   const std::size_t n = (map.size() < config.max_points) ? map.size() : config.max_points;
   const double range_sq = config.max_range_m * config.max_range_m;
   for (std::size_t iteration = 0; iteration < config.iterations; ++iteration) {
@@ -61,7 +64,7 @@ GroundPlane fit_ground_plane(const RangeMap& map, const GroundFitConfig& config)
           !(x * x + y * y <= range_sq)) {
         continue;
       }
-      if (iteration > 0U && height_above_m(plane, p) > config.inlier_band_m) {
+      if (!(std::fabs(height_above_m(plane, p)) <= config.inlier_band_m)) {
         continue;
       }
       sx += x;
