@@ -1,5 +1,7 @@
 #include "fsw/guidance/guidance.hpp"
 
+#include "fsw/config/reactive_config.hpp"
+
 #include "fsw/planning/range_map_adaptor.hpp"
 #include "platform/assert.hpp"
 
@@ -53,6 +55,7 @@ bool Guidance::configure(const GuidanceConfig& config) {
   }
   config_ = config;
   configured_ = true;
+  path_blocks_ = 0;
   return true;
 }
 
@@ -104,7 +107,7 @@ Decision Guidance::decide(const geometry::Pose2& pose, const rangemap::RangeMap*
   RN_ASSERT(configured_);
   switch (config_.mode) {
     case Mode::kGoToGoal:
-      return goal_step(pose);
+      return goal_step(pose, map);
     case Mode::kReactive:
       // Blind, turning in place is the safe move.
       return Decision{
@@ -116,7 +119,7 @@ Decision Guidance::decide(const geometry::Pose2& pose, const rangemap::RangeMap*
   return Decision{motion::StepKind::kNone, false, 0.0};
 }
 
-Decision Guidance::goal_step(const geometry::Pose2& pose) {
+Decision Guidance::goal_step(const geometry::Pose2& pose, const rangemap::RangeMap* map) {
   const planning::PlanResult plan = ports_.planner->plan(pose);
   Decision d{motion::StepKind::kNone, false, plan.goal_distance_m};
   switch (plan.status) {
@@ -132,6 +135,22 @@ Decision Guidance::goal_step(const geometry::Pose2& pose) {
       break;
     case planning::PlanStatus::kNoGoal:
       break;
+  }
+  reactive::ReactiveAvoider& guard = *ports_.reactive;
+  const bool turning = guard.committed_turn() != motion::StepKind::kNone;
+  if (map == nullptr || d.goal_reached || d.step == motion::StepKind::kNone ||
+      !(d.step == motion::StepKind::kForward || turning)) {
+    return d;
+  }
+  const reactive::ReactiveDecision path =
+      guard.decide_within(*map, config::kPathGuardReachM, config::kPathGuardHalfWidthM);
+  if (path.step != motion::StepKind::kForward) {
+    d.step = path.step;
+    ++path_blocks_;
+    events::raise(kEventPathBlocked, platform::Severity::kInfo, static_cast<std::int32_t>(d.step),
+                  static_cast<std::int32_t>(path.corridor_points));
+  } else if (turning && plan.forward_clear) {
+    d.step = motion::StepKind::kForward;  // the way it turned to is clear: keep to it
   }
   return d;
 }

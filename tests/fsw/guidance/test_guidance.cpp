@@ -1,6 +1,7 @@
 // Guidance: the mission's mode picks the planner or the avoider; the operator's workspace and
 // obstacles reach the planner until the next mission.
 // The project headers come first: CppUTest's leak-detector macros must not see the standard ones.
+#include "fsw/config/reactive_config.hpp"
 #include "fsw/guidance/guidance.hpp"
 #include "fsw/planning/range_map_adaptor.hpp"
 
@@ -96,4 +97,69 @@ TEST(Guidance, IdleDoesNothingAndModesHaveNames) {
   CHECK(g_guidance.configure(mission(guidance::Mode::kIdle, 0.0, 0.0)));
   CHECK(motion::StepKind::kNone == g_guidance.decide(geometry::Pose2{0.0, 0.0, 0.0}, nullptr).step);
   STRCMP_EQUAL("reactive", guidance::mode_name(guidance::Mode::kReactive));
+}
+
+namespace {
+
+rangemap::FlightRangeMap g_map;
+
+//! Flat ground ahead from 0.4 to 2 m, 1 m to each side, with a 15 cm rock of 10 cm radius at
+//! (rock_x_m, rock_y_m) when rock_x_m > 0.
+const rangemap::RangeMap& ground_map(double rock_x_m, double rock_y_m) {
+  g_map.reset(true);
+  const auto put = [](double x, double y, double z) {
+    rangemap::RangePoint p{};
+    p.x = fixed::MetresQ3_12::from(x);
+    p.y = fixed::MetresQ3_12::from(y);
+    p.z = fixed::MetresQ3_12::from(z);
+    p.score_q15 = 29000;
+    p.level_px = 4;
+    (void)g_map.push(p);
+  };
+  for (double x = 0.4; x <= 2.0; x += 0.05) {
+    for (double y = -1.0; y <= 1.0; y += 0.05) {
+      put(x, y, 0.0);
+    }
+  }
+  for (double dx = -0.1; rock_x_m > 0.0 && dx <= 0.1; dx += 0.02) {
+    for (double dy = -0.1; dy <= 0.1; dy += 0.02) {
+      put(rock_x_m + dx, rock_y_m + dy, 0.15);
+    }
+  }
+  return g_map;
+}
+
+}  // namespace
+
+TEST(Guidance, GoToGoalTurnsFromARockInItsPathWhateverThePoseSays) {
+  // GIVEN a goal straight ahead, no obstacle known to the planner, and a rock the range map shows
+  // in the next step's path (the pose is wrong, or the rock was never designated)
+  CHECK(g_guidance.configure(mission(guidance::Mode::kGoToGoal, 4.0, 0.0)));
+  const geometry::Pose2 pose{0.0, 0.0, 0.0};
+  const double rock_x_m = config::kPathGuardReachM - 0.05;
+  guidance::Decision d = g_guidance.decide(pose, &ground_map(rock_x_m, 0.05));
+  // THEN the forward step the planner wanted becomes a turn, and it is counted and raised
+  CHECK(motion::StepKind::kTurnLeft == d.step || motion::StepKind::kTurnRight == d.step);
+  LONGS_EQUAL(1, g_guidance.path_blocks());
+  const motion::StepKind turn = d.step;
+  // AND it keeps turning the same way while the path is blocked, though the planner turns back
+  d = g_guidance.decide(geometry::Pose2{0.0, 0.0, 0.2}, &ground_map(rock_x_m, 0.05));
+  CHECK(turn == d.step);
+  // AND once the path is clear it drives that way, over the avoider's commitment (the danger
+  // distance), before the planner steers again: 0.4 rad off the goal, the planner turns back
+  for (std::uint32_t k = 0; k < config::kReactiveCommitForwardSteps; ++k) {
+    d = g_guidance.decide(geometry::Pose2{0.0, 0.0, 0.4}, &ground_map(0.0, 0.0));
+    CHECK(motion::StepKind::kForward == d.step);
+  }
+  d = g_guidance.decide(geometry::Pose2{0.0, 0.0, 0.4}, &ground_map(0.0, 0.0));
+  CHECK(motion::StepKind::kForward != d.step);
+}
+
+TEST(Guidance, GoToGoalDrivesPastARockBeyondItsNextStep) {
+  // A rock farther than the next step's reach is the planner's business, not the guard's.
+  CHECK(g_guidance.configure(mission(guidance::Mode::kGoToGoal, 4.0, 0.0)));
+  const guidance::Decision d = g_guidance.decide(geometry::Pose2{0.0, 0.0, 0.0},
+                                                 &ground_map(config::kPathGuardReachM + 0.25, 0.0));
+  CHECK(motion::StepKind::kForward == d.step);
+  LONGS_EQUAL(0, g_guidance.path_blocks());
 }

@@ -15,6 +15,15 @@ constexpr double kReactiveCorridorHalfWidthM = 0.45;
 static_assert(kReactiveCorridorHalfWidthM >= kRoverHalfWidthM, "the corridor holds the rover");
 constexpr double kReactiveSideWidthM = 0.50;  //!< width of each side window beside the corridor
 constexpr double kReactiveTieM = 0.05;        //!< side clearances closer than this count as equal
+//! A rock's outline reaches beyond its obstacle points (those kReactiveObstacleHeightM above the
+//! ground): its flank below that height, about a third of the radius of a rock 0.3 m across.
+constexpr double kRockFlankM = 0.10;
+//! Go-to-goal's guard of the next forward step, whatever the pose: a corridor from the rover's
+//! centre to its front after the step (half length plus the step), as wide as the rover, both
+//! grown by a rock's flank. Narrower than the planner's clearances, so that the guard acts only
+//! where the step itself would touch a rock.
+constexpr double kPathGuardReachM = kRoverHalfLengthM + kForwardStepM + kRockFlankM;
+constexpr double kPathGuardHalfWidthM = kRoverHalfWidthM + kRockFlankM;
 //! Fewer obstacle points than this in the corridor are noise: the corridor counts as free.
 constexpr std::uint32_t kReactiveMinBlockingPoints = 2;
 //! Hysteresis (m): once turning away, the rover drives on only when the corridor widened by this

@@ -33,6 +33,7 @@ enum Base : std::uint16_t {
   kCommandBase = 0x0A00,
   kTelemetryBase = 0x0B00,
   kHealthBase = 0x0C00,
+  kGuidanceBase = 0x0D00,
 };
 
 }  // namespace rovernav::events

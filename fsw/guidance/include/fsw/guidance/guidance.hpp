@@ -2,7 +2,12 @@
 // Guidance: where the next step goes. In go-to-goal the potential-flow planner (paper section
 // 5.2) steers from the filtered pose around the designated obstacles and those the range maps
 // show; in the reactive roam the avoider (section 5.1) turns away from what the latest range map
-// shows. The planner, the obstacle extractor and the avoider are the topology's instances.
+// shows. In go-to-goal the avoider also guards the next forward step's own path in the latest
+// map, in the rover frame, so that a pose error cannot drive the rover into a rock it sees: a
+// blocked path turns the rover (committed, as in the roam) and, once clear, it drives that way
+// while the avoider keeps the turn's direction (the danger distance) and the planner finds the
+// step safe, before the planner steers again. The planner, the obstacle extractor and the
+// avoider are the topology's instances.
 #include <cstddef>
 #include <cstdint>
 
@@ -14,6 +19,13 @@
 #include "fsw/reactive/reactive.hpp"
 
 namespace rovernav::guidance {
+
+//! Event ids of guidance.
+enum EventId : std::uint16_t {
+  //! The latest range map shows a rock in the next forward step's path (rover frame, whatever the
+  //! pose): the step turns instead. arg0 the step taken, arg1 obstacle points in the path.
+  kEventPathBlocked = events::kGuidanceBase + 1,
+};
 
 //! What the rover is doing.
 enum class Mode : std::uint8_t {
@@ -93,13 +105,16 @@ class Guidance {
   bool self_check();
 
   const planning::Planner& planner() const { return *ports_.planner; }
+  //! Forward steps the path guard turned into turns since configure().
+  std::uint32_t path_blocks() const { return path_blocks_; }
 
  private:
-  Decision goal_step(const geometry::Pose2& pose);
+  Decision goal_step(const geometry::Pose2& pose, const rangemap::RangeMap* map);
 
   GuidancePorts ports_{};
   GuidanceConfig config_{};
   bool configured_ = false;
+  std::uint32_t path_blocks_ = 0;
 };
 
 }  // namespace rovernav::guidance

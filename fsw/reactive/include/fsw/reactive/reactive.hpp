@@ -70,7 +70,13 @@ class ReactiveAvoider {
   //! The step for this range map (at most config::kRangeMapCapacityPoints points are read); a
   //! turn commits to its direction until the way ahead is clear (see COMMITMENT).
   template <class RangeMap>
-  ReactiveDecision decide(const RangeMap& map);
+  ReactiveDecision decide(const RangeMap& map) {
+    return decide_within(map, config_.danger_distance_m, config_.half_width_m);
+  }
+  //! As decide(), with the corridor `reach_m` long and `half_width_m` wide instead: go-to-goal's
+  //! guard of the next step's own path.
+  template <class RangeMap>
+  ReactiveDecision decide_within(const RangeMap& map, double reach_m, double half_width_m);
   //! The turn direction it keeps, or kNone (see COMMITMENT).
   motion::StepKind committed_turn() const { return committed_; }
 
@@ -85,8 +91,9 @@ class ReactiveAvoider {
 };
 
 template <class RangeMap>
-ReactiveDecision ReactiveAvoider::decide(const RangeMap& map) {
-  RN_ASSERT(configured_);
+ReactiveDecision ReactiveAvoider::decide_within(const RangeMap& map, double reach_m,
+                                                double half_width_m) {
+  RN_ASSERT(configured_ && reach_m > 0.0 && half_width_m > 0.0);
   ReactiveDecision d{};
   const std::size_t n =
       (map.size() < config::kRangeMapCapacityPoints) ? map.size() : config::kRangeMapCapacityPoints;
@@ -94,15 +101,15 @@ ReactiveDecision ReactiveAvoider::decide(const RangeMap& map) {
   planning::GroundFitConfig ground = config_.ground;
   ground.max_points = n;
   d.ground = planning::fit_ground_plane(map, ground);
-  d.nearest_m = config_.danger_distance_m;
-  d.left_clear_m = config_.danger_distance_m;
-  d.right_clear_m = config_.danger_distance_m;
-  const double window_m = config_.half_width_m + config_.side_width_m;
+  d.nearest_m = reach_m;
+  d.left_clear_m = reach_m;
+  d.right_clear_m = reach_m;
+  const double window_m = half_width_m + config_.side_width_m;
   for (std::size_t i = 0; i < n; ++i) {
     const Eigen::Vector3f p = map.point(i);
     const double x = static_cast<double>(p.x());
     const double y = static_cast<double>(p.y());
-    if (!(x > 0.0) || !(x <= config_.danger_distance_m) || !(std::fabs(y) <= window_m) ||
+    if (!(x > 0.0) || !(x <= reach_m) || !(std::fabs(y) <= window_m) ||
         !(planning::height_above_m(d.ground, p) > config_.obstacle_height_m)) {
       continue;  // also drops non-finite points
     }
@@ -113,10 +120,10 @@ ReactiveDecision ReactiveAvoider::decide(const RangeMap& map) {
       ++d.right_points;
       d.right_clear_m = (x < d.right_clear_m) ? x : d.right_clear_m;
     }
-    if (std::fabs(y) <= config_.half_width_m) {
+    if (std::fabs(y) <= half_width_m) {
       ++d.corridor_points;
       d.nearest_m = (x < d.nearest_m) ? x : d.nearest_m;
-    } else if (std::fabs(y) <= config_.half_width_m + config_.clear_margin_m) {
+    } else if (std::fabs(y) <= half_width_m + config_.clear_margin_m) {
       ++d.margin_points;
     }
   }
