@@ -55,3 +55,12 @@ rovernav_add_unit_test(bench_faults_closed_loop SOURCES test_faults_closed_loop.
 # The fault protection's detections of them: every case IGNORE_TEST until fsw/health lands.
 rovernav_add_unit_test(bench_faults_health SOURCES test_faults_health.cpp LIBS bench_trials
                        TIMEOUT 300 LABELS bench)
+# The path guard: a goal trial with its filter pushed 0.4 m off touches no rock (Level 4).
+rovernav_add_unit_test(bench_path_guard SOURCES test_path_guard.cpp LIBS bench_trials
+                       TIMEOUT 600 LABELS bench)
+# rovernav-bench's --pose-error: bad values refused, and the filter started that far off.
+add_test(NAME tools_bench_cli
+         COMMAND ${CMAKE_COMMAND} -DEXE=$<TARGET_FILE:rovernav-bench>
+                 -DWORK=${CMAKE_CURRENT_BINARY_DIR}
+                 -P ${CMAKE_CURRENT_SOURCE_DIR}/check_bench_cli.cmake)
+set_tests_properties(tools_bench_cli PROPERTIES LABELS tools TIMEOUT 120)

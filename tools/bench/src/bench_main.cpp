@@ -13,6 +13,7 @@
 #include "fsw/config/planning_config.hpp"
 #include "tools/bench/faults.hpp"
 #include "tools/bench/trials.hpp"
+#include "tools/common/args.hpp"
 #include "tools/common/file_io.hpp"
 #include "tools/common/pcap_writer.hpp"
 
@@ -24,6 +25,7 @@ constexpr const char* kUsage =
     "usage: rovernav-bench [--scenario reactive|unobstructed|obstructed|all] [--seed N]\n"
     "                      [--level 16|8|4|2|1] [--iterations N] [--seeds COUNT] [--no-slip]\n"
     "                      [--landmarks N] [--out DIR] [--pcap FILE] [--faults SPEC]\n"
+    "                      [--pose-error DX,DY,DTHETA]\n"
     "\n"
     "Runs the paper's section-5 trials: the flight software, as built for the host-sim board,\n"
     "drives a simulated six-wheel rover in a simulated 9.1 x 4.5 m sand pit with wheel slip,\n"
@@ -42,6 +44,10 @@ constexpr const char* kUsage =
     "                 sightings that agree are in one range map, and on the obstructed\n"
     "                 trial's row of rocks as a line (default 1); 0: none, vision motions\n"
     "                 and wheels alone as in the paper\n"
+    "  --pose-error DX,DY,DTHETA  the filter (and dead reckoning) start this far off the\n"
+    "                 true start, in m, m and rad (world frame, each within +-1), as sure of it\n"
+    "                 as of the truth: a test of the safety that must not depend on the pose\n"
+    "                 (default 0,0,0)\n"
     "  --out DIR      output folder (default: a new bench-YYYYmmdd-HHMMSS in the current one)\n"
     "  --pcap FILE    also capture the command and telemetry link of every trial, in order, as\n"
     "                 one pcap file (each space packet a UDP datagram: telemetry to port 50000,\n"
@@ -102,7 +108,27 @@ struct Options {
   std::string out_dir;
   std::string pcap_path;
   FaultSpec faults;
+  rovernav::geometry::Pose2 pose_error{0.0, 0.0, 0.0};
 };
+
+//! "DX,DY,DTHETA", each within +-1 (m, m, rad).
+bool parse_pose_error(const char* text, rovernav::geometry::Pose2* out) {
+  double v[3] = {0.0, 0.0, 0.0};
+  std::string rest = text;
+  for (int k = 0; k < 3; ++k) {
+    const std::size_t comma = rest.find(',');
+    if ((k < 2) != (comma != std::string::npos)) {
+      return false;
+    }
+    const std::string item = rest.substr(0, comma);
+    if (!rovernav::tools::parse_double(item.c_str(), -1.0, 1.0, &v[k])) {
+      return false;
+    }
+    rest = comma == std::string::npos ? std::string() : rest.substr(comma + 1);
+  }
+  *out = rovernav::geometry::Pose2{v[0], v[1], v[2]};
+  return true;
+}
 
 //! The link capture of a run: one pcap for every trial, each trial's times after the last's.
 struct LinkCapture {
@@ -153,6 +179,8 @@ int parse(int argc, char** argv, Options* o) {
     } else if (arg == "--landmarks" &&
                parse_uint(value, rovernav::config::kMaxClustersPerMap, &v)) {
       o->trial.landmark_sightings = static_cast<std::uint32_t>(v);
+    } else if (arg == "--pose-error" && parse_pose_error(value, &o->pose_error)) {
+      continue;  // parsed into o->pose_error
     } else if (arg == "--out") {
       o->out_dir = value;
     } else if (arg == "--pcap") {
@@ -236,6 +264,7 @@ bool run_seed(const Options& o, std::uint64_t seed, const std::string& dir,
   std::vector<std::pair<std::string, FaultOutcome>> fault_outcomes;
   for (Scenario scenario : o.scenarios) {
     TrialSetup setup = make_trial(scenario, trial);
+    setup.filter_start_error = o.pose_error;
     if (!o.faults.empty()) {
       setup.faults = make_fault_plan(o.faults, seed, static_cast<std::uint32_t>(scenario),
                                      setup.max_iterations);
