@@ -1,5 +1,7 @@
 #include "fsw/guidance/guidance.hpp"
 
+#include <limits>
+
 #include "fsw/config/reactive_config.hpp"
 
 #include "fsw/planning/range_map_adaptor.hpp"
@@ -56,7 +58,14 @@ bool Guidance::configure(const GuidanceConfig& config) {
   config_ = config;
   configured_ = true;
   path_blocks_ = 0;
+  reset_progress();
   return true;
+}
+
+void Guidance::reset_progress() {
+  best_goal_m_ = std::numeric_limits<double>::infinity();
+  decisions_since_progress_ = 0;
+  blocks_since_progress_ = 0;
 }
 
 bool Guidance::set_goal(double x_m, double y_m) {
@@ -65,6 +74,7 @@ bool Guidance::set_goal(double x_m, double y_m) {
   }
   config_.goal_x_m = x_m;
   config_.goal_y_m = y_m;
+  reset_progress();
   return true;
 }
 
@@ -73,6 +83,7 @@ bool Guidance::set_mode(Mode mode) {
     return false;
   }
   config_.mode = mode;
+  reset_progress();
   return true;
 }
 
@@ -136,6 +147,19 @@ Decision Guidance::goal_step(const geometry::Pose2& pose, const rangemap::RangeM
     case planning::PlanStatus::kNoGoal:
       break;
   }
+  if (plan.goal_distance_m < best_goal_m_ - config::kNoWayProgressM) {
+    best_goal_m_ = plan.goal_distance_m;
+    decisions_since_progress_ = 0;
+    blocks_since_progress_ = 0;
+  } else if (blocks_since_progress_ > 0U &&
+             ++decisions_since_progress_ >= config::kNoWayDecisions && !d.goal_reached) {
+    events::raise(kEventNoWayThrough, platform::Severity::kWarning,
+                  static_cast<std::int32_t>(blocks_since_progress_),
+                  static_cast<std::int32_t>(plan.goal_distance_m * 1000.0));
+    reset_progress();
+    d.step = motion::StepKind::kNone;  // stop: the mission ends, and the ground decides
+    return d;
+  }
   reactive::ReactiveAvoider& guard = *ports_.reactive;
   const bool turning = guard.committed_turn() != motion::StepKind::kNone;
   if (map == nullptr || d.goal_reached || d.step == motion::StepKind::kNone ||
@@ -147,6 +171,7 @@ Decision Guidance::goal_step(const geometry::Pose2& pose, const rangemap::RangeM
   if (path.step != motion::StepKind::kForward) {
     d.step = path.step;
     ++path_blocks_;
+    ++blocks_since_progress_;
     events::raise(kEventPathBlocked, platform::Severity::kInfo, static_cast<std::int32_t>(d.step),
                   static_cast<std::int32_t>(path.corridor_points));
   } else if (turning && plan.forward_clear) {

@@ -163,3 +163,35 @@ TEST(Guidance, GoToGoalDrivesPastARockBeyondItsNextStep) {
   CHECK(motion::StepKind::kForward == d.step);
   LONGS_EQUAL(0, g_guidance.path_blocks());
 }
+
+TEST(Guidance, GoToGoalStopsAndSaysSoWhenTheGuardBlocksAndTheGoalComesNoNearer) {
+  // GIVEN a goal ahead and a rock the range map keeps showing in the path, the rover going nowhere
+  CHECK(g_guidance.configure(mission(guidance::Mode::kGoToGoal, 4.0, 0.0)));
+  const rangemap::RangeMap& blocked = ground_map(config::kPathGuardReachM - 0.05, 0.0);
+  const geometry::Pose2 pose{0.0, 0.0, 0.0};
+  // WHEN it decides, the first decision's block and then kNoWayDecisions more
+  for (std::uint32_t k = 0; k < config::kNoWayDecisions; ++k) {
+    CHECK(motion::StepKind::kNone != g_guidance.decide(pose, &blocked).step);
+  }
+  events::log().clear();
+  const guidance::Decision d = g_guidance.decide(pose, &blocked);
+  // THEN it stops short of the goal, and says so with the guard's blocks and the goal distance
+  CHECK(motion::StepKind::kNone == d.step);
+  CHECK_FALSE(d.goal_reached);
+  LONGS_EQUAL(1, static_cast<long>(events::log().count_of(guidance::kEventNoWayThrough)));
+  const platform::Event last = events::log().at(events::log().size() - 1U);
+  LONGS_EQUAL(guidance::kEventNoWayThrough, last.id);
+  LONGS_EQUAL(config::kNoWayDecisions, static_cast<std::uint32_t>(last.arg0));
+  LONGS_EQUAL(4000, last.arg1);
+}
+
+TEST(Guidance, GoToGoalKeepsGoingWhileTheGoalComesNearer) {
+  // GIVEN the same rock in the path, but each decision a forward step nearer the goal (the guard
+  // turns the rover, and its way round gains ground)  THEN it never gives up
+  CHECK(g_guidance.configure(mission(guidance::Mode::kGoToGoal, 40.0, 0.0)));
+  const rangemap::RangeMap& blocked = ground_map(config::kPathGuardReachM - 0.05, 0.0);
+  for (std::uint32_t k = 0; k < 2U * config::kNoWayDecisions; ++k) {
+    const geometry::Pose2 pose{0.21 * static_cast<double>(k), 0.0, 0.0};
+    CHECK(motion::StepKind::kNone != g_guidance.decide(pose, &blocked).step);
+  }
+}

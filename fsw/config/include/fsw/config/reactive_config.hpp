@@ -24,6 +24,12 @@ constexpr double kRockFlankM = 0.10;
 //! where the step itself would touch a rock.
 constexpr double kPathGuardReachM = kRoverHalfLengthM + kForwardStepM + kRockFlankM;
 constexpr double kPathGuardHalfWidthM = kRoverHalfWidthM + kRockFlankM;
+//! Go-to-goal gives up, stops and says so, when from the path guard's first block the goal has
+//! come no nearer by a forward step for this many decisions: two full turns in place in
+//! ten-degree steps. The planner's way then runs where the range map shows rock: the pose is too
+//! uncertain for the gaps the planner counts on.
+constexpr std::uint32_t kNoWayDecisions = 72;
+constexpr double kNoWayProgressM = kForwardStepM;  //!< nearer by this much is progress
 //! Fewer obstacle points than this in the corridor are noise: the corridor counts as free.
 constexpr std::uint32_t kReactiveMinBlockingPoints = 2;
 //! Hysteresis (m): once turning away, the rover drives on only when the corridor widened by this

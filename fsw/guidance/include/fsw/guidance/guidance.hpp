@@ -25,6 +25,10 @@ enum EventId : std::uint16_t {
   //! The latest range map shows a rock in the next forward step's path (rover frame, whatever the
   //! pose): the step turns instead. arg0 the step taken, arg1 obstacle points in the path.
   kEventPathBlocked = events::kGuidanceBase + 1,
+  //! Go-to-goal gave up (config::kNoWayDecisions): the guard blocked and the goal came no nearer.
+  //! The mission ends. arg0 the guard's blocks since the last progress, arg1 the goal distance
+  //! (mm).
+  kEventNoWayThrough = events::kGuidanceBase + 2,
 };
 
 //! What the rover is doing.
@@ -115,6 +119,12 @@ class Guidance {
   GuidanceConfig config_{};
   bool configured_ = false;
   std::uint32_t path_blocks_ = 0;
+  // Progress toward the goal (config::kNoWayDecisions): the nearest goal distance so far, the
+  // decisions since it came a step nearer, and the guard's blocks since then.
+  double best_goal_m_ = 0.0;
+  std::uint32_t decisions_since_progress_ = 0;
+  std::uint32_t blocks_since_progress_ = 0;
+  void reset_progress();
 };
 
 }  // namespace rovernav::guidance
