@@ -265,3 +265,26 @@ TEST(Reactive, ABlockSoonAfterATurnKeepsItsDirection) {
   CHECK(avoider.committed_turn() == motion::StepKind::kNone);
   CHECK(avoider.decide(left_rock).step == motion::StepKind::kTurnRight);
 }
+
+TEST(Reactive, AGuardsCorridorSeesOnlyItsOwnPath) {
+  // GIVEN rocks the roam's corridor holds but the path guard's does not: one 0.8 m ahead (past
+  // the guard's 0.6 m reach), one at 0.40 m beside (past its 0.35 m half width, within 0.45 m)
+  SyntheticRangeMap map = ground_only();
+  add_rock(&map, kGround, 0.75, 0.85, -0.05, 0.05, 0.15);
+  add_rock(&map, kGround, 0.30, 0.40, 0.40, 0.40, 0.15);
+  // WHEN each decides  THEN the roam's corridor turns, the guard's drives on
+  reactive::ReactiveAvoider guard;
+  CHECK(guard.configure(reactive::default_reactive_config()));
+  CHECK(avoider.decide(map).step != motion::StepKind::kForward);
+  const reactive::ReactiveDecision g =
+      guard.decide_within(map, config::kPathGuardReachM, config::kPathGuardHalfWidthM);
+  CHECK(g.step == motion::StepKind::kForward);
+  LONGS_EQUAL(0, g.corridor_points);
+  DOUBLES_EQUAL(config::kPathGuardReachM, g.nearest_m, 1e-12);
+  // AND a rock within the guard's corridor blocks it
+  add_rock(&map, kGround, 0.45, 0.50, -0.30, -0.25, 0.15);
+  const reactive::ReactiveDecision b =
+      guard.decide_within(map, config::kPathGuardReachM, config::kPathGuardHalfWidthM);
+  CHECK(b.step != motion::StepKind::kForward);
+  CHECK(b.corridor_points > 0U);
+}
