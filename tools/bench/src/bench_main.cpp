@@ -11,6 +11,7 @@
 #include <vector>
 
 #include "fsw/config/planning_config.hpp"
+#include "fsw/guidance/guidance.hpp"
 #include "tools/bench/faults.hpp"
 #include "tools/bench/trials.hpp"
 #include "tools/common/args.hpp"
@@ -340,6 +341,17 @@ bool run_seed(const Options& o, std::uint64_t seed, const std::string& dir,
       std::fprintf(stderr, "[%s seed %llu] goal %s: true final distance %.2f m\n",
                    setup.name.c_str(), s, result.row.goal_reached.c_str(),
                    result.true_goal_distance_m);
+      // The path guard's refusals and whether guidance gave up (fsw/guidance events).
+      const auto count = [&result](std::uint16_t id) {
+        return std::count_if(result.faults.events.begin(), result.faults.events.end(),
+                             [id](const TrialEvent& e) { return e.event.id == id; });
+      };
+      const long blocks = static_cast<long>(count(rovernav::guidance::kEventPathBlocked));
+      const bool no_way = count(rovernav::guidance::kEventNoWayThrough) > 0;
+      std::fprintf(
+          stderr, "[%s seed %llu] path guard: %ld forward step(s) refused%s\n", setup.name.c_str(),
+          s, blocks,
+          no_way ? "; stopped: no way through (refused, and the goal came no nearer)" : "");
       if (setup.sim.world.rock_draw > 0U) {
         std::fprintf(stderr,
                      "[%s seed %llu] rocks drawn %u more time(s): the first draw left no corridor "
