@@ -1,6 +1,6 @@
 cmake_policy(SET CMP0007 NEW)
 # rovernav-bench's --pose-error: malformed or out-of-range values are refused with exit 2 and a
-# message, and a short trial starts its filter that far off the truth.
+# message, and a short trial starts its filter that far off the truth and reports its guard.
 foreach(bad "0,0.4" "0,0.4,0,1" "0,1.5,0" "a,0,0" "0,,0")
   execute_process(COMMAND ${EXE} --pose-error ${bad} --scenario unobstructed --iterations 1
                   RESULT_VARIABLE rc OUTPUT_VARIABLE out ERROR_VARIABLE err)
@@ -15,6 +15,10 @@ execute_process(COMMAND ${EXE} --pose-error 0,0.4,0.1 --scenario unobstructed --
                 RESULT_VARIABLE rc OUTPUT_VARIABLE out ERROR_VARIABLE err)
 if(NOT rc EQUAL 0)
   message(FATAL_ERROR "rovernav-bench --pose-error 0,0.4,0.1 failed (${rc}): ${err}")
+endif()
+# Each goal trial reports its path guard's refusals.
+if(NOT err MATCHES "\\[unobstructed seed 1\\] path guard: [0-9]+ forward step\\(s\\) refused")
+  message(FATAL_ERROR "no path guard line in: ${err}")
 endif()
 file(STRINGS ${dir}/unobstructed.csv rows)
 list(GET rows 1 first)
