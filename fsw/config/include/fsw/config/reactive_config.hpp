@@ -16,7 +16,8 @@ static_assert(kReactiveCorridorHalfWidthM >= kRoverHalfWidthM, "the corridor hol
 constexpr double kReactiveSideWidthM = 0.50;  //!< width of each side window beside the corridor
 constexpr double kReactiveTieM = 0.05;        //!< side clearances closer than this count as equal
 //! A rock's outline reaches beyond its obstacle points (those kReactiveObstacleHeightM above the
-//! ground): its flank below that height, about a third of the radius of a rock 0.3 m across.
+//! ground): its flank below that height, up to about a third of the radius of a rock 0.3 m in
+//! radius, among the larger the rover must avoid.
 constexpr double kRockFlankM = 0.10;
 //! Go-to-goal's guard of the next forward step, whatever the pose: a corridor from the rover's
 //! centre to its front after the step (half length plus the step), as wide as the rover, both
