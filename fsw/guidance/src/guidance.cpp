@@ -151,8 +151,10 @@ Decision Guidance::goal_step(const geometry::Pose2& pose, const rangemap::RangeM
     best_goal_m_ = plan.goal_distance_m;
     decisions_since_progress_ = 0;
     blocks_since_progress_ = 0;
-  } else if (blocks_since_progress_ > 0U &&
-             ++decisions_since_progress_ >= config::kNoWayDecisions && !d.goal_reached) {
+  } else if (blocks_since_progress_ > 0U) {
+    ++decisions_since_progress_;  // counted from the guard's first block
+  }
+  if (decisions_since_progress_ >= config::kNoWayDecisions && !d.goal_reached) {
     events::raise(kEventNoWayThrough, platform::Severity::kWarning,
                   static_cast<std::int32_t>(blocks_since_progress_),
                   static_cast<std::int32_t>(plan.goal_distance_m * 1000.0));
