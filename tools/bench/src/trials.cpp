@@ -848,6 +848,9 @@ bool run_trial(const TrialSetup& setup, const ProgressFn& progress, const TrialL
     }
     faults.after_background(g_sim_time_ns);
     for (const ground::Telemetry& t : station.poll(g_sim_time_ns)) {
+      if (finished && t.kind != ground::Telemetry::Kind::kEvent) {
+        continue;  // the trial is over; the events in the same batch are still its findings
+      }
       switch (t.kind) {
         case ground::Telemetry::Kind::kAck: {
           const auto outcome = static_cast<telemetry::AckOutcome>(t.ack.outcome);
@@ -914,9 +917,6 @@ bool run_trial(const TrialSetup& setup, const ProgressFn& progress, const TrialL
         case ground::Telemetry::Kind::kRangeMap:
           break;
       }
-      if (finished) {
-        break;
-      }
     }
     if (finished) {
       break;
@@ -939,6 +939,18 @@ bool run_trial(const TrialSetup& setup, const ProgressFn& progress, const TrialL
       mode_sequence = sent;
     }
     faults.before_advance(g_sim_time_ns);
+    sim.advance(kTickS);
+    g_sim_time_ns += config::kTickPeriodNs;
+  }
+  // Events raised as the mission ended may still wait in the downlink's queue behind the idle
+  // housekeeping that ended the trial: a second more of ticks brings them down.
+  for (std::uint64_t k = 0; finished && k < kTicksPerS; ++k) {
+    topology::scheduler.on_tick();
+    for (const ground::Telemetry& t : station.poll(g_sim_time_ns)) {
+      if (t.kind == ground::Telemetry::Kind::kEvent) {
+        faults.on_event(t.event, g_sim_time_ns);
+      }
+    }
     sim.advance(kTickS);
     g_sim_time_ns += config::kTickPeriodNs;
   }
