@@ -42,6 +42,7 @@ constexpr FunctionInfo kFunctions[] = {
     {Function::kAddLineLandmark, "add_line_landmark", 5 * kF64},
     {Function::kClearLandmarks, "clear_landmarks", 0},
     {Function::kClearSafeMode, "clear_safe_mode", 0},
+    {Function::kSetPoseMargin, "set_pose_margin", kF64},
 };
 
 const FunctionInfo* info_of(std::uint8_t code) {
@@ -168,6 +169,9 @@ void read_arguments(ArgumentReader& in, Command& c) {
     case Function::kSetLandmarks:
       c.count = in.word_in(1, config::kMaxCommandMinSightings);
       break;
+    case Function::kSetPoseMargin:
+      c.values[0] = in.real(0.0, config::kMaxCommandPoseMarginSigmas);
+      break;
     case Function::kSetPose:
       c.values[0] = in.real(-kXy, kXy);
       c.values[1] = in.real(-kXy, kXy);
@@ -253,6 +257,9 @@ void write_arguments(const Command& c, ccsds::WireWriter& out) {
       break;
     case Function::kSetLandmarks:
       out.u32(c.count);
+      break;
+    case Function::kSetPoseMargin:
+      out.f64(c.values[0]);
       break;
     case Function::kSetPose:
       for (int i = 0; i < 6; ++i) {

@@ -145,6 +145,9 @@ Reason CommandDispatcher::execute(const Command& c) {
     case Function::kSetLandmarks:
       ok = ports_.localiser->set_min_sightings(c.count);
       break;
+    case Function::kSetPoseMargin:
+      ok = ports_.guidance->set_pose_margin(c.values[0]);
+      break;
     case Function::kRequestRangeMap:
       map_requested_ = true;
       break;

@@ -58,6 +58,7 @@ bool Guidance::configure(const GuidanceConfig& config) {
   config_ = config;
   configured_ = true;
   path_blocks_ = 0;
+  uncertainty_stops_ = 0;
   reset_progress();
   return true;
 }
@@ -66,6 +67,10 @@ void Guidance::reset_progress() {
   best_goal_m_ = std::numeric_limits<double>::infinity();
   decisions_since_progress_ = 0;
   blocks_since_progress_ = 0;
+}
+
+bool Guidance::set_pose_margin(double sigmas) {
+  return ports_.planner != nullptr && ports_.planner->set_pose_margin_sigmas(sigmas);
 }
 
 bool Guidance::set_goal(double x_m, double y_m) {
@@ -108,17 +113,19 @@ bool Guidance::set_workspace(const planning::Workspace& workspace) {
   return ports_.planner->set_workspace(workspace);
 }
 
-void Guidance::perceive(const rangemap::RangeMap& map, const geometry::Pose2& pose) {
+void Guidance::perceive(const rangemap::RangeMap& map, const geometry::Pose2& pose,
+                        const planning::PoseUncertainty& uncertainty) {
   RN_ASSERT(configured_);
-  (void)ports_.extractor->extract(map, pose,
-                                  maps_obstacles() ? &ports_.planner->obstacles() : nullptr);
+  (void)ports_.extractor->extract(
+      map, pose, maps_obstacles() ? &ports_.planner->obstacles() : nullptr, uncertainty);
 }
 
-Decision Guidance::decide(const geometry::Pose2& pose, const rangemap::RangeMap* map) {
+Decision Guidance::decide(const geometry::Pose2& pose, const rangemap::RangeMap* map,
+                          const planning::PoseUncertainty& uncertainty) {
   RN_ASSERT(configured_);
   switch (config_.mode) {
     case Mode::kGoToGoal:
-      return goal_step(pose, map);
+      return goal_step(pose, map, uncertainty);
     case Mode::kReactive:
       // Blind, turning in place is the safe move.
       return Decision{
@@ -130,9 +137,20 @@ Decision Guidance::decide(const geometry::Pose2& pose, const rangemap::RangeMap*
   return Decision{motion::StepKind::kNone, false, 0.0};
 }
 
-Decision Guidance::goal_step(const geometry::Pose2& pose, const rangemap::RangeMap* map) {
-  const planning::PlanResult plan = ports_.planner->plan(pose);
+Decision Guidance::goal_step(const geometry::Pose2& pose, const rangemap::RangeMap* map,
+                             const planning::PoseUncertainty& uncertainty) {
+  const planning::PlanResult plan = ports_.planner->plan(pose, uncertainty);
   Decision d{motion::StepKind::kNone, false, plan.goal_distance_m};
+  if (plan.uncertainty_closes_route && plan.status != planning::PlanStatus::kGoalReached) {
+    // The rover no longer knows its pose well enough for the gaps on its way: stop, and the
+    // ground decides (a new goal, or a fix of the pose).
+    events::raise(kEventPoseTooUncertain, platform::Severity::kWarning,
+                  static_cast<std::int32_t>(ports_.planner->obstacles().max_growth_m() * 1000.0),
+                  static_cast<std::int32_t>(plan.goal_distance_m * 1000.0));
+    ++uncertainty_stops_;
+    reset_progress();
+    return d;
+  }
   switch (plan.status) {
     case planning::PlanStatus::kGoalReached:
       d.goal_reached = true;

@@ -206,12 +206,15 @@ bool Sequencer::filter_finite() {
   return false;
 }
 
+planning::PoseUncertainty Sequencer::uncertainty() const {
+  const estimation::Matrix3& p = ports_.estimator->covariance();
+  return planning::PoseUncertainty{p(0, 0), p(0, 1), p(1, 1), p(2, 2)};
+}
+
 bool Sequencer::pose_lost() {
   // The position covariance's larger eigenvalue: the 1-sigma ellipse's semi-major axis squared.
-  const estimation::Matrix3& p = ports_.estimator->covariance();
-  const double mean_m2 = 0.5 * (p(0, 0) + p(1, 1));
-  const double half_diff_m2 = 0.5 * (p(0, 0) - p(1, 1));
-  const double major_m2 = mean_m2 + std::sqrt(half_diff_m2 * half_diff_m2 + p(0, 1) * p(0, 1));
+  const planning::PoseUncertainty u = uncertainty();
+  const double major_m2 = planning::major_variance_m2(u.xx_m2, u.xy_m2, u.yy_m2);
   const double bound_m = config::kPoseLost3SigmaM / 3.0;
   if (major_m2 <= bound_m * bound_m) {
     return false;
@@ -343,7 +346,7 @@ void Sequencer::localise(const geometry::Pose2& pose) {
   if (!have_map_ || !(landmarks || ports_.guidance->maps_obstacles())) {
     return;
   }
-  ports_.guidance->perceive(*ports_.maps[latest_], pose);
+  ports_.guidance->perceive(*ports_.maps[latest_], pose, uncertainty());
   if (!landmarks) {
     return;
   }
@@ -368,7 +371,7 @@ void Sequencer::plan_and_move() {
       return;
     }
     decision = ports_.guidance->decide(ports_.estimator->state(),
-                                       have_map_ ? ports_.maps[latest_] : nullptr);
+                                       have_map_ ? ports_.maps[latest_] : nullptr, uncertainty());
   }
   if (decision.goal_reached) {
     goal_reached_ = true;

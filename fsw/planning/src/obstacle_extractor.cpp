@@ -116,7 +116,8 @@ void ObstacleExtractor::shape_clusters(std::size_t count) {
 }
 
 void ObstacleExtractor::emit(std::size_t count, const geometry::Pose2& rover,
-                             ObstacleMap* obstacles, ExtractResult* result) {
+                             ObstacleMap* obstacles, const PoseUncertainty& seen,
+                             ExtractResult* result) {
   for (std::size_t c = 0; c < count; ++c) {
     const Cluster& k = clusters_[c];
     if (k.points < config_.min_cluster_points) {
@@ -139,7 +140,7 @@ void ObstacleExtractor::emit(std::size_t count, const geometry::Pose2& rover,
     if (obstacles == nullptr) {
       continue;
     }
-    switch (obstacles->add_mapped(ellipse, k.points, rover)) {
+    switch (obstacles->add_mapped(ellipse, k.points, rover, seen)) {
       case MapStatus::kAdded:
         ++result->added;
         break;

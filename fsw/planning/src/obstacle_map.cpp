@@ -108,12 +108,12 @@ MapStatus ObstacleMap::add_commanded(const Obstacle& obstacle, const geometry::P
                   static_cast<std::int32_t>(size_));
     return MapStatus::kFull;
   }
-  append(obstacle, ObstacleSource::kCommanded, 0U);
+  append(obstacle, ObstacleSource::kCommanded, 0U, PoseUncertainty{});
   return MapStatus::kAdded;
 }
 
 MapStatus ObstacleMap::add_mapped(const Obstacle& obstacle, std::uint32_t weight,
-                                  const geometry::Pose2& rover) {
+                                  const geometry::Pose2& rover, const PoseUncertainty& seen) {
   if (!obstacle_valid(obstacle)) {
     events::raise(kEventObstacleRejected, platform::Severity::kWarning,
                   static_cast<std::int32_t>(obstacle.kind),
@@ -148,13 +148,45 @@ MapStatus ObstacleMap::add_mapped(const Obstacle& obstacle, std::uint32_t weight
                   static_cast<std::int32_t>(size_));
     return MapStatus::kFull;
   }
-  append(merged, ObstacleSource::kMapped, merged_weight);
+  append(merged, ObstacleSource::kMapped, merged_weight, seen);
   return any_merge ? MapStatus::kMerged : MapStatus::kAdded;
 }
 
 const Obstacle& ObstacleMap::at(std::size_t i) const {
   RN_ASSERT(i < size_);
   return obstacles_[i];
+}
+
+void ObstacleMap::grow_for_uncertainty(const PoseUncertainty& now, const geometry::Pose2& rover,
+                                       double sigmas) {
+  const double quantum_m = config::kPoseUncertaintyQuantumM;
+  for (std::size_t i = 0; i < size_; ++i) {
+    const double sd_m = relative_sd_m(now, seen_[i], sources_[i] == ObstacleSource::kMapped,
+                                      distance_m(obstacles_[i], rover));
+    // Up to the next quantum, less a micrometre so that an exact multiple stays as it is.
+    const double quanta = sigmas * sd_m / quantum_m;
+    const double growth_m = std::ceil(quanta - 1e-4) * quantum_m;
+    // A non-finite covariance grows nothing: the filter's own checks stop the rover on it.
+    growth_m_[i] = std::isfinite(growth_m) ? growth_m : 0.0;
+  }
+}
+
+Obstacle ObstacleMap::grown(std::size_t i) const {
+  RN_ASSERT(i < size_);
+  return inflated(obstacles_[i], growth_m_[i]);
+}
+
+double ObstacleMap::growth_m(std::size_t i) const {
+  RN_ASSERT(i < size_);
+  return growth_m_[i];
+}
+
+double ObstacleMap::max_growth_m() const {
+  double most_m = 0.0;
+  for (std::size_t i = 0; i < size_; ++i) {
+    most_m = growth_m_[i] > most_m ? growth_m_[i] : most_m;
+  }
+  return most_m;
 }
 
 const Tilt& ObstacleMap::tilt(std::size_t i) const {
@@ -182,6 +214,8 @@ void ObstacleMap::remove(std::size_t i) {
     tilts_[j - 1] = tilts_[j];
     sources_[j - 1] = sources_[j];
     weights_[j - 1] = weights_[j];
+    seen_[j - 1] = seen_[j];
+    growth_m_[j - 1] = growth_m_[j];
   }
   --size_;
 }
@@ -194,6 +228,8 @@ void ObstacleMap::remove_source(ObstacleSource source) {
       tilts_[kept] = tilts_[i];
       sources_[kept] = sources_[i];
       weights_[kept] = weights_[i];
+      seen_[kept] = seen_[i];
+      growth_m_[kept] = growth_m_[i];
       ++kept;
     }
   }
@@ -217,12 +253,15 @@ bool ObstacleMap::evict_farthest_mapped(const geometry::Pose2& rover, double nea
   return true;
 }
 
-void ObstacleMap::append(const Obstacle& obstacle, ObstacleSource source, std::uint32_t weight) {
+void ObstacleMap::append(const Obstacle& obstacle, ObstacleSource source, std::uint32_t weight,
+                         const PoseUncertainty& seen) {
   RN_ASSERT(size_ < capacity());
   obstacles_[size_] = obstacle;
   tilts_[size_] = tilt_of(obstacle);
   sources_[size_] = source;
   weights_[size_] = weight;
+  seen_[size_] = seen;
+  growth_m_[size_] = 0.0;
   ++size_;
 }
 

@@ -112,7 +112,7 @@ std::size_t Planner::build_terms(double alpha_rad, const geometry::Pose2* rover)
   const double ey = std::sin(alpha_rad);
   std::size_t n = 0;
   for (std::size_t i = 0; i < obstacles_.size(); ++i) {
-    const Obstacle o = inflated(obstacles_.at(i), config_.flow_margin_m);
+    const Obstacle o = inflated(obstacles_.grown(i), config_.flow_margin_m);
     const Tilt& tilt = obstacles_.tilt(i);
     if (rover != nullptr && o.x_m * ex + o.y_m * ey + half_extent_along(o, tilt, ex, ey) <
                                 rover->x_m * ex + rover->y_m * ey) {
@@ -143,7 +143,7 @@ Planner::StepReach Planner::reach_from(double x_m, double y_m) const {
   const double grow_m =
       config_.flow_margin_m + config_.clearance_m + config_.step_m + config::kStepReachSlackM;
   for (std::size_t i = 0; i < obstacles_.size(); ++i) {
-    const Obstacle& o = obstacles_.at(i);
+    const Obstacle o = obstacles_.grown(i);
     const double dx_m = o.x_m - x_m;
     const double dy_m = o.y_m - y_m;
     const double reach_m = std::fmax(o.a_m, o.b_m) + grow_m;
@@ -159,7 +159,7 @@ bool Planner::obstacle_blocks(std::size_t i, double x0_m, double y0_m, double x1
                               double y1_m) const {
   // The guard works on the obstacles as the flow sees them (grown by the flow margin): inside
   // that margin the flow of a grown obstacle means nothing, so the rover must never get there.
-  return step_blocked(inflated(obstacles_.at(i), config_.flow_margin_m), obstacles_.tilt(i),
+  return step_blocked(inflated(obstacles_.grown(i), config_.flow_margin_m), obstacles_.tilt(i),
                       config_.clearance_m, x0_m, y0_m, x1_m, y1_m);
 }
 
@@ -215,9 +215,18 @@ bool Planner::cone_clear(const StepReach& reach, double heading_rad) const {
          step_clear(reach, heading_rad + config_.heading_tolerance_rad);
 }
 
-PlanResult Planner::plan(const geometry::Pose2& pose) {
+bool Planner::set_pose_margin_sigmas(double sigmas) {
+  if (!std::isfinite(sigmas) || !(sigmas >= 0.0)) {
+    return false;
+  }
+  pose_margin_sigmas_ = sigmas;
+  return true;
+}
+
+PlanResult Planner::plan(const geometry::Pose2& pose, const PoseUncertainty& uncertainty) {
   RN_ASSERT(configured_);
   ++stats_.plans;
+  obstacles_.grow_for_uncertainty(uncertainty, pose, pose_margin_sigmas_);
   PlanResult r{};
   r.streamline_rad = pose.theta_rad;
   r.heading_rad = pose.theta_rad;
@@ -234,7 +243,7 @@ PlanResult Planner::plan(const geometry::Pose2& pose) {
   for (std::size_t i = 0; i < obstacles_.size(); ++i) {
     r.goal_in_obstacle =
         r.goal_in_obstacle ||
-        contains(inflated(obstacles_.at(i), config_.flow_margin_m + config_.clearance_m),
+        contains(inflated(obstacles_.grown(i), config_.flow_margin_m + config_.clearance_m),
                  obstacles_.tilt(i), goal_x_m_, goal_y_m_);
   }
   if (r.goal_distance_m <= config_.goal_radius_m) {
@@ -257,6 +266,9 @@ PlanResult Planner::plan(const geometry::Pose2& pose) {
       r.routed = route_aim(pose, &r.aim_x_m, &r.aim_y_m);
       ++(r.routed ? stats_.routed : stats_.route_failures);
     }
+    r.uncertainty_closes_route = route_.entry(pose.x_m, pose.y_m) < 0 &&
+                                 obstacles_.max_growth_m() > 0.0 &&
+                                 route_opens_without_growth(pose);
   }
   const double alpha_rad = std::atan2(r.aim_y_m - pose.y_m, r.aim_x_m - pose.x_m);
   const std::size_t terms = build_terms(alpha_rad, config_.drop_obstacles_behind ? &pose : nullptr);
@@ -381,6 +393,16 @@ PlanResult Planner::plan(const geometry::Pose2& pose) {
   r.heading_rad = geometry::wrap_angle_rad(alpha_rad + guard_side_ * static_cast<double>(k) *
                                                            config_.guard_step_rad);
   return r;
+}
+
+bool Planner::route_opens_without_growth(const geometry::Pose2& pose) {
+  // Rare (the mission ends on it): the grid is rebuilt with the obstacles as believed, and the
+  // next build with growths rebuilds it again.
+  const double grow_m =
+      config_.flow_margin_m + config_.clearance_m + 0.5 * config_.route_corridor_m;
+  return route_.build(workspace_, config_.clearance_m, obstacles_, grow_m, goal_x_m_, goal_y_m_,
+                      false) &&
+         route_.entry(pose.x_m, pose.y_m) >= 0;
 }
 
 bool Planner::route_aim(const geometry::Pose2& pose, double* x_m, double* y_m) const {

@@ -27,8 +27,8 @@ constexpr std::int32_t kMoves[8][2] = {{1, 0}, {-1, 0}, {0, 1},  {0, -1},
 }  // namespace
 
 bool RouteGrid::build(const Workspace& w, double clearance_m, const ObstacleMap& obstacles,
-                      double grow_m, double goal_x_m, double goal_y_m) {
-  if (same_inputs(w, clearance_m, obstacles, grow_m, goal_x_m, goal_y_m)) {
+                      double grow_m, double goal_x_m, double goal_y_m, bool with_uncertainty) {
+  if (same_inputs(w, clearance_m, obstacles, grow_m, goal_x_m, goal_y_m, with_uncertainty)) {
     return valid_;
   }
   built_ = true;
@@ -39,7 +39,7 @@ bool RouteGrid::build(const Workspace& w, double clearance_m, const ObstacleMap&
   goal_y_m_ = goal_y_m;
   obstacle_count_ = obstacles.size();
   for (std::size_t k = 0; k < obstacles.size(); ++k) {
-    obstacles_[k] = obstacles.at(k);
+    obstacles_[k] = with_uncertainty ? obstacles.grown(k) : obstacles.at(k);
   }
   valid_ = false;
   nx_ = 0;
@@ -91,7 +91,7 @@ bool RouteGrid::build(const Workspace& w, double clearance_m, const ObstacleMap&
         -1.0, std::fmin(static_cast<double>(n) - 1.0, std::floor((v_m - v0_m) / cell_m_))));
   };
   for (std::size_t k = 0; k < obstacles.size(); ++k) {
-    const Obstacle o = inflated(obstacles.at(k), grow_m);
+    const Obstacle o = inflated(obstacles_[k], grow_m);
     const double half_x_m = half_extent_along(o, 1.0, 0.0);
     const double half_y_m = half_extent_along(o, 0.0, 1.0);
     const std::int32_t ix0 = first(o.x_m - half_x_m, x0_m_, nx_);
@@ -186,7 +186,8 @@ std::uint32_t RouteGrid::clearance_units(std::int32_t cell) const {
 }
 
 bool RouteGrid::same_inputs(const Workspace& w, double clearance_m, const ObstacleMap& obstacles,
-                            double grow_m, double goal_x_m, double goal_y_m) const {
+                            double grow_m, double goal_x_m, double goal_y_m,
+                            bool with_uncertainty) const {
   if (!built_ || w.x_min_m != workspace_.x_min_m || w.y_min_m != workspace_.y_min_m ||
       w.x_max_m != workspace_.x_max_m || w.y_max_m != workspace_.y_max_m ||
       clearance_m != clearance_m_ || grow_m != grow_m_ || goal_x_m != goal_x_m_ ||
@@ -194,7 +195,7 @@ bool RouteGrid::same_inputs(const Workspace& w, double clearance_m, const Obstac
     return false;
   }
   for (std::size_t k = 0; k < obstacle_count_; ++k) {
-    const Obstacle& a = obstacles.at(k);
+    const Obstacle a = with_uncertainty ? obstacles.grown(k) : obstacles.at(k);
     const Obstacle& b = obstacles_[k];
     if (a.kind != b.kind || a.x_m != b.x_m || a.y_m != b.y_m || a.a_m != b.a_m || a.b_m != b.b_m ||
         a.tilt_rad != b.tilt_rad) {

@@ -229,6 +229,9 @@ inline Command valid_command(Function function, std::uint32_t auth_sequence) {
     case Function::kSetLandmarks:
       c.count = 3;
       break;
+    case Function::kSetPoseMargin:
+      v[0] = 3.0;
+      break;
     case Function::kSetPose:
       v[0] = 1.0;
       v[1] = 2.0;
@@ -274,7 +277,7 @@ constexpr Function kAllFunctions[] = {
     Function::kStop,           Function::kSetFilter,       Function::kSetRangeMap,
     Function::kSetLandmarks,   Function::kRequestRangeMap, Function::kSetPose,
     Function::kSetWorkspace,   Function::kAddLandmark,     Function::kAddLineLandmark,
-    Function::kClearLandmarks, Function::kClearSafeMode,
+    Function::kClearLandmarks, Function::kClearSafeMode,   Function::kSetPoseMargin,
 };
 
 }  // namespace rovernav::commanding::test

@@ -36,6 +36,8 @@ std::size_t documented_argument_bytes(Function f) {
       return 1 + 8;  // level_px, danger_distance_m
     case Function::kSetLandmarks:
       return 4;  // min_sightings
+    case Function::kSetPoseMargin:
+      return 8;  // sigmas
     case Function::kSetPose:
       return 6 * 8;  // x, y, theta, P0 diagonal
     case Function::kSetWorkspace:
@@ -74,7 +76,7 @@ TEST(CommandCodec, EveryFunctionCodeIsCoveredByTheseTests) {
     CHECK_EQUAL(listed, function_known(static_cast<std::uint8_t>(code)));
     known += listed ? 1U : 0U;
   }
-  LONGS_EQUAL(17, known);
+  LONGS_EQUAL(18, known);
 }
 
 TEST(CommandCodec, ArgumentBytesAreTheDocumentedLayouts) {

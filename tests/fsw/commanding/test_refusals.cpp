@@ -120,6 +120,7 @@ const DoubleArg kDoubleArgs[] = {
     {Function::kSetFilter, 18, [](Command& c) { return &c.filter.gate_chi2; }},
     // level is argument 0
     {Function::kSetRangeMap, 1, [](Command& c) { return &c.values[0]; }},
+    {Function::kSetPoseMargin, 0, [](Command& c) { return &c.values[0]; }},
     {Function::kSetPose, 0, [](Command& c) { return &c.values[0]; }},
     {Function::kSetPose, 1, [](Command& c) { return &c.values[1]; }},
     {Function::kSetPose, 2, [](Command& c) { return &c.values[2]; }},
@@ -354,7 +355,7 @@ TEST(CommandRefusal, ChecksComeInTheDocumentedOrder) {
 // --- Function code and argument length ------------------------------------------------------
 
 TEST(CommandRefusal, UnknownFunctionCodeWithAValidMac) {
-  const std::uint8_t codes[] = {0x00, 0x12, 0x13, 0x7F, 0x80, 0xFF};
+  const std::uint8_t codes[] = {0x00, 0x13, 0x14, 0x7F, 0x80, 0xFF};
   for (std::uint8_t code : codes) {
     const DecodeResult r =
         check_refused(hand_built(kKeyId, kNext, code, nullptr, 0), Reason::kUnknownFunction);
@@ -473,6 +474,7 @@ TEST(CommandRefusal, DoubleRangeEdges) {
   edges.push_back({arg_of(F::kSetFilter, 11), 0.0, down(0.0), true, variances_for_r});
   edges.push_back({arg_of(F::kSetFilter, 13), kGain, up(kGain), true, variances_for_r});
   positive(F::kSetRangeMap, 1, kDanger);
+  closed(F::kSetPoseMargin, 0, 0.0, config::kMaxCommandPoseMarginSigmas);
   coordinate(F::kSetPose, 0, true, true);
   coordinate(F::kSetPose, 1, true, true);
   closed(F::kSetPose, 2, -kAngle, kAngle);

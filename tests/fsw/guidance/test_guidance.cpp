@@ -195,3 +195,30 @@ TEST(Guidance, GoToGoalKeepsGoingWhileTheGoalComesNearer) {
     CHECK(motion::StepKind::kNone != g_guidance.decide(pose, &blocked).step);
   }
 }
+
+TEST(Guidance, GoToGoalStopsAndSaysSoWhenThePosesUncertaintyClosesTheGap) {
+  // GIVEN the pit, a goal beyond a row of designated rocks whose one gap is 0.6 m wide
+  CHECK(g_guidance.configure(mission(guidance::Mode::kGoToGoal, 7.0, 2.0)));
+  CHECK(g_guidance.set_workspace(planning::Workspace{0.3905, 0.3905, 8.7095, 4.1095}));
+  const geometry::Pose2 pose{1.0, 2.0, 0.0};
+  for (const double y_m : {0.5, 1.4, 2.3, 3.9}) {
+    CHECK(g_guidance.add_obstacle(planning::make_cylinder(4.0, y_m, 0.5), pose));
+  }
+  // WHEN the position is uncertain by sigma 0.03 m THEN it goes on
+  events::log().clear();
+  CHECK(motion::StepKind::kNone !=
+        g_guidance.decide(pose, nullptr, planning::PoseUncertainty{0.0009, 0.0, 0.0009, 0.0}).step);
+  LONGS_EQUAL(0, static_cast<long>(events::log().count_of(guidance::kEventPoseTooUncertain)));
+  // WHEN it is uncertain by sigma 0.10 m: the rocks, 0.30 m nearer at 3 sigma, close the gap
+  const guidance::Decision d =
+      g_guidance.decide(pose, nullptr, planning::PoseUncertainty{0.01, 0.0, 0.01, 0.0});
+  // THEN it stops short of the goal, and says so with the growth and the goal distance
+  CHECK(motion::StepKind::kNone == d.step);
+  CHECK_FALSE(d.goal_reached);
+  LONGS_EQUAL(1, static_cast<long>(g_guidance.uncertainty_stops()));
+  LONGS_EQUAL(1, static_cast<long>(events::log().count_of(guidance::kEventPoseTooUncertain)));
+  const platform::Event last = events::log().at(events::log().size() - 1U);
+  LONGS_EQUAL(guidance::kEventPoseTooUncertain, last.id);
+  LONGS_EQUAL(300, last.arg0);
+  LONGS_EQUAL(6000, last.arg1);
+}

@@ -140,6 +140,68 @@ TEST(ObstacleMap, EveryEntryKeepsTheTiltOfItsObstacle) {
   LONGS_EQUAL(2, static_cast<long>(map.size()));
 }
 
+TEST(ObstacleMap, ADesignatedRockGrowsByThreeSigmaOfThePositionEllipsesMajorAxis) {
+  // GIVEN a designated cylinder (world frame) and a rover whose position is uncertain by
+  // sigma 0.10 m along x, 0.05 m along y, and 0.1 rad in heading
+  CHECK(map.add_commanded(make_cylinder(3.0, 0.0, 0.4), kOrigin) == MapStatus::kAdded);
+  const PoseUncertainty now{0.01, 0.0, 0.0025, 0.01};
+  // WHEN the map grows its entries for that uncertainty
+  map.grow_for_uncertainty(now, kOrigin, 3.0);
+  // THEN the rock grows by 3 sigma of the major axis, 0.30 m: the heading does not move a rock
+  // fixed in the world
+  DOUBLES_EQUAL(0.30, map.growth_m(0), 1e-12);
+  DOUBLES_EQUAL(0.70, map.grown(0).a_m, 1e-12);
+  DOUBLES_EQUAL(0.70, map.grown(0).b_m, 1e-12);
+  DOUBLES_EQUAL(0.40, map.at(0).a_m, 0.0);  // the believed rock is unchanged
+  DOUBLES_EQUAL(0.30, map.max_growth_m(), 1e-12);
+  // AND a tilted ellipse of the same variances grows by its major axis too, rounded up to a cm
+  map.grow_for_uncertainty(PoseUncertainty{0.005, 0.004, 0.005, 0.0}, kOrigin, 3.0);
+  DOUBLES_EQUAL(0.29, map.growth_m(0), 1e-12);  // sqrt(0.009) = 0.0949 m: 3 sigma 0.285 m
+  // AND with no uncertainty nothing grows
+  map.grow_for_uncertainty(PoseUncertainty{}, kOrigin, 3.0);
+  DOUBLES_EQUAL(0.0, map.growth_m(0), 0.0);
+}
+
+TEST(ObstacleMap, AMappedRockGrowsOnlyByTheUncertaintyGatheredSinceItWasSeen) {
+  // GIVEN a rock placed from a range map 2 m from the rover while the pose's uncertainty was
+  // already sigma 0.10 m (both axes) and 0.02 rad
+  const PoseUncertainty seen{0.01, 0.0, 0.01, 0.0004};
+  CHECK(map.add_mapped(make_cylinder(2.0, 0.0, 0.4), 30, kOrigin, seen) == MapStatus::kAdded);
+  // WHEN the uncertainty has not grown since THEN the rock does not grow: it sits where the rover
+  // saw it relative to itself
+  map.grow_for_uncertainty(seen, kOrigin, 3.0);
+  DOUBLES_EQUAL(0.0, map.growth_m(0), 0.0);
+  // WHEN the position variance grows by 0.0016 m^2 along y and the heading's by 0.0009 rad^2
+  const PoseUncertainty now{0.01, 0.0, 0.0116, 0.0013};
+  map.grow_for_uncertainty(now, kOrigin, 3.0);
+  // THEN it grows by 3 sqrt(0.0016 + 2^2 0.0009) = 0.2163 m, rounded up to 0.22 m: the heading
+  // error since the sighting turns it about the rover
+  DOUBLES_EQUAL(0.22, map.growth_m(0), 1e-12);
+  // AND a designated rock beside it grows by the whole position uncertainty, 3 sqrt(0.0116)
+  CHECK(map.add_commanded(make_cylinder(0.0, 3.0, 0.4), kOrigin) == MapStatus::kAdded);
+  map.grow_for_uncertainty(now, kOrigin, 3.0);
+  DOUBLES_EQUAL(0.33, map.growth_m(1), 1e-12);
+  // AND when the rover sees the mapped rock again, the merged entry is placed from that sighting
+  CHECK(map.add_mapped(make_cylinder(2.05, 0.0, 0.4), 30, kOrigin, now) == MapStatus::kMerged);
+  map.grow_for_uncertainty(now, kOrigin, 3.0);
+  LONGS_EQUAL(2, static_cast<long>(map.size()));
+  for (std::size_t i = 0; i < map.size(); ++i) {
+    DOUBLES_EQUAL(map.source(i) == ObstacleSource::kMapped ? 0.0 : 0.33, map.growth_m(i), 1e-12);
+  }
+}
+
+TEST(ObstacleMap, AShrinkingOrNonFiniteUncertaintyGrowsNothing) {
+  // GIVEN a mapped rock seen with a large uncertainty
+  const PoseUncertainty seen{0.04, 0.0, 0.04, 0.01};
+  CHECK(map.add_mapped(make_cylinder(2.0, 0.0, 0.4), 30, kOrigin, seen) == MapStatus::kAdded);
+  // WHEN a fix has since made the pose surer THEN the rock grows by nothing (never shrinks)
+  map.grow_for_uncertainty(PoseUncertainty{0.001, 0.0, 0.001, 0.0001}, kOrigin, 3.0);
+  DOUBLES_EQUAL(0.0, map.growth_m(0), 0.0);
+  // WHEN the covariance is not finite THEN nothing grows (the sequencer stops on such a filter)
+  map.grow_for_uncertainty(PoseUncertainty{HUGE_VAL, 0.0, 0.04, 0.01}, kOrigin, 3.0);
+  DOUBLES_EQUAL(0.0, map.growth_m(0), 0.0);
+}
+
 TEST_GROUP(GroundFit){};
 
 TEST(GroundFit, RecoversATiltedPlaneDespiteRocks) {

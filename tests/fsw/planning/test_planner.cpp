@@ -541,6 +541,68 @@ TEST(Planner, AGoalCutOffFromTheRoverLeavesTheFlowAimedAtTheGoal) {
   DOUBLES_EQUAL(flow_only.plan({1.0, 2.0, 0.0}).heading_rad, r.heading_rad, 0.0);
 }
 
+namespace {
+
+// A row of designated rocks across the pit at x = 4 m with one gap, 0.6 m between the rocks'
+// edges (configuration space), from y = 2.8 to 3.4 m.
+void add_row_with_a_gap(Planner* planner) {
+  const geometry::Pose2 start{1.0, 2.0, 0.0};
+  for (const double y_m : {0.5, 1.4, 2.3, 3.9}) {
+    CHECK(planner->obstacles().add_commanded(make_cylinder(4.0, y_m, 0.5), start) ==
+          MapStatus::kAdded);
+  }
+}
+
+}  // namespace
+
+TEST(Planner, ThePosesUncertaintyGrowsTheRocksAndSaysWhenItClosesTheGap) {
+  // GIVEN the row with its one gap, the rover west of it and the goal east
+  CHECK(planner.set_workspace(kPitWorkspace));
+  CHECK(planner.set_goal(7.0, 2.0));
+  add_row_with_a_gap(&planner);
+  const geometry::Pose2 rover{1.0, 2.0, 0.0};
+  // WHEN the pose is sure THEN the route goes through the gap
+  const PlanResult sure = planner.plan(rover);
+  CHECK(sure.routed);
+  CHECK_FALSE(sure.uncertainty_closes_route);
+  // WHEN the position is uncertain by sigma 0.03 m: every rock grows by 0.09 m and the gap,
+  // 0.42 m narrower, still passes
+  const PlanResult unsure = planner.plan(rover, PoseUncertainty{0.0009, 0.0, 0.0009, 0.0});
+  CHECK(unsure.routed);
+  CHECK_FALSE(unsure.uncertainty_closes_route);
+  DOUBLES_EQUAL(0.09, planner.obstacles().max_growth_m(), 1e-12);
+  // AND a step the sure rover may take toward a rock is refused when the rock may be 0.09 m nearer:
+  // it ends 0.05 m short of the rock at (4, 2.3) grown by the flow margin and the clearance
+  const geometry::Pose2 near_rock{3.18, 2.3, 0.0};
+  CHECK(planner.plan(near_rock).forward_clear);
+  CHECK_FALSE(planner.plan(near_rock, PoseUncertainty{0.0009, 0.0, 0.0009, 0.0}).forward_clear);
+  // WHEN it is uncertain by sigma 0.10 m: the rocks grow by 0.30 m and close the gap
+  const PlanResult lost = planner.plan(rover, PoseUncertainty{0.01, 0.0, 0.01, 0.0});
+  // THEN the planner says the uncertainty alone closes the way
+  CHECK_FALSE(lost.routed);
+  CHECK(lost.uncertainty_closes_route);
+  // AND the same uncertainty with the way open wide says nothing
+  planner.obstacles().clear();
+  CHECK(planner.obstacles().add_commanded(make_cylinder(4.0, 2.0, 0.5), rover) ==
+        MapStatus::kAdded);
+  const PlanResult open = planner.plan(rover, PoseUncertainty{0.01, 0.0, 0.01, 0.0});
+  CHECK(open.routed);
+  CHECK_FALSE(open.uncertainty_closes_route);
+}
+
+TEST(Planner, AWayClosedWhateverThePoseIsNotTheUncertaintys) {
+  // GIVEN an ellipse across the whole pit between the rover and the goal
+  CHECK(planner.set_workspace(kPitWorkspace));
+  CHECK(planner.set_goal(6.0, 2.0));
+  CHECK(planner.obstacles().add_commanded(make_ellipse(4.0, 2.25, 3.0, 0.3, 90.0 * kDeg),
+                                          {1.0, 2.0, 0.0}) == MapStatus::kAdded);
+  // WHEN the rover plans with an uncertain pose
+  const PlanResult r = planner.plan({1.0, 2.0, 0.0}, PoseUncertainty{0.01, 0.0, 0.01, 0.0});
+  // THEN there is no route, but the uncertainty is not what closes it
+  CHECK_FALSE(r.routed);
+  CHECK_FALSE(r.uncertainty_closes_route);
+}
+
 TEST(Planner, RejectsBadWorkspaces) {
   CHECK_FALSE(planner.set_workspace({0.0, 0.0, 0.0, 1.0}));
   CHECK_FALSE(planner.set_workspace({0.0, 2.0, 1.0, 1.0}));

@@ -1,13 +1,18 @@
 cmake_policy(SET CMP0007 NEW)
-# rovernav-bench's --pose-error: malformed or out-of-range values are refused with exit 2 and a
-# message, and a short trial starts its filter that far off the truth and reports its guard.
-foreach(bad "0,0.4" "0,0.4,0,1" "0,1.5,0" "a,0,0" "0,,0")
-  execute_process(COMMAND ${EXE} --pose-error ${bad} --scenario unobstructed --iterations 1
-                  RESULT_VARIABLE rc OUTPUT_VARIABLE out ERROR_VARIABLE err)
-  if(NOT rc EQUAL 2 OR NOT err MATCHES "bad --pose-error")
-    message(FATAL_ERROR "bad --pose-error '${bad}': exit ${rc}, message: ${err}")
-  endif()
-endforeach()
+# rovernav-bench's --pose-error and --pose-margin: malformed or out-of-range values are refused
+# with exit 2 and a message, and a short trial starts its filter that far off the truth and
+# reports its guard.
+function(expect_refused option)
+  foreach(bad ${ARGN})
+    execute_process(COMMAND ${EXE} ${option} ${bad} --scenario unobstructed --iterations 1
+                    RESULT_VARIABLE rc OUTPUT_VARIABLE out ERROR_VARIABLE err)
+    if(NOT rc EQUAL 2 OR NOT err MATCHES "bad ${option}")
+      message(FATAL_ERROR "bad ${option} '${bad}': exit ${rc}, message: ${err}")
+    endif()
+  endforeach()
+endfunction()
+expect_refused(--pose-error "0,0.4" "0,0.4,0,1" "0,1.5,0" "a,0,0" "0,,0")
+expect_refused(--pose-margin "-0.5" "5.5" "x")
 set(dir ${WORK}/bench_pose_error)
 file(REMOVE_RECURSE ${dir})
 execute_process(COMMAND ${EXE} --pose-error 0,0.4,0.1 --scenario unobstructed --level 16

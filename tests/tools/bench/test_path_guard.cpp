@@ -61,3 +61,44 @@ TEST(BenchPathGuard, AGoalTrialWhoseFilterIsPushedOffTouchesNoRock) {
   CHECK(path_blocks(result) >= 1U);
   LONGS_EQUAL(0, result.row.collisions);
 }
+
+namespace {
+
+std::uint32_t count_events(const TrialResult& result, std::uint16_t id) {
+  std::uint32_t n = 0;
+  for (const TrialEvent& e : result.faults.events) {
+    n += e.event.id == id ? 1U : 0U;
+  }
+  return n;
+}
+
+}  // namespace
+
+TEST(BenchPathGuard, AGoalTrialWhosePoseGrowsTooUncertainForTheRowsGapsStopsAndSaysSo) {
+  // GIVEN the obstructed trial of seed 2 at Level 4 without landmarks: the row's ends leave the
+  // rover's centre 0.32 m beside the walls, so 3 sigma of the growing position uncertainty soon
+  // exceeds what the route keeps free there
+  TrialOptions options;
+  options.seed = 2;
+  options.iterations = 60;
+  options.level_px = 4;
+  options.landmark_sightings = 0;
+  options.pose_margin_sigmas = 3.0;
+  // WHEN the flight software drives it with a 3-sigma pose margin
+  TrialResult result;
+  std::string error;
+  CHECK_TEXT(run_trial(make_trial(Scenario::kObstructed, options), nullptr, &result, &error),
+             error.c_str());
+  // THEN it stops short of the goal, once, and says so; no rock was touched
+  LONGS_EQUAL(1, count_events(result, guidance::kEventPoseTooUncertain));
+  CHECK(result.records.size() < options.iterations);
+  CHECK(result.true_goal_distance_m > 1.0);
+  LONGS_EQUAL(0, result.row.collisions);
+  // AND with the paper's planner, which trusts the pose, the same trial drives on
+  options.pose_margin_sigmas = 0.0;
+  TrialResult trusting;
+  CHECK_TEXT(run_trial(make_trial(Scenario::kObstructed, options), nullptr, &trusting, &error),
+             error.c_str());
+  LONGS_EQUAL(0, count_events(trusting, guidance::kEventPoseTooUncertain));
+  CHECK(trusting.records.size() > 2U * result.records.size());
+}

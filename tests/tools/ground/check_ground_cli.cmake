@@ -10,7 +10,7 @@ if(NOT rc EQUAL 0)
 endif()
 foreach(word no_op set_goal add_obstacle clear_obstacles list_obstacles set_mode stop set_filter
              set_range_map set_landmarks request_range_map set_pose set_workspace add_landmark
-             add_line_landmark clear_landmarks malformed --script --command --pcap --duration)
+             add_line_landmark clear_landmarks set_pose_margin malformed --script --command --pcap --duration)
   string(FIND "${help}" "${word}" at)
   if(at EQUAL -1)
     message(FATAL_ERROR "--help does not mention ${word}")

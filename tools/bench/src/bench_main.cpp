@@ -10,6 +10,7 @@
 #include <string>
 #include <vector>
 
+#include "fsw/config/link_config.hpp"
 #include "fsw/config/planning_config.hpp"
 #include "fsw/guidance/guidance.hpp"
 #include "tools/bench/faults.hpp"
@@ -26,7 +27,7 @@ constexpr const char* kUsage =
     "usage: rovernav-bench [--scenario reactive|unobstructed|obstructed|all] [--seed N]\n"
     "                      [--level 16|8|4|2|1] [--iterations N] [--seeds COUNT] [--no-slip]\n"
     "                      [--landmarks N] [--out DIR] [--pcap FILE] [--faults SPEC]\n"
-    "                      [--pose-error DX,DY,DTHETA]\n"
+    "                      [--pose-error DX,DY,DTHETA] [--pose-margin SIGMAS]\n"
     "\n"
     "Runs the paper's section-5 trials: the flight software, as built for the host-sim board,\n"
     "drives a simulated six-wheel rover in a simulated 9.1 x 4.5 m sand pit with wheel slip,\n"
@@ -49,6 +50,10 @@ constexpr const char* kUsage =
     "                 true start, in m, m and rad (world frame, each within +-1), as sure of it\n"
     "                 as of the truth: a test of the safety that must not depend on the pose\n"
     "                 (default 0,0,0)\n"
+    "  --pose-margin SIGMAS  goal trials: the planner grows every obstacle by this many\n"
+    "                 standard deviations of how much nearer the pose's uncertainty lets it be,\n"
+    "                 and the rover stops when that closes its way to the goal (0-5; default 0,\n"
+    "                 the paper's planner, which trusts the pose; the flight default is 3)\n"
     "  --out DIR      output folder (default: a new bench-YYYYmmdd-HHMMSS in the current one)\n"
     "  --pcap FILE    also capture the command and telemetry link of every trial, in order, as\n"
     "                 one pcap file (each space packet a UDP datagram: telemetry to port 50000,\n"
@@ -182,6 +187,11 @@ int parse(int argc, char** argv, Options* o) {
       o->trial.landmark_sightings = static_cast<std::uint32_t>(v);
     } else if (arg == "--pose-error" && parse_pose_error(value, &o->pose_error)) {
       continue;  // parsed into o->pose_error
+    } else if (arg == "--pose-margin" &&
+               rovernav::tools::parse_double(value, 0.0,
+                                             rovernav::config::kMaxCommandPoseMarginSigmas,
+                                             &o->trial.pose_margin_sigmas)) {
+      continue;  // parsed into o->trial.pose_margin_sigmas
     } else if (arg == "--out") {
       o->out_dir = value;
     } else if (arg == "--pcap") {
@@ -352,6 +362,15 @@ bool run_seed(const Options& o, std::uint64_t seed, const std::string& dir,
           stderr, "[%s seed %llu] path guard: %ld forward step(s) refused%s\n", setup.name.c_str(),
           s, blocks,
           no_way ? "; stopped: no way through (refused, and the goal came no nearer)" : "");
+      for (const TrialEvent& e : result.faults.events) {
+        if (e.event.id == rovernav::guidance::kEventPoseTooUncertain) {
+          std::fprintf(stderr,
+                       "[%s seed %llu] stopped: the obstacles grown by %.1f sigma of the pose's "
+                       "uncertainty (up to %.2f m) close the way to the goal, %.2f m off\n",
+                       setup.name.c_str(), s, setup.pose_margin_sigmas, 1e-3 * e.event.arg0,
+                       1e-3 * e.event.arg1);
+        }
+      }
       if (setup.sim.world.rock_draw > 0U) {
         std::fprintf(stderr,
                      "[%s seed %llu] rocks drawn %u more time(s): the first draw left no corridor "

@@ -169,6 +169,7 @@ TrialSetup make_trial(Scenario scenario, const TrialOptions& options) {
   }
   t.sim.rover.start = t.start;
   t.landmark_sightings = options.landmark_sightings;
+  t.pose_margin_sigmas = options.pose_margin_sigmas;
   return t;
 }
 
@@ -338,6 +339,7 @@ std::vector<commanding::Command> trial_commands(const TrialSetup& setup, const s
     sightings.count = setup.landmark_sightings;
     out.push_back(sightings);
   }
+  out.push_back(values_command(Function::kSetPoseMargin, {setup.pose_margin_sigmas}));
   if (setup.mode == navigation::Mode::kGoToGoal) {
     out.push_back(values_command(Function::kSetGoal, {setup.goal_x_m, setup.goal_y_m}));
     const planning::Workspace& w = setup.workspace;

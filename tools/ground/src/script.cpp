@@ -63,6 +63,7 @@ constexpr Usage kUsage[] = {
     {Function::kAddLineLandmark, "add_line_landmark X0_M Y0_M X1_M Y1_M [RADIUS_M]"},
     {Function::kClearLandmarks, "clear_landmarks"},
     {Function::kClearSafeMode, "clear_safe_mode"},
+    {Function::kSetPoseMargin, "set_pose_margin SIGMAS"},
 };
 
 const char* usage_of(Function f) {
@@ -282,6 +283,10 @@ bool parse_command_words(const std::vector<std::string>& words, ScriptedCommand*
     }
     case Function::kSetLandmarks:
       ok = !args.empty() && parse_count(args[0], &c.count);
+      used = 1;
+      break;
+    case Function::kSetPoseMargin:
+      ok = reals(0, 1);
       used = 1;
       break;
     case Function::kSetPose:

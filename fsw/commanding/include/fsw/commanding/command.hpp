@@ -36,6 +36,7 @@ enum class Function : std::uint8_t {
   kAddLineLandmark = 0x0F,  //!< x0_m, y0_m, x1_m, y1_m, radius_m (a wall or row)
   kClearLandmarks = 0x10,   //!< every landmark the localiser holds
   kClearSafeMode = 0x11,    //!< leave fault protection's safe mode (idle, in safe mode only)
+  kSetPoseMargin = 0x12,    //!< sigmas the planner grows obstacles by for the pose's uncertainty
 };
 
 //! "no_op", "set_goal", ...; "?" for an unknown code.

@@ -91,6 +91,8 @@ constexpr double kMaxCommandGateChi2 = 1000.0;
 constexpr double kMaxCommandDangerDistanceM = 10.0;
 //! agreeing sightings; no map holds more clusters than the extractor keeps.
 constexpr std::uint32_t kMaxCommandMinSightings = 32;
+//! standard deviations; beyond 5 a Gaussian position error is never seen (below 1e-6).
+constexpr double kMaxCommandPoseMarginSigmas = 5.0;
 //! pairs; R's reference count is at most a range map's points.
 constexpr std::uint32_t kMaxCommandNoiseReferenceMatches = 16384;
 

@@ -12,6 +12,15 @@ namespace rovernav::config {
 constexpr std::size_t kMaxPlanningObstacles = 32;  //!< commanded + mapped obstacles in the flow
 static_assert(kMaxPlanningObstacles >= 32, "the planner must hold at least 32 obstacles");
 
+// --- Pose uncertainty ------------------------------------------------------------------------
+//! The planner grows every obstacle by this many standard deviations of how much nearer than
+//! believed the pose's uncertainty lets it be (along the position ellipse's major axis): about
+//! 1 % of Gaussian position errors fall outside the 3-sigma ellipse.
+constexpr double kPoseUncertaintySigmas = 3.0;
+//! Growths are rounded up to whole multiples of this, so that the route grid (5 cm cells) is
+//! rebuilt only when a growth has changed by a fifth of a cell.
+constexpr double kPoseUncertaintyQuantumM = 0.01;
+
 // --- Planner defaults ------------------------------------------------------------------------
 constexpr double kGoalRadiusM = 0.20;  //!< the goal counts as reached this close (one step)
 //! The flow sees every obstacle grown by this much, so streamlines pass just outside the guard.

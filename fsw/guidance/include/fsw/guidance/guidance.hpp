@@ -29,6 +29,10 @@ enum EventId : std::uint16_t {
   //! The mission ends. arg0 the guard's blocks since the last progress, arg1 the goal distance
   //! (mm).
   kEventNoWayThrough = events::kGuidanceBase + 2,
+  //! Go-to-goal stopped: the obstacles grown for the pose's uncertainty close every way to the
+  //! goal that their believed positions leave open. The mission ends. arg0 the largest growth
+  //! (mm), arg1 the goal distance (mm).
+  kEventPoseTooUncertain = events::kGuidanceBase + 3,
 };
 
 //! What the rover is doing.
@@ -85,6 +89,9 @@ class Guidance {
   bool add_obstacle(const planning::Obstacle& obstacle, const geometry::Pose2& rover);
   //! Bounds the go-to-goal steps to a workspace; false when the rectangle is not valid.
   bool set_workspace(const planning::Workspace& workspace);
+  //! Sets how many standard deviations of the pose's uncertainty the planner grows obstacles by
+  //! (kept across missions); false (unchanged) when not finite and >= 0 or not connected.
+  bool set_pose_margin(double sigmas);
   //! Sets the go-to-goal goal (world); false (nothing changes) when invalid or unconfigured.
   bool set_goal(double x_m, double y_m);
   //! Changes the mode; go-to-goal needs a goal. False (nothing changes) when refused.
@@ -97,28 +104,36 @@ class Guidance {
 
   //! True when the range maps' obstacles go into the planner's list.
   bool maps_obstacles() const { return config_.mode == Mode::kGoToGoal && config_.map_obstacles; }
-  //! Finds the obstacle clusters of `map` seen from `pose` (world), adding them to the
-  //! planner's list when maps_obstacles().
-  void perceive(const rangemap::RangeMap& map, const geometry::Pose2& pose);
+  //! Finds the obstacle clusters of `map` seen from `pose` (world) with the pose's `uncertainty`,
+  //! adding them to the planner's list when maps_obstacles().
+  void perceive(const rangemap::RangeMap& map, const geometry::Pose2& pose,
+                const planning::PoseUncertainty& uncertainty = {});
   //! The clusters of the last perceive() in the rover frame (cluster_count() of them).
   const planning::ClusterShape* clusters() const { return ports_.extractor->found_shapes(); }
   std::size_t cluster_count() const { return ports_.extractor->found(); }
-  //! The step from `pose`; `map` is the latest range map, null when the iteration has none.
-  Decision decide(const geometry::Pose2& pose, const rangemap::RangeMap* map);
+  //! The step from `pose`; `map` is the latest range map, null when the iteration has none. In
+  //! go-to-goal the planner grows every obstacle for the pose's `uncertainty`.
+  Decision decide(const geometry::Pose2& pose, const rangemap::RangeMap* map,
+                  const planning::PoseUncertainty& uncertainty = {});
   //! Built-in test of the planner, extractor and avoider; leaves guidance unconfigured.
   bool self_check();
 
   const planning::Planner& planner() const { return *ports_.planner; }
   //! Forward steps the path guard turned into turns since configure().
   std::uint32_t path_blocks() const { return path_blocks_; }
+  //! Go-to-goal stops because the pose's uncertainty closed the way (kEventPoseTooUncertain)
+  //! since configure().
+  std::uint32_t uncertainty_stops() const { return uncertainty_stops_; }
 
  private:
-  Decision goal_step(const geometry::Pose2& pose, const rangemap::RangeMap* map);
+  Decision goal_step(const geometry::Pose2& pose, const rangemap::RangeMap* map,
+                     const planning::PoseUncertainty& uncertainty);
 
   GuidancePorts ports_{};
   GuidanceConfig config_{};
   bool configured_ = false;
   std::uint32_t path_blocks_ = 0;
+  std::uint32_t uncertainty_stops_ = 0;
   // Progress toward the goal (config::kNoWayDecisions): the nearest goal distance so far, the
   // decisions since it came a step nearer, and the guard's blocks since then.
   double best_goal_m_ = 0.0;

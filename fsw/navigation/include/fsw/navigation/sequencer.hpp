@@ -128,6 +128,8 @@ class Sequencer final : public sched::BackgroundJob {
   bool filter_finite();
   //! True, reported, when the position covariance outgrew config::kPoseLost3SigmaM.
   bool pose_lost();
+  //! The filter's covariance as guidance reads it.
+  planning::PoseUncertainty uncertainty() const;
   void make_range_map();
   void register_and_update();
   void fuse_vision(const registration::Measurement& measured);

@@ -62,11 +62,13 @@ class ObstacleExtractor {
   //! Validates and stores; false (and unconfigured) on a bad value.
   bool configure(const ExtractorConfig& config);
 
-  //! Finds the obstacles of one range map seen from `rover` (world pose) and merges them into
-  //! `obstacles` (nullptr: only finds them, for found_at() and found_shapes()). Reads at most
-  //! config::kRangeMapCapacityPoints points (event when truncated).
+  //! Finds the obstacles of one range map seen from `rover` (world pose, with the pose's
+  //! uncertainty `seen`) and merges them into `obstacles` (nullptr: only finds them, for
+  //! found_at() and found_shapes()). Reads at most config::kRangeMapCapacityPoints points (event
+  //! when truncated).
   template <class RangeMap>
-  ExtractResult extract(const RangeMap& map, const geometry::Pose2& rover, ObstacleMap* obstacles);
+  ExtractResult extract(const RangeMap& map, const geometry::Pose2& rover, ObstacleMap* obstacles,
+                        const PoseUncertainty& seen = {});
 
   //! Ellipses (world frame, inflated) found by the last extract().
   std::size_t found() const { return found_count_; }
@@ -86,7 +88,7 @@ class ObstacleExtractor {
   std::size_t label_clusters(std::uint32_t* dropped);
   void shape_clusters(std::size_t count);
   void emit(std::size_t count, const geometry::Pose2& rover, ObstacleMap* obstacles,
-            ExtractResult* result);
+            const PoseUncertainty& seen, ExtractResult* result);
 
   ExtractorConfig config_{};
   bool configured_ = false;
@@ -102,7 +104,7 @@ class ObstacleExtractor {
 
 template <class RangeMap>
 ExtractResult ObstacleExtractor::extract(const RangeMap& map, const geometry::Pose2& rover,
-                                         ObstacleMap* obstacles) {
+                                         ObstacleMap* obstacles, const PoseUncertainty& seen) {
   RN_ASSERT(configured_);
   ExtractResult result{};
   found_count_ = 0;
@@ -170,7 +172,7 @@ ExtractResult ObstacleExtractor::extract(const RangeMap& map, const geometry::Po
       shape_clusters(count);
     }
   }
-  emit(count, rover, obstacles, &result);
+  emit(count, rover, obstacles, seen, &result);
   return result;
 }
 

@@ -1,7 +1,9 @@
 #pragma once
 // The planner's capped obstacle list: user-designated (commanded) obstacles, as in the paper,
 // and obstacles found in range maps (mapped), merged across navigation iterations. Every entry is
-// a configuration-space obstacle: the rover centre must stay outside it.
+// a configuration-space obstacle: the rover centre must stay outside it. Each entry also keeps
+// the pose uncertainty it was placed with, and grown() is the entry grown by how much nearer the
+// pose's uncertainty since then lets it be (grow_for_uncertainty()).
 #include <array>
 #include <cstddef>
 #include <cstdint>
@@ -9,6 +11,7 @@
 #include "fsw/config/planning_config.hpp"
 #include "fsw/events/events.hpp"
 #include "fsw/geometry/pose2.hpp"
+#include "fsw/planning/pose_uncertainty.hpp"
 #include "fsw/planning/potential_flow.hpp"
 
 namespace rovernav::planning {
@@ -49,9 +52,11 @@ class ObstacleMap {
   MapStatus add_commanded(const Obstacle& obstacle, const geometry::Pose2& rover);
   //! Adds an obstacle found in a range map (already grown by the rover half width), merged with
   //! every mapped obstacle it overlaps; when full it replaces the farthest mapped obstacle if it
-  //! is nearer to `rover`. weight is its number of range-map points.
-  MapStatus add_mapped(const Obstacle& obstacle, std::uint32_t weight,
-                       const geometry::Pose2& rover);
+  //! is nearer to `rover`. weight is its number of range-map points; `seen` the pose uncertainty
+  //! of the map's pose (a merged entry is placed from this sighting: its shape holds the older
+  //! ones).
+  MapStatus add_mapped(const Obstacle& obstacle, std::uint32_t weight, const geometry::Pose2& rover,
+                       const PoseUncertainty& seen = {});
   //! Forgets the commanded obstacles.
   void clear_commanded() { remove_source(ObstacleSource::kCommanded); }
   //! Forgets the mapped obstacles.
@@ -63,6 +68,17 @@ class ObstacleMap {
   std::size_t size() const { return size_; }
   //! Obstacle i (i < size()).
   const Obstacle& at(std::size_t i) const;
+  //! Sets every entry's growth: `sigmas` standard deviations of how much nearer than believed the
+  //! rover's uncertainty `now` at `rover` lets it be (pose_uncertainty.hpp), rounded up to
+  //! config::kPoseUncertaintyQuantumM. Entries added later grow by nothing until the next call.
+  void grow_for_uncertainty(const PoseUncertainty& now, const geometry::Pose2& rover,
+                            double sigmas);
+  //! Obstacle i grown by its uncertainty growth (i < size()).
+  Obstacle grown(std::size_t i) const;
+  //! Obstacle i's uncertainty growth (m, i < size()).
+  double growth_m(std::size_t i) const;
+  //! The largest uncertainty growth (m; 0 with no entries).
+  double max_growth_m() const;
   //! The cosine and sine of obstacle i's tilt, computed when it was stored (i < size()).
   const Tilt& tilt(std::size_t i) const;
   //! Where obstacle i came from.
@@ -78,12 +94,15 @@ class ObstacleMap {
   void remove(std::size_t i);
   void remove_source(ObstacleSource source);
   bool evict_farthest_mapped(const geometry::Pose2& rover, double nearer_than_m);
-  void append(const Obstacle& obstacle, ObstacleSource source, std::uint32_t weight);
+  void append(const Obstacle& obstacle, ObstacleSource source, std::uint32_t weight,
+              const PoseUncertainty& seen);
 
   std::array<Obstacle, config::kMaxPlanningObstacles> obstacles_{};
   std::array<Tilt, config::kMaxPlanningObstacles> tilts_{};
   std::array<ObstacleSource, config::kMaxPlanningObstacles> sources_{};
   std::array<std::uint32_t, config::kMaxPlanningObstacles> weights_{};
+  std::array<PoseUncertainty, config::kMaxPlanningObstacles> seen_{};
+  std::array<double, config::kMaxPlanningObstacles> growth_m_{};
   std::size_t size_ = 0;
   std::uint32_t merges_ = 0;
 };

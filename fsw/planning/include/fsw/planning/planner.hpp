@@ -85,6 +85,10 @@ struct PlanResult {
   bool goal_in_obstacle = false;  //!< the goal lies inside an obstacle grown by margin + clearance
   bool final_approach = false;  //!< the goal is near and its segment clear: heading straight at it
   bool routed = false;          //!< the flow aimed at a point of the route, not at the goal
+  //! The route from the rover to the goal is closed by the obstacles' growth for the pose's
+  //! uncertainty alone: without it the route would reach the rover. The gaps on the way are
+  //! narrower than the pose's uncertainty lets the rover pass safely.
+  bool uncertainty_closes_route = false;
   //! Where the free stream pointed (eq. (23)): the goal or a route point (the goal, or the pose
   //! without one, when there was nothing to plan).
   double aim_x_m = 0.0;
@@ -134,8 +138,14 @@ class Planner {
   //! a valid route may still not reach the rover: entry() -1).
   const RouteGrid& route() const { return route_; }
 
-  //! One planning iteration from the rover's current estimated pose.
-  PlanResult plan(const geometry::Pose2& pose);
+  //! Sets how many standard deviations of the pose's uncertainty plan() grows the obstacles by
+  //! (default config::kPoseUncertaintySigmas; 0: the paper's planner, which trusts the pose);
+  //! false (unchanged) unless finite and >= 0. configure() keeps it.
+  bool set_pose_margin_sigmas(double sigmas);
+  double pose_margin_sigmas() const { return pose_margin_sigmas_; }
+  //! One planning iteration from the rover's current estimated pose, with every obstacle grown by
+  //! how much nearer the pose's `uncertainty` lets it be (ObstacleMap::grow_for_uncertainty).
+  PlanResult plan(const geometry::Pose2& pose, const PoseUncertainty& uncertainty = {});
   //! Flow velocity at (x, y) for a free stream of unit speed toward alpha (plots, tests): with
   //! every obstacle, or, given the rover, without those wholly behind it as plan() builds it.
   Velocity velocity_at(double x_m, double y_m, double alpha_rad,
@@ -177,6 +187,8 @@ class Planner {
   bool step_leaves_workspace(double x0_m, double y0_m, double x1_m, double y1_m) const;
   //! True when a forward step along any heading of the step choice's cone leaves the workspace.
   bool workspace_blocks(double x_m, double y_m, double heading_rad) const;
+  //! True when the route, rebuilt without the uncertainty growths, reaches the rover.
+  bool route_opens_without_growth(const geometry::Pose2& pose);
   //! The farthest point of the route in clear line (route_ built).
   bool route_aim(const geometry::Pose2& pose, double* x_m, double* y_m) const;
   //! The guard of a routed iteration: the safe heading nearest the route's aim.
@@ -188,6 +200,7 @@ class Planner {
 
   PlannerConfig config_{};
   bool configured_ = false;
+  double pose_margin_sigmas_ = config::kPoseUncertaintySigmas;
   bool has_goal_ = false;
   double goal_x_m_ = 0.0;
   double goal_y_m_ = 0.0;

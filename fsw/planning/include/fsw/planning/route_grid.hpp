@@ -38,12 +38,13 @@ class RouteGrid {
 
   //! Lays the grid over the workspace less clearance_m (cells of config::kRouteCellM, coarser
   //! when the workspace needs more than config::kRouteMaxCells), blocks every cell whose centre is
-  //! inside an obstacle grown by grow_m, and runs the wavefront from the free cell nearest
-  //! the goal (within config::kRouteEntryRadiusM). False (no route) when the workspace is empty or
-  //! there is no free cell near the goal. With the same inputs as the last build it keeps the
-  //! grid it has (the map and the goal did not change) and returns the same answer.
+  //! inside an obstacle grown by grow_m (and, `with_uncertainty`, by its growth for the pose's
+  //! uncertainty: ObstacleMap::grown), and runs the wavefront from the free cell nearest the goal
+  //! (within config::kRouteEntryRadiusM). False (no route) when the workspace is empty or there is
+  //! no free cell near the goal. With the same inputs as the last build it keeps the grid it has
+  //! (the map and the goal did not change) and returns the same answer.
   bool build(const Workspace& workspace, double clearance_m, const ObstacleMap& obstacles,
-             double grow_m, double goal_x_m, double goal_y_m);
+             double grow_m, double goal_x_m, double goal_y_m, bool with_uncertainty = true);
   //! True after a successful build().
   bool valid() const { return valid_; }
 
@@ -74,7 +75,7 @@ class RouteGrid {
 
  private:
   bool same_inputs(const Workspace& workspace, double clearance_m, const ObstacleMap& obstacles,
-                   double grow_m, double goal_x_m, double goal_y_m) const;
+                   double grow_m, double goal_x_m, double goal_y_m, bool with_uncertainty) const;
   //! The free cell nearest (x, y) within config::kRouteEntryRadiusM; -1 when none.
   std::int32_t nearest_free(double x_m, double y_m) const;
   void measure_berth();
@@ -100,8 +101,8 @@ class RouteGrid {
   double goal_x_m_ = 0.0;
   double goal_y_m_ = 0.0;
   std::size_t obstacle_count_ = 0;
-  std::array<Obstacle, config::kMaxPlanningObstacles> obstacles_{};
-  double x0_m_ = 0.0;  // centre of cell 0
+  std::array<Obstacle, config::kMaxPlanningObstacles> obstacles_{};  // as the grid saw them
+  double x0_m_ = 0.0;                                                // centre of cell 0
   double y0_m_ = 0.0;
   double cell_m_ = 0.0;  // set by build(); zero-initialised keeps the planner in .bss
   std::size_t nx_ = 0;

@@ -38,6 +38,11 @@ struct TrialOptions {
   //! landmarks (the paper's setup). On the bench's 60 goal trials of seeds 1-10 and 21-40 they
   //! cut the filter's error and reach more goals (tools/bench/README.md, "Measured").
   std::uint32_t landmark_sightings = 1;
+  //! Goal trials: the standard deviations of the pose's uncertainty the planner grows every
+  //! obstacle by (the set_pose_margin command). 0, the bench's default: the paper's planner,
+  //! which trusts the pose, with the path guard for what the range map shows. The flight
+  //! software's own default is config::kPoseUncertaintySigmas.
+  double pose_margin_sigmas = 0.0;
 };
 
 //! One trial, fully specified.
@@ -63,6 +68,7 @@ struct TrialSetup {
   //! there too.
   geometry::Pose2 filter_start_error{0.0, 0.0, 0.0};
   std::uint32_t landmark_sightings;  //!< TrialOptions::landmark_sightings
+  double pose_margin_sigmas;         //!< TrialOptions::pose_margin_sigmas
   //! Rows of rocks the operator designates as line landmarks (fused with landmark_sightings > 0).
   std::vector<localisation::LineLandmark> rows;
   //! The pit's wall faces as line landmarks (every trial; fused with landmark_sightings > 0).
