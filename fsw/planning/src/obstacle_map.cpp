@@ -159,15 +159,11 @@ const Obstacle& ObstacleMap::at(std::size_t i) const {
 
 void ObstacleMap::grow_for_uncertainty(const PoseUncertainty& now, const geometry::Pose2& rover,
                                        double sigmas) {
-  const double quantum_m = config::kPoseUncertaintyQuantumM;
   for (std::size_t i = 0; i < size_; ++i) {
-    const double sd_m = relative_sd_m(now, seen_[i], sources_[i] == ObstacleSource::kMapped,
-                                      distance_m(obstacles_[i], rover));
-    // Up to the next quantum, less a micrometre so that an exact multiple stays as it is.
-    const double quanta = sigmas * sd_m / quantum_m;
-    const double growth_m = std::ceil(quanta - 1e-4) * quantum_m;
-    // A non-finite covariance grows nothing: the filter's own checks stop the rover on it.
-    growth_m_[i] = std::isfinite(growth_m) ? growth_m : 0.0;
+    growth_m_[i] =
+        uncertainty_growth_m(relative_sd_m(now, seen_[i], sources_[i] == ObstacleSource::kMapped,
+                                           distance_m(obstacles_[i], rover)),
+                             sigmas);
   }
 }
 

@@ -79,7 +79,7 @@ double Planner::outside_workspace_m(double x_m, double y_m) const {
   if (!has_workspace_) {
     return 0.0;
   }
-  const double c = config_.clearance_m;
+  const double c = config_.clearance_m + wall_growth_m_;
   double out = 0.0;
   out = std::fmax(out, workspace_.x_min_m + c - x_m);
   out = std::fmax(out, x_m - (workspace_.x_max_m - c));
@@ -216,17 +216,22 @@ bool Planner::cone_clear(const StepReach& reach, double heading_rad) const {
 }
 
 bool Planner::set_pose_margin_sigmas(double sigmas) {
-  if (!std::isfinite(sigmas) || !(sigmas >= 0.0)) {
+  if (!(sigmas >= 0.0) || !(sigmas <= config::kMaxPoseUncertaintySigmas)) {
     return false;
   }
-  pose_margin_sigmas_ = sigmas;
+  margin_commanded_ = true;
+  commanded_margin_sigmas_ = sigmas;
   return true;
 }
 
 PlanResult Planner::plan(const geometry::Pose2& pose, const PoseUncertainty& uncertainty) {
   RN_ASSERT(configured_);
   ++stats_.plans;
-  obstacles_.grow_for_uncertainty(uncertainty, pose, pose_margin_sigmas_);
+  obstacles_.grow_for_uncertainty(uncertainty, pose, pose_margin_sigmas());
+  // The workspace's walls are fixed in the world, as a designated obstacle.
+  wall_growth_m_ = uncertainty_growth_m(
+      std::sqrt(major_variance_m2(uncertainty.xx_m2, uncertainty.xy_m2, uncertainty.yy_m2)),
+      pose_margin_sigmas());
   PlanResult r{};
   r.streamline_rad = pose.theta_rad;
   r.heading_rad = pose.theta_rad;
@@ -260,7 +265,8 @@ PlanResult Planner::plan(const geometry::Pose2& pose, const PoseUncertainty& unc
       !segment_clear(pose.x_m, pose.y_m, goal_x_m_, goal_y_m_)) {
     const double grow_m =
         config_.flow_margin_m + config_.clearance_m + 0.5 * config_.route_corridor_m;
-    if (!route_.build(workspace_, config_.clearance_m, obstacles_, grow_m, goal_x_m_, goal_y_m_)) {
+    if (!route_.build(workspace_, config_.clearance_m + wall_growth_m_, obstacles_, grow_m,
+                      goal_x_m_, goal_y_m_)) {
       ++stats_.route_failures;
     } else {
       r.routed = route_aim(pose, &r.aim_x_m, &r.aim_y_m);
@@ -396,8 +402,9 @@ PlanResult Planner::plan(const geometry::Pose2& pose, const PoseUncertainty& unc
 }
 
 bool Planner::route_opens_without_growth(const geometry::Pose2& pose) {
-  // Rare (the mission ends on it): the grid is rebuilt with the obstacles as believed, and the
-  // next build with growths rebuilds it again.
+  // The grid is rebuilt with the obstacles and walls as believed, and the next build with growths
+  // rebuilds it again: once when the mission ends on it, but every iteration while the goal is
+  // cut off whatever the pose.
   const double grow_m =
       config_.flow_margin_m + config_.clearance_m + 0.5 * config_.route_corridor_m;
   return route_.build(workspace_, config_.clearance_m, obstacles_, grow_m, goal_x_m_, goal_y_m_,

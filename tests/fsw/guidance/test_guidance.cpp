@@ -221,4 +221,14 @@ TEST(Guidance, GoToGoalStopsAndSaysSoWhenThePosesUncertaintyClosesTheGap) {
   LONGS_EQUAL(guidance::kEventPoseTooUncertain, last.id);
   LONGS_EQUAL(300, last.arg0);
   LONGS_EQUAL(6000, last.arg1);
+  // AND on the goal, as uncertain, it declares the goal reached instead
+  const guidance::Decision at_goal = g_guidance.decide(
+      geometry::Pose2{7.0, 2.0, 0.0}, nullptr, planning::PoseUncertainty{0.01, 0.0, 0.01, 0.0});
+  CHECK(at_goal.goal_reached);
+  LONGS_EQUAL(1, static_cast<long>(g_guidance.uncertainty_stops()));
+  // AND the reactive roam never stops for it
+  CHECK(g_guidance.set_mode(guidance::Mode::kReactive));
+  CHECK(motion::StepKind::kNone !=
+        g_guidance.decide(pose, nullptr, planning::PoseUncertainty{0.01, 0.0, 0.01, 0.0}).step);
+  LONGS_EQUAL(1, static_cast<long>(g_guidance.uncertainty_stops()));
 }

@@ -190,15 +190,24 @@ TEST(ObstacleMap, AMappedRockGrowsOnlyByTheUncertaintyGatheredSinceItWasSeen) {
   }
 }
 
-TEST(ObstacleMap, AShrinkingOrNonFiniteUncertaintyGrowsNothing) {
-  // GIVEN a mapped rock seen with a large uncertainty
+TEST(ObstacleMap, ARockPlacedBeforeAFixGrowsByTheFixsCorrection) {
+  // GIVEN a mapped rock 2 m away, placed while the pose was uncertain by sigma 0.2 m and 0.1 rad
   const PoseUncertainty seen{0.04, 0.0, 0.04, 0.01};
   CHECK(map.add_mapped(make_cylinder(2.0, 0.0, 0.4), 30, kOrigin, seen) == MapStatus::kAdded);
-  // WHEN a fix has since made the pose surer THEN the rock grows by nothing (never shrinks)
+  // WHEN a fix has since made the pose surer (sigma 0.03 m, 0.01 rad)
+  map.grow_for_uncertainty(PoseUncertainty{0.001, 0.0, 0.001, 0.0001}, kOrigin, 3.0);
+  // THEN the rock, placed from the pose before the fix, may be off by the fix's correction,
+  // whose covariance is the difference: 3 sqrt(0.039 + 2^2 0.0099) = 0.841 m, up to 0.85 m
+  DOUBLES_EQUAL(0.85, map.growth_m(0), 1e-12);
+  // AND a sighting after the fix places it anew: no growth
+  CHECK(map.add_mapped(make_cylinder(2.02, 0.0, 0.4), 30, kOrigin,
+                       PoseUncertainty{0.001, 0.0, 0.001, 0.0001}) == MapStatus::kMerged);
   map.grow_for_uncertainty(PoseUncertainty{0.001, 0.0, 0.001, 0.0001}, kOrigin, 3.0);
   DOUBLES_EQUAL(0.0, map.growth_m(0), 0.0);
   // WHEN the covariance is not finite THEN nothing grows (the sequencer stops on such a filter)
   map.grow_for_uncertainty(PoseUncertainty{HUGE_VAL, 0.0, 0.04, 0.01}, kOrigin, 3.0);
+  DOUBLES_EQUAL(0.0, map.growth_m(0), 0.0);
+  map.grow_for_uncertainty(PoseUncertainty{NAN, 0.0, 0.04, 0.01}, kOrigin, 3.0);
   DOUBLES_EQUAL(0.0, map.growth_m(0), 0.0);
 }
 

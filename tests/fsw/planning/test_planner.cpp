@@ -565,8 +565,8 @@ TEST(Planner, ThePosesUncertaintyGrowsTheRocksAndSaysWhenItClosesTheGap) {
   const PlanResult sure = planner.plan(rover);
   CHECK(sure.routed);
   CHECK_FALSE(sure.uncertainty_closes_route);
-  // WHEN the position is uncertain by sigma 0.03 m: every rock grows by 0.09 m and the gap,
-  // 0.42 m narrower, still passes
+  // WHEN the position is uncertain by sigma 0.03 m: every rock grows by 0.09 m and the gap, now
+  // 0.42 m, still passes
   const PlanResult unsure = planner.plan(rover, PoseUncertainty{0.0009, 0.0, 0.0009, 0.0});
   CHECK(unsure.routed);
   CHECK_FALSE(unsure.uncertainty_closes_route);
@@ -588,6 +588,27 @@ TEST(Planner, ThePosesUncertaintyGrowsTheRocksAndSaysWhenItClosesTheGap) {
   const PlanResult open = planner.plan(rover, PoseUncertainty{0.01, 0.0, 0.01, 0.0});
   CHECK(open.routed);
   CHECK_FALSE(open.uncertainty_closes_route);
+}
+
+TEST(Planner, TheWorkspacesWallsShrinkByThePositionsUncertainty) {
+  // GIVEN the pit's workspace and the rover 0.15 m inside its south edge, heading south-east
+  CHECK(planner.set_workspace(kPitWorkspace));
+  CHECK(planner.set_goal(7.0, 0.6));
+  const geometry::Pose2 rover{3.0, kPitWorkspace.y_min_m + 0.15, -0.5};
+  // WHEN the pose is sure THEN a step south-east stays inside (it ends 0.054 m in, beyond the
+  // clearance)
+  CHECK(planner.plan(rover).forward_clear);
+  // WHEN the position is uncertain by sigma 0.03 m THEN the wall may be 0.09 m nearer: refused
+  CHECK_FALSE(planner.plan(rover, PoseUncertainty{0.0009, 0.0, 0.0009, 0.0}).forward_clear);
+  // AND with the margin commanded to 0 (the paper's planner) the same step is taken
+  CHECK(planner.set_pose_margin_sigmas(0.0));
+  CHECK(planner.plan(rover, PoseUncertainty{0.0009, 0.0, 0.0009, 0.0}).forward_clear);
+  // AND margins outside 0-5 are refused, the margin unchanged
+  CHECK_FALSE(planner.set_pose_margin_sigmas(-0.1));
+  CHECK_FALSE(planner.set_pose_margin_sigmas(5.5));
+  CHECK_FALSE(planner.set_pose_margin_sigmas(NAN));
+  DOUBLES_EQUAL(0.0, planner.pose_margin_sigmas(), 0.0);
+  CHECK(planner.set_pose_margin_sigmas(config::kPoseUncertaintySigmas));
 }
 
 TEST(Planner, AWayClosedWhateverThePoseIsNotTheUncertaintys) {

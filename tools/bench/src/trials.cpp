@@ -944,18 +944,6 @@ bool run_trial(const TrialSetup& setup, const ProgressFn& progress, const TrialL
     sim.advance(kTickS);
     g_sim_time_ns += config::kTickPeriodNs;
   }
-  // Events raised as the mission ended may still wait in the downlink's queue behind the idle
-  // housekeeping that ended the trial: a second more of ticks brings them down.
-  for (std::uint64_t k = 0; finished && k < kTicksPerS; ++k) {
-    topology::scheduler.on_tick();
-    for (const ground::Telemetry& t : station.poll(g_sim_time_ns)) {
-      if (t.kind == ground::Telemetry::Kind::kEvent) {
-        faults.on_event(t.event, g_sim_time_ns);
-      }
-    }
-    sim.advance(kTickS);
-    g_sim_time_ns += config::kTickPeriodNs;
-  }
   faults.finish(result, static_cast<std::uint32_t>(sim.rover().rock_collisions()));
   result->ticks = tick;
   result->sim_time_s = static_cast<double>(tick) * kTickS;

@@ -4,6 +4,8 @@
 #include <cstddef>
 #include <cstdint>
 
+#include "fsw/config/planning_config.hpp"
+
 namespace rovernav::config {
 
 // --- Space packets (CCSDS 133.0-B) -----------------------------------------------------------
@@ -91,8 +93,8 @@ constexpr double kMaxCommandGateChi2 = 1000.0;
 constexpr double kMaxCommandDangerDistanceM = 10.0;
 //! agreeing sightings; no map holds more clusters than the extractor keeps.
 constexpr std::uint32_t kMaxCommandMinSightings = 32;
-//! standard deviations; beyond 5 a Gaussian position error is never seen (below 1e-6).
-constexpr double kMaxCommandPoseMarginSigmas = 5.0;
+//! standard deviations; the planner's own bound.
+constexpr double kMaxCommandPoseMarginSigmas = kMaxPoseUncertaintySigmas;
 //! pairs; R's reference count is at most a range map's points.
 constexpr std::uint32_t kMaxCommandNoiseReferenceMatches = 16384;
 

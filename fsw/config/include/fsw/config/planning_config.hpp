@@ -20,6 +20,9 @@ constexpr double kPoseUncertaintySigmas = 3.0;
 //! Growths are rounded up to whole multiples of this, so that the route grid (5 cm cells) is
 //! rebuilt only when a growth has changed by a fifth of a cell.
 constexpr double kPoseUncertaintyQuantumM = 0.01;
+//! The most standard deviations the planner grows by: beyond 5 a Gaussian error is never seen
+//! (below 1e-6).
+constexpr double kMaxPoseUncertaintySigmas = 5.0;
 
 // --- Planner defaults ------------------------------------------------------------------------
 constexpr double kGoalRadiusM = 0.20;  //!< the goal counts as reached this close (one step)

@@ -90,7 +90,8 @@ class Guidance {
   //! Bounds the go-to-goal steps to a workspace; false when the rectangle is not valid.
   bool set_workspace(const planning::Workspace& workspace);
   //! Sets how many standard deviations of the pose's uncertainty the planner grows obstacles by
-  //! (kept across missions); false (unchanged) when not finite and >= 0 or not connected.
+  //! and shrinks the workspace by (kept across missions); false (unchanged) unless within 0 ..
+  //! config::kMaxPoseUncertaintySigmas and connected.
   bool set_pose_margin(double sigmas);
   //! Sets the go-to-goal goal (world); false (nothing changes) when invalid or unconfigured.
   bool set_goal(double x_m, double y_m);

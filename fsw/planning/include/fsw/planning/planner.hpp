@@ -138,11 +138,14 @@ class Planner {
   //! a valid route may still not reach the rover: entry() -1).
   const RouteGrid& route() const { return route_; }
 
-  //! Sets how many standard deviations of the pose's uncertainty plan() grows the obstacles by
-  //! (default config::kPoseUncertaintySigmas; 0: the paper's planner, which trusts the pose);
-  //! false (unchanged) unless finite and >= 0. configure() keeps it.
+  //! Sets how many standard deviations of the pose's uncertainty plan() grows the obstacles by,
+  //! and shrinks the workspace by (default config::kPoseUncertaintySigmas; 0: the paper's
+  //! planner, which trusts the pose); false (unchanged) unless within 0 ..
+  //! config::kMaxPoseUncertaintySigmas. configure() keeps it.
   bool set_pose_margin_sigmas(double sigmas);
-  double pose_margin_sigmas() const { return pose_margin_sigmas_; }
+  double pose_margin_sigmas() const {
+    return margin_commanded_ ? commanded_margin_sigmas_ : config::kPoseUncertaintySigmas;
+  }
   //! One planning iteration from the rover's current estimated pose, with every obstacle grown by
   //! how much nearer the pose's `uncertainty` lets it be (ObstacleMap::grow_for_uncertainty).
   PlanResult plan(const geometry::Pose2& pose, const PoseUncertainty& uncertainty = {});
@@ -200,7 +203,10 @@ class Planner {
 
   PlannerConfig config_{};
   bool configured_ = false;
-  double pose_margin_sigmas_ = config::kPoseUncertaintySigmas;
+  // Zero until commanded, so that the planner stays in .bss (route_grid.hpp).
+  bool margin_commanded_ = false;
+  double commanded_margin_sigmas_ = 0.0;
+  double wall_growth_m_ = 0.0;  // the last plan's: the workspace less this (m)
   bool has_goal_ = false;
   double goal_x_m_ = 0.0;
   double goal_y_m_ = 0.0;
