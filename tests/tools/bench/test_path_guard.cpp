@@ -24,12 +24,12 @@ constexpr std::uint64_t kSeed = 1;
 constexpr std::uint32_t kIterations = 80;
 constexpr double kPushM = 0.4;
 
-std::uint32_t path_blocks(const TrialResult& result) {
-  std::uint32_t blocks = 0;
+std::uint32_t count_events(const TrialResult& result, std::uint16_t id) {
+  std::uint32_t n = 0;
   for (const TrialEvent& e : result.faults.events) {
-    blocks += e.event.id == guidance::kEventPathBlocked ? 1U : 0U;
+    n += e.event.id == id ? 1U : 0U;
   }
-  return blocks;
+  return n;
 }
 
 }  // namespace
@@ -58,21 +58,9 @@ TEST(BenchPathGuard, AGoalTrialWhoseFilterIsPushedOffTouchesNoRock) {
   }
   CHECK(pushed >= kIterations * 9U / 10U);
   // AND the guard refused forward steps into what the range map showed, and no rock was touched
-  CHECK(path_blocks(result) >= 1U);
+  CHECK(count_events(result, guidance::kEventPathBlocked) >= 1U);
   LONGS_EQUAL(0, result.row.collisions);
 }
-
-namespace {
-
-std::uint32_t count_events(const TrialResult& result, std::uint16_t id) {
-  std::uint32_t n = 0;
-  for (const TrialEvent& e : result.faults.events) {
-    n += e.event.id == id ? 1U : 0U;
-  }
-  return n;
-}
-
-}  // namespace
 
 TEST(BenchPathGuard, AGoalTrialWhosePoseGrowsTooUncertainForTheRowsGapsStopsAndSaysSo) {
   // GIVEN the obstructed trial of seed 2 at Level 4 without landmarks: the row's ends leave the
